@@ -1,0 +1,20 @@
+// The lecture's per-fragment vertex shader with only its compile errors mended:
+// mat4 * vec4, and no `;` after main.
+// Still wrong on purpose: L and E reversed, normal by the model-view.
+attribute vec4 vPosition;
+attribute vec4 vNormal;
+varying vec3 N, L, E;
+uniform mat4 modelViewMatrix;
+uniform mat4 projectionMatrix;
+uniform vec4 lightPosition;
+
+void main()
+{
+    vec3 pos = (modelViewMatrix * vPosition).xyz;
+    vec3 light = lightPosition.xyz;
+    L = normalize( pos - light );
+    E = normalize( pos );
+    N = normalize( (modelViewMatrix * vNormal).xyz );
+    gl_Position = projectionMatrix * modelViewMatrix *
+                  vPosition;
+}

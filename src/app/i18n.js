@@ -1,0 +1,74 @@
+/**
+ * Two languages, Portuguese (pt-BR, the lecture's) and English. Texts are `{ pt, en }` records;
+ * bound elements are re-written when the language changes. The choice is remembered.
+ */
+
+/** @typedef {'pt'|'en'} Lang */
+/** @typedef {{ pt: string, en: string }} Msg */
+
+const KEY = 'shading-lab:lang';
+/** @type {Set<(lang: Lang) => void>} */
+const listeners = new Set();
+/** @type {Lang} */
+let current = 'pt';
+
+/**
+ * @param {{ forced?: Lang|null }} [opts] capture mode fixes the language
+ */
+export function initLang({ forced = null } = {}) {
+  if (forced) current = forced;
+  else {
+    let saved = null;
+    try {
+      saved = localStorage.getItem(KEY);
+    } catch {
+      /* storage blocked: keep the default */
+    }
+    current =
+      saved === 'en' || saved === 'pt' ? saved : navigator.language?.startsWith('pt') ? 'pt' : 'en';
+  }
+  document.documentElement.lang = current === 'pt' ? 'pt-BR' : 'en';
+  return current;
+}
+
+export function lang() {
+  return current;
+}
+
+/** @param {Lang} l @param {{ remember?: boolean }} [opts] */
+export function setLang(l, { remember = true } = {}) {
+  current = l;
+  document.documentElement.lang = l === 'pt' ? 'pt-BR' : 'en';
+  if (remember) {
+    try {
+      localStorage.setItem(KEY, l);
+    } catch {
+      /* not remembered, still switched */
+    }
+  }
+  for (const fn of listeners) fn(l);
+}
+
+/** @param {Msg|string} m */
+export function t(m) {
+  return typeof m === 'string' ? m : m[current];
+}
+
+/** Call `fn` now and on every language change. @param {(lang: Lang) => void} fn */
+export function onLang(fn) {
+  listeners.add(fn);
+  fn(current);
+  return () => listeners.delete(fn);
+}
+
+/**
+ * Keep an element's text (or inner HTML from trusted page text) in the current language.
+ * @param {HTMLElement} el @param {Msg} m @param {{ html?: boolean }} [opts]
+ */
+export function bindText(el, m, { html = false } = {}) {
+  onLang(() => {
+    if (html) el.innerHTML = t(m);
+    else el.textContent = t(m);
+  });
+  return el;
+}

@@ -1,0 +1,110 @@
+/**
+ * Orbit camera: drag (mouse or one finger) to turn, wheel or pinch to zoom, reset.
+ * The state is plain numbers; `viewMatrix` writes into a caller's matrix (no allocation).
+ */
+import { mat4, vec3 } from 'gl-matrix';
+
+const MIN_PITCH = -Math.PI / 2 + 0.01;
+const MAX_PITCH = Math.PI / 2 - 0.01;
+
+/**
+ * @param {{ yaw?: number, pitch?: number, distance?: number, target?: [number, number, number],
+ *   minDistance?: number, maxDistance?: number }} [init]
+ */
+export function createOrbit(init = {}) {
+  const home = {
+    yaw: init.yaw ?? 0.6,
+    pitch: init.pitch ?? 0.35,
+    distance: init.distance ?? 4,
+  };
+  const target = vec3.fromValues(...(init.target ?? [0, 0, 0]));
+  const minDistance = init.minDistance ?? 0.5;
+  const maxDistance = init.maxDistance ?? 50;
+  const eye = vec3.create();
+  const up = vec3.fromValues(0, 1, 0);
+  const state = { ...home };
+  const orbit = {
+    state,
+    target,
+    eye,
+    /** @param {number} dx radians @param {number} dy radians */
+    rotate(dx, dy) {
+      state.yaw -= dx;
+      state.pitch = Math.min(MAX_PITCH, Math.max(MIN_PITCH, state.pitch + dy));
+    },
+    /** @param {number} factor > 1 moves away */
+    zoom(factor) {
+      if (!(factor > 0) || !Number.isFinite(factor)) return;
+      state.distance = Math.min(maxDistance, Math.max(minDistance, state.distance * factor));
+    },
+    reset() {
+      Object.assign(state, home);
+    },
+    /** @param {mat4} out */
+    viewMatrix(out) {
+      const cp = Math.cos(state.pitch);
+      eye[0] = target[0] + state.distance * cp * Math.sin(state.yaw);
+      eye[1] = target[1] + state.distance * Math.sin(state.pitch);
+      eye[2] = target[2] + state.distance * cp * Math.cos(state.yaw);
+      return mat4.lookAt(out, eye, target, up);
+    },
+  };
+  return orbit;
+}
+
+/**
+ * Mouse, touch and pen through pointer events; two pointers pinch.
+ * @param {HTMLElement} el
+ * @param {ReturnType<typeof createOrbit>} orbit
+ * @param {() => void} changed
+ */
+export function bindOrbit(el, orbit, changed) {
+  /** @type {Map<number, {x: number, y: number}>} */
+  const pointers = new Map();
+  let pinch = 0;
+  el.style.touchAction = 'none';
+  const spread = () => {
+    const [a, b] = [...pointers.values()];
+    return Math.hypot(a.x - b.x, a.y - b.y);
+  };
+  el.addEventListener('pointerdown', (e) => {
+    el.setPointerCapture(e.pointerId);
+    pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    if (pointers.size === 2) pinch = spread();
+  });
+  el.addEventListener('pointermove', (e) => {
+    const p = pointers.get(e.pointerId);
+    if (!p) return;
+    if (pointers.size === 1) {
+      const s = (2 * Math.PI) / Math.max(200, el.clientWidth);
+      orbit.rotate((e.clientX - p.x) * s, (e.clientY - p.y) * s);
+    }
+    p.x = e.clientX;
+    p.y = e.clientY;
+    if (pointers.size === 2) {
+      const d = spread();
+      if (pinch > 0 && d > 0) orbit.zoom(pinch / d);
+      pinch = d;
+    }
+    changed();
+  });
+  const up = (/** @type {PointerEvent} */ e) => {
+    pointers.delete(e.pointerId);
+    pinch = 0;
+  };
+  el.addEventListener('pointerup', up);
+  el.addEventListener('pointercancel', up);
+  el.addEventListener(
+    'wheel',
+    (e) => {
+      e.preventDefault();
+      orbit.zoom(Math.exp(Math.max(-1, Math.min(1, e.deltaY * 0.002))));
+      changed();
+    },
+    { passive: false },
+  );
+  el.addEventListener('dblclick', () => {
+    orbit.reset();
+    changed();
+  });
+}

@@ -1,0 +1,63 @@
+/**
+ * Split the drawing buffer into a grid of views (same camera, several shadings) and label them.
+ */
+
+/** @typedef {[number, number, number, number]} Rect  x, y (GL, from the bottom), width, height */
+
+/**
+ * Views in reading order (left to right, top to bottom), in device pixels.
+ * @param {number} width
+ * @param {number} height
+ * @param {number} cols
+ * @param {number} rows
+ * @param {Rect[]} [out] reused when given (no allocation per frame)
+ * @returns {Rect[]}
+ */
+export function viewports(width, height, cols, rows, out = []) {
+  const n = cols * rows;
+  for (let i = 0; i < n; i++) {
+    const c = i % cols;
+    const r = Math.floor(i / cols);
+    const x0 = Math.round((c * width) / cols);
+    const x1 = Math.round(((c + 1) * width) / cols);
+    const y1 = height - Math.round((r * height) / rows);
+    const y0 = height - Math.round(((r + 1) * height) / rows);
+    const rect = out[i] ?? (out[i] = [0, 0, 0, 0]);
+    rect[0] = x0;
+    rect[1] = y0;
+    rect[2] = x1 - x0;
+    rect[3] = y1 - y0;
+  }
+  out.length = n;
+  return out;
+}
+
+/**
+ * @param {import('./page.js').PageContext} ctx
+ * @param {import('./i18n.js').Msg[]} names
+ */
+export function addViewportLabels(ctx, names) {
+  const els = names.map((m) => {
+    const e = document.createElement('span');
+    e.className = 'vlabel';
+    ctx.stage.appendChild(e);
+    ctx.bindText(e, m);
+    return e;
+  });
+  let last = '';
+  return {
+    /** @param {Rect[]} rects */
+    place(rects) {
+      const sx = ctx.canvas.clientWidth / ctx.canvas.width;
+      const h = ctx.canvas.height;
+      const key = `${rects.map((r) => r.join(',')).join(';')}|${sx}`;
+      if (key === last) return;
+      last = key;
+      rects.forEach((r, i) => {
+        if (!els[i]) return;
+        els[i].style.left = `${r[0] * sx + 4}px`;
+        els[i].style.top = `${(h - r[1] - r[3]) * sx + 4}px`;
+      });
+    },
+  };
+}

@@ -1,0 +1,151 @@
+/**
+ * Blinn-Phong on a sphere, per vertex (Gouraud) on the left and per fragment (Phong) on the right,
+ * same camera. The sphere's normals are analytic (n = p). Slides "Modelo Blinn-Phong",
+ * "Atenuação por distância", "Especificando fontes de luz / materiais", "Tonalização suave".
+ */
+import { createSphere } from '../geometry/sphere.js';
+import { uploadMesh, drawMesh } from '../gl/buffers.js';
+import { setUniforms } from '../gl/program.js';
+import { requireProgram } from '../app/programs.js';
+import { createFrameUniforms, updateMatrices, updateLight } from '../shading/frame.js';
+import { LECTURE, STUDIO, copyPreset } from '../shading/presets.js';
+import { addLightControls, addMaterialControls, clampModel } from '../app/controls.js';
+import { addViewportLabels, viewports } from '../app/viewports.js';
+
+const PRESETS = { lecture: LECTURE, studio: STUDIO };
+
+const TEXT = {
+  pt: `<p>O modelo de Blinn-Phong soma, para cada luz, os termos ambiente, difuso
+  <code>k<sub>d</sub> I<sub>d</sub> max(0, l·n)</code> e especular
+  <code>k<sub>s</sub> I<sub>s</sub> max(0, n·h)<sup>β</sup></code>, com
+  <code>h = (l + v)/|l + v|</code>; difuso e especular são atenuados por
+  <code>1/(a + b d + c d²)</code>.</p>
+  <p>À esquerda, o modelo é calculado nos vértices e a cor é interpolada (<code>varying vec4 fColor</code>);
+  à direita, a normal e os vetores <code>L</code>, <code>E</code> são interpolados e o modelo é calculado
+  em cada fragmento. A esfera usa a normal analítica <code>n = p</code>.</p>
+  <p><b>Experimente:</b> com os valores do slide (predefinição “aula”) o termo ambiente sozinho satura o
+  vermelho: a esfera vira um disco. Escolha “estúdio”, reduza as divisões da esfera e veja o brilho
+  especular sumir à esquerda; leve β a 1000; ponha a luz na direção <code>w = 0</code>.</p>`,
+  en: `<p>The Blinn-Phong model adds, for each light, the ambient, diffuse
+  <code>k<sub>d</sub> I<sub>d</sub> max(0, l·n)</code> and specular
+  <code>k<sub>s</sub> I<sub>s</sub> max(0, n·h)<sup>β</sup></code> terms, with
+  <code>h = (l + v)/|l + v|</code>; diffuse and specular are attenuated by
+  <code>1/(a + b d + c d²)</code>.</p>
+  <p>Left: the model is evaluated at the vertices and the colour interpolated
+  (<code>varying vec4 fColor</code>). Right: the normal and the vectors <code>L</code>, <code>E</code>
+  are interpolated and the model is evaluated at every fragment. The sphere uses the analytic normal
+  <code>n = p</code>.</p>
+  <p><b>Try:</b> with the slide's values (preset "lecture") the ambient term alone saturates red: the
+  sphere turns into a disc. Pick "studio", lower the sphere's divisions and watch the highlight vanish
+  on the left; take β to 1000; make the light directional (<code>w = 0</code>).</p>`,
+};
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const { gl } = ctx;
+    const presetName = ctx.params.get('preset') === 'studio' ? 'studio' : 'lecture';
+    const params = {
+      preset: presetName,
+      ...copyPreset(PRESETS[presetName]),
+      segments: 32,
+    };
+    const gouraud = requireProgram(gl, 'gouraud.vert', 'gouraud.frag');
+    const phong = requireProgram(gl, 'phong.vert', 'phong.frag');
+    const u = createFrameUniforms(1);
+    /** @type {import('../gl/buffers.js').GpuMesh|null} */
+    let mesh = null;
+    let builtSegments = -1;
+
+    const changed = () => ctx.invalidate();
+    const gui = ctx.gui;
+    ctx.label(
+      gui
+        .add(params, 'preset', { aula: 'lecture', studio: 'studio' })
+        .onChange((/** @type {'lecture'|'studio'} */ name) => {
+          const p = copyPreset(PRESETS[name]);
+          for (const k of /** @type {const} */ (['light', 'material'])) {
+            for (const [key, v] of Object.entries(p[k])) {
+              const dst = /** @type {any} */ (params[k])[key];
+              if (Array.isArray(v)) v.forEach((x, i) => (dst[i] = x));
+              else /** @type {any} */ (params[k])[key] = v;
+            }
+          }
+          light.sync();
+          gui.controllersRecursive().forEach((/** @type {any} */ c) => c.updateDisplay());
+          changed();
+        }),
+      { pt: 'predefinição', en: 'preset' },
+    );
+    const light = addLightControls(ctx, gui, params.light, { pt: 'Luz', en: 'Light' }, changed);
+    addMaterialControls(ctx, gui, params.material, changed);
+    ctx.label(gui.add(params, 'segments', 4, 128, 1).onChange(changed), {
+      pt: 'divisões da esfera',
+      en: 'sphere divisions',
+    });
+
+    const text = ctx.text;
+    text.className = 'text';
+    ctx.bindText(text, TEXT, { html: true });
+    const labels = addViewportLabels(ctx, [
+      { pt: 'por vértice (Gouraud)', en: 'per vertex (Gouraud)' },
+      { pt: 'por fragmento (Phong)', en: 'per fragment (Phong)' },
+    ]);
+
+    const programs = [gouraud, phong];
+    const lights = [params.light];
+    /** @type {import('../app/viewports.js').Rect[]} */
+    const vps = [];
+    const t = u.terms[0];
+    // One uniform record for the whole session: the arrays are updated in place every frame.
+    const values = {
+      modelViewMatrix: u.modelViewMatrix,
+      projectionMatrix: u.projectionMatrix,
+      normalMatrix: u.normalMatrix,
+      ambientProduct: t.ambientProduct,
+      diffuseProduct: t.diffuseProduct,
+      specularProduct: t.specularProduct,
+      lightPosition: t.position,
+      attenuation: t.attenuation,
+      shininess: 0,
+    };
+    return {
+      params,
+      draw() {
+        if (params.segments !== builtSegments) {
+          mesh?.dispose();
+          builtSegments = Math.round(params.segments);
+          mesh = uploadMesh(
+            gl,
+            createSphere({ segments: builtSegments, rings: Math.max(2, builtSegments >> 1) }),
+            {
+              attributes: ['positions', 'normals'],
+            },
+          );
+        }
+        const warn = clampModel(lights, params.material);
+        ctx.status(warn, 'warn');
+        light.sync();
+        gl.enable(gl.DEPTH_TEST);
+        gl.enable(gl.CULL_FACE);
+        gl.clearColor(0.06, 0.07, 0.08, 1);
+        gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+        viewports(gl.drawingBufferWidth, gl.drawingBufferHeight, 2, 1, vps);
+        ctx.orbit.viewMatrix(u.view);
+        updateLight(u, 0, params.light, params.material);
+        values.shininess = params.material.shininess;
+        for (let i = 0; i < 2; i++) {
+          const [x, y, w, h] = vps[i];
+          gl.viewport(x, y, w, h);
+          updateMatrices(u, w / h);
+          const p = programs[i];
+          gl.useProgram(p.program);
+          setUniforms(p, values);
+          drawMesh(gl, /** @type {any} */ (mesh));
+        }
+        labels.place(vps);
+      },
+    };
+  },
+};

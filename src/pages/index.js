@@ -1,0 +1,169 @@
+/**
+ * The course, in the lecture's order (Aula #6: Tonalização, Parte II). Each entry is one page;
+ * `load` is absent for sections not built yet, which the index lists as "coming".
+ * The screenshot tests read this list: every `captures` entry of a ready page is one reference image.
+ */
+
+/**
+ * @typedef {{ pt: string, en: string }} Msg
+ * @typedef {{ name: string, query?: string }} Capture  query: extra URL parameters for that state
+ * @typedef {{ id: string, slides: Msg, title: Msg, summary: Msg,
+ *   load?: () => Promise<{ default: import('../app/page.js').PageModule }>,
+ *   captures?: Capture[] }} PageEntry
+ */
+
+/** @type {PageEntry[]} */
+export const pages = [
+  {
+    id: 'meshes',
+    slides: { pt: 'Triângulos · Indexação de triângulos', en: 'Triangles · Indexed triangles' },
+    title: { pt: 'Malhas indexadas', en: 'Indexed meshes' },
+    summary: {
+      pt: 'Lista de triângulos contra verts + tInd, e quanto cada um ocupa.',
+      en: 'Triangle soup against verts + tInd, and the bytes each takes.',
+    },
+  },
+  {
+    id: 'orientation',
+    slides: {
+      pt: 'Orientação consistente · Normal de um triângulo',
+      en: 'Consistent orientation · Triangle normal',
+    },
+    title: { pt: 'Orientação e normal do triângulo', en: 'Orientation and the triangle normal' },
+    summary: {
+      pt: 'Frente e verso, reparo da orientação, e quando ela é impossível.',
+      en: 'Front and back, repairing orientation, and when it cannot be done.',
+    },
+  },
+  {
+    id: 'implicit',
+    slides: {
+      pt: 'Vetor normal à esfera · Superfícies implícitas',
+      en: 'Sphere normal · Implicit surfaces',
+    },
+    title: { pt: 'Normais de superfícies implícitas', en: 'Normals of implicit surfaces' },
+    summary: {
+      pt: 'A normal como gradiente de f, analítico ou por diferenças.',
+      en: 'The normal as the gradient of f, analytic or by differences.',
+    },
+  },
+  {
+    id: 'parametric',
+    slides: {
+      pt: 'Elipsóide · Superfícies paramétricas · Klein bottle · Supertoróides',
+      en: 'Ellipsoid · Parametric surfaces · Klein bottle · Supertoroids',
+    },
+    title: { pt: 'Normais de superfícies paramétricas', en: 'Normals of parametric surfaces' },
+    summary: {
+      pt: 'n = dP/du × dP/dv, nos polos, emendas e expoentes extremos.',
+      en: 'n = dP/du × dP/dv, at poles, seams and extreme exponents.',
+    },
+  },
+  {
+    id: 'blinn-phong',
+    slides: {
+      pt: 'Modelo Blinn-Phong · Atenuação · Fontes de luz · Materiais · Tonalização suave',
+      en: 'Blinn-Phong model · Attenuation · Light sources · Materials · Smooth shading',
+    },
+    title: {
+      pt: 'Blinn-Phong na esfera: por vértice e por fragmento',
+      en: 'Blinn-Phong on a sphere: per vertex and per fragment',
+    },
+    summary: {
+      pt: 'Os dois pares de shaders da aula, funcionando, com luz e material editáveis.',
+      en: "The lecture's two shader pairs, working, with editable light and material.",
+    },
+    load: () => import('./blinn-phong.js'),
+    captures: [{ name: 'lecture' }, { name: 'studio', query: 'preset=studio' }],
+  },
+  {
+    id: 'mesh-normals',
+    slides: { pt: 'Vetor normal · Tonalização de malhas', en: 'Vertex normals · Shading meshes' },
+    title: {
+      pt: 'Normais por vértice: a média de Gouraud',
+      en: "Vertex normals: Gouraud's average",
+    },
+    summary: {
+      pt: 'Média das normais das faces, ponderada por área ou ângulo, e ângulo de quina.',
+      en: 'Averaged face normals, area- or angle-weighted, and a crease angle.',
+    },
+  },
+  {
+    id: 'compare',
+    slides: { pt: 'Gouraud e Phong · Comparação', en: 'Gouraud and Phong · Comparison' },
+    title: { pt: 'Flat, Gouraud e Phong lado a lado', en: 'Flat, Gouraud and Phong side by side' },
+    summary: {
+      pt: 'Onde Gouraud perde o brilho especular, e quanto Phong custa.',
+      en: 'Where Gouraud loses the highlight, and what Phong costs.',
+    },
+  },
+  {
+    id: 'lecture-shaders',
+    slides: {
+      pt: 'Shaders de tonalização por vértice · por fragmento',
+      en: 'Per-vertex shading shaders · Per-fragment shading shaders',
+    },
+    title: { pt: 'Os shaders da aula, corrigidos', en: "The lecture's shaders, corrected" },
+    summary: {
+      pt: 'As listagens impressas, o log real do compilador, e cada correção explicada.',
+      en: "The printed listings, this browser's real compile log, and each correction explained.",
+    },
+    load: () => import('./lecture-shaders.js'),
+    captures: [{ name: 'default' }],
+  },
+  {
+    id: 'teapot',
+    slides: { pt: 'Exemplo com teapot', en: 'The teapot example' },
+    title: { pt: 'O bule de Utah', en: 'The Utah teapot' },
+    summary: {
+      pt: 'Os 32 retalhos de Bézier de Newell, luzes e materiais.',
+      en: "Newell's 32 Bézier patches, lights and materials.",
+    },
+  },
+  {
+    id: 'buffers',
+    slides: {
+      pt: 'Buffer · WebGL Frame Buffer · Onde estão estes buffers?',
+      en: 'Buffers · The WebGL frame buffer',
+    },
+    title: {
+      pt: 'Buffers de cor, profundidade e estêncil',
+      en: 'Colour, depth and stencil buffers',
+    },
+    summary: {
+      pt: 'Buffers de 8 bits e de float, e o que cada um guarda.',
+      en: '8-bit and float buffers, and what each one holds.',
+    },
+  },
+  {
+    id: 'render-to-texture',
+    slides: { pt: 'Renderizar em textura', en: 'Render to texture' },
+    title: { pt: 'Renderizar em textura (FBOs)', en: 'Render to texture (FBOs)' },
+    summary: {
+      pt: 'Uma cena desenhada numa textura e lida de volta.',
+      en: 'A scene drawn into a texture and read back.',
+    },
+  },
+  {
+    id: 'orange',
+    slides: {
+      pt: 'Modelando uma laranja · Três tipos de mapeamento',
+      en: 'Modelling an orange · Three kinds of mapping',
+    },
+    title: { pt: 'Modelando uma laranja', en: 'Modelling an orange' },
+    summary: {
+      pt: 'Textura, ambiente (reflexão), rugosidade e deslocamento.',
+      en: 'Texture, environment (reflection), bump and displacement mapping.',
+    },
+  },
+];
+
+/** @param {string|null} id */
+export function findPage(id) {
+  return pages.find((p) => p.id === id) ?? null;
+}
+
+/** Ready pages: the ones with a module. */
+export function readyPages() {
+  return pages.filter((p) => p.load);
+}

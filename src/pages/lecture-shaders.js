@@ -1,0 +1,216 @@
+/**
+ * The lecture's shader listings as printed, the compile log this browser really gives for them,
+ * the printed shaders with only their compile errors mended (rendered, left) beside the corrected
+ * ones (right), and each correction explained. Slides "Shaders de tonalização por vértice / por
+ * fragmento".
+ */
+import { createSphere } from '../geometry/sphere.js';
+import { uploadMesh, drawMesh } from '../gl/buffers.js';
+import { setUniforms } from '../gl/program.js';
+import { formatDiagnostic } from '../gl/preprocess.js';
+import { getProgram, requireProgram } from '../app/programs.js';
+import { shaderSource, chunks } from '../gl/shaderLib.js';
+import { createFrameUniforms, updateMatrices, updateLight } from '../shading/frame.js';
+import { STUDIO, copyPreset } from '../shading/presets.js';
+import { addLightControls, addMaterialControls, clampModel } from '../app/controls.js';
+import { addViewportLabels, viewports } from '../app/viewports.js';
+import { el } from '../app/dom.js';
+import { CORRECTIONS } from './lecture-corrections.js';
+
+/** @param {string} src */
+const numbered = (src) =>
+  src
+    .replace(/\n$/, '')
+    .split('\n')
+    .map((l, i) => `${String(i + 1).padStart(3)}  ${l}`)
+    .join('\n');
+
+/**
+ * @param {HTMLElement} parent
+ * @param {import('../app/page.js').PageContext} ctx
+ * @param {import('../app/i18n.js').Msg} title
+ * @param {string} file
+ * @param {string} [log]
+ */
+function listing(parent, ctx, title, file, log) {
+  const box = el('div', {}, parent);
+  ctx.bindText(el('h3', {}, box), title);
+  const name = el('code', {}, box);
+  name.textContent = `shaders/${file}`;
+  const pre = el('pre', { class: 'listing' }, box);
+  pre.textContent = numbered(
+    file.startsWith('chunks/') ? chunks[file.slice(7, -5)] : shaderSource(file),
+  );
+  if (log !== undefined) {
+    const p = el('pre', { class: 'listing log', 'data-testid': `log-${file}` }, box);
+    p.textContent = log;
+  }
+  return box;
+}
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const { gl } = ctx;
+    const params = { ...copyPreset(STUDIO), segments: 24 };
+
+    // What the compiler says about the listings as printed (expected to fail: not a page error).
+    /** @param {string} v @param {string} f */
+    const printedLog = (v, f) => {
+      const r = getProgram(gl, v, f);
+      if (r.ok) return 'compiled without errors';
+      return r.diagnostics.map(formatDiagnostic).join('\n');
+    };
+    const logGouraud = printedLog('lecture/printed-gouraud.vert', 'lecture/printed-gouraud.frag');
+    const logPhong = printedLog('lecture/printed-phong.vert', 'lecture/printed-phong.frag');
+
+    const programs = [
+      requireProgram(gl, 'lecture/mended-gouraud.vert', 'lecture/printed-gouraud.frag'),
+      requireProgram(gl, 'gouraud.vert', 'gouraud.frag'),
+      requireProgram(gl, 'lecture/mended-phong.vert', 'lecture/printed-phong.frag'),
+      requireProgram(gl, 'phong.vert', 'phong.frag'),
+    ];
+
+    const changed = () => ctx.invalidate();
+    const light = addLightControls(ctx, ctx.gui, params.light, { pt: 'Luz', en: 'Light' }, changed);
+    addMaterialControls(ctx, ctx.gui, params.material, changed);
+    ctx.label(ctx.gui.add(params, 'segments', 4, 96, 1).onChange(changed), {
+      pt: 'divisões da esfera',
+      en: 'sphere divisions',
+    });
+
+    // Text column: the corrections, each in one or two sentences.
+    const text = ctx.text;
+    ctx.bindText(el('p', {}, text), {
+      pt: 'Em cima, por vértice; embaixo, por fragmento. À esquerda, o shader impresso com só os erros de compilação consertados; à direita, o corrigido. A diferença é o efeito dos deslizes que sobram.',
+      en: 'Top: per vertex; bottom: per fragment. Left: the printed shader with only its compile errors mended; right: the corrected one. The difference is what the remaining slips do.',
+    });
+    const ol = el('ol', { class: 'fixes' }, text);
+    for (const c of CORRECTIONS) ctx.bindText(el('li', {}, ol), c, { html: true });
+
+    // Listings under the figure, full width.
+    const wide = el(
+      'section',
+      { class: 'wide listings' },
+      /** @type {HTMLElement} */ (ctx.stage.parentElement),
+    );
+    listing(
+      wide,
+      ctx,
+      { pt: 'Impresso: vértice (por vértice)', en: 'Printed: vertex shader (per vertex)' },
+      'lecture/printed-gouraud.vert',
+      logGouraud,
+    );
+    listing(
+      wide,
+      ctx,
+      { pt: 'Corrigido: vértice (por vértice)', en: 'Corrected: vertex shader (per vertex)' },
+      'gouraud.vert',
+    );
+    listing(
+      wide,
+      ctx,
+      { pt: 'Impresso: vértice (por fragmento)', en: 'Printed: vertex shader (per fragment)' },
+      'lecture/printed-phong.vert',
+      logPhong,
+    );
+    listing(
+      wide,
+      ctx,
+      { pt: 'Corrigido: vértice (por fragmento)', en: 'Corrected: vertex shader (per fragment)' },
+      'phong.vert',
+    );
+    listing(
+      wide,
+      ctx,
+      { pt: 'Impresso: fragmento (por fragmento)', en: 'Printed: fragment shader (per fragment)' },
+      'lecture/printed-phong.frag',
+    );
+    listing(
+      wide,
+      ctx,
+      {
+        pt: 'Corrigido: fragmento (por fragmento)',
+        en: 'Corrected: fragment shader (per fragment)',
+      },
+      'phong.frag',
+    );
+    listing(
+      wide,
+      ctx,
+      {
+        pt: 'Impresso: vértice, só erros de compilação consertados',
+        en: 'Printed vertex shader, compile errors mended only',
+      },
+      'lecture/mended-gouraud.vert',
+    );
+    listing(
+      wide,
+      ctx,
+      {
+        pt: 'O trecho incluído: Blinn-Phong com proteções',
+        en: 'The included chunk: Blinn-Phong with guards',
+      },
+      'chunks/blinn_phong.glsl',
+    );
+
+    const labels = addViewportLabels(ctx, [
+      { pt: 'impresso (compila)', en: 'printed (compiles)' },
+      { pt: 'corrigido', en: 'corrected' },
+      { pt: 'impresso (compila)', en: 'printed (compiles)' },
+      { pt: 'corrigido', en: 'corrected' },
+    ]);
+
+    const u = createFrameUniforms(1);
+    const t = u.terms[0];
+    const values = {
+      modelViewMatrix: u.modelViewMatrix,
+      projectionMatrix: u.projectionMatrix,
+      normalMatrix: u.normalMatrix,
+      ambientProduct: t.ambientProduct,
+      diffuseProduct: t.diffuseProduct,
+      specularProduct: t.specularProduct,
+      lightPosition: t.position,
+      attenuation: t.attenuation,
+      shininess: 0,
+    };
+    const lights = [params.light];
+    /** @type {import('../app/viewports.js').Rect[]} */
+    const vps = [];
+    /** @type {import('../gl/buffers.js').GpuMesh|null} */
+    let mesh = null;
+    let built = -1;
+    return {
+      params,
+      draw() {
+        if (params.segments !== built) {
+          mesh?.dispose();
+          built = Math.round(params.segments);
+          mesh = uploadMesh(gl, createSphere({ segments: built, rings: Math.max(2, built >> 1) }), {
+            attributes: ['positions', 'normals'],
+          });
+        }
+        ctx.status(clampModel(lights, params.material), 'warn');
+        light.sync();
+        gl.enable(gl.DEPTH_TEST);
+        gl.enable(gl.CULL_FACE);
+        gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+        gl.clearColor(0.06, 0.07, 0.08, 1);
+        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+        viewports(gl.drawingBufferWidth, gl.drawingBufferHeight, 2, 2, vps);
+        ctx.orbit.viewMatrix(u.view);
+        updateLight(u, 0, params.light, params.material);
+        values.shininess = params.material.shininess;
+        for (let i = 0; i < 4; i++) {
+          const [x, y, w, h] = vps[i];
+          gl.viewport(x, y, w, h);
+          updateMatrices(u, w / h);
+          gl.useProgram(programs[i].program);
+          setUniforms(programs[i], values);
+          drawMesh(gl, /** @type {any} */ (mesh));
+        }
+        labels.place(vps);
+      },
+    };
+  },
+};

@@ -1,0 +1,176 @@
+/**
+ * The lecture's Blinn-Phong model (slides "Modelo Blinn-Phong" and "Atenuação por distância"),
+ * as a pure reference in JS. It is the same math, guard for guard, as
+ * `shaders/chunks/blinn_phong.glsl`; the browser tests compare the two pixel by pixel.
+ *
+ *   L = kd Id max(0, l.n) + ks Is max(0, n.h)^beta + ka Ia,   h = (l + v) / |l + v|
+ *   attenuation = 1 / (a + b d + c d^2), applied to the diffuse and specular terms
+ *   (the convention of Angel & Shreiner, the textbook this lecture follows); ambient is not attenuated.
+ *
+ * Everything is in eye coordinates: the eye is at the origin, so v = normalize(-P).
+ *
+ * Extremes (documented results, never NaN or Infinity):
+ * - zero normal: n is taken towards the eye (n = v); zero eye vector: v = (0, 0, 1).
+ * - light on the surface point (point light, |L| ~ 0): l = n, d = 0 (full diffuse, attenuation 1/a).
+ * - l = -v (|l + v| ~ 0): the half vector is undefined; no highlight (n.h taken as 0).
+ * - shininess 0: (n.h)^0 = 1 wherever the point is lit (the limit from n.h > 0, also at n.h = 0).
+ * - huge shininess (10^4 and more): the highlight shrinks to the mirror direction, value in [0, 1].
+ * - specular is cut where l.n <= 0 (no highlight on the unlit side).
+ * - a = b = c = 0: the denominator is floored at MIN_ATTENUATION_DENOMINATOR, so attenuation is
+ *   at most 1 / MIN_ATTENUATION_DENOMINATOR (finite; the colour saturates after clamping).
+ * - negative shininess or attenuation coefficients are outside the model: the page clamps them.
+ */
+
+/** Lengths below this are treated as zero (same constant as BP_EPS in the shader). */
+export const EPSILON = 1e-6;
+/** Floor of the attenuation denominator (same as BP_MIN_DENOM in the shader). */
+export const MIN_ATTENUATION_DENOMINATOR = 1e-4;
+/** Smallest base handed to pow, so that pow never sees 0 (same as BP_TINY in the shader). */
+export const TINY = 1e-30;
+
+const f = Math.fround;
+
+/**
+ * @typedef {[number, number, number, number] | Float32Array} RGBA
+ * @typedef {object} Light
+ * @property {RGBA} position  eye coordinates; w = 1 point light, w = 0 direction towards the light
+ * @property {RGBA} ambient
+ * @property {RGBA} diffuse
+ * @property {RGBA} specular
+ * @property {[number, number, number]} attenuation  a, b, c
+ * @typedef {object} Material
+ * @property {RGBA} ambient
+ * @property {RGBA} diffuse
+ * @property {RGBA} specular
+ * @property {number} shininess
+ * @typedef {object} LightTerms  what the shader receives for one light: products computed on the CPU
+ * @property {Float32Array} ambientProduct  La * Ka
+ * @property {Float32Array} diffuseProduct  Ld * Kd
+ * @property {Float32Array} specularProduct  Ls * Ks
+ * @property {Float32Array} position
+ * @property {Float32Array} attenuation
+ */
+
+/**
+ * The lecture's products, `ambientProduct = La * Ka` and so on, component by component.
+ * @param {LightTerms} out
+ * @param {Light} light
+ * @param {Material} material
+ * @returns {LightTerms} out
+ */
+export function lightProducts(out, light, material) {
+  for (let i = 0; i < 4; i++) {
+    out.ambientProduct[i] = light.ambient[i] * material.ambient[i];
+    out.diffuseProduct[i] = light.diffuse[i] * material.diffuse[i];
+    out.specularProduct[i] = light.specular[i] * material.specular[i];
+    out.position[i] = light.position[i];
+  }
+  for (let i = 0; i < 3; i++) out.attenuation[i] = light.attenuation[i];
+  return out;
+}
+
+/** @returns {LightTerms} zeroed terms to fill with lightProducts */
+export function createLightTerms() {
+  return {
+    ambientProduct: new Float32Array(4),
+    diffuseProduct: new Float32Array(4),
+    specularProduct: new Float32Array(4),
+    position: new Float32Array(4),
+    attenuation: new Float32Array([1, 0, 0]),
+  };
+}
+
+/**
+ * Attenuation factor 1 / (a + b d + c d^2), denominator floored.
+ * @param {ArrayLike<number>} abc
+ * @param {number} d distance, >= 0
+ */
+export function attenuation(abc, d) {
+  const denom = abc[0] + abc[1] * d + abc[2] * d * d;
+  return 1 / Math.max(denom, MIN_ATTENUATION_DENOMINATOR);
+}
+
+// Scratch vectors (no allocation per call).
+const n = new Float64Array(3);
+const l = new Float64Array(3);
+const e = new Float64Array(3);
+const Lv = new Float64Array(3);
+const Ev = new Float64Array(3);
+
+/**
+ * Normalise `v` into `out`, or copy `fallback` when |v| <= EPSILON.
+ * @returns {number} the length of v
+ */
+function safeNormalize(out, x, y, z, fallback) {
+  const len = Math.hypot(x, y, z);
+  if (len > EPSILON) {
+    out[0] = x / len;
+    out[1] = y / len;
+    out[2] = z / len;
+  } else {
+    out[0] = fallback[0];
+    out[1] = fallback[1];
+    out[2] = fallback[2];
+  }
+  return len;
+}
+
+const EYE_FALLBACK = [0, 0, 1];
+
+/**
+ * One light's contribution, given the unnormalised vectors the shaders interpolate:
+ * N (normal), L (surface to light: light.xyz - P for a point light, light.xyz for a directional one)
+ * and E (surface to eye, -P). Adds ambient + attenuation * (diffuse + specular) into `out` (rgb).
+ * @param {Float64Array|number[]} out rgb accumulator
+ * @param {ArrayLike<number>} N
+ * @param {ArrayLike<number>} L
+ * @param {ArrayLike<number>} E
+ * @param {number} w  the light's w: 1 point, 0 directional
+ * @param {LightTerms} t
+ * @param {number} shininess >= 0
+ */
+export function addLight(out, N, L, E, w, t, shininess) {
+  safeNormalize(e, f(E[0]), f(E[1]), f(E[2]), EYE_FALLBACK);
+  safeNormalize(n, f(N[0]), f(N[1]), f(N[2]), e);
+  const dist = safeNormalize(l, f(L[0]), f(L[1]), f(L[2]), n);
+  const nDotL = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
+  const kd = Math.max(nDotL, 0);
+  const hx = l[0] + e[0];
+  const hy = l[1] + e[1];
+  const hz = l[2] + e[2];
+  const hl = Math.hypot(hx, hy, hz);
+  const nDotH =
+    hl > EPSILON ? Math.min(Math.max((n[0] * hx + n[1] * hy + n[2] * hz) / hl, 0), 1) : 0;
+  const ks = nDotL > 0 ? Math.pow(Math.max(nDotH, TINY), f(shininess)) : 0;
+  const att = w === 0 ? 1 : attenuation(t.attenuation, dist > EPSILON ? dist : 0);
+  for (let i = 0; i < 3; i++) {
+    out[i] += t.ambientProduct[i] + att * (kd * t.diffuseProduct[i] + ks * t.specularProduct[i]);
+  }
+  return out;
+}
+
+/**
+ * The full model at one eye-space point: sum over lights, alpha 1, as the shaders write it
+ * (before the framebuffer clamps to [0, 1]).
+ * @param {Float64Array|number[]} out rgba
+ * @param {ArrayLike<number>} P eye-space position
+ * @param {ArrayLike<number>} N normal (any length)
+ * @param {LightTerms[]} lights
+ * @param {number} shininess
+ */
+export function blinnPhong(out, P, N, lights, shininess) {
+  out[0] = out[1] = out[2] = 0;
+  for (const t of lights) {
+    const p = t.position;
+    const w = p[3] === 0 ? 0 : 1;
+    Lv[0] = w ? p[0] - P[0] : p[0];
+    Lv[1] = w ? p[1] - P[1] : p[1];
+    Lv[2] = w ? p[2] - P[2] : p[2];
+    Ev[0] = -P[0];
+    Ev[1] = -P[1];
+    Ev[2] = -P[2];
+    addLight(out, N, Lv, Ev, w, t, shininess);
+  }
+  out[3] = 1;
+  return out;
+}
