@@ -2,7 +2,7 @@ import js from '@eslint/js';
 import globals from 'globals';
 
 export default [
-  { ignores: ['node_modules/', 'dist/', 'tests/screens/out/'] },
+  { ignores: ['node_modules/', 'dist/', 'tests/screens/out/', 'scratch/'] },
   js.configs.recommended,
   {
     files: ['src/**/*.js'],

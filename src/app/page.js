@@ -37,12 +37,14 @@ import { el } from './dom.js';
 
 export const CAPTURE_SIZE = { width: 800, height: 450 };
 
-const lab = /** @type {any} */ ((window).__lab = {
-  ready: false,
-  frames: 0,
-  error: null,
-  view: null,
-});
+const lab = /** @type {any} */ (
+  window.__lab = {
+    ready: false,
+    frames: 0,
+    error: null,
+    view: null,
+  }
+);
 
 function fail(/** @type {string} */ message) {
   lab.error = message;
@@ -147,9 +149,10 @@ async function main() {
     },
     {
       after() {
-        if (!capture) return;
-        const errs = glErrors(gl);
-        if (errs.length) fail(`WebGL error after frame ${lab.frames}: ${errs.join(', ')}`);
+        if (capture) {
+          const errs = glErrors(gl);
+          if (errs.length) fail(`WebGL error after frame ${lab.frames}: ${errs.join(', ')}`);
+        }
         lab.frames++;
         lab.ready = true;
       },
@@ -215,6 +218,7 @@ async function main() {
     return;
   }
   lab.view = view;
+  lab.orbit = orbit;
   /** Test hook: change page parameters and resolve after the next frame. */
   lab.update = (/** @type {(p: any) => void} */ fn) =>
     new Promise((resolve) => {

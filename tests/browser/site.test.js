@@ -1,0 +1,135 @@
+/**
+ * The site as a user meets it: the index in the lecture's order with no dead links, the language
+ * switch (remembered), the real compile log on the corrections page, orbiting, and rendering only
+ * on demand.
+ */
+import { describe, it, expect } from 'vitest';
+import { openPage } from '../support/pages.js';
+import { captureCanvas, diffImages } from '../support/images.js';
+import { pages } from '../../src/pages/index.js';
+
+describe('the course index', () => {
+  it('lists every section in the lecture order; built ones link, others say "coming"', async () => {
+    const { page, errors } = await openPage('?lang=en', { waitReady: false });
+    try {
+      await page.waitForSelector('ol.toc li');
+      const items = await page.$$eval('ol.toc li', (lis) =>
+        lis.map((li) => ({
+          id: li.getAttribute('data-page'),
+          href: li.querySelector('a')?.getAttribute('href') ?? null,
+          coming: !!li.querySelector('.coming'),
+        })),
+      );
+      expect(items.map((i) => i.id)).toEqual(pages.map((p) => p.id));
+      for (const item of items) {
+        const entry = pages.find((p) => p.id === item.id);
+        if (entry?.load) expect(item.href).toBe(`page.html?p=${item.id}`);
+        else expect(item.href === null && item.coming).toBe(true);
+      }
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
+
+describe('language', () => {
+  it('switches between Portuguese and English and remembers the choice', async () => {
+    const { page, errors } = await openPage('page.html?p=blinn-phong');
+    try {
+      await page.evaluate(() => localStorage.removeItem('shading-lab:lang'));
+      await page.reload();
+      await page.waitForFunction('window.__lab.ready');
+      const before = await page.$eval('h1', (h) => h.textContent);
+      await page.click('button[data-testid="lang"]');
+      const after = await page.$eval('h1', (h) => h.textContent);
+      expect(after).not.toBe(before);
+      expect([before, after].sort()).toEqual(
+        [
+          'Blinn-Phong na esfera: por vértice e por fragmento',
+          'Blinn-Phong on a sphere: per vertex and per fragment',
+        ].sort(),
+      );
+      await page.reload();
+      await page.waitForFunction('window.__lab.ready');
+      expect(await page.$eval('h1', (h) => h.textContent)).toBe(after);
+      expect(await page.$eval('html', (h) => h.lang)).toBe(
+        after?.startsWith('Blinn-Phong na') ? 'pt-BR' : 'en',
+      );
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
+
+describe("the lecture's shaders page", () => {
+  it("shows this browser's compile errors at the printed listing's own lines", async () => {
+    const { page, errors } = await openPage('page.html?p=lecture-shaders&capture');
+    try {
+      const gouraud = await page.$eval(
+        '[data-testid="log-lecture/printed-gouraud.vert"]',
+        (e) => e.textContent,
+      );
+      const phong = await page.$eval(
+        '[data-testid="log-lecture/printed-phong.vert"]',
+        (e) => e.textContent,
+      );
+      // Line numbers are those of shaders/lecture/printed-*.vert as the page lists them.
+      expect(gouraud).toMatch(/printed-gouraud\.vert:14: error: '\*' : wrong operand types/);
+      expect(gouraud).toMatch(
+        /printed-gouraud\.vert:25: error: 'AmbientProduct' : undeclared identifier/,
+      );
+      expect(gouraud).toMatch(/printed-gouraud\.vert:28: error: 'Vec4' : syntax error/);
+      expect(phong).toMatch(/printed-phong\.vert:21: error: ';' : syntax error/);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
+
+describe('camera and rendering on demand', () => {
+  it('a drag orbits, a double click resets, and nothing draws while nothing changes', async () => {
+    const { page, errors } = await openPage('page.html?p=blinn-phong&preset=studio&lang=en', {
+      width: 1400,
+    });
+    try {
+      await new Promise((r) => setTimeout(r, 300)); // first frame and the first resize
+      const frames0 = await page.evaluate(() => window.__lab.frames);
+      await new Promise((r) => setTimeout(r, 400));
+      const idle = await page.evaluate(() => window.__lab.frames);
+      expect(idle).toBe(frames0);
+
+      const box = await page.$eval('canvas', (c) => {
+        const r = c.getBoundingClientRect();
+        return { x: r.x, y: r.y, w: r.width, h: r.height };
+      });
+      await page.mouse.move(box.x + box.w * 0.3, box.y + box.h * 0.5);
+      await page.mouse.down();
+      await page.mouse.move(box.x + box.w * 0.45, box.y + box.h * 0.55, { steps: 5 });
+      await page.mouse.up();
+      await page.waitForFunction((n) => window.__lab.frames > n, {}, idle);
+      const yaw = await page.evaluate(() => window.__lab.orbit.state.yaw);
+      expect(yaw).not.toBeCloseTo(0.6, 3);
+      await page.mouse.click(box.x + box.w * 0.3, box.y + box.h * 0.5, { clickCount: 2 });
+      await page.waitForFunction(() => Math.abs(window.__lab.orbit.state.yaw - 0.6) < 1e-9);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('capture mode ignores the viewport size and device pixel ratio', async () => {
+    const a = await openPage('page.html?p=blinn-phong&capture', { width: 1000, height: 700 });
+    const b = await openPage('page.html?p=blinn-phong&capture', { width: 1600, height: 1000 });
+    try {
+      const [ia, ib] = [await captureCanvas(a.page), await captureCanvas(b.page)];
+      expect([ia.width, ia.height]).toEqual([800, 450]);
+      expect(diffImages(ia, ib).diffPixels).toBe(0);
+    } finally {
+      await a.page.close();
+      await b.page.close();
+    }
+  });
+});

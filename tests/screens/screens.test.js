@@ -1,0 +1,34 @@
+/**
+ * Every page, in capture mode, against its reference PNG. Any console error, page error, WebGL
+ * error or shader failure fails the page's test.
+ */
+import { describe, it, expect } from 'vitest';
+import { openPage } from '../support/pages.js';
+import { captureCanvas, matchReference } from '../support/images.js';
+import { captures } from './captures.js';
+
+describe('screenshots of every page', () => {
+  it('the page list yields captures', () => {
+    expect(captures.length).toBeGreaterThanOrEqual(2);
+  });
+
+  for (const c of captures) {
+    it(c.name, async () => {
+      const { page, errors } = await openPage(c.path);
+      try {
+        const state = await page.evaluate(() => ({
+          error: window.__lab.error,
+          frames: window.__lab.frames,
+        }));
+        expect(state.error).toBeNull();
+        expect(state.frames).toBeGreaterThan(0);
+        const img = await captureCanvas(page);
+        expect(errors).toEqual([]);
+        const r = matchReference(img, c.name);
+        expect(r.ok, r.message).toBe(true);
+      } finally {
+        await page.close();
+      }
+    });
+  }
+});
