@@ -140,6 +140,7 @@ async function main() {
   size();
 
   const orbit = createOrbit();
+
   /** @type {PageView|null} */
   let view = null;
   let lost = false;
@@ -209,6 +210,16 @@ async function main() {
     t,
     bindText,
   };
+  const camera = {
+    reset() {
+      orbit.reset();
+      invalidate();
+    },
+  };
+  ctx.label(gui.add(camera, 'reset'), {
+    pt: 'câmera: reiniciar (duplo clique)',
+    en: 'camera: reset (double click)',
+  });
   try {
     const mod = await entry.load();
     view = await mod.default.mount(ctx);

@@ -1,0 +1,116 @@
+/**
+ * Indexed triangle meshes (slides "Triângulos" and "Indexação de triângulos"):
+ * `verts` (positions, 3 floats a vertex) + `tInd` (indices, 3 a triangle).
+ *
+ * @typedef {{ positions: Float32Array, indices: Uint16Array|Uint32Array, normals?: Float32Array,
+ *   uvs?: Float32Array, tangents?: Float32Array }} IndexedMesh
+ */
+
+/** Smallest index array type for `vertexCount` vertices. */
+export function indexArray(/** @type {number} */ length, /** @type {number} */ vertexCount) {
+  return vertexCount <= 65536 ? new Uint16Array(length) : new Uint32Array(length);
+}
+
+/**
+ * Weld a triangle list into verts + tInd: positions closer than `tolerance` (per coordinate, on a
+ * grid of that size, neighbouring cells included) become one vertex. The first position seen
+ * stands for its group. tolerance 0 welds only bit-equal positions.
+ * @param {ArrayLike<number>|number[][][]} tris  9 numbers a triangle, or tris[i][k] = [x, y, z]
+ * @param {{ tolerance?: number }} [opts]
+ * @returns {IndexedMesh}
+ */
+export function weld(tris, { tolerance = 1e-6 } = {}) {
+  const flat =
+    Array.isArray(tris) && Array.isArray(tris[0])
+      ? /** @type {number[][][]} */ (tris).flat(2)
+      : /** @type {ArrayLike<number>} */ (tris);
+  const n = flat.length / 3;
+  /** @type {Map<string, number[]>} */
+  const cells = new Map();
+  const out = [];
+  const indices = new Uint32Array(n);
+  const inv = tolerance > 0 ? 1 / tolerance : 0;
+  for (let i = 0; i < n; i++) {
+    const x = flat[i * 3];
+    const y = flat[i * 3 + 1];
+    const z = flat[i * 3 + 2];
+    let found = -1;
+    if (tolerance > 0) {
+      const cx = Math.floor(x * inv);
+      const cy = Math.floor(y * inv);
+      const cz = Math.floor(z * inv);
+      search: for (let dx = -1; dx <= 1; dx++) {
+        for (let dy = -1; dy <= 1; dy++) {
+          for (let dz = -1; dz <= 1; dz++) {
+            const list = cells.get(`${cx + dx},${cy + dy},${cz + dz}`);
+            if (!list) continue;
+            for (const v of list) {
+              if (
+                Math.abs(out[v * 3] - x) <= tolerance &&
+                Math.abs(out[v * 3 + 1] - y) <= tolerance &&
+                Math.abs(out[v * 3 + 2] - z) <= tolerance
+              ) {
+                found = v;
+                break search;
+              }
+            }
+          }
+        }
+      }
+      if (found < 0) {
+        found = out.length / 3;
+        const key = `${cx},${cy},${cz}`;
+        const list = cells.get(key);
+        if (list) list.push(found);
+        else cells.set(key, [found]);
+        out.push(x, y, z);
+      }
+    } else {
+      const key = `${x},${y},${z}`;
+      const list = cells.get(key);
+      if (list) found = list[0];
+      else {
+        found = out.length / 3;
+        cells.set(key, [found]);
+        out.push(x, y, z);
+      }
+    }
+    indices[i] = found;
+  }
+  const nv = out.length / 3;
+  const idx = indexArray(n, nv);
+  idx.set(indices);
+  return { positions: Float32Array.from(out), indices: idx };
+}
+
+/**
+ * Back to a triangle list: 9 floats a triangle.
+ * @param {IndexedMesh} mesh
+ */
+export function unweld(mesh) {
+  const { positions: p, indices: t } = mesh;
+  const out = new Float32Array(t.length * 3);
+  for (let i = 0; i < t.length; i++) {
+    out[i * 3] = p[t[i] * 3];
+    out[i * 3 + 1] = p[t[i] * 3 + 1];
+    out[i * 3 + 2] = p[t[i] * 3 + 2];
+  }
+  return out;
+}
+
+/**
+ * Bytes each layout takes for positions only (float32), as on the slides.
+ * @param {number} triangles
+ * @param {number} vertices
+ */
+export function layoutBytes(triangles, vertices) {
+  const indexBytes = vertices <= 65536 ? 2 : 4;
+  return {
+    triangleList: triangles * 3 * 3 * 4,
+    indexed: vertices * 3 * 4 + triangles * 3 * indexBytes,
+    indexBytes,
+  };
+}
+
+/** Number of triangles. @param {IndexedMesh} mesh */
+export const triangleCount = (mesh) => mesh.indices.length / 3;

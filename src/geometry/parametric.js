@@ -1,0 +1,257 @@
+/**
+ * A generic tessellator for parametric surfaces P(u, v) (slide "Superfícies paramétricas"):
+ * normal n = dP/du x dP/dv, from the surface's analytic partial derivatives where it gives them,
+ * central differences otherwise; or the surface's own normal function where it has a closed form
+ * (Barr's superquadrics).
+ *
+ * Extremes:
+ * - Where the cross product vanishes (a pole, a collapsed patch edge) the normal is the limit
+ *   direction, found by stepping into the domain, away from the degenerate edge, by d and 2d and
+ *   extrapolating (Richardson, error O(d^2)): n = normalize(2 n(d) - n(2d)), d = LIMIT_STEP * range.
+ * - Central differences use h = FD_STEP * range = 2^-17 of the parameter range, near the float64
+ *   optimum cbrt(3 eps64) for O(h^2) truncation against O(eps64 / h) rounding: about 1e-10
+ *   relative error, well below what the float32 normal buffer can hold (eps32 = 6e-8).
+ *   (A forward difference with h = 1e-5, as three.js ParametricGeometry uses, errs by O(h).)
+ * - Seams: vertices at the same position on a closed seam share one normal (the normalised sum of
+ *   the ones that agree in direction), so shading is continuous; their uvs stay apart for texturing.
+ *   Where the normals disagree (the Klein bottle's one-sided wrap) they are left as they are.
+ */
+import { weld } from './mesh.js';
+
+export const FD_STEP = 2 ** -17;
+export const LIMIT_STEP = 1e-4;
+/** |Pu x Pv| below this times |Pu| |Pv| (or |Pu|, |Pv| below DEGENERATE_LENGTH) is degenerate. */
+export const DEGENERATE_SINE = 1e-9;
+export const DEGENERATE_LENGTH = 1e-12;
+
+/**
+ * @typedef {object} ParametricSurface
+ * @property {(out: Float64Array, u: number, v: number) => void} position
+ * @property {(du: Float64Array, dv: Float64Array, u: number, v: number) => void} [partials]
+ * @property {(out: Float64Array, u: number, v: number) => boolean} [normal]  closed-form outward
+ *   normal (any length); returns false where it cannot tell
+ * @property {[number, number]} u
+ * @property {[number, number]} v
+ * @property {number} [orientation]  +1 (default) or -1: the sign that makes Pu x Pv point outwards
+ * @property {boolean} [seams]  weld seam normals (default true)
+ */
+
+const P0 = new Float64Array(3);
+const P1 = new Float64Array(3);
+const DU = new Float64Array(3);
+const DV = new Float64Array(3);
+const N1 = new Float64Array(3);
+const N2 = new Float64Array(3);
+
+/**
+ * dP/du and dP/dv at (u, v): analytic, else central differences.
+ * @param {ParametricSurface} s
+ * @param {number} u @param {number} v
+ * @param {boolean} analytic
+ */
+function partials(s, u, v, analytic) {
+  if (analytic && s.partials) {
+    s.partials(DU, DV, u, v);
+    return;
+  }
+  const hu = FD_STEP * (s.u[1] - s.u[0]);
+  const hv = FD_STEP * (s.v[1] - s.v[0]);
+  s.position(P0, u - hu, v);
+  s.position(P1, u + hu, v);
+  for (let k = 0; k < 3; k++) DU[k] = (P1[k] - P0[k]) / (2 * hu);
+  s.position(P0, u, v - hv);
+  s.position(P1, u, v + hv);
+  for (let k = 0; k < 3; k++) DV[k] = (P1[k] - P0[k]) / (2 * hv);
+}
+
+/** Unit Pu x Pv (times orientation) into out; false when degenerate. */
+function crossNormal(out, s, u, v, analytic) {
+  partials(s, u, v, analytic);
+  const x = DU[1] * DV[2] - DU[2] * DV[1];
+  const y = DU[2] * DV[0] - DU[0] * DV[2];
+  const z = DU[0] * DV[1] - DU[1] * DV[0];
+  const len = Math.hypot(x, y, z);
+  const lu = Math.hypot(DU[0], DU[1], DU[2]);
+  const lv = Math.hypot(DV[0], DV[1], DV[2]);
+  if (!(lu > DEGENERATE_LENGTH && lv > DEGENERATE_LENGTH && len > DEGENERATE_SINE * lu * lv))
+    return false;
+  const o = (s.orientation ?? 1) / len;
+  out[0] = x * o;
+  out[1] = y * o;
+  out[2] = z * o;
+  return true;
+}
+
+/**
+ * The unit outward normal of `s` at (u, v), never NaN: closed form, else the cross product, else
+ * its limit stepping into the domain. `stats` counts how each normal was found.
+ * @param {Float64Array|number[]} out
+ * @param {ParametricSurface} s
+ * @param {number} u @param {number} v
+ * @param {{ analytic?: boolean, stats?: { limit: number, fallback: number } }} [opts]
+ */
+export function surfaceNormal(out, s, u, v, { analytic = true, stats } = {}) {
+  if (analytic && s.normal && s.normal(N1, u, v)) {
+    const len = Math.hypot(N1[0], N1[1], N1[2]);
+    if (len > 0 && len < Infinity) {
+      out[0] = N1[0] / len;
+      out[1] = N1[1] / len;
+      out[2] = N1[2] / len;
+      return out;
+    }
+  }
+  if (crossNormal(N1, s, u, v, analytic)) {
+    out[0] = N1[0];
+    out[1] = N1[1];
+    out[2] = N1[2];
+    return out;
+  }
+  // Limit direction: step into the domain, across the edge that collapsed.
+  partials(s, u, v, analytic);
+  const lu = Math.hypot(DU[0], DU[1], DU[2]);
+  const lv = Math.hypot(DV[0], DV[1], DV[2]);
+  const [u0, u1] = s.u;
+  const [v0, v1] = s.v;
+  const du = LIMIT_STEP * (u1 - u0) * (u - u0 < u1 - u ? 1 : -1);
+  const dv = LIMIT_STEP * (v1 - v0) * (v - v0 < v1 - v ? 1 : -1);
+  // Pu vanishes: the edge v = const collapsed, step in v; Pv vanishes: step in u; else both.
+  const su = lu <= lv ? 0 : du;
+  const sv = lu <= lv ? dv : 0;
+  const tries = [
+    [su, sv],
+    [du, dv],
+  ];
+  for (const [a, b] of tries) {
+    if (
+      crossNormal(N1, s, u + a, v + b, analytic) &&
+      crossNormal(N2, s, u + 2 * a, v + 2 * b, analytic)
+    ) {
+      const x = 2 * N1[0] - N2[0];
+      const y = 2 * N1[1] - N2[1];
+      const z = 2 * N1[2] - N2[2];
+      const len = Math.hypot(x, y, z);
+      if (len > 0) {
+        out[0] = x / len;
+        out[1] = y / len;
+        out[2] = z / len;
+        if (stats) stats.limit++;
+        return out;
+      }
+    }
+  }
+  if (stats) stats.fallback++;
+  out[0] = 0;
+  out[1] = 0;
+  out[2] = 1;
+  return out;
+}
+
+/**
+ * Tessellate into an indexed grid mesh of (nu + 1) x (nv + 1) vertices, counter-clockwise seen
+ * from the side the normal points to.
+ * @param {ParametricSurface} s
+ * @param {{ nu?: number, nv?: number, analytic?: boolean, normals?: boolean }} [opts]
+ */
+export function tessellate(
+  s,
+  { nu = 64, nv = 32, analytic = true, normals: wantNormals = true } = {},
+) {
+  nu = Math.max(1, Math.floor(nu));
+  nv = Math.max(1, Math.floor(nv));
+  const count = (nu + 1) * (nv + 1);
+  const positions = new Float32Array(count * 3);
+  const normals = wantNormals ? new Float32Array(count * 3) : undefined;
+  const uvs = new Float32Array(count * 2);
+  const stats = { limit: 0, fallback: 0 };
+  const p = new Float64Array(3);
+  const n = new Float64Array(3);
+  let k = 0;
+  for (let j = 0; j <= nv; j++) {
+    const tv = j / nv;
+    const v = s.v[0] + tv * (s.v[1] - s.v[0]);
+    for (let i = 0; i <= nu; i++) {
+      const tu = i / nu;
+      const u = s.u[0] + tu * (s.u[1] - s.u[0]);
+      s.position(p, u, v);
+      positions[k * 3] = p[0];
+      positions[k * 3 + 1] = p[1];
+      positions[k * 3 + 2] = p[2];
+      if (normals) {
+        surfaceNormal(n, s, u, v, { analytic, stats });
+        normals[k * 3] = n[0];
+        normals[k * 3 + 1] = n[1];
+        normals[k * 3 + 2] = n[2];
+      }
+      uvs[k * 2] = tu;
+      uvs[k * 2 + 1] = tv;
+      k++;
+    }
+  }
+  const nt = nu * nv * 2;
+  const indices = count <= 65536 ? new Uint16Array(nt * 3) : new Uint32Array(nt * 3);
+  const flip = (s.orientation ?? 1) < 0;
+  let t = 0;
+  for (let j = 0; j < nv; j++) {
+    for (let i = 0; i < nu; i++) {
+      const a = j * (nu + 1) + i;
+      const b = a + 1;
+      const c = a + nu + 1;
+      const d = c + 1;
+      // (u, v) counter-clockwise in the parameter plane is counter-clockwise around Pu x Pv.
+      indices[t] = a;
+      indices[t + 1] = flip ? d : b;
+      indices[t + 2] = flip ? b : d;
+      indices[t + 3] = a;
+      indices[t + 4] = flip ? c : d;
+      indices[t + 5] = flip ? d : c;
+      t += 6;
+    }
+  }
+  if (normals && s.seams !== false) {
+    // Seams and poles lie on the grid's border: only those vertices can coincide.
+    const border = [];
+    for (let j = 0; j <= nv; j++) {
+      for (let i = 0; i <= nu; i++) {
+        if (i === 0 || j === 0 || i === nu || j === nv) border.push(j * (nu + 1) + i);
+      }
+    }
+    weldSeamNormals(positions, normals, border);
+  }
+  return { positions, normals, uvs, indices, stats };
+}
+
+/**
+ * Vertices at one position (seams, poles) get one normal where their normals agree (dot > 0).
+ * @param {Float32Array} positions
+ * @param {Float32Array} normals
+ * @param {number[]} candidates  the vertices that may coincide
+ */
+export function weldSeamNormals(positions, normals, candidates) {
+  let scale = 0;
+  for (let i = 0; i < positions.length; i++) scale = Math.max(scale, Math.abs(positions[i]));
+  const pts = new Float32Array(candidates.length * 3);
+  candidates.forEach((v, i) => pts.set(positions.subarray(v * 3, v * 3 + 3), i * 3));
+  const { indices: group } = weld(pts, { tolerance: Math.max(scale, 1e-30) * 1e-6 });
+  const groups = new Map();
+  candidates.forEach((v, i) => {
+    const list = groups.get(group[i]);
+    if (list) list.push(v);
+    else groups.set(group[i], [v]);
+  });
+  const sum = new Float64Array(3);
+  for (const list of groups.values()) {
+    if (list.length < 2) continue;
+    const f = list[0] * 3;
+    const agrees = (/** @type {number} */ v) =>
+      normals[f] * normals[v * 3] +
+        normals[f + 1] * normals[v * 3 + 1] +
+        normals[f + 2] * normals[v * 3 + 2] >
+      0;
+    const members = list.filter(agrees);
+    sum.fill(0);
+    for (const v of members) for (let k = 0; k < 3; k++) sum[k] += normals[v * 3 + k];
+    const len = Math.hypot(sum[0], sum[1], sum[2]);
+    if (!(len > 0)) continue;
+    for (const v of members) for (let k = 0; k < 3; k++) normals[v * 3 + k] = sum[k] / len;
+  }
+}
