@@ -10,6 +10,7 @@
 import GUI from 'lil-gui';
 import { createContext, glErrors, onContextLoss } from '../gl/context.js';
 import { createRenderLoop } from '../gl/loop.js';
+import { countNonFinitePixels } from '../gl/framebuffers.js';
 import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, setLang, lang, t, bindText, onLang } from './i18n.js';
 import { findPage } from '../pages/index.js';
@@ -240,6 +241,8 @@ async function main() {
       const wait = () => (lab.frames > before ? resolve(lab.frames) : requestAnimationFrame(wait));
       requestAnimationFrame(wait);
     });
+  /** Test hook: draw the current frame into a float target; how many pixels are NaN or infinite. */
+  lab.nonFinitePixels = () => countNonFinitePixels(gl, () => view?.draw());
   invalidate();
 }
 

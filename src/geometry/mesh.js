@@ -114,3 +114,42 @@ export function layoutBytes(triangles, vertices) {
 
 /** Number of triangles. @param {IndexedMesh} mesh */
 export const triangleCount = (mesh) => mesh.indices.length / 3;
+
+/**
+ * Drop triangles that repeat a vertex (what welding a grid's pole rows leaves).
+ * @param {Uint16Array|Uint32Array} indices
+ * @returns {Uint16Array|Uint32Array}
+ */
+export function dropDegenerate(indices) {
+  const keep = [];
+  for (let t = 0; t < indices.length; t += 3) {
+    const a = indices[t];
+    const b = indices[t + 1];
+    const c = indices[t + 2];
+    if (a !== b && b !== c && a !== c) keep.push(a, b, c);
+  }
+  return indices instanceof Uint16Array ? Uint16Array.from(keep) : Uint32Array.from(keep);
+}
+
+/**
+ * Centre and scale positions in place so that the mesh fits a sphere of `radius`.
+ * @param {Float32Array} p @param {number} [radius]
+ */
+export function fitToSphere(p, radius = 1) {
+  const lo = [Infinity, Infinity, Infinity];
+  const hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < p.length; i += 3) {
+    for (let k = 0; k < 3; k++) {
+      lo[k] = Math.min(lo[k], p[i + k]);
+      hi[k] = Math.max(hi[k], p[i + k]);
+    }
+  }
+  const c = lo.map((l, k) => (l + hi[k]) / 2);
+  let r = 0;
+  for (let i = 0; i < p.length; i += 3)
+    r = Math.max(r, Math.hypot(p[i] - c[0], p[i + 1] - c[1], p[i + 2] - c[2]));
+  const s = r > 0 ? radius / r : 1;
+  for (let i = 0; i < p.length; i += 3)
+    for (let k = 0; k < 3; k++) p[i + k] = (p[i + k] - c[k]) * s;
+  return p;
+}

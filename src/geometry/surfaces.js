@@ -80,6 +80,20 @@ function signedPowLog(x, p) {
   return { s, l };
 }
 
+/**
+ * sin and cos that are exact at multiples of pi/2 (Math.sin(Math.PI) is 1.2e-16, and
+ * |1.2e-16|^0.05 = 0.16 would open a crack in a supertoroid with exponent 0.05).
+ */
+const SNAP = 1e-12;
+const cosS = (/** @type {number} */ w) => {
+  const c = cos(w);
+  return abs(c) < SNAP ? 0 : c;
+};
+const sinS = (/** @type {number} */ w) => {
+  const s = sin(w);
+  return abs(s) < SNAP ? 0 : s;
+};
+
 /** sign(x) |x|^p */
 const spow = (/** @type {number} */ x, /** @type {number} */ p) =>
   x === 0 ? 0 : sign(x) * abs(x) ** p;
@@ -107,10 +121,10 @@ function directionFromLogs(out, c) {
  * Finite for every exponent: computed in (sign, log) form and scaled by its largest component.
  */
 function barrNormal(/** @type {Float64Array} */ out, eta, w, e1, e2, a1, a2, a3) {
-  const A = signedPowLog(cos(eta), 2 - e1);
-  const B = signedPowLog(sin(eta), 2 - e1);
-  const C = signedPowLog(cos(w), 2 - e2);
-  const S = signedPowLog(sin(w), 2 - e2);
+  const A = signedPowLog(cosS(eta), 2 - e1);
+  const B = signedPowLog(sinS(eta), 2 - e1);
+  const C = signedPowLog(cosS(w), 2 - e2);
+  const S = signedPowLog(sinS(w), 2 - e2);
   return directionFromLogs(out, [
     { s: A.s * C.s, l: A.l + C.l - log(a1) },
     { s: A.s * S.s, l: A.l + S.l - log(a2) },
@@ -131,10 +145,10 @@ export function supertoroid({ e1 = 1, e2 = 1, a1 = 1, a2 = 1, a3 = 1, a4 = 2 } =
     u: [-PI, PI],
     v: [-PI, PI],
     position(out, w, eta) {
-      const ring = a4 + spow(cos(eta), e1);
-      out[0] = a1 * ring * spow(cos(w), e2);
-      out[1] = a2 * ring * spow(sin(w), e2);
-      out[2] = a3 * spow(sin(eta), e1);
+      const ring = a4 + spow(cosS(eta), e1);
+      out[0] = a1 * ring * spow(cosS(w), e2);
+      out[1] = a2 * ring * spow(sinS(w), e2);
+      out[2] = a3 * spow(sinS(eta), e1);
     },
     normal(out, w, eta) {
       return barrNormal(out, eta, w, e1, e2, a1, a2, a3);
@@ -153,10 +167,10 @@ export function superellipsoid({ e1 = 1, e2 = 1, a1 = 1, a2 = 1, a3 = 1 } = {}) 
     u: [-PI, PI],
     v: [-PI / 2, PI / 2],
     position(out, w, eta) {
-      const ce = spow(cos(eta), e1);
-      out[0] = a1 * ce * spow(cos(w), e2);
-      out[1] = a2 * ce * spow(sin(w), e2);
-      out[2] = a3 * spow(sin(eta), e1);
+      const ce = spow(cosS(eta), e1);
+      out[0] = a1 * ce * spow(cosS(w), e2);
+      out[1] = a2 * ce * spow(sinS(w), e2);
+      out[2] = a3 * spow(sinS(eta), e1);
     },
     normal(out, w, eta) {
       return barrNormal(out, eta, w, e1, e2, a1, a2, a3);
@@ -185,6 +199,24 @@ export function torus(R = 1, r = 0.4) {
       dv[0] = -r * sin(v) * cos(u);
       dv[1] = -r * sin(v) * sin(u);
       dv[2] = r * cos(v);
+    },
+  };
+}
+
+/**
+ * Möbius strip of half-width w around the unit circle, u in [0, 2 pi], v in [-w, w]:
+ * the classic non-orientable surface with a boundary.
+ * @param {number} [w]
+ * @returns {import('./parametric.js').ParametricSurface}
+ */
+export function mobiusStrip(w = 0.4) {
+  return {
+    u: [0, 2 * PI],
+    v: [-w, w],
+    position(out, u, v) {
+      out[0] = (1 + v * cos(u / 2)) * cos(u);
+      out[1] = (1 + v * cos(u / 2)) * sin(u);
+      out[2] = v * sin(u / 2);
     },
   };
 }

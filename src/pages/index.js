@@ -22,6 +22,8 @@ export const pages = [
       pt: 'Lista de triângulos contra verts + tInd, e quanto cada um ocupa.',
       en: 'Triangle soup against verts + tInd, and the bytes each takes.',
     },
+    load: () => import('./meshes.js'),
+    captures: [{ name: 'default' }],
   },
   {
     id: 'orientation',
@@ -34,6 +36,12 @@ export const pages = [
       pt: 'Frente e verso, reparo da orientação, e quando ela é impossível.',
       en: 'Front and back, repairing orientation, and when it cannot be done.',
     },
+    load: () => import('./orientation.js'),
+    captures: [
+      { name: 'flipped' },
+      { name: 'repaired', query: 'repaired' },
+      { name: 'klein', query: 'model=klein&repaired' },
+    ],
   },
   {
     id: 'implicit',
@@ -46,6 +54,8 @@ export const pages = [
       pt: 'A normal como gradiente de f, analítico ou por diferenças.',
       en: 'The normal as the gradient of f, analytic or by differences.',
     },
+    load: () => import('./implicit.js'),
+    captures: [{ name: 'torus' }, { name: 'superquadric', query: 'surface=superquadric' }],
   },
   {
     id: 'parametric',
@@ -58,6 +68,14 @@ export const pages = [
       pt: 'n = dP/du × dP/dv, nos polos, emendas e expoentes extremos.',
       en: 'n = dP/du × dP/dv, at poles, seams and extreme exponents.',
     },
+    load: () => import('./parametric.js'),
+    captures: [
+      { name: 'ellipsoid' },
+      { name: 'klein', query: 'surface=klein' },
+      { name: 'supertoroid-0.05', query: 'surface=supertoroid&e1=0.05&e2=0.05' },
+      { name: 'supertoroid-10', query: 'surface=supertoroid&e1=10&e2=10' },
+      { name: 'glyphs', query: 'surface=glyphs' },
+    ],
   },
   {
     id: 'blinn-phong',
@@ -87,6 +105,8 @@ export const pages = [
       pt: 'Média das normais das faces, ponderada por área ou ângulo, e ângulo de quina.',
       en: 'Averaged face normals, area- or angle-weighted, and a crease angle.',
     },
+    load: () => import('./mesh-normals.js'),
+    captures: [{ name: 'default' }],
   },
   {
     id: 'compare',

@@ -22,6 +22,8 @@ describe('screenshots of every page', () => {
         }));
         expect(state.error).toBeNull();
         expect(state.frames).toBeGreaterThan(0);
+        // No NaN or infinity anywhere in the frame (read back from a float target).
+        expect(await page.evaluate(() => window.__lab.nonFinitePixels())).toBe(0);
         const img = await captureCanvas(page);
         expect(errors).toEqual([]);
         const r = matchReference(img, c.name);

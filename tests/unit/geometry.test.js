@@ -314,3 +314,18 @@ describe('vertex normals', () => {
     expect(finiteUnit(sharp.normals) && finiteUnit(smooth.normals)).toBe(true);
   });
 });
+
+describe('mesh helpers', () => {
+  it('dropDegenerate removes triangles that repeat a vertex', async () => {
+    const { dropDegenerate } = await import('../../src/geometry/mesh.js');
+    expect(Array.from(dropDegenerate(new Uint16Array([0, 1, 2, 3, 3, 4, 5, 6, 5])))).toEqual([
+      0, 1, 2,
+    ]);
+  });
+
+  it('fitToSphere centres and scales', async () => {
+    const { fitToSphere } = await import('../../src/geometry/mesh.js');
+    const p = fitToSphere(new Float32Array([10, 10, 10, 14, 10, 10]), 1);
+    expect(Array.from(p)).toEqual([-1, 0, 0, 1, 0, 0]);
+  });
+});

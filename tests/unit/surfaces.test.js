@@ -219,3 +219,23 @@ describe('implicit surfaces: normal = gradient', () => {
     }
   });
 });
+
+describe('supertoroid seams and the glyph field', () => {
+  it('the seam at w = +-pi closes for tiny exponents (sin pi is snapped to 0)', () => {
+    const s = supertoroid({ e1: 0.05, e2: 0.05 });
+    const a = new Float64Array(3);
+    const b = new Float64Array(3);
+    for (const eta of [-2, 0.3, 1.7]) {
+      s.position(a, -Math.PI, eta);
+      s.position(b, Math.PI, eta);
+      expect(Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2])).toBeLessThan(1e-9);
+    }
+  });
+
+  it('every glyph normal is finite and unit', async () => {
+    const { glyphField } = await import('../../src/geometry/glyphs.js');
+    const g = glyphField({ cols: 4, rows: 3, nu: 12, nv: 8 });
+    expect(allUnit(g.normals)).toBe(0);
+    expect(g.indices.length).toBe(4 * 3 * 12 * 8 * 6);
+  });
+});

@@ -1,0 +1,90 @@
+/**
+ * A small renderer for the geometry pages: meshes drawn per fragment (shaders/phong.vert +
+ * shaders/surface.frag) under one studio light, in one or more viewports with the page's camera.
+ * The features a scene asks for become #defines (DOUBLE_SIDED, TWO_TONE); each variant compiles once.
+ */
+import { mat4 } from 'gl-matrix';
+import { uploadMesh, drawMesh } from '../gl/buffers.js';
+import { setUniforms } from '../gl/program.js';
+import { requireProgram } from './programs.js';
+import { createFrameUniforms, updateMatrices, updateLight } from '../shading/frame.js';
+import { STUDIO, copyPreset } from '../shading/presets.js';
+
+/** Back faces: a cool blue, so a flipped triangle stands out against the orange front. */
+const BACK = { ambient: [0.05, 0.1, 0.25, 1], diffuse: [0.15, 0.35, 0.85, 1] };
+
+/**
+ * @param {import('./page.js').PageContext} ctx
+ */
+export function createMeshScene(ctx) {
+  const { gl } = ctx;
+  const preset = copyPreset(STUDIO);
+  const u = createFrameUniforms(1);
+  const t = u.terms[0];
+  const back = { ambientProduct: new Float32Array(4), diffuseProduct: new Float32Array(4) };
+  const values = {
+    modelViewMatrix: u.modelViewMatrix,
+    projectionMatrix: u.projectionMatrix,
+    normalMatrix: u.normalMatrix,
+    ambientProduct: t.ambientProduct,
+    diffuseProduct: t.diffuseProduct,
+    specularProduct: t.specularProduct,
+    lightPosition: t.position,
+    attenuation: t.attenuation,
+    shininess: 0,
+    backAmbientProduct: back.ambientProduct,
+    backDiffuseProduct: back.diffuseProduct,
+  };
+
+  /** @type {import('../gl/program.js').ProgramInfo[]} one per feature combination, compiled once */
+  const variants = [];
+  /** @param {{ doubleSided?: boolean, twoTone?: boolean }} f */
+  const program = (f) => {
+    const key = (f.doubleSided ? 1 : 0) | (f.twoTone ? 2 : 0);
+    return (variants[key] ??= requireProgram(gl, 'phong.vert', 'surface.frag', {
+      defines: { DOUBLE_SIDED: !!f.doubleSided, TWO_TONE: !!f.twoTone },
+    }));
+  };
+
+  return {
+    light: preset.light,
+    material: preset.material,
+    model: u.model,
+    /** @param {import('../gl/buffers.js').Mesh} mesh */
+    upload(mesh) {
+      return uploadMesh(gl, mesh, { attributes: ['positions', 'normals'] });
+    },
+    /** Clear the whole canvas and set per-frame light values. */
+    begin() {
+      gl.bindVertexArray(null);
+      gl.enable(gl.DEPTH_TEST);
+      gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+      gl.clearColor(0.06, 0.07, 0.08, 1);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      ctx.orbit.viewMatrix(u.view);
+      updateLight(u, 0, preset.light, preset.material);
+      for (let i = 0; i < 4; i++) {
+        back.ambientProduct[i] = preset.light.ambient[i] * BACK.ambient[i];
+        back.diffuseProduct[i] = preset.light.diffuse[i] * BACK.diffuse[i];
+      }
+      values.shininess = preset.material.shininess;
+    },
+    /**
+     * @param {import('../gl/buffers.js').GpuMesh} gpu
+     * @param {import('./viewports.js').Rect} rect
+     * @param {{ doubleSided?: boolean, twoTone?: boolean, cull?: boolean, model?: mat4 }} [opts]
+     */
+    draw(gpu, rect, opts = {}) {
+      gl.viewport(rect[0], rect[1], rect[2], rect[3]);
+      if (opts.model) mat4.copy(u.model, opts.model);
+      else mat4.identity(u.model);
+      updateMatrices(u, rect[2] / rect[3]);
+      if (opts.cull ?? !(opts.doubleSided || opts.twoTone)) gl.enable(gl.CULL_FACE);
+      else gl.disable(gl.CULL_FACE);
+      const p = program(opts);
+      gl.useProgram(p.program);
+      setUniforms(p, values);
+      drawMesh(gl, gpu);
+    },
+  };
+}

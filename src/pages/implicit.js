@@ -1,0 +1,169 @@
+/**
+ * Implicit surfaces f(x, y, z) = 0 (slides "Vetor normal à esfera", "Superfícies implícitas"):
+ * on the left rendered exactly by ray marching, the normal being the analytic gradient; on the
+ * right the same surface tessellated from its parametric form. Below, the error of the
+ * central-difference gradient against the analytic one as the step varies.
+ */
+import { mat4, vec3 } from 'gl-matrix';
+import { tessellate } from '../geometry/parametric.js';
+import { ellipsoid, torus, superellipsoid } from '../geometry/surfaces.js';
+import {
+  implicitSphere,
+  implicitEllipsoid,
+  implicitTorus,
+  implicitSuperquadric,
+  gradientErrorByStep,
+  DEFAULT_STEP,
+} from '../geometry/implicit.js';
+import { uploadMesh, drawMesh } from '../gl/buffers.js';
+import { setUniforms } from '../gl/program.js';
+import { requireProgram } from '../app/programs.js';
+import { createMeshScene } from '../app/meshScene.js';
+import { createFrameUniforms, updateMatrices, updateLight } from '../shading/frame.js';
+import { addViewportLabels, viewports } from '../app/viewports.js';
+import { el } from '../app/dom.js';
+
+const AXES = [1.2, 0.8, 0.6];
+const TORUS = [1, 0.4];
+const SQ = [0.5, 0.5];
+
+/** @type {Record<string, { id: number, shape: number[], implicit: () => any, parametric: () => any }>} */
+const SURFACES = {
+  sphere: {
+    id: 0,
+    shape: [1, 1, 1],
+    implicit: () => implicitSphere(),
+    parametric: () => ellipsoid(1, 1, 1),
+  },
+  ellipsoid: {
+    id: 1,
+    shape: AXES,
+    implicit: () => implicitEllipsoid(...AXES),
+    parametric: () => ellipsoid(...AXES),
+  },
+  torus: {
+    id: 2,
+    shape: [...TORUS, 0],
+    implicit: () => implicitTorus(...TORUS),
+    parametric: () => torus(...TORUS),
+  },
+  superquadric: {
+    id: 3,
+    shape: [...SQ, 0],
+    implicit: () => implicitSuperquadric(...SQ),
+    parametric: () => superellipsoid({ e1: SQ[0], e2: SQ[1] }),
+  },
+};
+
+const STEPS = [1e-7, 1e-6, 1e-5, 1e-4, 1e-3, DEFAULT_STEP, 1e-2, 1e-1, 0.5];
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const { gl } = ctx;
+    const scene = createMeshScene(ctx);
+    const start = ctx.params.get('surface');
+    const params = { surface: start && start in SURFACES ? start : 'torus', tessellation: 24 };
+    const quad = uploadMesh(gl, {
+      positions: new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0]),
+      indices: new Uint16Array([0, 1, 2, 0, 2, 3]),
+    });
+    /** @type {Record<string, import('../gl/program.js').ProgramInfo>} */
+    const marchers = {};
+    const u = createFrameUniforms(1);
+    const vp = mat4.create();
+    const inv = mat4.create();
+    const eye = vec3.create();
+    const t = u.terms[0];
+    const values = {
+      inverseViewProjection: inv,
+      viewMatrix: u.view,
+      normalMatrix: u.normalMatrix,
+      eyePosition: eye,
+      shape: new Float32Array(3),
+      ambientProduct: t.ambientProduct,
+      diffuseProduct: t.diffuseProduct,
+      specularProduct: t.specularProduct,
+      lightPosition: t.position,
+      attenuation: t.attenuation,
+      shininess: 0,
+      background: [0.06, 0.07, 0.08],
+    };
+    /** @type {import('../gl/buffers.js').GpuMesh|null} */
+    let mesh = null;
+    const table = el('table', { 'data-testid': 'cd-errors' }, ctx.text);
+    const build = () => {
+      const s = SURFACES[params.surface];
+      values.shape.set(s.shape);
+      marchers[params.surface] ??= requireProgram(gl, 'fullscreen.vert', 'raymarch.frag', {
+        defines: { SURFACE: s.id },
+      });
+      mesh?.dispose();
+      const n = Math.round(params.tessellation);
+      const m = tessellate(s.parametric(), { nu: 2 * n, nv: n });
+      mesh = scene.upload(m);
+      // Central differences against the analytic gradient, at the tessellation's vertices.
+      const rows = gradientErrorByStep(s.implicit(), m.positions, STEPS);
+      table.replaceChildren();
+      const head = el('tr', {}, table);
+      for (const h of [
+        { pt: 'passo h', en: 'step h' },
+        { pt: 'erro médio', en: 'mean error' },
+        { pt: 'erro máximo', en: 'max error' },
+      ]) {
+        ctx.bindText(el('th', {}, head), h);
+      }
+      for (const r of rows) {
+        const tr = el('tr', r.h === DEFAULT_STEP ? { class: 'best' } : {}, table);
+        el('td', {}, tr).textContent =
+          r.h === DEFAULT_STEP ? `2^-8 ≈ ${r.h.toFixed(4)}` : r.h.toExponential(0);
+        el('td', {}, tr).textContent = `${r.mean.toExponential(2)}°`;
+        el('td', {}, tr).textContent = `${r.max.toExponential(2)}°`;
+      }
+      ctx.invalidate();
+    };
+    ctx.label(ctx.gui.add(params, 'surface', Object.keys(SURFACES)).onChange(build), {
+      pt: 'superfície',
+      en: 'surface',
+    });
+    ctx.label(ctx.gui.add(params, 'tessellation', 4, 64, 1).onChange(build), {
+      pt: 'tesselação',
+      en: 'tessellation',
+    });
+    ctx.bindText(el('p', {}, ctx.text), {
+      pt: 'A normal de f(x, y, z) = 0 é o gradiente de f. Com diferenças centrais sobre coordenadas float32, um passo pequeno demais amplifica o ruído de arredondamento e um grande demais introduz viés; o melhor fica perto de ∛ε ≈ 2⁻⁸.',
+      en: 'The normal of f(x, y, z) = 0 is the gradient of f. With central differences on float32 coordinates, too small a step amplifies rounding noise and too large a step adds bias; the best is near ∛ε ≈ 2⁻⁸.',
+    });
+    build();
+    const labels = addViewportLabels(ctx, [
+      { pt: 'exata (ray marching)', en: 'exact (ray marching)' },
+      { pt: 'tesselada', en: 'tessellated' },
+    ]);
+    /** @type {import('../app/viewports.js').Rect[]} */
+    const vps = [];
+    return {
+      params,
+      draw() {
+        scene.begin();
+        viewports(gl.drawingBufferWidth, gl.drawingBufferHeight, 2, 1, vps);
+        const [x, y, w, h] = vps[0];
+        gl.viewport(x, y, w, h);
+        ctx.orbit.viewMatrix(u.view);
+        updateMatrices(u, w / h);
+        updateLight(u, 0, scene.light, scene.material);
+        mat4.multiply(vp, u.projectionMatrix, u.view);
+        mat4.invert(inv, vp);
+        vec3.copy(eye, ctx.orbit.eye);
+        values.shininess = scene.material.shininess;
+        const p = marchers[params.surface];
+        gl.disable(gl.DEPTH_TEST);
+        gl.useProgram(p.program);
+        setUniforms(p, values);
+        drawMesh(gl, quad);
+        gl.enable(gl.DEPTH_TEST);
+        scene.draw(/** @type {any} */ (mesh), vps[1]);
+        labels.place(vps);
+      },
+    };
+  },
+};

@@ -1,0 +1,178 @@
+/**
+ * Vertex normals by averaging (slides "Vetor normal", "Tonalização suave", "Tonalização de
+ * malhas"): face normals on the left; on the right Gouraud's unweighted average (the slide's
+ * n = (n1 + n2 + n3 + n4) / |...|), or the area- or angle-weighted average, with a crease angle
+ * above which a vertex is split. On surfaces with analytic normals, each method's angular error.
+ */
+import { weld, unweld, dropDegenerate } from '../geometry/mesh.js';
+import { vertexNormals, splitByCrease, angularError, faceNormals } from '../geometry/normals.js';
+import { tessellate } from '../geometry/parametric.js';
+import { ellipsoid, torus } from '../geometry/surfaces.js';
+import { createMeshScene } from '../app/meshScene.js';
+import { addViewportLabels, viewports } from '../app/viewports.js';
+import { el } from '../app/dom.js';
+
+/**
+ * A tessellated surface welded into one indexed mesh, with the analytic normal of each vertex.
+ * @param {import('../geometry/parametric.js').ParametricSurface} s @param {number} nu @param {number} nv
+ */
+function weldedSurface(s, nu, nv) {
+  const g = tessellate(s, { nu, nv });
+  const { indices: group, positions } = weld(g.positions, { tolerance: 1e-6 });
+  const analytic = new Float32Array(positions.length);
+  for (let i = group.length - 1; i >= 0; i--)
+    analytic.set(/** @type {Float32Array} */ (g.normals).subarray(i * 3, i * 3 + 3), group[i] * 3);
+  const indices = new Uint32Array(g.indices.length);
+  for (let i = 0; i < indices.length; i++) indices[i] = group[g.indices[i]];
+  return { positions, indices: /** @type {Uint32Array} */ (dropDegenerate(indices)), analytic };
+}
+
+function cube() {
+  const soup = [];
+  const q = [
+    [
+      [1, -1, -1],
+      [1, 1, -1],
+      [1, 1, 1],
+      [1, -1, 1],
+    ],
+    [
+      [-1, -1, -1],
+      [-1, -1, 1],
+      [-1, 1, 1],
+      [-1, 1, -1],
+    ],
+    [
+      [-1, 1, -1],
+      [-1, 1, 1],
+      [1, 1, 1],
+      [1, 1, -1],
+    ],
+    [
+      [-1, -1, -1],
+      [1, -1, -1],
+      [1, -1, 1],
+      [-1, -1, 1],
+    ],
+    [
+      [-1, -1, 1],
+      [1, -1, 1],
+      [1, 1, 1],
+      [-1, 1, 1],
+    ],
+    [
+      [-1, -1, -1],
+      [-1, 1, -1],
+      [1, 1, -1],
+      [1, -1, -1],
+    ],
+  ];
+  for (const [a, b, c, d] of q) soup.push(a, b, c, a, c, d);
+  const m = weld(soup.map((p) => p.map((x) => x * 0.7)).flat());
+  return { positions: m.positions, indices: Uint32Array.from(m.indices), analytic: null };
+}
+
+/** @type {Record<string, () => { positions: Float32Array, indices: Uint32Array, analytic: Float32Array|null }>} */
+const MODELS = {
+  sphere: () => weldedSurface(ellipsoid(1, 1, 1), 10, 6),
+  torus: () => weldedSurface(torus(1, 0.4), 14, 8),
+  cube,
+};
+
+const METHODS = /** @type {const} */ (['unweighted', 'area', 'angle']);
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const scene = createMeshScene(ctx);
+    const params = { model: 'sphere', weighting: 'unweighted', crease: 180 };
+    /** @type {import('../gl/buffers.js').GpuMesh[]} */
+    let gpu = [];
+    const table = el('table', { 'data-testid': 'errors' }, ctx.text);
+    const build = () => {
+      for (const g of gpu) g.dispose();
+      const m = MODELS[params.model]();
+      // Left: flat (each triangle its own normal).
+      const listed = unweld(m);
+      const li = new Uint32Array(listed.length / 3).map((_, i) => i);
+      const fn = faceNormals(listed, li);
+      const flatN = new Float32Array(listed.length);
+      for (let t = 0; t < li.length / 3; t++)
+        for (let k = 0; k < 3; k++) flatN.set(fn.subarray(t * 3, t * 3 + 3), (t * 3 + k) * 3);
+      // Right: averaged, split at the crease angle.
+      const weighting = /** @type {'unweighted'|'area'} */ (
+        params.weighting === 'angle' ? 'unweighted' : params.weighting
+      );
+      const smooth =
+        params.crease < 180
+          ? splitByCrease(m, params.crease, { weighting })
+          : {
+              positions: m.positions,
+              indices: m.indices,
+              normals: vertexNormals(m.positions, m.indices, {
+                weighting: /** @type {any} */ (params.weighting),
+              }),
+            };
+      gpu = [
+        scene.upload({ positions: listed, normals: flatN, indices: li }),
+        scene.upload(smooth),
+      ];
+      // Angular error of each method against the analytic normals.
+      table.replaceChildren();
+      const head = el('tr', {}, table);
+      for (const h of [
+        { pt: 'método', en: 'method' },
+        { pt: 'erro médio', en: 'mean error' },
+        { pt: 'erro máximo', en: 'max error' },
+      ])
+        ctx.bindText(el('th', {}, head), h);
+      for (const w of METHODS) {
+        const tr = el('tr', {}, table);
+        el('td', {}, tr).textContent = w;
+        if (!m.analytic) {
+          el('td', { colspan: '2' }, tr).textContent = 'n/a';
+          continue;
+        }
+        const e = angularError(vertexNormals(m.positions, m.indices, { weighting: w }), m.analytic);
+        el('td', {}, tr).textContent = `${e.mean.toFixed(3)}°`;
+        el('td', {}, tr).textContent = `${e.max.toFixed(3)}°`;
+      }
+      ctx.invalidate();
+    };
+    ctx.label(
+      ctx.gui
+        .add(params, 'model', { sphere: 'sphere', torus: 'torus', cube: 'cube' })
+        .onChange(build),
+      { pt: 'modelo', en: 'model' },
+    );
+    ctx.label(ctx.gui.add(params, 'weighting', METHODS).onChange(build), {
+      pt: 'ponderação',
+      en: 'weighting',
+    });
+    ctx.label(ctx.gui.add(params, 'crease', 0, 180, 1).onChange(build), {
+      pt: 'ângulo de quina (°)',
+      en: 'crease angle (°)',
+    });
+    ctx.bindText(el('p', {}, ctx.text), {
+      pt: 'Gouraud propôs a média das normais das faces em volta de cada vértice. A tabela mede, contra a normal analítica, o erro angular de cada média. No cubo, um ângulo de quina abaixo de 90° separa os vértices das arestas vivas.',
+      en: "Gouraud proposed averaging the normals of the faces around each vertex. The table measures each average's angular error against the analytic normal. On the cube, a crease angle below 90° splits the vertices of the sharp edges.",
+    });
+    build();
+    const labels = addViewportLabels(ctx, [
+      { pt: 'normais das faces', en: 'face normals' },
+      { pt: 'normais médias por vértice', en: 'averaged vertex normals' },
+    ]);
+    /** @type {import('../app/viewports.js').Rect[]} */
+    const vps = [];
+    return {
+      params,
+      draw() {
+        scene.begin();
+        viewports(ctx.gl.drawingBufferWidth, ctx.gl.drawingBufferHeight, 2, 1, vps);
+        scene.draw(gpu[0], vps[0]);
+        scene.draw(gpu[1], vps[1]);
+        labels.place(vps);
+      },
+    };
+  },
+};

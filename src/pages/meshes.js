@@ -1,0 +1,105 @@
+/**
+ * Indexed meshes (slides "Triângulos", "Indexação de triângulos"): a small model as a triangle
+ * list and as verts + tInd, the two arrays shown as on the slide, and the bytes each layout takes
+ * for a large one.
+ */
+import { weld, unweld, layoutBytes, dropDegenerate } from '../geometry/mesh.js';
+import { vertexNormals } from '../geometry/normals.js';
+import { tessellate } from '../geometry/parametric.js';
+import { ellipsoid } from '../geometry/surfaces.js';
+import { createMeshScene } from '../app/meshScene.js';
+import { el } from '../app/dom.js';
+
+/** An octahedron as a triangle list (counter-clockwise seen from outside): 8 triangles. */
+function octahedronSoup() {
+  const X = [1, 0, 0];
+  const Y = [0, 1, 0];
+  const Z = [0, 0, 1];
+  const x = [-1, 0, 0];
+  const y = [0, -1, 0];
+  const z = [0, 0, -1];
+  return [
+    [X, Y, Z],
+    [Y, x, Z],
+    [x, y, Z],
+    [y, X, Z],
+    [Y, X, z],
+    [x, Y, z],
+    [y, x, z],
+    [X, y, z],
+  ];
+}
+
+const fmt = (/** @type {number} */ n) => n.toLocaleString('en-US');
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const scene = createMeshScene(ctx);
+    const soup = octahedronSoup();
+    const mesh = weld(soup);
+    // Drawn flat: back to a triangle list, so each corner carries its own face's normal.
+    const listed = unweld(mesh);
+    const listIdx = new Uint16Array(listed.length / 3).map((_, i) => i);
+    const gpu = scene.upload({
+      positions: listed,
+      indices: listIdx,
+      normals: vertexNormals(listed, listIdx),
+    });
+    const params = { divisions: 256 };
+
+    const text = ctx.text;
+    ctx.bindText(el('p', {}, text), {
+      pt: 'Uma lista de triângulos repete cada vértice em todos os triângulos que o usam. Indexando, cada vértice é guardado uma vez (verts) e cada triângulo aponta para os seus três (tInd).',
+      en: 'A triangle list repeats each vertex in every triangle that uses it. Indexed, each vertex is stored once (verts) and each triangle points to its three (tInd).',
+    });
+    const tables = el('div', { class: 'listings' }, text);
+    const vbox = el('div', {}, tables);
+    el('h3', {}, vbox).textContent = `verts[${mesh.positions.length / 3}][3]`;
+    const vpre = el('pre', { class: 'listing', 'data-testid': 'verts' }, vbox);
+    vpre.textContent = Array.from(
+      { length: mesh.positions.length / 3 },
+      (_, i) =>
+        `verts[${i}]  ${[...mesh.positions.subarray(i * 3, i * 3 + 3)].map((v) => v.toFixed(0).padStart(2)).join(', ')}`,
+    ).join('\n');
+    const tbox = el('div', {}, tables);
+    el('h3', {}, tbox).textContent = `tInd[${mesh.indices.length / 3}][3]`;
+    const tpre = el('pre', { class: 'listing', 'data-testid': 'tInd' }, tbox);
+    tpre.textContent = Array.from(
+      { length: mesh.indices.length / 3 },
+      (_, i) => `tInd[${i}]  ${[...mesh.indices.subarray(i * 3, i * 3 + 3)].join(', ')}`,
+    ).join('\n');
+
+    const bytes = el('p', { 'data-testid': 'bytes' }, text);
+    const updateBytes = () => {
+      const n = Math.round(params.divisions);
+      const big = tessellate(ellipsoid(), { nu: n, nv: n / 2, normals: false });
+      // Weld the grid's seam and pole copies, as a real indexed mesh would.
+      const welded = weld(unweld({ positions: big.positions, indices: big.indices }), {
+        tolerance: 1e-6,
+      });
+      const nt = dropDegenerate(welded.indices).length / 3;
+      const b = layoutBytes(nt, welded.positions.length / 3);
+      ctx.bindText(bytes, {
+        pt: `Esfera ${n}×${n / 2}: ${fmt(nt)} triângulos, ${fmt(welded.positions.length / 3)} vértices. Lista de triângulos: ${fmt(b.triangleList)} bytes; indexada: ${fmt(b.indexed)} bytes (índices de ${b.indexBytes * 8} bits), ${(b.triangleList / b.indexed).toFixed(2)}× menor.`,
+        en: `Sphere ${n}×${n / 2}: ${fmt(nt)} triangles, ${fmt(welded.positions.length / 3)} vertices. Triangle list: ${fmt(b.triangleList)} bytes; indexed: ${fmt(b.indexed)} bytes (${b.indexBytes * 8}-bit indices), ${(b.triangleList / b.indexed).toFixed(2)}× smaller.`,
+      });
+    };
+    updateBytes();
+    ctx.label(ctx.gui.add(params, 'divisions', [16, 64, 256, 512]).onChange(updateBytes), {
+      pt: 'esfera grande: divisões',
+      en: 'large sphere: divisions',
+    });
+    /** @type {import('../app/viewports.js').Rect} */
+    const full = [0, 0, 0, 0];
+    return {
+      params,
+      draw() {
+        scene.begin();
+        full[2] = ctx.gl.drawingBufferWidth;
+        full[3] = ctx.gl.drawingBufferHeight;
+        scene.draw(gpu, full);
+      },
+    };
+  },
+};

@@ -1,0 +1,154 @@
+/**
+ * Consistent orientation and the triangle normal (slides "Orientação consistente",
+ * "Normal de um triângulo"): front faces orange, back faces blue (gl_FrontFacing); some triangles
+ * flipped on purpose; a button repairs them by flipping across shared edges, and the report says
+ * when that cannot work (Möbius strip, Klein bottle).
+ */
+import { weld, unweld, dropDegenerate, fitToSphere } from '../geometry/mesh.js';
+import { checkOrientation, orient } from '../geometry/orientation.js';
+import { faceNormals } from '../geometry/normals.js';
+import { tessellate } from '../geometry/parametric.js';
+import { ellipsoid, torus, mobiusStrip, kleinBottle } from '../geometry/surfaces.js';
+import { createMeshScene } from '../app/meshScene.js';
+import { el } from '../app/dom.js';
+
+/** @type {Record<string, () => import('../geometry/parametric.js').ParametricSurface>} */
+const MODELS = {
+  sphere: () => ellipsoid(1, 1, 1),
+  torus: () => torus(1, 0.4),
+  mobius: () => mobiusStrip(0.4),
+  klein: () => kleinBottle(),
+};
+
+/** Flip every triangle whose (seeded) random draw falls below `share`. */
+function scramble(
+  /** @type {Uint16Array|Uint32Array} */ idx,
+  /** @type {number} */ share,
+  seed = 12345,
+) {
+  const out = idx.slice();
+  let s = seed;
+  for (let t = 0; t < out.length; t += 3) {
+    s = (s * 16807) % 2147483647;
+    if (s / 2147483647 < share) [out[t + 1], out[t + 2]] = [out[t + 2], out[t + 1]];
+  }
+  return out;
+}
+
+/** A triangle list with each triangle's own normal: what the page draws. */
+function flatMesh(
+  /** @type {Float32Array} */ positions,
+  /** @type {Uint16Array|Uint32Array} */ indices,
+) {
+  const listed = unweld({ positions, indices });
+  const n = listed.length / 3;
+  const idx = n <= 65536 ? new Uint16Array(n) : new Uint32Array(n);
+  for (let i = 0; i < n; i++) idx[i] = i;
+  const fn = faceNormals(listed, idx);
+  const normals = new Float32Array(listed.length);
+  for (let t = 0; t < n / 3; t++)
+    for (let k = 0; k < 3; k++) normals.set(fn.subarray(t * 3, t * 3 + 3), (t * 3 + k) * 3);
+  return { positions: listed, normals, indices: idx };
+}
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const scene = createMeshScene(ctx);
+    const model = ctx.params.get('model');
+    const params = {
+      model: model && model in MODELS ? model : 'sphere',
+      flipped: 0.15,
+    };
+    /** @type {{ positions: Float32Array, indices: Uint16Array|Uint32Array }} */
+    let topo = { positions: new Float32Array(0), indices: new Uint16Array(0) };
+    /** @type {Uint16Array|Uint32Array} */
+    let current = new Uint16Array(0);
+    /** @type {import('../gl/buffers.js').GpuMesh|null} */
+    let gpu = null;
+    const report = el('div', { 'data-testid': 'report' }, ctx.text);
+
+    const upload = () => {
+      gpu?.dispose();
+      gpu = scene.upload(flatMesh(topo.positions, current));
+      const r = checkOrientation(current);
+      ctx.bindText(report, {
+        pt: `Arestas internas: ${r.interiorEdges}; inconsistentes: ${r.inconsistentEdges}; de borda: ${r.boundaryEdges}; não-variedade: ${r.nonManifoldEdges}. ${r.consistent ? 'Orientação consistente.' : 'Orientação inconsistente.'}`,
+        en: `Interior edges: ${r.interiorEdges}; inconsistent: ${r.inconsistentEdges}; boundary: ${r.boundaryEdges}; non-manifold: ${r.nonManifoldEdges}. ${r.consistent ? 'Consistently oriented.' : 'Not consistently oriented.'}`,
+      });
+      ctx.invalidate();
+    };
+    const build = () => {
+      const g = tessellate(MODELS[params.model](), { nu: 32, nv: 16, normals: false });
+      fitToSphere(g.positions, 1.3);
+      const w = weld(unweld({ positions: g.positions, indices: g.indices }), { tolerance: 1e-5 });
+      topo = { positions: w.positions, indices: dropDegenerate(w.indices) };
+      current = scramble(topo.indices, params.flipped);
+      upload();
+    };
+    const verdict = el('p', { 'data-testid': 'verdict' }, ctx.text);
+    const actions = {
+      repair() {
+        const r = orient(current, topo.positions);
+        current = r.indices;
+        ctx.bindText(
+          verdict,
+          r.orientable
+            ? {
+                pt: `Reparado: ${r.flipped} triângulos virados, ${r.components} componente(s).`,
+                en: `Repaired: ${r.flipped} triangles flipped, ${r.components} component(s).`,
+              }
+            : {
+                pt: `Impossível: a superfície não é orientável; restam ${r.conflicts} arestas inconsistentes, onde as cores se encontram.`,
+                en: `Impossible: the surface is not orientable; ${r.conflicts} inconsistent edges remain, where the colours meet.`,
+              },
+        );
+        upload();
+      },
+      scramble() {
+        current = scramble(topo.indices, params.flipped, Math.floor(Math.random() * 1e9) + 1);
+        verdict.textContent = '';
+        upload();
+      },
+    };
+    ctx.label(
+      ctx.gui
+        .add(params, 'model', {
+          sphere: 'sphere',
+          torus: 'torus',
+          Möbius: 'mobius',
+          Klein: 'klein',
+        })
+        .onChange(build),
+      { pt: 'modelo', en: 'model' },
+    );
+    ctx.label(ctx.gui.add(params, 'flipped', 0, 0.5, 0.01).onChange(build), {
+      pt: 'fração virada',
+      en: 'share flipped',
+    });
+    ctx.label(ctx.gui.add(actions, 'repair'), {
+      pt: 'reparar orientação',
+      en: 'repair orientation',
+    });
+    ctx.label(ctx.gui.add(actions, 'scramble'), { pt: 'virar outros', en: 'flip others' });
+
+    ctx.bindText(el('p', {}, ctx.text), {
+      pt: 'Regra: você está do lado de fora quando vê os vértices em ordem anti-horária; vizinhos devem concordar (cada aresta interna percorrida em sentidos opostos). Laranja: frente; azul: verso. A normal externa de um triângulo anti-horário é (p1 − p0) × (p2 − p0); a fórmula do slide, (p2 − p0) × (p1 − p0), dá a interna.',
+      en: "Rule: you are outside when you see the vertices counter-clockwise; neighbours must agree (each interior edge run in opposite directions). Orange: front; blue: back. The outward normal of a counter-clockwise triangle is (p1 − p0) × (p2 − p0); the slide's formula, (p2 − p0) × (p1 − p0), gives the inward one.",
+    });
+    build();
+    if (ctx.params.has('repaired')) actions.repair();
+
+    /** @type {import('../app/viewports.js').Rect} */
+    const full = [0, 0, 0, 0];
+    return {
+      params,
+      draw() {
+        scene.begin();
+        full[2] = ctx.gl.drawingBufferWidth;
+        full[3] = ctx.gl.drawingBufferHeight;
+        scene.draw(/** @type {any} */ (gpu), full, { twoTone: true });
+      },
+    };
+  },
+};

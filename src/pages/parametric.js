@@ -1,0 +1,121 @@
+/**
+ * Normals of parametric surfaces, n = dP/du x dP/dv (slides "Equação paramétrica da elipsóide",
+ * "Superfícies paramétricas", "Klein bottle", "Supertoróides"): the ellipsoid with analytic
+ * partials (and the limit at its poles), the Klein bottle exactly as the slide's code (central
+ * differences, double-sided), Barr's supertoroids with robust normals, and a field of supertoroid
+ * glyphs from a synthetic tensor field.
+ */
+import { tessellate } from '../geometry/parametric.js';
+import { ellipsoid, ellipsoidGradient, kleinBottle, supertoroid } from '../geometry/surfaces.js';
+import { fitToSphere, weld, unweld } from '../geometry/mesh.js';
+import { angularError } from '../geometry/normals.js';
+import { orient } from '../geometry/orientation.js';
+import { glyphField } from '../geometry/glyphs.js';
+import { createMeshScene } from '../app/meshScene.js';
+import { el } from '../app/dom.js';
+
+const SURFACES = ['ellipsoid', 'klein', 'supertoroid', 'glyphs'];
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const scene = createMeshScene(ctx);
+    const start = ctx.params.get('surface');
+    const params = {
+      surface: start && SURFACES.includes(start) ? start : 'ellipsoid',
+      a: 1.5,
+      b: 1,
+      c: 0.6,
+      e1: Number(ctx.params.get('e1') ?? 0.3),
+      e2: Number(ctx.params.get('e2') ?? 3),
+      resolution: 48,
+      normals: 'analytic',
+    };
+    /** @type {import('../gl/buffers.js').GpuMesh|null} */
+    let gpu = null;
+    const info = el('p', { 'data-testid': 'info' }, ctx.text);
+    const build = () => {
+      const n = Math.round(params.resolution);
+      const analytic = params.normals === 'analytic';
+      let mesh;
+      /** @type {import('../app/i18n.js').Msg} */
+      let msg;
+      if (params.surface === 'glyphs') {
+        mesh = glyphField();
+        msg = {
+          pt: `${mesh.indices.length / 3} triângulos em 35 glifos.`,
+          en: `${mesh.indices.length / 3} triangles in 35 glyphs.`,
+        };
+      } else if (params.surface === 'ellipsoid') {
+        const { a, b, c } = params;
+        const m = tessellate(ellipsoid(a, b, c), { nu: 2 * n, nv: n, analytic });
+        const ref = new Float32Array(m.positions.length);
+        const g = [0, 0, 0];
+        for (let i = 0; i < ref.length; i += 3) {
+          ellipsoidGradient(g, m.positions.subarray(i, i + 3), a, b, c);
+          const l = Math.hypot(...g);
+          ref.set([g[0] / l, g[1] / l, g[2] / l], i);
+        }
+        const e = angularError(/** @type {Float32Array} */ (m.normals), ref);
+        mesh = m;
+        msg = {
+          pt: `Pu × Pv aponta para dentro nesta ordem de parâmetros (usamos −Pu × Pv) e se anula nos polos, onde usamos o limite (${m.stats.limit} vértices). Erro contra o gradiente (x/a², y/b², z/c²): máximo ${e.max.toExponential(2)}°.`,
+          en: `Pu × Pv points inwards in this parameter order (we use −Pu × Pv) and vanishes at the poles, where the limit is used (${m.stats.limit} vertices). Error against the gradient (x/a², y/b², z/c²): max ${e.max.toExponential(2)}°.`,
+        };
+      } else if (params.surface === 'klein') {
+        const m = tessellate(kleinBottle(), { nu: 2 * n, nv: n, analytic: false });
+        const w = weld(unweld(m), { tolerance: 1e-4 });
+        const r = orient(w.indices);
+        mesh = m;
+        msg = {
+          pt: `O código do slide, com diferenças centrais (h = 2⁻¹⁷ do intervalo). Em u = π a derivada dP/du salta (a normal dobra até ~10°, exceto em v = π/2, 3π/2). Orientável? ${r.orientable ? 'sim' : 'não'}: desenhada dos dois lados.`,
+          en: `The slide's code, with central differences (h = 2⁻¹⁷ of the range). At u = π dP/du jumps (the normal kinks by up to ~10°, except at v = π/2, 3π/2). Orientable? ${r.orientable ? 'yes' : 'no'}: drawn double-sided.`,
+        };
+      } else {
+        const m = tessellate(supertoroid({ e1: params.e1, e2: params.e2 }), {
+          nu: 2 * n,
+          nv: 2 * n,
+          analytic,
+        });
+        mesh = m;
+        msg = {
+          pt: `Expoentes ε1 = ${params.e1}, ε2 = ${params.e2}. As derivadas têm |cos w|^(m−1), infinito em cos w = 0 para m < 1: a normal vem da forma fechada de Barr, calculada em (sinal, log) para nunca dar NaN.`,
+          en: `Exponents ε1 = ${params.e1}, ε2 = ${params.e2}. The partials hold |cos w|^(m−1), infinite at cos w = 0 for m < 1: the normal comes from Barr's closed form, computed as (sign, log) so it is never NaN.`,
+        };
+      }
+      if (params.surface !== 'glyphs') fitToSphere(mesh.positions, 1.4);
+      gpu?.dispose();
+      gpu = scene.upload(mesh);
+      ctx.bindText(info, msg);
+      ctx.invalidate();
+    };
+    ctx.label(ctx.gui.add(params, 'surface', SURFACES).onChange(build), {
+      pt: 'superfície',
+      en: 'surface',
+    });
+    ctx.label(ctx.gui.add(params, 'resolution', 4, 128, 1).onChange(build), {
+      pt: 'resolução',
+      en: 'resolution',
+    });
+    ctx.label(ctx.gui.add(params, 'normals', ['analytic', 'central differences']).onChange(build), {
+      pt: 'normais',
+      en: 'normals',
+    });
+    const ell = ctx.label(ctx.gui.addFolder(''), { pt: 'elipsóide', en: 'ellipsoid' });
+    for (const k of ['a', 'b', 'c']) ell.add(params, k, 0.1, 3, 0.05).onChange(build);
+    const st = ctx.label(ctx.gui.addFolder(''), { pt: 'supertoróide', en: 'supertoroid' });
+    for (const k of ['e1', 'e2']) st.add(params, k, 0.05, 10, 0.05).onChange(build);
+    build();
+    /** @type {import('../app/viewports.js').Rect} */
+    const full = [0, 0, 0, 0];
+    return {
+      params,
+      draw() {
+        scene.begin();
+        full[2] = ctx.gl.drawingBufferWidth;
+        full[3] = ctx.gl.drawingBufferHeight;
+        scene.draw(/** @type {any} */ (gpu), full, { doubleSided: params.surface === 'klein' });
+      },
+    };
+  },
+};
