@@ -85,11 +85,23 @@ export function faceNormals(p, idx, out = new Float32Array(idx.length)) {
 /** @typedef {'unweighted'|'area'|'angle'} Weighting */
 
 /**
+ * Accumulator with a stride of 4 floats a vertex (index << 2: aligned, no multiply), reused
+ * between calls and grown when needed.
+ */
+let scratch = new Float32Array(0);
+function accumulator(/** @type {number} */ nv) {
+  if (scratch.length < nv * 4) scratch = new Float32Array(nv * 4);
+  const acc = scratch.subarray(0, nv * 4);
+  acc.fill(0);
+  return acc;
+}
+
+/**
  * Smooth vertex normals by averaging the normals of the triangles around each vertex:
  * - 'unweighted': Gouraud's average of unit face normals, as on the slide, n = sum n_i / |sum n_i|;
  * - 'area': each face normal weighted by the triangle's area (the raw cross product);
  * - 'angle': weighted by the triangle's angle at the vertex (Thürmer and Wüthrich 1998).
- * One pass over the triangles, one over the vertices; no allocation but `out`.
+ * One pass over the triangles into an accumulator, one over the vertices into `out`.
  * @param {ArrayLike<number>} p positions
  * @param {ArrayLike<number>} idx indices
  * @param {{ weighting?: Weighting, out?: Float32Array }} [opts]
@@ -97,131 +109,182 @@ export function faceNormals(p, idx, out = new Float32Array(idx.length)) {
 export function vertexNormals(p, idx, { weighting = 'unweighted', out } = {}) {
   const nv = p.length / 3;
   const n = out ?? new Float32Array(nv * 3);
-  n.fill(0);
-  const nt = idx.length / 3;
-  if (weighting === 'area') {
-    for (let t = 0; t < nt; t++) {
-      const i0 = idx[t * 3];
-      const i1 = idx[t * 3 + 1];
-      const i2 = idx[t * 3 + 2];
-      const a = i0 * 3;
-      const b = i1 * 3;
-      const c = i2 * 3;
-      const ax = p[b] - p[a];
-      const ay = p[b + 1] - p[a + 1];
-      const az = p[b + 2] - p[a + 2];
-      const bx = p[c] - p[a];
-      const by = p[c + 1] - p[a + 1];
-      const bz = p[c + 2] - p[a + 2];
-      const nx = ay * bz - az * by;
-      const ny = az * bx - ax * bz;
-      const nz = ax * by - ay * bx;
-      n[a] += nx;
-      n[a + 1] += ny;
-      n[a + 2] += nz;
-      n[b] += nx;
-      n[b + 1] += ny;
-      n[b + 2] += nz;
-      n[c] += nx;
-      n[c + 1] += ny;
-      n[c + 2] += nz;
+  const acc = accumulator(nv);
+  if (weighting === 'area') accumulateArea(p, idx, acc);
+  else if (weighting === 'unweighted') accumulateUnweighted(p, idx, acc);
+  else accumulateAngle(p, idx, acc);
+  return normalizeInto(n, acc);
+}
+
+/** @param {ArrayLike<number>} p @param {ArrayLike<number>} idx @param {Float32Array} acc */
+function accumulateArea(p, idx, acc) {
+  const len = idx.length;
+  for (let t = 0; t < len; t += 3) {
+    const i0 = idx[t];
+    const i1 = idx[t + 1];
+    const i2 = idx[t + 2];
+    const a = i0 * 3;
+    const b = i1 * 3;
+    const c = i2 * 3;
+    const x0 = p[a];
+    const y0 = p[a + 1];
+    const z0 = p[a + 2];
+    const ax = p[b] - x0;
+    const ay = p[b + 1] - y0;
+    const az = p[b + 2] - z0;
+    const bx = p[c] - x0;
+    const by = p[c + 1] - y0;
+    const bz = p[c + 2] - z0;
+    const nx = ay * bz - az * by;
+    const ny = az * bx - ax * bz;
+    const nz = ax * by - ay * bx;
+    const A = i0 << 2;
+    const B = i1 << 2;
+    const C = i2 << 2;
+    acc[A] += nx;
+    acc[A + 1] += ny;
+    acc[A + 2] += nz;
+    acc[B] += nx;
+    acc[B + 1] += ny;
+    acc[B + 2] += nz;
+    acc[C] += nx;
+    acc[C + 1] += ny;
+    acc[C + 2] += nz;
+  }
+}
+
+/** @param {ArrayLike<number>} p @param {ArrayLike<number>} idx @param {Float32Array} acc */
+function accumulateUnweighted(p, idx, acc) {
+  const len = idx.length;
+  const d2 = DEGENERATE * DEGENERATE;
+  for (let t = 0; t < len; t += 3) {
+    const i0 = idx[t];
+    const i1 = idx[t + 1];
+    const i2 = idx[t + 2];
+    const a = i0 * 3;
+    const b = i1 * 3;
+    const c = i2 * 3;
+    const x0 = p[a];
+    const y0 = p[a + 1];
+    const z0 = p[a + 2];
+    const ax = p[b] - x0;
+    const ay = p[b + 1] - y0;
+    const az = p[b + 2] - z0;
+    const bx = p[c] - x0;
+    const by = p[c + 1] - y0;
+    const bz = p[c + 2] - z0;
+    const nx = ay * bz - az * by;
+    const ny = az * bx - ax * bz;
+    const nz = ax * by - ay * bx;
+    const len2 = nx * nx + ny * ny + nz * nz;
+    // Degenerate: sin(angle)^2 below DEGENERATE^2 (scale-free); contributes nothing.
+    if (!(len2 > d2 * (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz))) continue;
+    const s = 1 / Math.sqrt(len2);
+    const ux = nx * s;
+    const uy = ny * s;
+    const uz = nz * s;
+    const A = i0 << 2;
+    const B = i1 << 2;
+    const C = i2 << 2;
+    acc[A] += ux;
+    acc[A + 1] += uy;
+    acc[A + 2] += uz;
+    acc[B] += ux;
+    acc[B + 1] += uy;
+    acc[B + 2] += uz;
+    acc[C] += ux;
+    acc[C + 1] += uy;
+    acc[C + 2] += uz;
+  }
+}
+
+/** @param {ArrayLike<number>} p @param {ArrayLike<number>} idx @param {Float32Array} acc */
+function accumulateAngle(p, idx, acc) {
+  const v = [0, 0, 0];
+  const corner = [0, 0, 0];
+  for (let t = 0; t < idx.length; t += 3) {
+    v[0] = idx[t] * 3;
+    v[1] = idx[t + 1] * 3;
+    v[2] = idx[t + 2] * 3;
+    const e1x = p[v[1]] - p[v[0]];
+    const e1y = p[v[1] + 1] - p[v[0] + 1];
+    const e1z = p[v[1] + 2] - p[v[0] + 2];
+    const e2x = p[v[2]] - p[v[0]];
+    const e2y = p[v[2] + 1] - p[v[0] + 1];
+    const e2z = p[v[2] + 2] - p[v[0] + 2];
+    const nx = e1y * e2z - e1z * e2y;
+    const ny = e1z * e2x - e1x * e2z;
+    const nz = e1x * e2y - e1y * e2x;
+    const len = Math.hypot(nx, ny, nz);
+    if (!(len > DEGENERATE * Math.hypot(e1x, e1y, e1z) * Math.hypot(e2x, e2y, e2z))) continue;
+    for (let k = 0; k < 3; k++) {
+      const o = v[k];
+      const q = v[(k + 1) % 3];
+      const r = v[(k + 2) % 3];
+      const ux = p[q] - p[o];
+      const uy = p[q + 1] - p[o + 1];
+      const uz = p[q + 2] - p[o + 2];
+      const wx = p[r] - p[o];
+      const wy = p[r + 1] - p[o + 1];
+      const wz = p[r + 2] - p[o + 2];
+      // The angle by atan2(|u x w|, u . w): accurate for tiny and near-straight angles.
+      const cx = uy * wz - uz * wy;
+      const cy = uz * wx - ux * wz;
+      const cz = ux * wy - uy * wx;
+      corner[k] = Math.atan2(Math.hypot(cx, cy, cz), ux * wx + uy * wy + uz * wz);
     }
-  } else if (weighting === 'unweighted') {
-    for (let t = 0; t < nt; t++) {
-      const a = idx[t * 3] * 3;
-      const b = idx[t * 3 + 1] * 3;
-      const c = idx[t * 3 + 2] * 3;
-      const ax = p[b] - p[a];
-      const ay = p[b + 1] - p[a + 1];
-      const az = p[b + 2] - p[a + 2];
-      const bx = p[c] - p[a];
-      const by = p[c + 1] - p[a + 1];
-      const bz = p[c + 2] - p[a + 2];
-      const nx = ay * bz - az * by;
-      const ny = az * bx - ax * bz;
-      const nz = ax * by - ay * bx;
-      const len2 = nx * nx + ny * ny + nz * nz;
-      // Degenerate: sin(angle)^2 below DEGENERATE^2 (scale-free).
-      if (
-        !(
-          len2 >
-          DEGENERATE * DEGENERATE * (ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz)
-        )
-      )
-        continue;
-      const s = 1 / Math.sqrt(len2);
-      const ux = nx * s;
-      const uy = ny * s;
-      const uz = nz * s;
-      n[a] += ux;
-      n[a + 1] += uy;
-      n[a + 2] += uz;
-      n[b] += ux;
-      n[b + 1] += uy;
-      n[b + 2] += uz;
-      n[c] += ux;
-      n[c + 1] += uy;
-      n[c + 2] += uz;
-    }
-  } else {
-    const corner = [0, 0, 0];
-    for (let t = 0; t < nt; t++) {
-      const v = [idx[t * 3] * 3, idx[t * 3 + 1] * 3, idx[t * 3 + 2] * 3];
-      const e1x = p[v[1]] - p[v[0]];
-      const e1y = p[v[1] + 1] - p[v[0] + 1];
-      const e1z = p[v[1] + 2] - p[v[0] + 2];
-      const e2x = p[v[2]] - p[v[0]];
-      const e2y = p[v[2] + 1] - p[v[0] + 1];
-      const e2z = p[v[2] + 2] - p[v[0] + 2];
-      const nx = e1y * e2z - e1z * e2y;
-      const ny = e1z * e2x - e1x * e2z;
-      const nz = e1x * e2y - e1y * e2x;
-      const len = Math.hypot(nx, ny, nz);
-      if (!(len > DEGENERATE * Math.hypot(e1x, e1y, e1z) * Math.hypot(e2x, e2y, e2z))) continue;
-      for (let k = 0; k < 3; k++) {
-        const o = v[k];
-        const q = v[(k + 1) % 3];
-        const r = v[(k + 2) % 3];
-        const ux = p[q] - p[o];
-        const uy = p[q + 1] - p[o + 1];
-        const uz = p[q + 2] - p[o + 2];
-        const wx = p[r] - p[o];
-        const wy = p[r + 1] - p[o + 1];
-        const wz = p[r + 2] - p[o + 2];
-        // The angle by atan2(|u x w|, u . w): accurate for tiny and near-straight angles.
-        const cx = uy * wz - uz * wy;
-        const cy = uz * wx - ux * wz;
-        const cz = ux * wy - uy * wx;
-        corner[k] = Math.atan2(Math.hypot(cx, cy, cz), ux * wx + uy * wy + uz * wz);
-      }
-      for (let k = 0; k < 3; k++) {
-        const w = corner[k] / len;
-        n[v[k]] += nx * w;
-        n[v[k] + 1] += ny * w;
-        n[v[k] + 2] += nz * w;
-      }
+    for (let k = 0; k < 3; k++) {
+      const w = corner[k] / len;
+      const o = (v[k] / 3) << 2;
+      acc[o] += nx * w;
+      acc[o + 1] += ny * w;
+      acc[o + 2] += nz * w;
     }
   }
-  normalizeAll(n);
-  return n;
+}
+
+/**
+ * out (stride 3) = normalised acc (stride 4); zero or non-finite sums become FALLBACK_NORMAL.
+ * @param {Float32Array} out @param {Float32Array} acc
+ */
+function normalizeInto(out, acc) {
+  const nv = out.length / 3;
+  for (let i = 0; i < nv; i++) {
+    const x = acc[i << 2];
+    const y = acc[(i << 2) + 1];
+    const z = acc[(i << 2) + 2];
+    const l2 = x * x + y * y + z * z;
+    const o = i * 3;
+    if (l2 > 0 && l2 < Infinity) {
+      const s = 1 / Math.sqrt(l2);
+      out[o] = x * s;
+      out[o + 1] = y * s;
+      out[o + 2] = z * s;
+    } else {
+      out[o] = FALLBACK_NORMAL[0];
+      out[o + 1] = FALLBACK_NORMAL[1];
+      out[o + 2] = FALLBACK_NORMAL[2];
+    }
+  }
+  return out;
 }
 
 /**
  * Normalise every 3-vector in place; zero (or non-finite) ones become FALLBACK_NORMAL.
- * Scaled by the largest component first, so 1e-30 and 1e30 lengths normalise too.
+ * The squared length is formed in float64 from float32 components, which can neither overflow
+ * (3.4e38^2 * 3 < 1.8e308) nor underflow to 0 for a non-zero float32 (1.4e-45^2 = 2e-90), so
+ * lengths from 1e-30 to 1e30 normalise exactly like 1.
  * @param {Float32Array} n
  */
 export function normalizeAll(n) {
-  for (let i = 0; i < n.length; i += 3) {
-    let x = n[i];
-    let y = n[i + 1];
-    let z = n[i + 2];
-    const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-    if (m > 0 && m < Infinity) {
-      x /= m;
-      y /= m;
-      z /= m;
-      const s = 1 / Math.sqrt(x * x + y * y + z * z);
+  const len = n.length;
+  for (let i = 0; i < len; i += 3) {
+    const x = n[i];
+    const y = n[i + 1];
+    const z = n[i + 2];
+    const l2 = x * x + y * y + z * z;
+    if (l2 > 0 && l2 < Infinity) {
+      const s = 1 / Math.sqrt(l2);
       n[i] = x * s;
       n[i + 1] = y * s;
       n[i + 2] = z * s;
