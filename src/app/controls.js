@@ -28,6 +28,8 @@ export function addRgba(ctx, folder, rgba, name, changed) {
  */
 export function addLightControls(ctx, gui, light, title, changed) {
   const f = ctx.label(gui.addFolder(''), title);
+  if ('enabled' in light)
+    ctx.label(f.add(light, 'enabled').onChange(changed), { pt: 'ligada', en: 'on' });
   const pos = light.position;
   for (const [i, axis] of ['x', 'y', 'z'].entries()) {
     ctx.label(f.add(pos, String(i), -10, 10, 0.05).onChange(changed), { pt: axis, en: axis });

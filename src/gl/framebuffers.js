@@ -12,9 +12,21 @@ export function createFloatTarget(gl, width, height) {
   if (!gl.getExtension('EXT_color_buffer_float')) {
     throw new Error('EXT_color_buffer_float is not available: no float render targets');
   }
+  return createTarget(gl, width, height, { float: true });
+}
+
+/**
+ * A colour texture (RGBA8, or RGBA32F with `float`) and a depth-stencil buffer.
+ * @param {WebGL2RenderingContext} gl
+ * @param {number} width
+ * @param {number} height
+ * @param {{ float?: boolean }} [opts]
+ */
+export function createTarget(gl, width, height, { float = false } = {}) {
   const texture = /** @type {WebGLTexture} */ (gl.createTexture());
   gl.bindTexture(gl.TEXTURE_2D, texture);
-  gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, width, height, 0, gl.RGBA, gl.FLOAT, null);
+  if (float) gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, width, height, 0, gl.RGBA, gl.FLOAT, null);
+  else gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, null);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
   gl.bindTexture(gl.TEXTURE_2D, null);

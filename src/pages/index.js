@@ -116,6 +116,8 @@ export const pages = [
       pt: 'Onde Gouraud perde o brilho especular, e quanto Phong custa.',
       en: 'Where Gouraud loses the highlight, and what Phong costs.',
     },
+    load: () => import('./compare.js'),
+    captures: [{ name: 'level-3' }, { name: 'level-8', query: 'level=8' }],
   },
   {
     id: 'lecture-shaders',
@@ -139,6 +141,14 @@ export const pages = [
       pt: 'Os 32 retalhos de Bézier de Newell, luzes e materiais.',
       en: "Newell's 32 Bézier patches, lights and materials.",
     },
+    load: () => import('./teapot.js'),
+    captures: [
+      { name: 'level-4', query: 'level=4' },
+      { name: 'level-16', query: 'level=16' },
+      { name: 'lecture', query: 'material=lecture&lights=lecture' },
+      { name: 'chrome-four-lights', query: 'material=chrome&lights=four%20colours' },
+      { name: 'gouraud-averaged', query: 'shading=gouraud&normals=averaged&level=6' },
+    ],
   },
   {
     id: 'buffers',

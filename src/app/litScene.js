@@ -1,0 +1,132 @@
+/**
+ * Renderer for the lights-and-materials pages: up to four lights (the shader is compiled for
+ * exactly the number enabled, NUM_LIGHTS), shading per fragment (Phong), per vertex (Gouraud) or
+ * flat (a mesh with face normals drawn per fragment), and small markers at the point lights.
+ * Everything per frame writes into arrays made once.
+ */
+import { mat4 } from 'gl-matrix';
+import { drawMesh, uploadMesh } from '../gl/buffers.js';
+import { setUniforms } from '../gl/program.js';
+import { requireProgram } from './programs.js';
+import { createFrameUniforms, updateMatrices, updateLight } from '../shading/frame.js';
+import { createSphere } from '../geometry/sphere.js';
+
+export const MAX_LIGHTS = 4;
+
+/**
+ * @param {import('./page.js').PageContext} ctx
+ */
+export function createLitScene(ctx) {
+  const { gl } = ctx;
+  const u = createFrameUniforms(MAX_LIGHTS);
+  const packed = {
+    lightPosition: new Float32Array(4 * MAX_LIGHTS),
+    ambientProduct: new Float32Array(4 * MAX_LIGHTS),
+    diffuseProduct: new Float32Array(4 * MAX_LIGHTS),
+    specularProduct: new Float32Array(4 * MAX_LIGHTS),
+    attenuation: new Float32Array(3 * MAX_LIGHTS),
+  };
+  const values = {
+    modelViewMatrix: u.modelViewMatrix,
+    projectionMatrix: u.projectionMatrix,
+    normalMatrix: u.normalMatrix,
+    ...packed,
+    shininess: 0,
+  };
+  /** @type {Map<number, import('../gl/program.js').ProgramInfo>} variants, compiled once each */
+  const programs = new Map();
+  const program = (
+    /** @type {'phong'|'gouraud'} */ mode,
+    /** @type {number} */ n,
+    doubleSided = false,
+  ) => {
+    const key = (mode === 'gouraud' ? 1 : 0) + 2 * (doubleSided ? 1 : 0) + 4 * n;
+    let p = programs.get(key);
+    if (!p) {
+      p =
+        mode === 'gouraud'
+          ? requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', {
+              defines: { NUM_LIGHTS: n },
+            })
+          : requireProgram(gl, 'lights-phong.vert', 'lights-phong.frag', {
+              defines: { NUM_LIGHTS: n, DOUBLE_SIDED: doubleSided },
+            });
+      programs.set(key, p);
+    }
+    return p;
+  };
+  const marker = uploadMesh(gl, createSphere({ radius: 0.06, segments: 12, rings: 6 }), {
+    attributes: ['positions'],
+  });
+  const unlit = requireProgram(gl, 'unlit.vert', 'unlit.frag');
+  const markerModel = mat4.create();
+  const markerValues = {
+    modelViewMatrix: mat4.create(),
+    projectionMatrix: u.projectionMatrix,
+    color: new Float32Array(4),
+  };
+  let count = 1;
+
+  return {
+    u,
+    get count() {
+      return count;
+    },
+    /**
+     * Per frame: camera, and the enabled lights' products packed into the uniform arrays.
+     * @param {Array<import('../shading/blinnPhong.js').Light & { enabled: boolean }>} lights
+     * @param {import('../shading/blinnPhong.js').Material} material
+     */
+    begin(lights, material) {
+      ctx.orbit.viewMatrix(u.view);
+      count = 0;
+      for (let i = 0; i < lights.length && i < MAX_LIGHTS; i++) {
+        if (!lights[i].enabled) continue;
+        const t = updateLight(u, count, lights[i], material);
+        packed.lightPosition.set(t.position, count * 4);
+        packed.ambientProduct.set(t.ambientProduct, count * 4);
+        packed.diffuseProduct.set(t.diffuseProduct, count * 4);
+        packed.specularProduct.set(t.specularProduct, count * 4);
+        packed.attenuation.set(t.attenuation, count * 3);
+        count++;
+      }
+      values.shininess = material.shininess;
+    },
+    /**
+     * @param {import('../gl/buffers.js').GpuMesh} mesh
+     * @param {import('./viewports.js').Rect} rect
+     * @param {'phong'|'gouraud'} mode
+     * @param {{ model?: mat4, doubleSided?: boolean }} [opts]
+     */
+    draw(mesh, rect, mode, opts = {}) {
+      gl.viewport(rect[0], rect[1], rect[2], rect[3]);
+      if (opts.model) mat4.copy(u.model, opts.model);
+      else mat4.identity(u.model);
+      updateMatrices(u, rect[2] / rect[3]);
+      if (count === 0) return; // no light: nothing but the background
+      const p = program(mode, count, !!opts.doubleSided);
+      if (opts.doubleSided) gl.disable(gl.CULL_FACE);
+      else gl.enable(gl.CULL_FACE);
+      gl.useProgram(p.program);
+      setUniforms(p, values);
+      drawMesh(gl, mesh);
+    },
+    /**
+     * Small spheres at the enabled point lights, in their diffuse colour.
+     * @param {Array<import('../shading/blinnPhong.js').Light & { enabled: boolean }>} lights
+     * @param {import('./viewports.js').Rect} rect
+     */
+    drawMarkers(lights, rect) {
+      gl.viewport(rect[0], rect[1], rect[2], rect[3]);
+      gl.useProgram(unlit.program);
+      for (const l of lights) {
+        if (!l.enabled || l.position[3] === 0) continue;
+        mat4.fromTranslation(markerModel, /** @type {any} */ (l.position));
+        mat4.multiply(markerValues.modelViewMatrix, u.view, markerModel);
+        for (let k = 0; k < 3; k++) markerValues.color[k] = Math.min(1, 0.3 + l.diffuse[k]);
+        setUniforms(unlit, markerValues);
+        drawMesh(gl, marker);
+      }
+    },
+  };
+}

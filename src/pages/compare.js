@@ -1,0 +1,263 @@
+/**
+ * Flat, Gouraud and Phong side by side (slides "Gouraud e Phong", "Comparação"): one scene, one
+ * camera, three shadings, and |Gouraud - Phong| scaled and colour-mapped, which shows where
+ * Gouraud loses the highlight at coarse tessellation and high curvature. "Phong costs more" is
+ * measured: the frame time of each (median of several frames, each forced to completion with a
+ * one-pixel readPixels, since gl.finish() returns at once on SwiftShader) and its error against a
+ * reference (Phong on a finely tessellated teapot).
+ */
+import { mat4 } from 'gl-matrix';
+import { createTeapot } from '../geometry/teapot.js';
+import { unweld } from '../geometry/mesh.js';
+import { faceNormals } from '../geometry/normals.js';
+import { uploadMesh, drawMesh } from '../gl/buffers.js';
+import { setUniforms } from '../gl/program.js';
+import { createTarget } from '../gl/framebuffers.js';
+import { requireProgram } from '../app/programs.js';
+import { createLitScene } from '../app/litScene.js';
+import { lightRig, material } from '../shading/materials.js';
+import { teapotModelMatrix } from './teapot.js';
+import { addViewportLabels, viewports } from '../app/viewports.js';
+import { el } from '../app/dom.js';
+
+/** Each triangle its own vertices, carrying its face normal: flat shading through the same shaders. */
+export function flatten(/** @type {{ positions: Float32Array, indices: ArrayLike<number> }} */ m) {
+  const positions = unweld(/** @type {any} */ (m));
+  const n = positions.length / 3;
+  const indices = n <= 65536 ? new Uint16Array(n) : new Uint32Array(n);
+  for (let i = 0; i < n; i++) indices[i] = i;
+  const fn = faceNormals(positions, indices);
+  const normals = new Float32Array(positions.length);
+  for (let t = 0; t < n / 3; t++)
+    for (let k = 0; k < 3; k++) normals.set(fn.subarray(t * 3, t * 3 + 3), (t * 3 + k) * 3);
+  return { positions, normals, indices };
+}
+
+const MEASURE_SIZE = 256;
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const { gl } = ctx;
+    const params = {
+      level: Math.max(1, Math.min(32, Number(ctx.params.get('level') ?? 3) || 3)),
+      shininess: 80,
+      differenceScale: 4,
+      lights: lightRig('studio'),
+      surface: material('chrome'),
+    };
+    params.surface.shininess = params.shininess;
+    const scene = createLitScene(ctx);
+    const model = teapotModelMatrix(mat4.create());
+    const diff = requireProgram(gl, 'fullscreen.vert', 'difference.frag');
+    const quad = uploadMesh(gl, {
+      positions: new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0]),
+      indices: new Uint16Array([0, 1, 2, 0, 2, 3]),
+    });
+    /** @type {{ smooth: import('../gl/buffers.js').GpuMesh, flat: import('../gl/buffers.js').GpuMesh }|null} */
+    let meshes = null;
+    let builtLevel = -1;
+    /** @type {ReturnType<typeof createTarget>[]} */
+    let targets = [];
+    const diffValues = { imageA: 0, imageB: 1, scale: 1 };
+    const results = el('table', { 'data-testid': 'measurements' }, ctx.text);
+    const changed = () => ctx.invalidate();
+
+    ctx.label(ctx.gui.add(params, 'level', 1, 32, 1).onChange(changed), {
+      pt: 'nível de tesselação',
+      en: 'tessellation level',
+    });
+    ctx.label(
+      ctx.gui.add(params, 'shininess', 1, 500, 1).onChange((/** @type {number} */ v) => {
+        params.surface.shininess = v;
+        changed();
+      }),
+      { pt: 'brilho (β)', en: 'shininess (β)' },
+    );
+    ctx.label(ctx.gui.add(params, 'differenceScale', 1, 20, 0.5).onChange(changed), {
+      pt: 'escala da diferença',
+      en: 'difference scale',
+    });
+    const actions = { measure: () => measure() };
+    ctx.label(ctx.gui.add(actions, 'measure'), {
+      pt: 'medir tempo e erro',
+      en: 'measure time and error',
+    });
+    ctx.bindText(el('p', {}, ctx.text), {
+      pt: 'Com poucos polígonos e curvatura alta, Gouraud interpola cores e perde ou deforma o brilho especular; Phong interpola normais e avalia o modelo em cada fragmento. A quarta vista é |Gouraud − Phong|. A tabela mede o custo de cada um e o erro contra Phong num bule bem refinado.',
+      en: "With few polygons and high curvature, Gouraud interpolates colours and loses or distorts the highlight; Phong interpolates normals and evaluates the model at every fragment. The fourth view is |Gouraud − Phong|. The table measures each one's cost and its error against Phong on a finely tessellated teapot.",
+    });
+
+    const build = () => {
+      builtLevel = Math.round(params.level);
+      meshes?.smooth.dispose();
+      meshes?.flat.dispose();
+      const t = createTeapot({ level: builtLevel });
+      meshes = {
+        smooth: uploadMesh(gl, t, { attributes: ['positions', 'normals'] }),
+        flat: uploadMesh(gl, flatten(t), { attributes: ['positions', 'normals'] }),
+      };
+    };
+
+    /** @type {import('../app/viewports.js').Rect[]} */
+    const vps = [];
+    /** @type {import('../app/viewports.js').Rect} */
+    const local = [0, 0, 0, 0];
+    const ensureTargets = (/** @type {number} */ w, /** @type {number} */ h) => {
+      if (targets[0]?.width === w && targets[0]?.height === h) return;
+      for (const t of targets) t.dispose();
+      targets = [createTarget(gl, w, h), createTarget(gl, w, h)];
+    };
+    /** @param {'flat'|'gouraud'|'phong'} mode @param {import('../app/viewports.js').Rect} rect */
+    const drawView = (mode, rect, m = meshes) => {
+      if (!m) return;
+      scene.draw(
+        mode === 'flat' ? m.flat : m.smooth,
+        rect,
+        mode === 'gouraud' ? 'gouraud' : 'phong',
+        { model, doubleSided: mode !== 'gouraud' },
+      );
+    };
+    const clear = () => {
+      gl.clearColor(0.06, 0.07, 0.08, 1);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    };
+
+    function measure() {
+      if (!meshes) build();
+      const size = MEASURE_SIZE;
+      const target = createTarget(gl, size, size);
+      const rect = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, size, size]);
+      const one = new Uint8Array(4);
+      const read = (/** @type {'flat'|'gouraud'|'phong'} */ mode, /** @type {any} */ m) => {
+        gl.bindFramebuffer(gl.FRAMEBUFFER, target.fbo);
+        gl.viewport(0, 0, size, size);
+        clear();
+        scene.begin(params.lights, params.surface);
+        drawView(mode, rect, m);
+        const px = new Uint8Array(size * size * 4);
+        gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        return px;
+      };
+      const time = (/** @type {'flat'|'gouraud'|'phong'} */ mode) => {
+        const t = [];
+        gl.bindFramebuffer(gl.FRAMEBUFFER, target.fbo);
+        for (let i = 0; i < 9; i++) {
+          const t0 = performance.now();
+          gl.viewport(0, 0, size, size);
+          clear();
+          scene.begin(params.lights, params.surface);
+          drawView(mode, rect);
+          gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one); // forces completion
+          t.push(performance.now() - t0);
+        }
+        t.sort((a, b) => a - b);
+        return t[4];
+      };
+      const t = createTeapot({ level: 32 });
+      const fine = {
+        smooth: uploadMesh(gl, t, { attributes: ['positions', 'normals'] }),
+        flat: null,
+      };
+      const ref = read('phong', fine);
+      fine.smooth.dispose();
+      results.replaceChildren();
+      const head = el('tr', {}, results);
+      for (const h of [
+        { pt: 'vista', en: 'view' },
+        { pt: 'tempo (mediana)', en: 'time (median)' },
+        { pt: 'erro médio', en: 'mean error' },
+        { pt: 'erro máximo', en: 'max error' },
+      ]) {
+        ctx.bindText(el('th', {}, head), h);
+      }
+      /** @type {Record<string, { ms: number, mean: number, max: number }>} */
+      const out = {};
+      for (const mode of /** @type {const} */ (['flat', 'gouraud', 'phong'])) {
+        const ms = time(mode);
+        const px = read(mode, meshes);
+        let sum = 0;
+        let max = 0;
+        let n = 0;
+        for (let i = 0; i < px.length; i += 4) {
+          const bg = (p) => p[i] === 15 && p[i + 1] === 18 && p[i + 2] === 20;
+          if (bg(px) && bg(ref)) continue;
+          const d =
+            (Math.abs(px[i] - ref[i]) +
+              Math.abs(px[i + 1] - ref[i + 1]) +
+              Math.abs(px[i + 2] - ref[i + 2])) /
+            3;
+          sum += d;
+          if (d > max) max = d;
+          n++;
+        }
+        out[mode] = { ms, mean: n ? sum / n : 0, max };
+        const tr = el('tr', { 'data-mode': mode }, results);
+        el('td', {}, tr).textContent = mode;
+        el('td', {}, tr).textContent = `${ms.toFixed(2)} ms`;
+        el('td', {}, tr).textContent = out[mode].mean.toFixed(2);
+        el('td', {}, tr).textContent = max.toFixed(0);
+      }
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      target.dispose();
+      const note = el('tr', {}, results);
+      const td = el('td', { colspan: '4' }, note);
+      ctx.bindText(td, {
+        pt: `${size}×${size} px, nível ${builtLevel}; erro em níveis de 8 bits contra Phong no nível 32. Phong/Gouraud: ${(out.phong.ms / out.gouraud.ms).toFixed(2)}× o tempo.`,
+        en: `${size}×${size} px, level ${builtLevel}; error in 8-bit levels against Phong at level 32. Phong/Gouraud: ${(out.phong.ms / out.gouraud.ms).toFixed(2)}× the time.`,
+      });
+      lab.measurements = out;
+      ctx.invalidate();
+      return out;
+    }
+    const lab = /** @type {any} */ (window).__lab;
+
+    const labels = addViewportLabels(ctx, [
+      { pt: 'flat (normais das faces)', en: 'flat (face normals)' },
+      { pt: 'Gouraud (por vértice)', en: 'Gouraud (per vertex)' },
+      { pt: 'Phong (por fragmento)', en: 'Phong (per fragment)' },
+      { pt: '|Gouraud − Phong|', en: '|Gouraud − Phong|' },
+    ]);
+    if (!ctx.capture) setTimeout(measure, 0);
+    return {
+      params,
+      measure,
+      draw() {
+        if (Math.round(params.level) !== builtLevel) build();
+        const fb = gl.getParameter(gl.FRAMEBUFFER_BINDING);
+        gl.enable(gl.DEPTH_TEST);
+        gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+        clear();
+        viewports(gl.drawingBufferWidth, gl.drawingBufferHeight, 2, 2, vps);
+        scene.begin(params.lights, params.surface);
+        drawView('flat', vps[0]);
+        drawView('gouraud', vps[1]);
+        drawView('phong', vps[2]);
+        // The difference view: Gouraud and Phong again, into textures of the view's size.
+        const [x, y, w, h] = vps[3];
+        ensureTargets(w, h);
+        local[2] = w;
+        local[3] = h;
+        for (let i = 0; i < 2; i++) {
+          gl.bindFramebuffer(gl.FRAMEBUFFER, targets[i].fbo);
+          gl.viewport(0, 0, w, h);
+          clear();
+          drawView(i === 0 ? 'gouraud' : 'phong', local);
+        }
+        gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+        gl.viewport(x, y, w, h);
+        gl.disable(gl.DEPTH_TEST);
+        gl.activeTexture(gl.TEXTURE0);
+        gl.bindTexture(gl.TEXTURE_2D, targets[0].texture);
+        gl.activeTexture(gl.TEXTURE1);
+        gl.bindTexture(gl.TEXTURE_2D, targets[1].texture);
+        gl.useProgram(diff.program);
+        diffValues.scale = params.differenceScale;
+        setUniforms(diff, diffValues);
+        drawMesh(gl, quad);
+        gl.activeTexture(gl.TEXTURE0);
+        labels.place(vps);
+      },
+    };
+  },
+};
