@@ -20,12 +20,14 @@ uniform float shininess;
 void main()
 {
   vec3 pos = (modelViewMatrix * vPosition).xyz;
-  vec3 N = normalMatrix * vNormal;
+  // n and e do not depend on the light: normalised once.
+  vec3 e = bpSafeNormalize(-pos, vec3(0.0, 0.0, 1.0));
+  vec3 n = bpSafeNormalize(normalMatrix * vNormal, e);
   vec3 color = vec3(0.0);
   for (int i = 0; i < NUM_LIGHTS; i++) {
     vec3 L = lightPosition[i].w == 0.0 ? lightPosition[i].xyz : lightPosition[i].xyz - pos;
-    color += blinnPhong(N, L, -pos, lightPosition[i].w, ambientProduct[i], diffuseProduct[i],
-                        specularProduct[i], shininess, attenuation[i]);
+    color += blinnPhongUnit(n, e, L, lightPosition[i].w, ambientProduct[i], diffuseProduct[i],
+                            specularProduct[i], shininess, attenuation[i]);
   }
   fColor = vec4(color, 1.0);
   gl_Position = projectionMatrix * vec4(pos, 1.0);

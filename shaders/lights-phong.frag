@@ -19,11 +19,14 @@ void main()
 #ifdef DOUBLE_SIDED
   if (!gl_FrontFacing) n = -n;
 #endif
+  // n and e do not depend on the light: normalised once.
+  vec3 e = bpSafeNormalize(-P, vec3(0.0, 0.0, 1.0));
+  n = bpSafeNormalize(n, e);
   vec3 color = vec3(0.0);
   for (int i = 0; i < NUM_LIGHTS; i++) {
     vec3 L = lightPosition[i].w == 0.0 ? lightPosition[i].xyz : lightPosition[i].xyz - P;
-    color += blinnPhong(n, L, -P, lightPosition[i].w, ambientProduct[i], diffuseProduct[i],
-                        specularProduct[i], shininess, attenuation[i]);
+    color += blinnPhongUnit(n, e, L, lightPosition[i].w, ambientProduct[i], diffuseProduct[i],
+                            specularProduct[i], shininess, attenuation[i]);
   }
   gl_FragColor = vec4(color, 1.0);
 }

@@ -20,6 +20,8 @@ import { weld } from './mesh.js';
 
 export const FD_STEP = 2 ** -17;
 export const LIMIT_STEP = 1e-4;
+/** Width, in quads, of the strips the triangles are ordered in (vertex-cache locality). */
+export const STRIP = 8;
 /** |Pu x Pv| below this times |Pu| |Pv| (or |Pu|, |Pv| below DEGENERATE_LENGTH) is degenerate. */
 export const DEGENERATE_SINE = 1e-9;
 export const DEGENERATE_LENGTH = 1e-12;
@@ -191,21 +193,25 @@ export function tessellate(
   const indices = count <= 65536 ? new Uint16Array(nt * 3) : new Uint32Array(nt * 3);
   const flip = (s.orientation ?? 1) < 0;
   let t = 0;
-  for (let j = 0; j < nv; j++) {
-    for (let i = 0; i < nu; i++) {
-      const a = j * (nu + 1) + i;
-      const b = a + 1;
-      const c = a + nu + 1;
-      const d = c + 1;
-      // (u, v) counter-clockwise in the parameter plane is counter-clockwise around Pu x Pv.
-      indices[t] = a;
-      indices[t + 1] = flip ? d : b;
-      indices[t + 2] = flip ? b : d;
-      indices[t + 3] = a;
-      indices[t + 4] = flip ? c : d;
-      indices[t + 5] = flip ? d : c;
-      t += 6;
-    }
+  // Quads in vertical strips STRIP columns wide: consecutive rows of a strip share vertices
+  // while they are still in the GPU's post-transform vertex cache (a whole grid row is not).
+  for (let i0 = 0; i0 < nu; i0 += STRIP) {
+    const i1 = Math.min(nu, i0 + STRIP);
+    for (let j = 0; j < nv; j++)
+      for (let i = i0; i < i1; i++) {
+        const a = j * (nu + 1) + i;
+        const b = a + 1;
+        const c = a + nu + 1;
+        const d = c + 1;
+        // (u, v) counter-clockwise in the parameter plane is counter-clockwise around Pu x Pv.
+        indices[t] = a;
+        indices[t + 1] = flip ? d : b;
+        indices[t + 2] = flip ? b : d;
+        indices[t + 3] = a;
+        indices[t + 4] = flip ? c : d;
+        indices[t + 5] = flip ? d : c;
+        t += 6;
+      }
   }
   if (normals && s.seams !== false) {
     // Seams and poles lie on the grid's border: only those vertices can coincide.

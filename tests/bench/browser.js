@@ -1,0 +1,41 @@
+/**
+ * Browser benchmarks (headless Chromium on SwiftShader, the same browser for both sides):
+ * the per-fragment teapot at 512x512 against three.js MeshPhongMaterial at about 6k and 230k
+ * triangles, and Gouraud against Phong.
+ */
+import puppeteer from 'puppeteer-core';
+import { ensureChromium, chromiumArgs } from '../support/chromium.js';
+import { startSite } from '../support/server.js';
+
+/** @param {(title: string, r: Record<string, any>, targets: [string, boolean][]) => void} report */
+export async function runBrowserBenches(report) {
+  const site = await startSite();
+  const browser = await puppeteer.launch({
+    executablePath: ensureChromium(),
+    args: chromiumArgs(),
+  });
+  try {
+    for (const [level, target] of [
+      [10, 0.85],
+      [60, 0.95],
+    ]) {
+      const page = await browser.newPage();
+      await page.goto(new URL('tests/probe/bench.html', site.url).href);
+      await page.waitForFunction('window.benchReady === true', { timeout: 60_000 });
+      const r = await page.evaluate((l) => window.runBench({ level: l }), level);
+      await page.close();
+      const ratio = r.oursPhongMs / r.threePhongMs;
+      report(
+        `Phong teapot 512x512, level ${level}`,
+        { ...r, oursOverThree: ratio, gouraudOverPhong: r.oursGouraudMs / r.oursPhongMs },
+        [
+          [`Phong frame time <= ${target}x three.js MeshPhongMaterial`, ratio <= target],
+          ['Gouraud cheaper than Phong', r.oursGouraudMs < r.oursPhongMs],
+        ],
+      );
+    }
+  } finally {
+    await browser.close();
+    await site.server.close();
+  }
+}

@@ -1,0 +1,158 @@
+/**
+ * Frame time of the per-fragment (Phong) teapot at 512x512 with one point light: this site's
+ * renderer against three.js MeshPhongMaterial drawing the same mesh (same positions, normals and
+ * indices), and the site's Gouraud against its Phong. Each frame is forced to completion by a
+ * one-pixel readPixels (gl.finish() returns at once on SwiftShader); the median of `frames` is kept.
+ */
+import * as THREE from 'three';
+import { mat4 } from 'gl-matrix';
+import { createContext } from '/src/gl/context.js';
+import { uploadMesh, drawMesh } from '/src/gl/buffers.js';
+import { setUniforms } from '/src/gl/program.js';
+import { requireProgram } from '/src/app/programs.js';
+import { createTeapot } from '/src/geometry/teapot.js';
+import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
+import { material } from '/src/shading/materials.js';
+
+const SIZE = 512;
+const LIGHT = {
+  position: [3, 4, 5, 1],
+  ambient: [0.15, 0.15, 0.15, 1],
+  diffuse: [0.9, 0.9, 0.9, 1],
+  specular: [1, 1, 1, 1],
+  attenuation: [1, 0, 0],
+};
+const MAT = material('gold');
+const EYE = [0, 1.5, 5];
+
+function median(/** @type {number[]} */ t) {
+  const s = [...t].sort((a, b) => a - b);
+  return s[Math.floor(s.length / 2)];
+}
+
+/** z-up table coordinates to y-up around the origin (as the teapot page does). */
+function modelMatrix() {
+  const m = mat4.create();
+  mat4.scale(m, m, [0.55, 0.55, 0.55]);
+  mat4.rotateX(m, m, -Math.PI / 2);
+  mat4.translate(m, m, [-0.2, 0, -1.55]);
+  return m;
+}
+
+function oursRenderer(/** @type {any} */ teapot) {
+  const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('ours'));
+  const gl = createContext(canvas);
+  const mesh = uploadMesh(gl, teapot, { attributes: ['positions', 'normals'] });
+  const u = createFrameUniforms(1);
+  mat4.lookAt(u.view, EYE, [0, 0, 0], [0, 1, 0]);
+  mat4.copy(u.model, modelMatrix());
+  updateMatrices(u, 1);
+  const t = updateLight(u, 0, LIGHT, MAT);
+  const values = {
+    modelViewMatrix: u.modelViewMatrix,
+    projectionMatrix: u.projectionMatrix,
+    normalMatrix: u.normalMatrix,
+    lightPosition: t.position,
+    ambientProduct: t.ambientProduct,
+    diffuseProduct: t.diffuseProduct,
+    specularProduct: t.specularProduct,
+    attenuation: t.attenuation,
+    shininess: MAT.shininess,
+  };
+  const programs = {
+    phong: requireProgram(gl, 'lights-phong.vert', 'lights-phong.frag', {
+      defines: { NUM_LIGHTS: 1 },
+    }),
+    gouraud: requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', {
+      defines: { NUM_LIGHTS: 1 },
+    }),
+  };
+  const one = new Uint8Array(4);
+  gl.enable(gl.DEPTH_TEST);
+  gl.enable(gl.CULL_FACE);
+  return (/** @type {'phong'|'gouraud'} */ mode) => {
+    gl.viewport(0, 0, SIZE, SIZE);
+    gl.clearColor(0.06, 0.07, 0.08, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    const p = programs[mode];
+    gl.useProgram(p.program);
+    setUniforms(p, values);
+    drawMesh(gl, mesh);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
+  };
+}
+
+function threeRenderer(/** @type {any} */ teapot) {
+  const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('three'));
+  const renderer = new THREE.WebGLRenderer({
+    canvas,
+    antialias: false,
+    powerPreference: 'high-performance',
+  });
+  renderer.setPixelRatio(1);
+  renderer.setSize(SIZE, SIZE, false);
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(teapot.positions, 3));
+  geometry.setAttribute('normal', new THREE.BufferAttribute(teapot.normals, 3));
+  geometry.setIndex(new THREE.BufferAttribute(teapot.indices, 1));
+  const m = MAT;
+  const mat = new THREE.MeshPhongMaterial({
+    color: new THREE.Color(m.diffuse[0], m.diffuse[1], m.diffuse[2]),
+    specular: new THREE.Color(m.specular[0], m.specular[1], m.specular[2]),
+    shininess: m.shininess,
+  });
+  const mesh = new THREE.Mesh(geometry, mat);
+  mesh.matrixAutoUpdate = false;
+  mesh.matrix.fromArray(modelMatrix());
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0.06, 0.07, 0.08);
+  scene.add(mesh);
+  const light = new THREE.PointLight(0xffffff, 1, 0, 0);
+  light.position.set(3, 4, 5);
+  scene.add(light);
+  scene.add(new THREE.AmbientLight(0x262626));
+  const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 100);
+  camera.position.set(EYE[0], EYE[1], EYE[2]);
+  camera.lookAt(0, 0, 0);
+  const gl = renderer.getContext();
+  const one = new Uint8Array(4);
+  return () => {
+    renderer.render(scene, camera);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
+  };
+}
+
+/** @param {{ level: number, frames?: number }} opts */
+window.runBench = ({ level, frames = 15 }) => {
+  const teapot = createTeapot({ level });
+  const ours = oursRenderer(teapot);
+  const three = threeRenderer(teapot);
+  /** @param {() => void} f */
+  const time = (f) => {
+    for (let i = 0; i < 3; i++) f(); // warm-up: compile, upload
+    const t = [];
+    for (let i = 0; i < frames; i++) {
+      const t0 = performance.now();
+      f();
+      t.push(performance.now() - t0);
+    }
+    return median(t);
+  };
+  // Interleave the measurements so that drift affects both alike.
+  const phong = [];
+  const gouraud = [];
+  const threeT = [];
+  for (let r = 0; r < 3; r++) {
+    phong.push(time(() => ours('phong')));
+    threeT.push(time(three));
+    gouraud.push(time(() => ours('gouraud')));
+  }
+  return {
+    triangles: teapot.indices.length / 3,
+    vertices: teapot.positions.length / 3,
+    oursPhongMs: median(phong),
+    threePhongMs: median(threeT),
+    oursGouraudMs: median(gouraud),
+  };
+};
+window.benchReady = true;
