@@ -15,6 +15,9 @@ import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, setLang, lang, t, bindText, onLang } from './i18n.js';
 import { findPage } from '../pages/index.js';
 import { el } from './dom.js';
+import { presetEdits, takeFallbackMessage, forgetContext } from './programs.js';
+import { decodeShareLink, storedEdits } from './edits.js';
+import { sources, chunks } from '../gl/shaderLib.js';
 
 /**
  * @typedef {import('./i18n.js').Msg} Msg
@@ -97,19 +100,41 @@ async function main() {
   const gui = new GUI({ container: guiHost, title: 'Controls' });
   onLang(() => gui.title(t({ pt: 'Controles', en: 'Controls' })));
 
-  /** @type {Msg|string|null} */
-  let statusMsg = null;
-  let statusLevel = 'info';
+  // Two channels: the host's messages (context loss, share links, saved edits) stay until replaced;
+  // the page's own (out-of-range parameters) may be set every frame without erasing them.
+  /** @type {Record<'host'|'page', { msg: Msg|string|null, level: string }>} */
+  const channels = { host: { msg: null, level: 'info' }, page: { msg: null, level: 'info' } };
+  let shown = '';
   const showStatus = () => {
-    statusEl.textContent = statusMsg ? t(statusMsg) : '';
-    statusEl.className = `status ${statusLevel}`;
-    statusEl.hidden = !statusMsg;
+    const parts = [channels.host, channels.page].filter((c) => c.msg);
+    const textNow = parts.map((c) => t(/** @type {Msg|string} */ (c.msg))).join('\n');
+    const level = parts.some((c) => c.level === 'error')
+      ? 'error'
+      : parts.some((c) => c.level === 'warn')
+        ? 'warn'
+        : 'info';
+    const key = `${level}|${textNow}`;
+    if (key === shown) return; // called every frame: touch the DOM only on a change
+    shown = key;
+    statusEl.textContent = textNow;
+    statusEl.className = `status ${level}`;
+    statusEl.hidden = !textNow;
   };
-  onLang(showStatus);
-  /** @type {PageContext['status']} */
+  onLang(() => {
+    shown = '';
+    showStatus();
+  });
+  /** The host's channel. @type {PageContext['status']} */
   const status = (msg, level = 'info') => {
-    statusMsg = msg;
-    statusLevel = level;
+    channels.host.msg = msg;
+    channels.host.level = level;
+    showStatus();
+  };
+  /** The page's channel. @type {PageContext['status']} */
+  const pageStatus = (msg, level = 'info') => {
+    if (channels.page.msg === msg && channels.page.level === level) return;
+    channels.page.msg = msg;
+    channels.page.level = level;
     showStatus();
   };
 
@@ -168,74 +193,138 @@ async function main() {
       invalidate();
     }).observe(stage);
   }
+  // Edits: a share link wins over stored edits (and is not stored until edited further).
+  const store = (() => {
+    try {
+      return window.localStorage;
+    } catch {
+      return undefined;
+    }
+  })();
+  const share = decodeShareLink(location.hash, (f) => f in sources || f in chunks);
+  if (share.present && !share.ok) status(share.message, 'error');
+  presetEdits(share.present && share.ok ? share.edits : storedEdits(store, entry.id));
+
+  /** @type {{ open: () => void, refresh: () => void }|null} */
+  let editor = null;
+  const editButton = el('button', { type: 'button', class: 'edit', 'data-testid': 'edit' }, header);
+  bindText(editButton, { pt: 'Editar shaders', en: 'Edit shaders' });
+  editButton.addEventListener('click', async () => {
+    if (!editor) {
+      const { createEditor } = await import('./editor.js');
+      editor = createEditor({
+        gl,
+        page: entry.id,
+        store,
+        invalidate,
+        parent: main,
+        shared: share.present && share.ok,
+      });
+      lab.editor = editor;
+    }
+    editor.open();
+  });
+
+  /** Build the control panel and text column afresh and mount the page (again after a context loss). */
+  const mountPage = async () => {
+    gui.children.slice().forEach((c) => c.destroy());
+    text.replaceChildren();
+    stage.querySelectorAll('.vlabel').forEach((e) => e.remove());
+    /** @type {PageContext} */
+    const ctx = {
+      gl,
+      canvas,
+      gui,
+      text,
+      stage,
+      params,
+      capture,
+      orbit,
+      invalidate,
+      status: pageStatus,
+      label(ctrl, m) {
+        onLang(() => (ctrl.name ? ctrl.name(t(m)) : ctrl.title(t(m))));
+        return ctrl;
+      },
+      t,
+      bindText,
+    };
+    const camera = {
+      reset() {
+        orbit.reset();
+        invalidate();
+      },
+    };
+    ctx.label(gui.add(camera, 'reset'), {
+      pt: 'câmera: reiniciar (duplo clique)',
+      en: 'camera: reset (double click)',
+    });
+    const mod = await /** @type {NonNullable<typeof entry.load>} */ (entry.load)();
+    view = await mod.default.mount(ctx);
+    const fallback = takeFallbackMessage();
+    if (fallback) {
+      status(
+        {
+          pt: `Sua edição salva não compila; mostrando a versão da aula. Abra o editor:\n${fallback}`,
+          en: `Your saved edit does not compile; showing the lecture's version. Open the editor:\n${fallback}`,
+        },
+        'warn',
+      );
+    }
+    lab.view = view;
+    editor?.refresh();
+    invalidate();
+  };
+
   onContextLoss(canvas, {
     lost() {
       lost = true;
+      lab.contextLost = true;
       status(
         {
-          pt: 'O contexto WebGL foi perdido; esperando que volte…',
-          en: 'The WebGL context was lost; waiting for it to come back…',
+          pt: 'O contexto WebGL foi perdido (um shader travou a GPU, ou o navegador a reiniciou). Seu texto está guardado; esperando o contexto voltar…',
+          en: 'The WebGL context was lost (a shader hung the GPU, or the browser reset it). Your text is kept; waiting for the context to come back…',
         },
         'error',
       );
     },
-    restored() {
-      lost = false;
-      status(
-        {
-          pt: 'O contexto WebGL voltou. Recarregue a página se algo faltar.',
-          en: 'The WebGL context is back. Reload the page if anything is missing.',
-        },
-        'warn',
-      );
-      invalidate();
+    async restored() {
+      forgetContext(gl);
+      try {
+        await mountPage();
+        lost = false;
+        lab.contextLost = false;
+        status(
+          {
+            pt: 'O contexto WebGL voltou; tudo foi recriado.',
+            en: 'The WebGL context is back; everything was rebuilt.',
+          },
+          'warn',
+        );
+      } catch (e) {
+        fail(`page ${entry.id} failed to remount: ${/** @type {Error} */ (e).stack || e}`);
+      }
     },
   });
 
-  /** @type {PageContext} */
-  const ctx = {
-    gl,
-    canvas,
-    gui,
-    text,
-    stage,
-    params,
-    capture,
-    orbit,
-    invalidate,
-    status,
-    label(ctrl, m) {
-      onLang(() => (ctrl.name ? ctrl.name(t(m)) : ctrl.title(t(m))));
-      return ctrl;
-    },
-    t,
-    bindText,
-  };
-  const camera = {
-    reset() {
-      orbit.reset();
-      invalidate();
-    },
-  };
-  ctx.label(gui.add(camera, 'reset'), {
-    pt: 'câmera: reiniciar (duplo clique)',
-    en: 'camera: reset (double click)',
-  });
   try {
-    const mod = await entry.load();
-    view = await mod.default.mount(ctx);
+    await mountPage();
   } catch (e) {
     status(`${/** @type {Error} */ (e).message}`, 'error');
     fail(`page ${entry.id} failed to mount: ${/** @type {Error} */ (e).stack || e}`);
     return;
   }
-  lab.view = view;
   lab.orbit = orbit;
   /** Test hook: change page parameters and resolve after the next frame. */
   lab.update = (/** @type {(p: any) => void} */ fn) =>
     new Promise((resolve) => {
       fn(view?.params);
       gui.controllersRecursive().forEach((c) => c.updateDisplay());
+      lab.nextFrame().then(resolve);
+    });
+  /** Test hook: resolves after the next frame is drawn. */
+  lab.nextFrame = () =>
+    new Promise((resolve) => {
       const before = lab.frames;
       invalidate();
       const wait = () => (lab.frames > before ? resolve(lab.frames) : requestAnimationFrame(wait));
@@ -243,7 +332,6 @@ async function main() {
     });
   /** Test hook: draw the current frame into a float target; how many pixels are NaN or infinite. */
   lab.nonFinitePixels = () => countNonFinitePixels(gl, () => view?.draw());
-  invalidate();
 }
 
 main().catch((e) => fail(`page host failed: ${e?.stack || e}`));

@@ -21,9 +21,16 @@ const VERSION = /^\s*#\s*version\b/;
  * @param {Record<string, string|number|boolean>} [options.defines]  `false` leaves a define out,
  *   `true` defines it empty
  * @param {Record<string, string>} [options.chunks]  include name -> source
+ * @param {string} [options.prelude]  lines before the entry (a convention's declarations); a
+ *   leading `#version` line goes first, before the defines
+ * @param {string} [options.epilogue]  lines after the entry (a convention's main)
  * @returns {AssembledSource}
  */
-export function assembleShader(file, source, { defines = {}, chunks = {} } = {}) {
+export function assembleShader(
+  file,
+  source,
+  { defines = {}, chunks = {}, prelude = '', epilogue = '' } = {},
+) {
   /** @type {string[]} */
   const lines = [];
   /** @type {Origin[]} */
@@ -36,9 +43,15 @@ export function assembleShader(file, source, { defines = {}, chunks = {} } = {})
   );
 
   const entry = source.split(/\r?\n/);
+  const pre = prelude ? prelude.split(/\r?\n/) : [];
   let start = 0;
+  let preStart = 0;
   // `#version` must stay the first line: the defines go right after it.
-  if (entry.length && VERSION.test(entry[0])) {
+  if (pre.length && VERSION.test(pre[0])) {
+    lines.push(pre[0]);
+    origins.push({ file: '<prelude>', line: 1 });
+    preStart = 1;
+  } else if (entry.length && VERSION.test(entry[0])) {
     lines.push(entry[0]);
     origins.push({ file, line: 1 });
     start = 1;
@@ -47,6 +60,10 @@ export function assembleShader(file, source, { defines = {}, chunks = {} } = {})
     lines.push(text);
     origins.push({ file: '<defines>', line: i + 1 });
   });
+  for (let i = preStart; i < pre.length; i++) {
+    lines.push(pre[i]);
+    origins.push({ file: '<prelude>', line: i + 1 });
+  }
 
   /** @param {string} name @param {string[]} src @param {number} from @param {string[]} stack */
   function emit(name, src, from, stack) {
@@ -68,6 +85,12 @@ export function assembleShader(file, source, { defines = {}, chunks = {} } = {})
     }
   }
   emit(file, entry, start, [file]);
+  if (epilogue) {
+    epilogue.split(/\r?\n/).forEach((text, i) => {
+      lines.push(text);
+      origins.push({ file: '<epilogue>', line: i + 1 });
+    });
+  }
   return { code: lines.join('\n'), origins, key: `${file}|${defineLines.join(';')}` };
 }
 

@@ -9,7 +9,7 @@ import { parseCompileLog } from './preprocess.js';
  * @typedef {import('./preprocess.js').AssembledSource} AssembledSource
  * @typedef {import('./preprocess.js').Diagnostic} Diagnostic
  * @typedef {{ name: string, type: number, size: number, location: WebGLUniformLocation,
- *   set: (v: any) => void }} UniformInfo
+ *   set: (v: any) => void, driven?: boolean }} UniformInfo  driven: the page sets it
  * @typedef {{ name: string, type: number, size: number, location: number }} AttributeInfo
  * @typedef {{ program: WebGLProgram, uniforms: Map<string, UniformInfo>,
  *   attributes: Map<string, AttributeInfo>, varyings: string[], key: string }} ProgramInfo
@@ -224,6 +224,9 @@ function makeSetter(gl, u, location) {
 export function setUniforms(info, values) {
   for (const name in values) {
     const u = info.uniforms.get(name);
-    if (u) u.set(values[name]);
+    if (u) {
+      u.driven = true;
+      u.set(values[name]);
+    }
   }
 }

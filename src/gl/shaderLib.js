@@ -35,8 +35,17 @@ export function shaderSource(name) {
 /**
  * Assemble a shader file (or an edited text standing for it) with defines and chunks.
  * @param {string} name
- * @param {{ defines?: Record<string, string|number|boolean>, text?: string }} [opts]
+ * @param {{ defines?: Record<string, string|number|boolean>, text?: string,
+ *   chunks?: Record<string, string>, prelude?: string, epilogue?: string }} [opts]
  */
-export function assemble(name, { defines = {}, text } = {}) {
-  return assembleShader(name, text ?? shaderSource(name), { defines, chunks });
+export function assemble(
+  name,
+  { defines = {}, text, chunks: ch = chunks, prelude, epilogue } = {},
+) {
+  return assembleShader(name, text ?? shaderSource(name), {
+    defines,
+    chunks: ch,
+    prelude,
+    epilogue,
+  });
 }

@@ -186,6 +186,17 @@ export const pages = [
       en: 'Texture, environment (reflection), bump and displacement mapping.',
     },
   },
+  {
+    id: 'playground',
+    slides: { pt: 'Exercício: shaders livres', en: 'Exercise: free shaders' },
+    title: { pt: 'Playground de fragment shaders', en: 'Fragment shader playground' },
+    summary: {
+      pt: 'Um shader em tela cheia, nos estilos The Book of Shaders e Shadertoy.',
+      en: 'A full-screen shader, in The Book of Shaders and Shadertoy styles.',
+    },
+    load: () => import('./playground.js'),
+    captures: [{ name: 'book-of-shaders' }, { name: 'shadertoy', query: 'example=shadertoy' }],
+  },
 ];
 
 /** @param {string|null} id */

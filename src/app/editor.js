@@ -1,0 +1,318 @@
+/**
+ * "Edit shaders": the page's GLSL files in CodeMirror 6 (loaded only when opened), recompiled as
+ * the student types (debounced); errors inline at the line the student sees (gutter and message),
+ * while the last program that compiled keeps rendering. Reset to the lecture's version, edits
+ * kept in the browser's storage, download/upload of .glsl files, a share link, and the pipeline
+ * panel: the program's active attributes, uniforms and varyings, with a control for each uniform
+ * the page does not drive itself.
+ */
+import { EditorView, basicSetup } from 'codemirror';
+import { EditorState } from '@codemirror/state';
+import { StreamLanguage } from '@codemirror/language';
+import { shader } from '@codemirror/legacy-modes/mode/clike';
+import { setDiagnostics, lintGutter } from '@codemirror/lint';
+import GUI from 'lil-gui';
+import { el } from './dom.js';
+import { bindText, t } from './i18n.js';
+import {
+  applyEdits,
+  currentEdits,
+  currentText,
+  editableFiles,
+  liveHandles,
+  originalText,
+  setUserUniform,
+} from './programs.js';
+import { encodeShareLink, storeEdit, MAX_DECODED_BYTES } from './edits.js';
+import { formatDiagnostic } from '../gl/preprocess.js';
+import { GL_TYPES } from '../gl/program.js';
+
+export const DEBOUNCE_MS = 300;
+
+const TYPE_NAMES = Object.fromEntries(
+  Object.entries(GL_TYPES).map(([k, v]) => [v, k.toLowerCase()]),
+);
+const glslType = (/** @type {number} */ type) =>
+  ({
+    float: 'float',
+    float_vec2: 'vec2',
+    float_vec3: 'vec3',
+    float_vec4: 'vec4',
+    int: 'int',
+    bool: 'bool',
+    float_mat3: 'mat3',
+    float_mat4: 'mat4',
+    sampler_2d: 'sampler2D',
+  })[TYPE_NAMES[type]] ??
+  TYPE_NAMES[type] ??
+  `0x${type.toString(16)}`;
+
+/**
+ * @param {{ gl: WebGL2RenderingContext, page: string, store: Storage|undefined,
+ *   invalidate: () => void, parent: HTMLElement, shared: boolean }} opts
+ */
+export function createEditor({ gl, page, store, invalidate, parent, shared }) {
+  const root = el('section', { class: 'wide editor', 'data-testid': 'editor' }, parent);
+  root.hidden = true;
+  const bar = el('div', { class: 'editor-bar' }, root);
+  const select = /** @type {HTMLSelectElement} */ (el('select', { 'data-testid': 'file' }, bar));
+  const buttons = {
+    reset: el('button', { type: 'button', 'data-testid': 'reset' }, bar),
+    download: el('button', { type: 'button' }, bar),
+    upload: el('button', { type: 'button' }, bar),
+    share: el('button', { type: 'button', 'data-testid': 'share' }, bar),
+  };
+  bindText(buttons.reset, { pt: 'Voltar à versão da aula', en: "Reset to the lecture's version" });
+  bindText(buttons.download, { pt: 'Baixar .glsl', en: 'Download .glsl' });
+  bindText(buttons.upload, { pt: 'Carregar .glsl', en: 'Upload .glsl' });
+  bindText(buttons.share, { pt: 'Link para compartilhar', en: 'Share link' });
+  const fileInput = /** @type {HTMLInputElement} */ (
+    el('input', { type: 'file', accept: '.glsl,.vert,.frag,.txt', hidden: '' }, bar)
+  );
+  const shareOut = /** @type {HTMLInputElement} */ (
+    el('input', { type: 'text', readonly: '', class: 'share', 'data-testid': 'share-url' }, bar)
+  );
+  shareOut.hidden = true;
+  const body = el('div', { class: 'editor-body' }, root);
+  const host = el('div', { class: 'code' }, body);
+  const side = el('div', { class: 'pipeline', 'data-testid': 'pipeline' }, body);
+  const messages = el(
+    'ul',
+    { class: 'messages', 'data-testid': 'messages', role: 'status', 'aria-live': 'polite' },
+    root,
+  );
+  if (shared) {
+    const note = el('li', { class: 'warn' }, messages);
+    bindText(note, {
+      pt: 'Estes shaders vieram de um link compartilhado; suas edições salvas continuam guardadas até você editar.',
+      en: 'These shaders came from a share link; your stored edits stay untouched until you edit.',
+    });
+  }
+
+  /** @type {Map<string, EditorState>} one state per file: undo history survives switching */
+  const states = new Map();
+  let file = '';
+  /** @type {ReturnType<typeof setTimeout>|null} */
+  let timer = null;
+  /** @type {{ ok: boolean, diagnostics: import('../gl/preprocess.js').Diagnostic[] }|null} */
+  let lastResult = null;
+
+  const extensions = [
+    basicSetup,
+    StreamLanguage.define(shader),
+    lintGutter(),
+    EditorView.updateListener.of((u) => {
+      if (!u.docChanged) return;
+      if (timer) clearTimeout(timer);
+      timer = setTimeout(flush, DEBOUNCE_MS);
+    }),
+  ];
+  const stateFor = (/** @type {string} */ f) => {
+    let s = states.get(f);
+    if (!s) states.set(f, (s = EditorState.create({ doc: currentText(f), extensions })));
+    return s;
+  };
+  const view = new EditorView({ parent: host, state: EditorState.create({ doc: '' }) });
+
+  function showFile(/** @type {string} */ f) {
+    if (file) states.set(file, view.state);
+    file = f;
+    select.value = f;
+    view.setState(stateFor(f));
+    if (lastResult) showDiagnostics(lastResult.diagnostics);
+    renderPipeline();
+  }
+
+  function fillFiles() {
+    const files = editableFiles(gl);
+    select.replaceChildren();
+    for (const f of files) {
+      const o = /** @type {HTMLOptionElement} */ (el('option', { value: f }, select));
+      o.textContent = f.includes('.') ? `shaders/${f}` : `<${f}> (chunk)`;
+    }
+    if (!files.includes(file)) showFile(files[0] ?? '');
+    else select.value = file;
+  }
+
+  /** Compile what is in the editor now (the debounce's end). */
+  function flush() {
+    if (timer) clearTimeout(timer);
+    timer = null;
+    if (!file) return null;
+    const text = view.state.doc.toString();
+    const r = applyEdits(gl, { [file]: text });
+    lastResult = r;
+    if (r.ok) {
+      storeEdit(store, page, file, text === originalText(file) ? null : text);
+      invalidate();
+    }
+    showDiagnostics(r.diagnostics, r.ok);
+    renderPipeline();
+    return r;
+  }
+
+  /** @param {import('../gl/preprocess.js').Diagnostic[]} diagnostics @param {boolean} [ok] */
+  function showDiagnostics(diagnostics, ok = lastResult?.ok ?? true) {
+    const doc = view.state.doc;
+    const inFile = diagnostics
+      .filter((d) => d.file === file && d.line >= 1 && d.line <= doc.lines)
+      .map((d) => {
+        const line = doc.line(d.line);
+        return {
+          from: line.from,
+          to: Math.max(line.from, line.to),
+          severity: d.severity,
+          message: d.message,
+        };
+      });
+    view.dispatch(setDiagnostics(view.state, inFile));
+    messages.replaceChildren();
+    const head = el('li', { class: ok ? 'ok' : 'error', 'data-testid': 'compile-state' }, messages);
+    bindText(
+      head,
+      ok
+        ? { pt: 'Compilou: o desenho usa este texto.', en: 'Compiled: the drawing uses this text.' }
+        : {
+            pt: 'Não compila: o desenho continua com a última versão que compilou.',
+            en: 'Does not compile: the drawing keeps the last version that compiled.',
+          },
+    );
+    for (const d of diagnostics) {
+      const li = el(
+        'li',
+        { class: d.severity, 'data-file': d.file, 'data-line': String(d.line) },
+        messages,
+      );
+      li.textContent = formatDiagnostic(d); // text, never HTML
+    }
+  }
+
+  /** The lecture's attribute / varying / uniform pipeline of the programs built from this file. */
+  function renderPipeline() {
+    side.replaceChildren();
+    const handles = liveHandles(gl).filter((h) => h.files.has(file));
+    for (const h of handles) {
+      const box = el('div', { class: 'program' }, side);
+      const defs = Object.entries(h.defines).filter(([, v]) => v !== false);
+      el('h4', {}, box).textContent =
+        `${h.vertexFile} + ${h.fragmentFile}${defs.length ? ` (${defs.map(([k, v]) => (v === true ? k : `${k}=${v}`)).join(', ')})` : ''}`;
+      const list = (/** @type {string} */ title, /** @type {string[]} */ items) => {
+        const p = el('p', {}, box);
+        el('b', {}, p).textContent = `${title}: `;
+        p.append(items.join(', ') || '—');
+      };
+      list(
+        'attribute',
+        [...h.info.attributes.values()].map((a) => `${glslType(a.type)} ${a.name}`),
+      );
+      list('varying', h.info.varyings);
+      list(
+        'uniform',
+        [...h.info.uniforms.values()].map(
+          (u) =>
+            `${glslType(u.type)} ${u.name}${u.size > 1 ? `[${u.size}]` : ''}${u.driven ? '' : ' *'}`,
+        ),
+      );
+      const free = [...h.info.uniforms.values()].filter((u) => !u.driven && u.size === 1);
+      if (!free.length) continue;
+      const note = el('p', { class: 'hint' }, box);
+      bindText(note, {
+        pt: '* não definido pela página: controle abaixo.',
+        en: '* not set by the page: control below.',
+      });
+      const gui = new GUI({
+        container: box,
+        title: t({ pt: 'Uniformes livres', en: 'Free uniforms' }),
+      });
+      for (const u of free) {
+        const type = glslType(u.type);
+        const holder = { value: h.userValues.get(u.name) ?? defaultFor(type) };
+        const set = () => {
+          setUserUniform(gl, h, u.name, holder.value);
+          invalidate();
+        };
+        let c;
+        if (type === 'float') c = gui.add(holder, 'value', -10, 10, 0.01);
+        else if (type === 'int') c = gui.add(holder, 'value', -10, 10, 1);
+        else if (type === 'bool') c = gui.add(holder, 'value');
+        else if (type === 'vec3' || type === 'vec4') c = gui.addColor(holder, 'value');
+        else continue;
+        c.name(u.name).onChange(set);
+      }
+    }
+  }
+
+  select.addEventListener('change', () => showFile(select.value));
+  buttons.reset.addEventListener('click', () => {
+    view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: originalText(file) } });
+    flush();
+  });
+  buttons.download.addEventListener('click', () => {
+    const blob = new Blob([view.state.doc.toString()], { type: 'text/plain' });
+    const a = /** @type {HTMLAnchorElement} */ (
+      el('a', { href: URL.createObjectURL(blob), download: `${file.replace(/\//g, '-')}.glsl` })
+    );
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  });
+  buttons.upload.addEventListener('click', () => fileInput.click());
+  fileInput.addEventListener('change', async () => {
+    const f = fileInput.files?.[0];
+    fileInput.value = '';
+    if (!f) return;
+    if (f.size > MAX_DECODED_BYTES) {
+      messages.replaceChildren();
+      el('li', { class: 'error' }, messages).textContent = t({
+        pt: `Arquivo grande demais (${f.size} bytes); nada foi alterado.`,
+        en: `File too large (${f.size} bytes); nothing was changed.`,
+      });
+      return;
+    }
+    const text = await f.text();
+    view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
+    flush();
+  });
+  buttons.share.addEventListener('click', () => {
+    const url = `${location.origin}${location.pathname}${location.search}#${encodeShareLink(currentEdits())}`;
+    shareOut.hidden = false;
+    shareOut.value = url;
+    shareOut.select();
+    navigator.clipboard?.writeText(url).catch(() => {});
+  });
+
+  return {
+    open() {
+      root.hidden = false;
+      fillFiles();
+      root.scrollIntoView({ block: 'nearest' });
+    },
+    /** After the page was mounted again (context restored): files and pipeline afresh. */
+    refresh() {
+      if (root.hidden) return;
+      fillFiles();
+      renderPipeline();
+    },
+    /** Replace the text of `f` as if typed (tests, upload). */
+    setText(/** @type {string} */ f, /** @type {string} */ text) {
+      if (f !== file) showFile(f);
+      view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
+    },
+    flush,
+    get file() {
+      return file;
+    },
+    get text() {
+      return view.state.doc.toString();
+    },
+    get lastResult() {
+      return lastResult;
+    },
+    showFile,
+  };
+}
+
+function defaultFor(/** @type {string} */ type) {
+  if (type === 'bool') return false;
+  if (type === 'vec3' || type === 'vec4') return [1, 1, 1, 1];
+  return 0;
+}

@@ -1,0 +1,117 @@
+/**
+ * The student's shader edits: kept per page and file in the browser's storage, and carried in a
+ * share link (`#shaders=` + base64url of the deflated JSON { file: text }). A malformed or
+ * oversized link is refused with a message and overwrites nothing.
+ */
+import { deflateSync, inflateSync, strToU8, strFromU8 } from 'fflate';
+
+export const SHARE_KEY = 'shaders';
+/** Longest share fragment accepted (characters), and largest decoded text (bytes). */
+export const MAX_LINK_CHARS = 60_000;
+export const MAX_DECODED_BYTES = 256 * 1024;
+
+const storageKey = (/** @type {string} */ page, /** @type {string} */ file) =>
+  `shading-lab:edit:${page}:${file}`;
+
+/** @param {Storage|undefined} store @param {string} page @returns {Record<string, string>} */
+export function storedEdits(store, page) {
+  /** @type {Record<string, string>} */
+  const out = {};
+  if (!store) return out;
+  const prefix = `shading-lab:edit:${page}:`;
+  for (let i = 0; i < store.length; i++) {
+    const k = store.key(i);
+    if (k && k.startsWith(prefix))
+      out[k.slice(prefix.length)] = /** @type {string} */ (store.getItem(k));
+  }
+  return out;
+}
+
+/** @param {Storage|undefined} store @param {string} page @param {string} file @param {string|null} text */
+export function storeEdit(store, page, file, text) {
+  if (!store) return;
+  try {
+    if (text === null) store.removeItem(storageKey(page, file));
+    else store.setItem(storageKey(page, file), text);
+  } catch {
+    /* full or blocked storage: the edit still applies, it is just not remembered */
+  }
+}
+
+const toBase64Url = (/** @type {Uint8Array} */ bytes) => {
+  let s = '';
+  for (let i = 0; i < bytes.length; i++) s += String.fromCharCode(bytes[i]);
+  return btoa(s).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+};
+const fromBase64Url = (/** @type {string} */ s) => {
+  const bin = atob(s.replace(/-/g, '+').replace(/_/g, '/'));
+  const out = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
+  return out;
+};
+
+/** @param {Record<string, string>} edits @returns {string} the fragment, without '#' */
+export function encodeShareLink(edits) {
+  return `${SHARE_KEY}=${toBase64Url(deflateSync(strToU8(JSON.stringify(edits)), { level: 9 }))}`;
+}
+
+/**
+ * @param {string} hash location.hash (with or without '#')
+ * @param {(file: string) => boolean} known  whether a file name is one of the site's shaders
+ * @returns {{ present: false } | { present: true, ok: true, edits: Record<string, string> } |
+ *   { present: true, ok: false, message: import('./i18n.js').Msg }}
+ */
+export function decodeShareLink(hash, known) {
+  const params = new URLSearchParams(hash.replace(/^#/, ''));
+  const data = params.get(SHARE_KEY);
+  if (data === null) return { present: false };
+  const bad = (/** @type {string} */ en, /** @type {string} */ pt) => ({
+    present: /** @type {const} */ (true),
+    ok: /** @type {const} */ (false),
+    message: { en, pt },
+  });
+  if (data.length > MAX_LINK_CHARS) {
+    return bad(
+      `The share link is too long (${data.length} characters, at most ${MAX_LINK_CHARS}); nothing was changed.`,
+      `O link compartilhado é longo demais (${data.length} caracteres, no máximo ${MAX_LINK_CHARS}); nada foi alterado.`,
+    );
+  }
+  let text;
+  try {
+    const raw = inflateSync(fromBase64Url(data), { out: undefined });
+    if (raw.length > MAX_DECODED_BYTES) throw new Error('too large');
+    text = strFromU8(raw);
+  } catch {
+    return bad(
+      'The share link is damaged (it does not decode); nothing was changed.',
+      'O link compartilhado está danificado (não decodifica); nada foi alterado.',
+    );
+  }
+  let obj;
+  try {
+    obj = JSON.parse(text);
+  } catch {
+    return bad(
+      'The share link is damaged (not a list of shaders); nothing was changed.',
+      'O link compartilhado está danificado (não é uma lista de shaders); nada foi alterado.',
+    );
+  }
+  if (!obj || typeof obj !== 'object' || Array.isArray(obj)) {
+    return bad(
+      'The share link holds no shaders; nothing was changed.',
+      'O link compartilhado não tem shaders; nada foi alterado.',
+    );
+  }
+  /** @type {Record<string, string>} */
+  const edits = {};
+  for (const [k, v] of Object.entries(obj)) {
+    if (typeof v !== 'string' || !known(k)) {
+      return bad(
+        `The share link names an unknown shader "${k.slice(0, 60)}"; nothing was changed.`,
+        `O link compartilhado cita um shader desconhecido "${k.slice(0, 60)}"; nada foi alterado.`,
+      );
+    }
+    edits[k] = v;
+  }
+  return { present: true, ok: true, edits };
+}

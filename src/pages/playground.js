@@ -1,0 +1,172 @@
+/**
+ * A free playground: one fragment shader on a full-screen quad, in the conventions students meet
+ * elsewhere. The Book of Shaders / glslCanvas (GLSL ES 1.00 with u_resolution, u_time, u_mouse)
+ * runs as written; a Shadertoy shader (it defines mainImage(out vec4, in vec2), GLSL ES 3.00) is
+ * wrapped with iResolution, iTime, iTimeDelta, iFrame, iMouse and a main() that calls it; the
+ * wrapper's lines do not count in the error line numbers. Play, pause, step and restart time; the
+ * frame rate is shown.
+ */
+import { uploadMesh, drawMesh } from '../gl/buffers.js';
+import { setUniforms } from '../gl/program.js';
+import { requireProgram, registerConvention } from '../app/programs.js';
+import { el } from '../app/dom.js';
+
+/** Shadertoy's conventions, for a text that defines mainImage. */
+export const SHADERTOY = {
+  applies: (/** @type {string} */ f) => f.startsWith('playground/'),
+  wrap(/** @type {string} */ text) {
+    if (!/\bmainImage\s*\(/.test(text)) return null;
+    return {
+      vertexPrelude: '#version 300 es\n#define attribute in',
+      fragmentPrelude: [
+        '#version 300 es',
+        'precision highp float;',
+        'precision highp int;',
+        'uniform vec3 iResolution;',
+        'uniform float iTime;',
+        'uniform float iTimeDelta;',
+        'uniform int iFrame;',
+        'uniform vec4 iMouse;',
+        'out vec4 shadertoyFragColor;',
+      ].join('\n'),
+      fragmentEpilogue: 'void main() { mainImage(shadertoyFragColor, gl_FragCoord.xy); }',
+    };
+  },
+};
+
+const EXAMPLES = {
+  'The Book of Shaders': 'playground/book.frag',
+  Shadertoy: 'playground/shadertoy.frag',
+};
+const CAPTURE_TIME = 1.25;
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const { gl, canvas } = ctx;
+    registerConvention(SHADERTOY);
+    const q = ctx.params.get('example');
+    const params = { example: q === 'shadertoy' ? 'Shadertoy' : 'The Book of Shaders' };
+    const programs = Object.fromEntries(
+      Object.entries(EXAMPLES).map(([k, f]) => [k, requireProgram(gl, 'playground/quad.vert', f)]),
+    );
+    const quad = uploadMesh(gl, {
+      positions: new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0]),
+      indices: new Uint16Array([0, 1, 2, 0, 2, 3]),
+    });
+    const clock = {
+      time: ctx.capture ? CAPTURE_TIME : 0,
+      playing: !ctx.capture,
+      last: 0,
+      frame: 0,
+      delta: 0,
+    };
+    const values = {
+      u_resolution: new Float32Array(2),
+      u_mouse: new Float32Array(2),
+      u_time: 0,
+      iResolution: new Float32Array(3),
+      iMouse: new Float32Array(4),
+      iTime: 0,
+      iTimeDelta: 0,
+      iFrame: 0,
+    };
+    const mouse = { x: 0.5, y: 0.5, down: false, clickX: 0, clickY: 0 };
+    if (!ctx.capture) {
+      canvas.addEventListener('pointermove', (e) => {
+        const r = canvas.getBoundingClientRect();
+        mouse.x = (e.clientX - r.left) / r.width;
+        mouse.y = 1 - (e.clientY - r.top) / r.height;
+        if (!clock.playing) ctx.invalidate();
+      });
+      canvas.addEventListener('pointerdown', () => {
+        mouse.down = true;
+        mouse.clickX = mouse.x;
+        mouse.clickY = mouse.y;
+      });
+      canvas.addEventListener('pointerup', () => (mouse.down = false));
+    }
+    const fpsEl = el('p', { 'data-testid': 'fps' }, ctx.text);
+    let fpsFrames = 0;
+    let fpsStart = performance.now();
+
+    const actions = {
+      play() {
+        clock.playing = true;
+        clock.last = 0;
+        ctx.invalidate();
+      },
+      pause() {
+        clock.playing = false;
+      },
+      step() {
+        clock.playing = false;
+        clock.time += 1 / 60;
+        clock.frame++;
+        ctx.invalidate();
+      },
+      restart() {
+        clock.time = 0;
+        clock.frame = 0;
+        clock.last = 0;
+        ctx.invalidate();
+      },
+    };
+    ctx.label(
+      ctx.gui.add(params, 'example', Object.keys(EXAMPLES)).onChange(() => ctx.invalidate()),
+      { pt: 'exemplo', en: 'example' },
+    );
+    ctx.label(ctx.gui.add(actions, 'play'), { pt: '▶ tocar', en: '▶ play' });
+    ctx.label(ctx.gui.add(actions, 'pause'), { pt: '⏸ pausar', en: '⏸ pause' });
+    ctx.label(ctx.gui.add(actions, 'step'), { pt: '⏭ um quadro', en: '⏭ step' });
+    ctx.label(ctx.gui.add(actions, 'restart'), { pt: '⏮ reiniciar', en: '⏮ restart' });
+    ctx.bindText(el('p', {}, ctx.text), {
+      pt: 'Abra “Editar shaders” e escreva no estilo do The Book of Shaders (u_resolution, u_time, u_mouse) ou do Shadertoy (mainImage, iResolution, iTime, iMouse).',
+      en: 'Open "Edit shaders" and write in The Book of Shaders style (u_resolution, u_time, u_mouse) or Shadertoy style (mainImage, iResolution, iTime, iMouse).',
+    });
+    return {
+      params,
+      clock,
+      draw() {
+        const now = performance.now();
+        if (clock.playing) {
+          clock.delta = clock.last ? (now - clock.last) / 1000 : 0;
+          clock.time += clock.delta;
+          clock.frame++;
+          clock.last = now;
+        }
+        const w = gl.drawingBufferWidth;
+        const h = gl.drawingBufferHeight;
+        gl.viewport(0, 0, w, h);
+        gl.disable(gl.DEPTH_TEST);
+        gl.disable(gl.CULL_FACE);
+        values.u_resolution[0] = values.iResolution[0] = w;
+        values.u_resolution[1] = values.iResolution[1] = h;
+        values.iResolution[2] = 1;
+        values.u_mouse[0] = values.iMouse[0] = mouse.x * w;
+        values.u_mouse[1] = values.iMouse[1] = mouse.y * h;
+        values.iMouse[2] = mouse.down ? mouse.clickX * w : -Math.abs(mouse.clickX * w);
+        values.iMouse[3] = mouse.down ? mouse.clickY * h : -Math.abs(mouse.clickY * h);
+        values.u_time = values.iTime = clock.time;
+        values.iTimeDelta = clock.delta;
+        values.iFrame = clock.frame;
+        const p = programs[params.example];
+        gl.useProgram(p.program);
+        setUniforms(p, values);
+        drawMesh(gl, quad);
+        fpsFrames++;
+        if (now - fpsStart > 1000) {
+          fpsEl.textContent = `${((fpsFrames * 1000) / (now - fpsStart)).toFixed(1)} fps, t = ${clock.time.toFixed(2)} s`;
+          fpsFrames = 0;
+          fpsStart = now;
+        } else if (!clock.playing) {
+          fpsEl.textContent = `t = ${clock.time.toFixed(2)} s (${t({ pt: 'pausado', en: 'paused' })})`;
+        }
+        if (clock.playing) ctx.invalidate();
+      },
+    };
+    function t(/** @type {import('../app/i18n.js').Msg} */ m) {
+      return ctx.t(m);
+    }
+  },
+};
