@@ -6,7 +6,7 @@ attribute vec3 vNormal;
 varying vec4 fColor;
 
 uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
+uniform mat4 modelViewProjectionMatrix;  // projection * model-view, once on the CPU
 uniform mat3 normalMatrix;
 uniform vec4 lightPosition[NUM_LIGHTS];
 uniform vec4 ambientProduct[NUM_LIGHTS];
@@ -17,6 +17,12 @@ uniform float shininess;
 
 #include <blinn_phong>
 
+// L = light - pos for a point light (w = 1), the direction itself for w = 0: no branch.
+#define LIGHT(i) color += blinnPhongUnit(n, e, \
+    lightPosition[i].xyz - pos * lightPosition[i].w, \
+    lightPosition[i].w, ambientProduct[i], diffuseProduct[i], specularProduct[i], shininess, \
+    attenuation[i]);
+
 void main()
 {
   vec3 pos = (modelViewMatrix * vPosition).xyz;
@@ -24,11 +30,17 @@ void main()
   vec3 e = bpSafeNormalize(-pos, vec3(0.0, 0.0, 1.0));
   vec3 n = bpSafeNormalize(normalMatrix * vNormal, e);
   vec3 color = vec3(0.0);
-  for (int i = 0; i < NUM_LIGHTS; i++) {
-    vec3 L = lightPosition[i].w == 0.0 ? lightPosition[i].xyz : lightPosition[i].xyz - pos;
-    color += blinnPhongUnit(n, e, L, lightPosition[i].w, ambientProduct[i], diffuseProduct[i],
-                            specularProduct[i], shininess, attenuation[i]);
-  }
+  // One block per light in use, with constant indices (unrolled by the preprocessor).
+  LIGHT(0)
+#if NUM_LIGHTS > 1
+  LIGHT(1)
+#endif
+#if NUM_LIGHTS > 2
+  LIGHT(2)
+#endif
+#if NUM_LIGHTS > 3
+  LIGHT(3)
+#endif
   fColor = vec4(color, 1.0);
-  gl_Position = projectionMatrix * vec4(pos, 1.0);
+  gl_Position = modelViewProjectionMatrix * vPosition;
 }

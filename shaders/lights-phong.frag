@@ -13,6 +13,12 @@ varying vec3 P, N;
 
 #include <blinn_phong>
 
+// L = light - P for a point light (w = 1), the direction itself for w = 0: no branch.
+#define LIGHT(i) color += blinnPhongUnit(n, e, \
+    lightPosition[i].xyz - P * lightPosition[i].w, \
+    lightPosition[i].w, ambientProduct[i], diffuseProduct[i], specularProduct[i], shininess, \
+    attenuation[i]);
+
 void main()
 {
   vec3 n = N;
@@ -23,10 +29,17 @@ void main()
   vec3 e = bpSafeNormalize(-P, vec3(0.0, 0.0, 1.0));
   n = bpSafeNormalize(n, e);
   vec3 color = vec3(0.0);
-  for (int i = 0; i < NUM_LIGHTS; i++) {
-    vec3 L = lightPosition[i].w == 0.0 ? lightPosition[i].xyz : lightPosition[i].xyz - P;
-    color += blinnPhongUnit(n, e, L, lightPosition[i].w, ambientProduct[i], diffuseProduct[i],
-                            specularProduct[i], shininess, attenuation[i]);
-  }
+  // One block per light in use, with constant indices (unrolled by the preprocessor: a loop with
+  // a dynamic index costs SwiftShader about twice the whole shader).
+  LIGHT(0)
+#if NUM_LIGHTS > 1
+  LIGHT(1)
+#endif
+#if NUM_LIGHTS > 2
+  LIGHT(2)
+#endif
+#if NUM_LIGHTS > 3
+  LIGHT(3)
+#endif
   gl_FragColor = vec4(color, 1.0);
 }

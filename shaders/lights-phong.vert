@@ -6,13 +6,14 @@ attribute vec3 vNormal;
 varying vec3 P, N;
 
 uniform mat4 modelViewMatrix;
-uniform mat4 projectionMatrix;
+uniform mat4 modelViewProjectionMatrix;  // projection * model-view, once on the CPU
 uniform mat3 normalMatrix;
 
 void main()
 {
-  vec4 pos = modelViewMatrix * vPosition;
-  P = pos.xyz;
+  // Lean vertex work (SwiftShader is vertex-bound on big meshes): three rows of the model-view
+  // for P, one product for the clip position.
+  P = (modelViewMatrix * vPosition).xyz;
   N = normalMatrix * vNormal;
-  gl_Position = projectionMatrix * pos;
+  gl_Position = modelViewProjectionMatrix * vPosition;
 }

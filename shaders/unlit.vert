@@ -5,5 +5,5 @@ uniform mat4 projectionMatrix;
 
 void main()
 {
-  gl_Position = projectionMatrix * modelViewMatrix * vPosition;
+  gl_Position = projectionMatrix * (modelViewMatrix * vPosition);
 }

@@ -28,15 +28,18 @@ vec3 blinnPhongUnit(vec3 n, vec3 e, vec3 L, float w,
 
   vec3 h = l + e;
   float h2 = dot(h, h);
-  float NdotH = h2 > BP_EPS2 ? clamp(dot(n, h) * inversesqrt(h2), 0.0, 1.0) : 0.0;
+  float NdotH = h2 > BP_EPS2 ? min(dot(n, h) * inversesqrt(h2), 1.0) : 0.0;
   // The highlight is cut on the unlit side; pow never sees a zero base.
-  float Ks = NdotL > 0.0 ? pow(max(NdotH, BP_TINY), shininess) : 0.0;
+  float Ks = NdotL > 0.0 ? pow(max(NdotH, BP_TINY), shininess) : 0.0; // max also clears NdotH < 0
 
   float attenuation = 1.0;
+#ifndef NO_ATTENUATION
+  // NO_ATTENUATION: the scene's lights all have a = 1, b = c = 0, where this is exactly 1.
   if (w != 0.0) {
     float d = onSurface ? 0.0 : sqrt(len2);
     attenuation = 1.0 / max(att.x + att.y * d + att.z * d * d, BP_MIN_DENOM);
   }
+#endif
   return ambientProduct.rgb + attenuation * (Kd * diffuseProduct.rgb + Ks * specularProduct.rgb);
 }
 

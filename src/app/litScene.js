@@ -29,6 +29,7 @@ export function createLitScene(ctx) {
   const values = {
     modelViewMatrix: u.modelViewMatrix,
     projectionMatrix: u.projectionMatrix,
+    modelViewProjectionMatrix: u.modelViewProjectionMatrix,
     normalMatrix: u.normalMatrix,
     ...packed,
     shininess: 0,
@@ -40,16 +41,16 @@ export function createLitScene(ctx) {
     /** @type {number} */ n,
     doubleSided = false,
   ) => {
-    const key = (mode === 'gouraud' ? 1 : 0) + 2 * (doubleSided ? 1 : 0) + 4 * n;
+    const key =
+      (mode === 'gouraud' ? 1 : 0) + 2 * (doubleSided ? 1 : 0) + 4 * (attenuated ? 1 : 0) + 8 * n;
     let p = programs.get(key);
     if (!p) {
+      const features = { NUM_LIGHTS: n, NO_ATTENUATION: !attenuated };
       p =
         mode === 'gouraud'
-          ? requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', {
-              defines: { NUM_LIGHTS: n },
-            })
+          ? requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', { defines: features })
           : requireProgram(gl, 'lights-phong.vert', 'lights-phong.frag', {
-              defines: { NUM_LIGHTS: n, DOUBLE_SIDED: doubleSided },
+              defines: { ...features, DOUBLE_SIDED: doubleSided },
             });
       programs.set(key, p);
     }
@@ -66,6 +67,8 @@ export function createLitScene(ctx) {
     color: new Float32Array(4),
   };
   let count = 1;
+  /** Whether any enabled point light attenuates (else the shader leaves attenuation out). */
+  let attenuated = false;
 
   return {
     u,
@@ -80,8 +83,12 @@ export function createLitScene(ctx) {
     begin(lights, material) {
       ctx.orbit.viewMatrix(u.view);
       count = 0;
+      attenuated = false;
       for (let i = 0; i < lights.length && i < MAX_LIGHTS; i++) {
         if (!lights[i].enabled) continue;
+        const a = lights[i].attenuation;
+        if (lights[i].position[3] !== 0 && (a[0] !== 1 || a[1] !== 0 || a[2] !== 0))
+          attenuated = true;
         const t = updateLight(u, count, lights[i], material);
         packed.lightPosition.set(t.position, count * 4);
         packed.ambientProduct.set(t.ambientProduct, count * 4);

@@ -12,6 +12,7 @@ export function createFrameUniforms(lights = 1) {
     model: mat4.create(),
     modelViewMatrix: mat4.create(),
     projectionMatrix: mat4.create(),
+    modelViewProjectionMatrix: mat4.create(),
     normalMatrix: mat3.create(),
     /** @type {import('./blinnPhong.js').LightTerms[]} */
     terms: Array.from({ length: lights }, createLightTerms),
@@ -30,6 +31,7 @@ export function updateMatrices(u, aspect, fovy = Math.PI / 4) {
   mat3.normalFromMat4(u.normalMatrix, u.modelViewMatrix) ??
     mat3.set(u.normalMatrix, 0, 0, 0, 0, 0, 0, 0, 0, 0);
   mat4.perspective(u.projectionMatrix, fovy, aspect, 0.1, 100);
+  mat4.multiply(u.modelViewProjectionMatrix, u.projectionMatrix, u.modelViewMatrix);
   return u;
 }
 

@@ -15,24 +15,20 @@ export async function runBrowserBenches(report) {
     args: chromiumArgs(),
   });
   try {
-    for (const [level, target] of [
+    for (const [level, target] of /** @type {[number, number][]} */ ([
       [10, 0.85],
       [60, 0.95],
-    ]) {
+    ])) {
       const page = await browser.newPage();
       await page.goto(new URL('tests/probe/bench.html', site.url).href);
       await page.waitForFunction('window.benchReady === true', { timeout: 60_000 });
       const r = await page.evaluate((l) => window.runBench({ level: l }), level);
       await page.close();
-      const ratio = r.oursPhongMs / r.threePhongMs;
-      report(
-        `Phong teapot 512x512, level ${level}`,
-        { ...r, oursOverThree: ratio, gouraudOverPhong: r.oursGouraudMs / r.oursPhongMs },
-        [
-          [`Phong frame time <= ${target}x three.js MeshPhongMaterial`, ratio <= target],
-          ['Gouraud cheaper than Phong', r.oursGouraudMs < r.oursPhongMs],
-        ],
-      );
+      const ratio = r.oursOverThree;
+      report(`Phong teapot 512x512, level ${level}`, r, [
+        [`Phong frame time <= ${target}x three.js MeshPhongMaterial`, ratio <= target],
+        ['Gouraud cheaper than Phong', r.gouraudOverPhong < 1],
+      ]);
     }
   } finally {
     await browser.close();

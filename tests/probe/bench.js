@@ -24,6 +24,7 @@ const LIGHT = {
 };
 const MAT = material('gold');
 const EYE = [0, 1.5, 5];
+const FEATURES = { NUM_LIGHTS: 1, NO_ATTENUATION: true };
 
 function median(/** @type {number[]} */ t) {
   const s = [...t].sort((a, b) => a - b);
@@ -51,6 +52,7 @@ function oursRenderer(/** @type {any} */ teapot) {
   const values = {
     modelViewMatrix: u.modelViewMatrix,
     projectionMatrix: u.projectionMatrix,
+    modelViewProjectionMatrix: u.modelViewProjectionMatrix,
     normalMatrix: u.normalMatrix,
     lightPosition: t.position,
     ambientProduct: t.ambientProduct,
@@ -59,13 +61,10 @@ function oursRenderer(/** @type {any} */ teapot) {
     attenuation: t.attenuation,
     shininess: MAT.shininess,
   };
+  // The features the teapot page builds for this light (one light, no attenuation).
   const programs = {
-    phong: requireProgram(gl, 'lights-phong.vert', 'lights-phong.frag', {
-      defines: { NUM_LIGHTS: 1 },
-    }),
-    gouraud: requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', {
-      defines: { NUM_LIGHTS: 1 },
-    }),
+    phong: requireProgram(gl, 'lights-phong.vert', 'lights-phong.frag', { defines: FEATURES }),
+    gouraud: requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', { defines: FEATURES }),
   };
   const one = new Uint8Array(4);
   gl.enable(gl.DEPTH_TEST);
@@ -122,30 +121,41 @@ function threeRenderer(/** @type {any} */ teapot) {
   };
 }
 
-/** @param {{ level: number, frames?: number }} opts */
-window.runBench = ({ level, frames = 15 }) => {
+/**
+ * Frames are timed in triples (ours Phong, three.js, ours Gouraud) one after the other, so that
+ * drift and load hit all three alike; the ratios are medians of the per-triple ratios.
+ * @param {{ level: number, frames?: number }} opts
+ */
+window.runBench = ({ level, frames = 61 }) => {
   const teapot = createTeapot({ level });
   const ours = oursRenderer(teapot);
   const three = threeRenderer(teapot);
-  /** @param {() => void} f */
-  const time = (f) => {
-    for (let i = 0; i < 3; i++) f(); // warm-up: compile, upload
-    const t = [];
-    for (let i = 0; i < frames; i++) {
-      const t0 = performance.now();
-      f();
-      t.push(performance.now() - t0);
-    }
-    return median(t);
+  const time = (/** @type {() => void} */ f) => {
+    const t0 = performance.now();
+    f();
+    return performance.now() - t0;
   };
-  // Interleave the measurements so that drift affects both alike.
+  const phongFrame = () => ours('phong');
+  const gouraudFrame = () => ours('gouraud');
+  for (let i = 0; i < 5; i++) {
+    phongFrame();
+    three();
+    gouraudFrame();
+  }
   const phong = [];
-  const gouraud = [];
   const threeT = [];
-  for (let r = 0; r < 3; r++) {
-    phong.push(time(() => ours('phong')));
-    threeT.push(time(three));
-    gouraud.push(time(() => ours('gouraud')));
+  const gouraud = [];
+  const ratio = [];
+  const gRatio = [];
+  for (let i = 0; i < frames; i++) {
+    const p = time(phongFrame);
+    const t = time(three);
+    const g = time(gouraudFrame);
+    phong.push(p);
+    threeT.push(t);
+    gouraud.push(g);
+    ratio.push(p / t);
+    gRatio.push(g / p);
   }
   return {
     triangles: teapot.indices.length / 3,
@@ -153,6 +163,8 @@ window.runBench = ({ level, frames = 15 }) => {
     oursPhongMs: median(phong),
     threePhongMs: median(threeT),
     oursGouraudMs: median(gouraud),
+    oursOverThree: median(ratio),
+    gouraudOverPhong: median(gRatio),
   };
 };
 window.benchReady = true;

@@ -36,3 +36,26 @@ describe('createSphere', () => {
     expect(tiny.indices.length).toBeGreaterThan(0);
   });
 });
+
+describe('16-bit index windows', () => {
+  it('split triangles into runs within 65536 vertices, or give up', async () => {
+    const { splitFor16Bit } = await import('../../src/gl/buffers.js');
+    // Two pieces of 40000 vertices each, triangles local to their piece.
+    const idx = [];
+    for (let p = 0; p < 2; p++)
+      for (let i = 0; i < 39998; i += 3)
+        idx.push(p * 40000 + i, p * 40000 + i + 1, p * 40000 + i + 2);
+    const parts = splitFor16Bit(idx);
+    expect(parts?.length).toBe(2);
+    for (const part of parts ?? []) {
+      const slice = idx.slice(part.first, part.first + part.count);
+      expect(Math.max(...slice) - part.base).toBeLessThan(65536);
+      expect(Math.min(...slice)).toBeGreaterThanOrEqual(part.base);
+    }
+    expect(parts?.reduce((s, p) => s + p.count, 0)).toBe(idx.length);
+    // Triangles that jump across the whole range: no split.
+    const jumpy = [];
+    for (let i = 0; i < 100; i++) jumpy.push(0, 70000 + i, 1);
+    expect(splitFor16Bit(jumpy)).toBeNull();
+  });
+});
