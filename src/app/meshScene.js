@@ -7,7 +7,12 @@ import { mat4 } from 'gl-matrix';
 import { uploadMesh, drawMesh } from '../gl/buffers.js';
 import { setUniforms } from '../gl/program.js';
 import { requireProgram } from './programs.js';
-import { createFrameUniforms, updateMatrices, updateLight } from '../shading/frame.js';
+import {
+  createFrameUniforms,
+  updateMatrices,
+  updateLight,
+  oneLightValues,
+} from '../shading/frame.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
 
 /** Back faces: a cool blue, so a flipped triangle stands out against the orange front. */
@@ -20,18 +25,9 @@ export function createMeshScene(ctx) {
   const { gl } = ctx;
   const preset = copyPreset(STUDIO);
   const u = createFrameUniforms(1);
-  const t = u.terms[0];
   const back = { ambientProduct: new Float32Array(4), diffuseProduct: new Float32Array(4) };
   const values = {
-    modelViewMatrix: u.modelViewMatrix,
-    projectionMatrix: u.projectionMatrix,
-    normalMatrix: u.normalMatrix,
-    ambientProduct: t.ambientProduct,
-    diffuseProduct: t.diffuseProduct,
-    specularProduct: t.specularProduct,
-    lightPosition: t.position,
-    attenuation: t.attenuation,
-    shininess: 0,
+    ...oneLightValues(u),
     backAmbientProduct: back.ambientProduct,
     backDiffuseProduct: back.diffuseProduct,
   };

@@ -12,6 +12,8 @@
  * FALLBACK_NORMAL = (0, 0, 1). Scale does not matter (1e-6 and 1e6 behave alike).
  */
 
+import { unweld } from './mesh.js';
+
 export const DEGENERATE = 1e-7;
 export const FALLBACK_NORMAL = Object.freeze([0, 0, 1]);
 
@@ -394,4 +396,28 @@ export function angularError(normals, reference) {
     if (deg > max) max = deg;
   }
   return { mean: n ? sum / n : 0, max };
+}
+
+/**
+ * Flat shading: back to a triangle list in which each triangle has its own three vertices,
+ * carrying its face normal (zero-area triangles get FALLBACK_NORMAL).
+ * @param {{ positions: Float32Array, indices: ArrayLike<number> }} mesh
+ */
+export function flatShaded(mesh) {
+  const positions = unweld(/** @type {any} */ (mesh));
+  const n = positions.length / 3;
+  const indices = n <= 65536 ? new Uint16Array(n) : new Uint32Array(n);
+  for (let i = 0; i < n; i++) indices[i] = i;
+  const fn = faceNormals(positions, indices);
+  const normals = new Float32Array(positions.length);
+  for (let t = 0; t < n / 3; t++) {
+    const zero = fn[t * 3] === 0 && fn[t * 3 + 1] === 0 && fn[t * 3 + 2] === 0;
+    for (let k = 0; k < 3; k++) {
+      const o = (t * 3 + k) * 3;
+      normals[o] = zero ? FALLBACK_NORMAL[0] : fn[t * 3];
+      normals[o + 1] = zero ? FALLBACK_NORMAL[1] : fn[t * 3 + 1];
+      normals[o + 2] = zero ? FALLBACK_NORMAL[2] : fn[t * 3 + 2];
+    }
+  }
+  return { positions, normals, indices };
 }

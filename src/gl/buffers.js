@@ -171,3 +171,15 @@ export function drawMesh(gl, m) {
   }
   gl.bindVertexArray(null);
 }
+
+/**
+ * Two triangles covering clip space, for full-screen passes (ray marching, image comparison,
+ * the playground).
+ * @param {WebGL2RenderingContext} gl
+ */
+export function uploadFullScreenQuad(gl) {
+  return uploadMesh(gl, {
+    positions: new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0]),
+    indices: new Uint16Array([0, 1, 2, 0, 2, 3]),
+  });
+}

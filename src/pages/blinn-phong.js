@@ -7,7 +7,12 @@ import { createSphere } from '../geometry/sphere.js';
 import { uploadMesh, drawMesh } from '../gl/buffers.js';
 import { setUniforms } from '../gl/program.js';
 import { requireProgram } from '../app/programs.js';
-import { createFrameUniforms, updateMatrices, updateLight } from '../shading/frame.js';
+import {
+  createFrameUniforms,
+  updateMatrices,
+  updateLight,
+  oneLightValues,
+} from '../shading/frame.js';
 import { LECTURE, STUDIO, copyPreset } from '../shading/presets.js';
 import { addLightControls, addMaterialControls, clampModel } from '../app/controls.js';
 import { addViewportLabels, viewports } from '../app/viewports.js';
@@ -96,19 +101,8 @@ export default {
     const lights = [params.light];
     /** @type {import('../app/viewports.js').Rect[]} */
     const vps = [];
-    const t = u.terms[0];
     // One uniform record for the whole session: the arrays are updated in place every frame.
-    const values = {
-      modelViewMatrix: u.modelViewMatrix,
-      projectionMatrix: u.projectionMatrix,
-      normalMatrix: u.normalMatrix,
-      ambientProduct: t.ambientProduct,
-      diffuseProduct: t.diffuseProduct,
-      specularProduct: t.specularProduct,
-      lightPosition: t.position,
-      attenuation: t.attenuation,
-      shininess: 0,
-    };
+    const values = oneLightValues(u);
     return {
       params,
       draw() {

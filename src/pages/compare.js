@@ -8,9 +8,8 @@
  */
 import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
-import { unweld } from '../geometry/mesh.js';
-import { faceNormals } from '../geometry/normals.js';
-import { uploadMesh, drawMesh } from '../gl/buffers.js';
+import { flatShaded } from '../geometry/normals.js';
+import { uploadMesh, drawMesh, uploadFullScreenQuad } from '../gl/buffers.js';
 import { setUniforms } from '../gl/program.js';
 import { createTarget } from '../gl/framebuffers.js';
 import { requireProgram } from '../app/programs.js';
@@ -19,19 +18,6 @@ import { lightRig, material } from '../shading/materials.js';
 import { teapotModelMatrix } from './teapot.js';
 import { addViewportLabels, viewports } from '../app/viewports.js';
 import { el } from '../app/dom.js';
-
-/** Each triangle its own vertices, carrying its face normal: flat shading through the same shaders. */
-export function flatten(/** @type {{ positions: Float32Array, indices: ArrayLike<number> }} */ m) {
-  const positions = unweld(/** @type {any} */ (m));
-  const n = positions.length / 3;
-  const indices = n <= 65536 ? new Uint16Array(n) : new Uint32Array(n);
-  for (let i = 0; i < n; i++) indices[i] = i;
-  const fn = faceNormals(positions, indices);
-  const normals = new Float32Array(positions.length);
-  for (let t = 0; t < n / 3; t++)
-    for (let k = 0; k < 3; k++) normals.set(fn.subarray(t * 3, t * 3 + 3), (t * 3 + k) * 3);
-  return { positions, normals, indices };
-}
 
 const MEASURE_SIZE = 256;
 
@@ -50,10 +36,7 @@ export default {
     const scene = createLitScene(ctx);
     const model = teapotModelMatrix(mat4.create());
     const diff = requireProgram(gl, 'fullscreen.vert', 'difference.frag');
-    const quad = uploadMesh(gl, {
-      positions: new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0]),
-      indices: new Uint16Array([0, 1, 2, 0, 2, 3]),
-    });
+    const quad = uploadFullScreenQuad(gl);
     /** @type {{ smooth: import('../gl/buffers.js').GpuMesh, flat: import('../gl/buffers.js').GpuMesh }|null} */
     let meshes = null;
     let builtLevel = -1;
@@ -95,7 +78,7 @@ export default {
       const t = createTeapot({ level: builtLevel });
       meshes = {
         smooth: uploadMesh(gl, t, { attributes: ['positions', 'normals'] }),
-        flat: uploadMesh(gl, flatten(t), { attributes: ['positions', 'normals'] }),
+        flat: uploadMesh(gl, flatShaded(t), { attributes: ['positions', 'normals'] }),
       };
     };
 

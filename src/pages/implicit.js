@@ -15,11 +15,16 @@ import {
   gradientErrorByStep,
   DEFAULT_STEP,
 } from '../geometry/implicit.js';
-import { uploadMesh, drawMesh } from '../gl/buffers.js';
+import { drawMesh, uploadFullScreenQuad } from '../gl/buffers.js';
 import { setUniforms } from '../gl/program.js';
 import { requireProgram } from '../app/programs.js';
 import { createMeshScene } from '../app/meshScene.js';
-import { createFrameUniforms, updateMatrices, updateLight } from '../shading/frame.js';
+import {
+  createFrameUniforms,
+  updateMatrices,
+  updateLight,
+  oneLightValues,
+} from '../shading/frame.js';
 import { addViewportLabels, viewports } from '../app/viewports.js';
 import { el } from '../app/dom.js';
 
@@ -64,29 +69,19 @@ export default {
     const scene = createMeshScene(ctx);
     const start = ctx.params.get('surface');
     const params = { surface: start && start in SURFACES ? start : 'torus', tessellation: 24 };
-    const quad = uploadMesh(gl, {
-      positions: new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0]),
-      indices: new Uint16Array([0, 1, 2, 0, 2, 3]),
-    });
+    const quad = uploadFullScreenQuad(gl);
     /** @type {Record<string, import('../gl/program.js').ProgramInfo>} */
     const marchers = {};
     const u = createFrameUniforms(1);
     const vp = mat4.create();
     const inv = mat4.create();
     const eye = vec3.create();
-    const t = u.terms[0];
     const values = {
+      ...oneLightValues(u),
       inverseViewProjection: inv,
       viewMatrix: u.view,
-      normalMatrix: u.normalMatrix,
       eyePosition: eye,
       shape: new Float32Array(3),
-      ambientProduct: t.ambientProduct,
-      diffuseProduct: t.diffuseProduct,
-      specularProduct: t.specularProduct,
-      lightPosition: t.position,
-      attenuation: t.attenuation,
-      shininess: 0,
       background: [0.06, 0.07, 0.08],
     };
     /** @type {import('../gl/buffers.js').GpuMesh|null} */

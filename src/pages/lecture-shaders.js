@@ -10,7 +10,12 @@ import { setUniforms } from '../gl/program.js';
 import { formatDiagnostic } from '../gl/preprocess.js';
 import { getProgram, requireProgram } from '../app/programs.js';
 import { shaderSource, chunks } from '../gl/shaderLib.js';
-import { createFrameUniforms, updateMatrices, updateLight } from '../shading/frame.js';
+import {
+  createFrameUniforms,
+  updateMatrices,
+  updateLight,
+  oneLightValues,
+} from '../shading/frame.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
 import { addLightControls, addMaterialControls, clampModel } from '../app/controls.js';
 import { addViewportLabels, viewports } from '../app/viewports.js';
@@ -162,18 +167,7 @@ export default {
     ]);
 
     const u = createFrameUniforms(1);
-    const t = u.terms[0];
-    const values = {
-      modelViewMatrix: u.modelViewMatrix,
-      projectionMatrix: u.projectionMatrix,
-      normalMatrix: u.normalMatrix,
-      ambientProduct: t.ambientProduct,
-      diffuseProduct: t.diffuseProduct,
-      specularProduct: t.specularProduct,
-      lightPosition: t.position,
-      attenuation: t.attenuation,
-      shininess: 0,
-    };
+    const values = oneLightValues(u);
     const lights = [params.light];
     /** @type {import('../app/viewports.js').Rect[]} */
     const vps = [];

@@ -4,8 +4,8 @@
  * n = (n1 + n2 + n3 + n4) / |...|), or the area- or angle-weighted average, with a crease angle
  * above which a vertex is split. On surfaces with analytic normals, each method's angular error.
  */
-import { weld, unweld, dropDegenerate } from '../geometry/mesh.js';
-import { vertexNormals, splitByCrease, angularError, faceNormals } from '../geometry/normals.js';
+import { weld, dropDegenerate } from '../geometry/mesh.js';
+import { vertexNormals, splitByCrease, angularError, flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, torus } from '../geometry/surfaces.js';
 import { createMeshScene } from '../app/meshScene.js';
@@ -93,12 +93,7 @@ export default {
       for (const g of gpu) g.dispose();
       const m = MODELS[params.model]();
       // Left: flat (each triangle its own normal).
-      const listed = unweld(m);
-      const li = new Uint32Array(listed.length / 3).map((_, i) => i);
-      const fn = faceNormals(listed, li);
-      const flatN = new Float32Array(listed.length);
-      for (let t = 0; t < li.length / 3; t++)
-        for (let k = 0; k < 3; k++) flatN.set(fn.subarray(t * 3, t * 3 + 3), (t * 3 + k) * 3);
+      const flat = flatShaded(m);
       // Right: averaged, split at the crease angle.
       const weighting = /** @type {'unweighted'|'area'} */ (
         params.weighting === 'angle' ? 'unweighted' : params.weighting
@@ -113,10 +108,7 @@ export default {
                 weighting: /** @type {any} */ (params.weighting),
               }),
             };
-      gpu = [
-        scene.upload({ positions: listed, normals: flatN, indices: li }),
-        scene.upload(smooth),
-      ];
+      gpu = [scene.upload(flat), scene.upload(smooth)];
       // Angular error of each method against the analytic normals.
       table.replaceChildren();
       const head = el('tr', {}, table);

@@ -4,7 +4,7 @@
  * for a large one.
  */
 import { weld, unweld, layoutBytes, dropDegenerate } from '../geometry/mesh.js';
-import { vertexNormals } from '../geometry/normals.js';
+import { flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid } from '../geometry/surfaces.js';
 import { createMeshScene } from '../app/meshScene.js';
@@ -39,13 +39,7 @@ export default {
     const soup = octahedronSoup();
     const mesh = weld(soup);
     // Drawn flat: back to a triangle list, so each corner carries its own face's normal.
-    const listed = unweld(mesh);
-    const listIdx = new Uint16Array(listed.length / 3).map((_, i) => i);
-    const gpu = scene.upload({
-      positions: listed,
-      indices: listIdx,
-      normals: vertexNormals(listed, listIdx),
-    });
+    const gpu = scene.upload(flatShaded(mesh));
     const params = { divisions: 256 };
 
     const text = ctx.text;

@@ -6,7 +6,7 @@
  */
 import { weld, unweld, dropDegenerate, fitToSphere } from '../geometry/mesh.js';
 import { checkOrientation, orient } from '../geometry/orientation.js';
-import { faceNormals } from '../geometry/normals.js';
+import { flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, torus, mobiusStrip, kleinBottle } from '../geometry/surfaces.js';
 import { createMeshScene } from '../app/meshScene.js';
@@ -35,22 +35,6 @@ function scramble(
   return out;
 }
 
-/** A triangle list with each triangle's own normal: what the page draws. */
-function flatMesh(
-  /** @type {Float32Array} */ positions,
-  /** @type {Uint16Array|Uint32Array} */ indices,
-) {
-  const listed = unweld({ positions, indices });
-  const n = listed.length / 3;
-  const idx = n <= 65536 ? new Uint16Array(n) : new Uint32Array(n);
-  for (let i = 0; i < n; i++) idx[i] = i;
-  const fn = faceNormals(listed, idx);
-  const normals = new Float32Array(listed.length);
-  for (let t = 0; t < n / 3; t++)
-    for (let k = 0; k < 3; k++) normals.set(fn.subarray(t * 3, t * 3 + 3), (t * 3 + k) * 3);
-  return { positions: listed, normals, indices: idx };
-}
-
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
@@ -70,7 +54,7 @@ export default {
 
     const upload = () => {
       gpu?.dispose();
-      gpu = scene.upload(flatMesh(topo.positions, current));
+      gpu = scene.upload(flatShaded({ positions: topo.positions, indices: current }));
       const r = checkOrientation(current);
       ctx.bindText(report, {
         pt: `Arestas internas: ${r.interiorEdges}; inconsistentes: ${r.inconsistentEdges}; de borda: ${r.boundaryEdges}; não-variedade: ${r.nonManifoldEdges}. ${r.consistent ? 'Orientação consistente.' : 'Orientação inconsistente.'}`,

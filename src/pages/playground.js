@@ -6,7 +6,7 @@
  * wrapper's lines do not count in the error line numbers. Play, pause, step and restart time; the
  * frame rate is shown.
  */
-import { uploadMesh, drawMesh } from '../gl/buffers.js';
+import { drawMesh, uploadFullScreenQuad } from '../gl/buffers.js';
 import { setUniforms } from '../gl/program.js';
 import { requireProgram, registerConvention } from '../app/programs.js';
 import { el } from '../app/dom.js';
@@ -50,10 +50,7 @@ export default {
     const programs = Object.fromEntries(
       Object.entries(EXAMPLES).map(([k, f]) => [k, requireProgram(gl, 'playground/quad.vert', f)]),
     );
-    const quad = uploadMesh(gl, {
-      positions: new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0]),
-      indices: new Uint16Array([0, 1, 2, 0, 2, 3]),
-    });
+    const quad = uploadFullScreenQuad(gl);
     const clock = {
       time: ctx.capture ? CAPTURE_TIME : 0,
       playing: !ctx.capture,

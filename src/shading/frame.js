@@ -48,3 +48,23 @@ export function updateLight(u, i, light, material) {
   vec4.transformMat4(/** @type {any} */ (t.position), /** @type {any} */ (light.position), u.view);
   return t;
 }
+
+/**
+ * The uniform record of the lecture's one-light shaders, made once: its arrays are the frame
+ * uniforms' own, updated in place; set `shininess` per frame.
+ * @param {ReturnType<typeof createFrameUniforms>} u
+ */
+export function oneLightValues(u) {
+  const t = u.terms[0];
+  return {
+    modelViewMatrix: u.modelViewMatrix,
+    projectionMatrix: u.projectionMatrix,
+    normalMatrix: u.normalMatrix,
+    ambientProduct: t.ambientProduct,
+    diffuseProduct: t.diffuseProduct,
+    specularProduct: t.specularProduct,
+    lightPosition: t.position,
+    attenuation: t.attenuation,
+    shininess: 0,
+  };
+}

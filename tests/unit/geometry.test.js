@@ -329,3 +329,16 @@ describe('mesh helpers', () => {
     expect(Array.from(p)).toEqual([-1, 0, 0, 1, 0, 0]);
   });
 });
+
+describe('flat shading', () => {
+  it('gives every corner its face normal, and zero-area faces the fallback', async () => {
+    const { flatShaded } = await import('../../src/geometry/normals.js');
+    const f = flatShaded({
+      positions: new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 2, 0, 0]),
+      indices: new Uint16Array([0, 1, 2, 0, 1, 3]),
+    });
+    expect(f.positions.length).toBe(18);
+    expect(Array.from(f.normals.slice(0, 9)).map(Math.abs)).toEqual([0, 0, 1, 0, 0, 1, 0, 0, 1]);
+    expect(Array.from(f.normals.slice(9))).toEqual([0, 0, 1, 0, 0, 1, 0, 0, 1]);
+  });
+});
