@@ -51,7 +51,8 @@ export function material(name) {
 }
 
 /**
- * Light presets: up to four lights, world coordinates. "lecture" is the slide's single red light.
+ * Light presets: up to four lights, world coordinates, the point lights placed where the default
+ * camera sees their markers. "lecture" is the slide's single red light.
  */
 export const LIGHT_RIGS = Object.freeze({
   lecture: [
@@ -65,14 +66,14 @@ export const LIGHT_RIGS = Object.freeze({
   ],
   studio: [
     {
-      position: [3, 4, 5, 1],
+      position: [1.6, 1.2, 1.0, 1],
       ambient: [0.15, 0.15, 0.15, 1],
       diffuse: [0.9, 0.9, 0.85, 1],
       specular: [1, 1, 1, 1],
       attenuation: [1, 0, 0],
     },
     {
-      position: [-4, 1, 2, 1],
+      position: [-1.9, 0.8, 1.4, 1],
       ambient: [0, 0, 0, 1],
       diffuse: [0.25, 0.3, 0.45, 1],
       specular: [0.3, 0.3, 0.4, 1],
@@ -88,21 +89,21 @@ export const LIGHT_RIGS = Object.freeze({
   ],
   'four colours': [
     {
-      position: [3, 3, 3, 1],
+      position: [1.6, 1.2, 1.0, 1],
       ambient: [0.05, 0.05, 0.05, 1],
       diffuse: [0.8, 0.2, 0.2, 1],
       specular: [1, 0.6, 0.6, 1],
       attenuation: [1, 0, 0.02],
     },
     {
-      position: [-3, 3, 3, 1],
+      position: [-1.4, 1.1, 1.3, 1],
       ambient: [0.05, 0.05, 0.05, 1],
       diffuse: [0.2, 0.8, 0.2, 1],
       specular: [0.6, 1, 0.6, 1],
       attenuation: [1, 0, 0.02],
     },
     {
-      position: [0, 3, -3, 1],
+      position: [0.2, 1.3, -1.4, 1],
       ambient: [0.05, 0.05, 0.05, 1],
       diffuse: [0.2, 0.2, 0.8, 1],
       specular: [0.6, 0.6, 1, 1],
