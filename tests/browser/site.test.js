@@ -133,3 +133,32 @@ describe('camera and rendering on demand', () => {
     }
   });
 });
+
+describe('without WebGL 2', () => {
+  it('the page says so where the user looks, and nothing throws', async () => {
+    const { getBrowser } = await import('../support/pages.js');
+    const { inject } = await import('vitest');
+    const b = await getBrowser();
+    const page = await b.newPage();
+    /** @type {string[]} */
+    const pageErrors = [];
+    page.on('pageerror', (e) => pageErrors.push(String(e)));
+    try {
+      await page.evaluateOnNewDocument(() => {
+        const original = HTMLCanvasElement.prototype.getContext;
+        // @ts-ignore: a browser without WebGL 2
+        HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+          return type === 'webgl2' ? null : original.call(this, type, ...rest);
+        };
+      });
+      await page.goto(new URL('page.html?p=blinn-phong&lang=en', inject('baseUrl')).href);
+      await page.waitForFunction(() => document.querySelector('.stage .status')?.textContent);
+      expect(await page.$eval('.stage .status', (e) => e.textContent)).toMatch(
+        /WebGL 1 but not WebGL 2|WebGL is not available/,
+      );
+      expect(pageErrors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});

@@ -239,3 +239,18 @@ describe('supertoroid seams and the glyph field', () => {
     expect(g.indices.length).toBe(4 * 3 * 12 * 8 * 6);
   });
 });
+
+describe('scale extremes', () => {
+  it('parametric normals stay finite and unit at scales 1e-6 and 1e6', () => {
+    for (const s of [1e-6, 1e6]) {
+      for (const surf of [
+        ellipsoid(s, 2 * s, 0.5 * s),
+        torus(s, 0.4 * s),
+        supertoroid({ e1: 0.2, e2: 4, a1: s, a2: s, a3: s }),
+      ]) {
+        const m = tessellate(surf, { nu: 24, nv: 12 });
+        expect(allUnit(m.normals), `scale ${s}`).toBe(0);
+      }
+    }
+  });
+});
