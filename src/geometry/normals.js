@@ -13,6 +13,10 @@
  */
 
 import { unweld } from './mesh.js';
+import { areaVertexNormalsWasm } from './normalsWasm.js';
+
+/** Above this many triangles, area weighting runs in the WebAssembly kernel where available. */
+export const WASM_MIN_TRIANGLES = 20000;
 
 export const DEGENERATE = 1e-7;
 export const FALLBACK_NORMAL = Object.freeze([0, 0, 1]);
@@ -106,9 +110,20 @@ function accumulator(/** @type {number} */ nv) {
  * One pass over the triangles into an accumulator, one over the vertices into `out`.
  * @param {ArrayLike<number>} p positions
  * @param {ArrayLike<number>} idx indices
- * @param {{ weighting?: Weighting, out?: Float32Array }} [opts]
+ * @param {{ weighting?: Weighting, out?: Float32Array, kernel?: 'auto'|'js'|'wasm' }} [opts]
+ *   kernel: area weighting on large meshes runs in WebAssembly ('auto'); 'js' forces this file's loop
  */
-export function vertexNormals(p, idx, { weighting = 'unweighted', out } = {}) {
+export function vertexNormals(p, idx, { weighting = 'unweighted', out, kernel = 'auto' } = {}) {
+  if (
+    weighting === 'area' &&
+    kernel !== 'js' &&
+    (kernel === 'wasm' || idx.length / 3 >= WASM_MIN_TRIANGLES) &&
+    p instanceof Float32Array &&
+    (idx instanceof Uint32Array || idx instanceof Uint16Array)
+  ) {
+    const r = areaVertexNormalsWasm(p, idx, out);
+    if (r) return r;
+  }
   const nv = p.length / 3;
   const n = out ?? new Float32Array(nv * 3);
   const acc = accumulator(nv);

@@ -1,7 +1,8 @@
 /**
  * Geometry benchmarks (Node), ratios measured in one run:
  * - smooth vertex normals of a 1M-triangle indexed mesh against three.js
- *   BufferGeometry.computeVertexNormals() (area-weighted, like ours with weighting 'area'), and
+ *   BufferGeometry.computeVertexNormals() (area-weighted, like ours with weighting 'area', which
+ *   runs in the WebAssembly SIMD kernel at this size; the plain JS loop is reported too), and
  *   against the memory-bandwidth bound: the bytes the work must touch (indices, positions read,
  *   normals written) divided by a typed-array copy's bandwidth measured in the same run;
  * - tessellating a parametric surface with analytic normals against three.js ParametricGeometry
@@ -29,6 +30,13 @@ export function benchVertexNormals() {
     runs: 7,
     warmup: 3,
   });
+  const tAreaJs = median(
+    () => vertexNormals(m.positions, idx32, { weighting: 'area', out, kernel: 'js' }),
+    {
+      runs: 7,
+      warmup: 3,
+    },
+  );
   const tUnweighted = median(
     () => vertexNormals(m.positions, idx32, { weighting: 'unweighted', out }),
     { runs: 7, warmup: 3 },
@@ -52,8 +60,10 @@ export function benchVertexNormals() {
     vertices: m.positions.length / 3,
     threeMs: tThree,
     areaMs: tArea,
+    areaJsLoopMs: tAreaJs,
     unweightedMs: tUnweighted,
     speedupVsThree: tThree / tArea,
+    speedupJsLoopVsThree: tThree / tAreaJs,
     speedupUnweightedVsThree: tThree / tUnweighted,
     copyGBs: bandwidth / 1e6,
     boundMs: bound,
