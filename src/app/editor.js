@@ -232,6 +232,18 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
           invalidate();
         };
         let c;
+        if (type === 'vec2') {
+          // Two sliders writing one vec2.
+          const v = Array.isArray(holder.value) ? holder.value : [0, 0];
+          const pair = { x: v[0], y: v[1] };
+          const setPair = () => {
+            holder.value = [pair.x, pair.y];
+            set();
+          };
+          gui.add(pair, 'x', -10, 10, 0.01).name(`${u.name}.x`).onChange(setPair);
+          gui.add(pair, 'y', -10, 10, 0.01).name(`${u.name}.y`).onChange(setPair);
+          continue;
+        }
         if (type === 'float') c = gui.add(holder, 'value', -10, 10, 0.01);
         else if (type === 'int') c = gui.add(holder, 'value', -10, 10, 1);
         else if (type === 'bool') c = gui.add(holder, 'value');
@@ -313,6 +325,7 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
 
 function defaultFor(/** @type {string} */ type) {
   if (type === 'bool') return false;
+  if (type === 'vec2') return [0, 0];
   if (type === 'vec3' || type === 'vec4') return [1, 1, 1, 1];
   return 0;
 }
