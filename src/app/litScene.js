@@ -13,6 +13,8 @@ import { createSphere } from '../geometry/sphere.js';
 
 export const MAX_LIGHTS = 4;
 
+/** The default draw options, shared (no allocation per call). */
+const NO_OPTIONS = Object.freeze({});
 /**
  * @param {import('./page.js').PageContext} ctx
  */
@@ -105,7 +107,7 @@ export function createLitScene(ctx) {
      * @param {'phong'|'gouraud'} mode
      * @param {{ model?: mat4, doubleSided?: boolean }} [opts]
      */
-    draw(mesh, rect, mode, opts = {}) {
+    draw(mesh, rect, mode, opts = NO_OPTIONS) {
       gl.viewport(rect[0], rect[1], rect[2], rect[3]);
       if (opts.model) mat4.copy(u.model, opts.model);
       else mat4.identity(u.model);

@@ -15,6 +15,8 @@ import {
 } from '../shading/frame.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
 
+/** The default draw options, shared (no allocation per call). */
+const NO_OPTIONS = Object.freeze({});
 /** Back faces: a cool blue, so a flipped triangle stands out against the orange front. */
 const BACK = { ambient: [0.05, 0.1, 0.25, 1], diffuse: [0.15, 0.35, 0.85, 1] };
 
@@ -70,7 +72,7 @@ export function createMeshScene(ctx) {
      * @param {import('./viewports.js').Rect} rect
      * @param {{ doubleSided?: boolean, twoTone?: boolean, cull?: boolean, model?: mat4 }} [opts]
      */
-    draw(gpu, rect, opts = {}) {
+    draw(gpu, rect, opts = NO_OPTIONS) {
       gl.viewport(rect[0], rect[1], rect[2], rect[3]);
       if (opts.model) mat4.copy(u.model, opts.model);
       else mat4.identity(u.model);

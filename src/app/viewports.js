@@ -44,20 +44,30 @@ export function addViewportLabels(ctx, names) {
     ctx.bindText(e, m);
     return e;
   });
-  let last = '';
+  // What the labels were last placed for: they move only when the layout changes.
+  const last = new Float64Array(names.length * 3 + 2).fill(NaN);
   return {
     /** @param {Rect[]} rects */
     place(rects) {
       const sx = ctx.canvas.clientWidth / ctx.canvas.width;
       const h = ctx.canvas.height;
-      const key = `${rects.map((r) => r.join(',')).join(';')}|${sx}`;
-      if (key === last) return;
-      last = key;
-      rects.forEach((r, i) => {
-        if (!els[i]) return;
+      let same = last[0] === sx && last[1] === h;
+      for (let i = 0; i < els.length && i < rects.length; i++) {
+        const r = rects[i];
+        same =
+          same && last[2 + i * 3] === r[0] && last[3 + i * 3] === r[1] && last[4 + i * 3] === r[3];
+      }
+      if (same) return;
+      last[0] = sx;
+      last[1] = h;
+      for (let i = 0; i < els.length && i < rects.length; i++) {
+        const r = rects[i];
+        last[2 + i * 3] = r[0];
+        last[3 + i * 3] = r[1];
+        last[4 + i * 3] = r[3];
         els[i].style.left = `${r[0] * sx + 4}px`;
         els[i].style.top = `${(h - r[1] - r[3]) * sx + 4}px`;
-      });
+      }
     },
   };
 }

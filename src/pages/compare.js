@@ -92,13 +92,16 @@ export default {
       targets = [createTarget(gl, w, h), createTarget(gl, w, h)];
     };
     /** @param {'flat'|'gouraud'|'phong'} mode @param {import('../app/viewports.js').Rect} rect */
+    // Draw options made once (nothing is allocated per frame).
+    const singleSided = { model, doubleSided: false };
+    const doubleSided = { model, doubleSided: true };
     const drawView = (mode, rect, m = meshes) => {
       if (!m) return;
       scene.draw(
         mode === 'flat' ? m.flat : m.smooth,
         rect,
         mode === 'gouraud' ? 'gouraud' : 'phong',
-        { model, doubleSided: mode !== 'gouraud' },
+        mode === 'gouraud' ? singleSided : doubleSided,
       );
     };
     const clear = () => {

@@ -35,6 +35,8 @@ function scramble(
   return out;
 }
 
+const TWO_TONE = Object.freeze({ twoTone: true });
+
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
@@ -131,7 +133,7 @@ export default {
         scene.begin();
         full[2] = ctx.gl.drawingBufferWidth;
         full[3] = ctx.gl.drawingBufferHeight;
-        scene.draw(/** @type {any} */ (gpu), full, { twoTone: true });
+        scene.draw(/** @type {any} */ (gpu), full, TWO_TONE);
       },
     };
   },

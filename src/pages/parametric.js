@@ -16,6 +16,9 @@ import { el } from '../app/dom.js';
 
 const SURFACES = ['ellipsoid', 'klein', 'supertoroid', 'glyphs'];
 
+const DOUBLE = Object.freeze({ doubleSided: true });
+const SINGLE = Object.freeze({});
+
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
@@ -114,7 +117,7 @@ export default {
         scene.begin();
         full[2] = ctx.gl.drawingBufferWidth;
         full[3] = ctx.gl.drawingBufferHeight;
-        scene.draw(/** @type {any} */ (gpu), full, { doubleSided: params.surface === 'klein' });
+        scene.draw(/** @type {any} */ (gpu), full, params.surface === 'klein' ? DOUBLE : SINGLE);
       },
     };
   },

@@ -113,6 +113,7 @@ export default {
     const lights = params.lights;
     /** @type {import('../app/viewports.js').Rect} */
     const full = [0, 0, 0, 0];
+    const drawOptions = { model, doubleSided: true };
     return {
       params,
       draw() {
@@ -138,10 +139,12 @@ export default {
         full[2] = gl.drawingBufferWidth;
         full[3] = gl.drawingBufferHeight;
         scene.begin(lights, params.surface);
-        scene.draw(/** @type {any} */ (gpu), full, /** @type {any} */ (params.shading), {
-          model,
-          doubleSided: true,
-        });
+        scene.draw(
+          /** @type {any} */ (gpu),
+          full,
+          /** @type {any} */ (params.shading),
+          drawOptions,
+        );
         if (params.markers) scene.drawMarkers(lights, full);
       },
     };
