@@ -44,6 +44,8 @@ export function createMeshScene(ctx) {
     }));
   };
 
+  /** @type {import('./viewports.js').Rect} */
+  const full = [0, 0, 0, 0];
   return {
     light: preset.light,
     material: preset.material,
@@ -66,6 +68,17 @@ export function createMeshScene(ctx) {
         back.diffuseProduct[i] = preset.light.diffuse[i] * BACK.diffuse[i];
       }
       values.shininess = preset.material.shininess;
+    },
+    /**
+     * begin() and one view over the whole canvas.
+     * @param {import('../gl/buffers.js').GpuMesh} gpu
+     * @param {{ doubleSided?: boolean, twoTone?: boolean }} [opts]
+     */
+    drawFull(gpu, opts = NO_OPTIONS) {
+      this.begin();
+      full[2] = gl.drawingBufferWidth;
+      full[3] = gl.drawingBufferHeight;
+      this.draw(gpu, full, opts);
     },
     /**
      * @param {import('../gl/buffers.js').GpuMesh} gpu

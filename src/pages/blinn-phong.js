@@ -3,19 +3,11 @@
  * same camera. The sphere's normals are analytic (n = p). Slides "Modelo Blinn-Phong",
  * "Atenuação por distância", "Especificando fontes de luz / materiais", "Tonalização suave".
  */
-import { createSphere } from '../geometry/sphere.js';
-import { uploadMesh, drawMesh } from '../gl/buffers.js';
-import { setUniforms } from '../gl/program.js';
 import { requireProgram } from '../app/programs.js';
-import {
-  createFrameUniforms,
-  updateMatrices,
-  updateLight,
-  oneLightValues,
-} from '../shading/frame.js';
 import { LECTURE, STUDIO, copyPreset } from '../shading/presets.js';
-import { addLightControls, addMaterialControls, clampModel } from '../app/controls.js';
-import { addViewportLabels, viewports } from '../app/viewports.js';
+import { addLightControls, addMaterialControls } from '../app/controls.js';
+import { addViewportLabels } from '../app/viewports.js';
+import { createSphereScene } from '../app/sphereScene.js';
 
 const PRESETS = { lecture: LECTURE, studio: STUDIO };
 
@@ -57,10 +49,6 @@ export default {
     };
     const gouraud = requireProgram(gl, 'gouraud.vert', 'gouraud.frag');
     const phong = requireProgram(gl, 'phong.vert', 'phong.frag');
-    const u = createFrameUniforms(1);
-    /** @type {import('../gl/buffers.js').GpuMesh|null} */
-    let mesh = null;
-    let builtSegments = -1;
 
     const changed = () => ctx.invalidate();
     const gui = ctx.gui;
@@ -97,48 +85,12 @@ export default {
       { pt: 'por fragmento (Phong)', en: 'per fragment (Phong)' },
     ]);
 
-    const programs = [gouraud, phong];
-    const lights = [params.light];
-    /** @type {import('../app/viewports.js').Rect[]} */
-    const vps = [];
-    // One uniform record for the whole session: the arrays are updated in place every frame.
-    const values = oneLightValues(u);
+    const scene = createSphereScene(ctx, params, [gouraud, phong], 2, 1, () => light.sync());
     return {
       params,
       draw() {
-        if (params.segments !== builtSegments) {
-          mesh?.dispose();
-          builtSegments = Math.round(params.segments);
-          mesh = uploadMesh(
-            gl,
-            createSphere({ segments: builtSegments, rings: Math.max(2, builtSegments >> 1) }),
-            {
-              attributes: ['positions', 'normals'],
-            },
-          );
-        }
-        const warn = clampModel(lights, params.material);
-        ctx.status(warn, 'warn');
-        light.sync();
-        gl.enable(gl.DEPTH_TEST);
-        gl.enable(gl.CULL_FACE);
-        gl.clearColor(0.06, 0.07, 0.08, 1);
-        gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-        viewports(gl.drawingBufferWidth, gl.drawingBufferHeight, 2, 1, vps);
-        ctx.orbit.viewMatrix(u.view);
-        updateLight(u, 0, params.light, params.material);
-        values.shininess = params.material.shininess;
-        for (let i = 0; i < 2; i++) {
-          const [x, y, w, h] = vps[i];
-          gl.viewport(x, y, w, h);
-          updateMatrices(u, w / h);
-          const p = programs[i];
-          gl.useProgram(p.program);
-          setUniforms(p, values);
-          drawMesh(gl, /** @type {any} */ (mesh));
-        }
-        labels.place(vps);
+        scene.draw();
+        labels.place(scene.rects);
       },
     };
   },

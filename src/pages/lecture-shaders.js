@@ -4,21 +4,13 @@
  * ones (right), and each correction explained. Slides "Shaders de tonalização por vértice / por
  * fragmento".
  */
-import { createSphere } from '../geometry/sphere.js';
-import { uploadMesh, drawMesh } from '../gl/buffers.js';
-import { setUniforms } from '../gl/program.js';
 import { formatDiagnostic } from '../gl/preprocess.js';
 import { getProgram, requireProgram } from '../app/programs.js';
 import { shaderSource, chunks } from '../gl/shaderLib.js';
-import {
-  createFrameUniforms,
-  updateMatrices,
-  updateLight,
-  oneLightValues,
-} from '../shading/frame.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
-import { addLightControls, addMaterialControls, clampModel } from '../app/controls.js';
-import { addViewportLabels, viewports } from '../app/viewports.js';
+import { addLightControls, addMaterialControls } from '../app/controls.js';
+import { addViewportLabels } from '../app/viewports.js';
+import { createSphereScene } from '../app/sphereScene.js';
 import { el } from '../app/dom.js';
 import { CORRECTIONS } from './lecture-corrections.js';
 
@@ -166,44 +158,12 @@ export default {
       { pt: 'corrigido', en: 'corrected' },
     ]);
 
-    const u = createFrameUniforms(1);
-    const values = oneLightValues(u);
-    const lights = [params.light];
-    /** @type {import('../app/viewports.js').Rect[]} */
-    const vps = [];
-    /** @type {import('../gl/buffers.js').GpuMesh|null} */
-    let mesh = null;
-    let built = -1;
+    const scene = createSphereScene(ctx, params, programs, 2, 2, () => light.sync());
     return {
       params,
       draw() {
-        if (params.segments !== built) {
-          mesh?.dispose();
-          built = Math.round(params.segments);
-          mesh = uploadMesh(gl, createSphere({ segments: built, rings: Math.max(2, built >> 1) }), {
-            attributes: ['positions', 'normals'],
-          });
-        }
-        ctx.status(clampModel(lights, params.material), 'warn');
-        light.sync();
-        gl.enable(gl.DEPTH_TEST);
-        gl.enable(gl.CULL_FACE);
-        gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-        gl.clearColor(0.06, 0.07, 0.08, 1);
-        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-        viewports(gl.drawingBufferWidth, gl.drawingBufferHeight, 2, 2, vps);
-        ctx.orbit.viewMatrix(u.view);
-        updateLight(u, 0, params.light, params.material);
-        values.shininess = params.material.shininess;
-        for (let i = 0; i < 4; i++) {
-          const [x, y, w, h] = vps[i];
-          gl.viewport(x, y, w, h);
-          updateMatrices(u, w / h);
-          gl.useProgram(programs[i].program);
-          setUniforms(programs[i], values);
-          drawMesh(gl, /** @type {any} */ (mesh));
-        }
-        labels.place(vps);
+        scene.draw();
+        labels.place(scene.rects);
       },
     };
   },

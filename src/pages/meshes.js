@@ -84,15 +84,10 @@ export default {
       pt: 'esfera grande: divisões',
       en: 'large sphere: divisions',
     });
-    /** @type {import('../app/viewports.js').Rect} */
-    const full = [0, 0, 0, 0];
     return {
       params,
       draw() {
-        scene.begin();
-        full[2] = ctx.gl.drawingBufferWidth;
-        full[3] = ctx.gl.drawingBufferHeight;
-        scene.draw(gpu, full);
+        scene.drawFull(gpu);
       },
     };
   },

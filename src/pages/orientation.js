@@ -125,15 +125,10 @@ export default {
     build();
     if (ctx.params.has('repaired')) actions.repair();
 
-    /** @type {import('../app/viewports.js').Rect} */
-    const full = [0, 0, 0, 0];
     return {
       params,
       draw() {
-        scene.begin();
-        full[2] = ctx.gl.drawingBufferWidth;
-        full[3] = ctx.gl.drawingBufferHeight;
-        scene.draw(/** @type {any} */ (gpu), full, TWO_TONE);
+        scene.drawFull(/** @type {any} */ (gpu), TWO_TONE);
       },
     };
   },

@@ -109,15 +109,10 @@ export default {
     const st = ctx.label(ctx.gui.addFolder(''), { pt: 'supertoróide', en: 'supertoroid' });
     for (const k of ['e1', 'e2']) st.add(params, k, 0.05, 10, 0.05).onChange(build);
     build();
-    /** @type {import('../app/viewports.js').Rect} */
-    const full = [0, 0, 0, 0];
     return {
       params,
       draw() {
-        scene.begin();
-        full[2] = ctx.gl.drawingBufferWidth;
-        full[3] = ctx.gl.drawingBufferHeight;
-        scene.draw(/** @type {any} */ (gpu), full, params.surface === 'klein' ? DOUBLE : SINGLE);
+        scene.drawFull(/** @type {any} */ (gpu), params.surface === 'klein' ? DOUBLE : SINGLE);
       },
     };
   },

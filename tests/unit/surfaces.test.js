@@ -1,4 +1,5 @@
 import { describe, it, expect } from 'vitest';
+import { angle } from '../support/angles.js';
 import { tessellate, surfaceNormal, FD_STEP } from '../../src/geometry/parametric.js';
 import {
   ellipsoid,
@@ -27,14 +28,6 @@ function allUnit(/** @type {Float32Array} */ n) {
   }
   return bad;
 }
-
-const angle = (/** @type {ArrayLike<number>} */ a, /** @type {ArrayLike<number>} */ b) =>
-  (Math.atan2(
-    Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]),
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2],
-  ) *
-    180) /
-  Math.PI;
 
 describe('ellipsoid: parametric normal dP/du x dP/dv', () => {
   for (const [a, b, c] of [

@@ -1,17 +1,10 @@
 import { describe, it, expect } from 'vitest';
+import { angle } from '../support/angles.js';
 import { bernstein3, evalPatch } from '../../src/geometry/bezier.js';
 import { createTeapot, teapotPatch, weldIndexed, PATCH_COUNT } from '../../src/geometry/teapot.js';
 import { PATCHES, VERTICES } from '../../src/geometry/teapot-data.js';
 import { checkOrientation, signedVolume } from '../../src/geometry/orientation.js';
 import { surfaceNormal } from '../../src/geometry/parametric.js';
-
-const angle = (/** @type {ArrayLike<number>} */ a, /** @type {ArrayLike<number>} */ b) =>
-  (Math.atan2(
-    Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]),
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2],
-  ) *
-    180) /
-  Math.PI;
 
 describe('Bézier patches', () => {
   it('Bernstein basis: partition of unity, derivatives sum to zero', () => {
