@@ -35,6 +35,8 @@ import { sources, chunks } from '../gl/shaderLib.js';
  * @property {(ctrl: any, m: Msg) => any} label  bilingual controller or folder name
  * @property {typeof t} t
  * @property {typeof bindText} bindText
+ * @property {(name: string, fallback: number, min: number, max: number) => number} number
+ *   a numeric URL parameter, or `fallback` with a message when it is not a number in [min, max]
  * @typedef {{ draw: () => void, params?: object, dispose?: () => void }} PageView
  * @typedef {{ mount: (ctx: PageContext) => Promise<PageView>|PageView }} PageModule
  */
@@ -225,6 +227,9 @@ async function main() {
     editor.open();
   });
 
+  /** @type {Msg[]} messages about URL parameters out of range */
+  const paramMessages = [];
+
   /** Build the control panel and text column afresh and mount the page (again after a context loss). */
   const mountPage = async () => {
     gui.children.slice().forEach((c) => c.destroy());
@@ -248,6 +253,25 @@ async function main() {
       },
       t,
       bindText,
+      number(name, fallback, min, max) {
+        const raw = params.get(name);
+        if (raw === null) return fallback;
+        const v = Number(raw);
+        if (Number.isFinite(v) && v >= min && v <= max) return v;
+        const shown = raw.slice(0, 20);
+        paramMessages.push({
+          pt: `Parâmetro ${name}=${shown} fora do intervalo [${min}, ${max}]; usando ${fallback}.`,
+          en: `Parameter ${name}=${shown} is outside [${min}, ${max}]; using ${fallback}.`,
+        });
+        status(
+          {
+            pt: paramMessages.map((m) => m.pt).join('\n'),
+            en: paramMessages.map((m) => m.en).join('\n'),
+          },
+          'warn',
+        );
+        return fallback;
+      },
     };
     const camera = {
       reset() {

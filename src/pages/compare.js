@@ -26,7 +26,7 @@ export default {
   mount(ctx) {
     const { gl } = ctx;
     const params = {
-      level: Math.max(1, Math.min(32, Number(ctx.params.get('level') ?? 3) || 3)),
+      level: Math.round(ctx.number('level', 3, 1, 32)),
       shininess: 80,
       differenceScale: 4,
       lights: lightRig('studio'),

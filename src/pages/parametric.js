@@ -29,8 +29,8 @@ export default {
       a: 1.5,
       b: 1,
       c: 0.6,
-      e1: Number(ctx.params.get('e1') ?? 0.3),
-      e2: Number(ctx.params.get('e2') ?? 3),
+      e1: ctx.number('e1', 0.3, 0.05, 10),
+      e2: ctx.number('e2', 3, 0.05, 10),
       resolution: 48,
       normals: 'analytic',
     };

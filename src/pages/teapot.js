@@ -44,7 +44,7 @@ export default {
       q.get('lights') ?? 'studio'
     );
     const params = {
-      level: Math.max(1, Math.min(64, Number(q.get('level') ?? 10) || 10)),
+      level: Math.round(ctx.number('level', 10, 1, 64)),
       normals: q.get('normals') === 'averaged' ? 'averaged' : 'patch',
       shading: q.get('shading') === 'gouraud' ? 'gouraud' : 'phong',
       material: mat in MATERIALS ? mat : 'gold',

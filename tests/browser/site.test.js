@@ -162,3 +162,21 @@ describe('without WebGL 2', () => {
     }
   });
 });
+
+describe('parameters out of range', () => {
+  it('a bad URL parameter gets a message and a sane value, not NaN', async () => {
+    const { page, errors } = await openPage(
+      'page.html?p=parametric&capture&surface=supertoroid&e1=abc&e2=1e9',
+    );
+    try {
+      expect(await page.$eval('.stage .status', (e) => e.textContent)).toMatch(
+        /e1=abc is outside \[0.05, 10\]/,
+      );
+      expect(await page.evaluate(() => window.__lab.view.params.e2)).toBe(3);
+      expect(await page.evaluate(() => window.__lab.nonFinitePixels())).toBe(0);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
