@@ -6,7 +6,7 @@
 /**
  * @param {import('./page.js').PageContext} ctx
  * @param {any} folder lil-gui folder
- * @param {number[]} rgba
+ * @param {import('../shading/blinnPhong.js').RGBA} rgba
  * @param {import('./i18n.js').Msg} name
  * @param {() => void} changed
  */

@@ -43,14 +43,9 @@ import { sources, chunks } from '../gl/shaderLib.js';
 
 export const CAPTURE_SIZE = { width: 800, height: 450 };
 
-const lab = /** @type {any} */ (
-  window.__lab = {
-    ready: false,
-    frames: 0,
-    error: null,
-    view: null,
-  }
-);
+/** The page's state for tests and capture (window.__lab). @type {any} */
+const lab = { ready: false, frames: 0, error: null, view: null };
+/** @type {any} */ (window).__lab = lab;
 
 function fail(/** @type {string} */ message) {
   lab.error = message;
@@ -204,7 +199,7 @@ async function main() {
     }
   })();
   const share = decodeShareLink(location.hash, (f) => f in sources || f in chunks);
-  if (share.present && !share.ok) status(share.message, 'error');
+  if (share.present && !share.ok) status(/** @type {{ message: Msg }} */ (share).message, 'error');
   presetEdits(share.present && share.ok ? share.edits : storedEdits(store, entry.id));
 
   /** @type {{ open: () => void, refresh: () => void }|null} */
