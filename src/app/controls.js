@@ -111,3 +111,15 @@ export function clampModel(lights, m) {
   }
   return msg;
 }
+
+/**
+ * Copy src's values into dst in place (arrays element by element), keeping dst's arrays: the
+ * control panel holds references to them.
+ * @param {any} dst @param {any} src
+ */
+export function assignInPlace(dst, src) {
+  for (const [k, v] of Object.entries(src)) {
+    if (Array.isArray(v) && Array.isArray(dst[k])) v.forEach((x, i) => (dst[k][i] = x));
+    else dst[k] = v;
+  }
+}

@@ -5,7 +5,7 @@
  */
 import { requireProgram } from '../app/programs.js';
 import { LECTURE, STUDIO, copyPreset } from '../shading/presets.js';
-import { addLightControls, addMaterialControls } from '../app/controls.js';
+import { addLightControls, addMaterialControls, assignInPlace } from '../app/controls.js';
 import { addViewportLabels } from '../app/viewports.js';
 import { createSphereScene } from '../app/sphereScene.js';
 
@@ -57,13 +57,8 @@ export default {
         .add(params, 'preset', { aula: 'lecture', studio: 'studio' })
         .onChange((/** @type {'lecture'|'studio'} */ name) => {
           const p = copyPreset(PRESETS[name]);
-          for (const k of /** @type {const} */ (['light', 'material'])) {
-            for (const [key, v] of Object.entries(p[k])) {
-              const dst = /** @type {any} */ (params[k])[key];
-              if (Array.isArray(v)) v.forEach((x, i) => (dst[i] = x));
-              else /** @type {any} */ (params[k])[key] = v;
-            }
-          }
+          assignInPlace(params.light, p.light);
+          assignInPlace(params.material, p.material);
           light.sync();
           gui.controllersRecursive().forEach((/** @type {any} */ c) => c.updateDisplay());
           changed();

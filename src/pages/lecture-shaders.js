@@ -55,7 +55,10 @@ export default {
     /** @param {string} v @param {string} f */
     const printedLog = (v, f) => {
       const r = getProgram(gl, v, f);
-      if (r.ok) return 'compiled without errors';
+      if (r.ok) {
+        gl.deleteProgram(r.info.program);
+        return 'compiled without errors';
+      }
       return r.diagnostics.map(formatDiagnostic).join('\n');
     };
     const logGouraud = printedLog('lecture/printed-gouraud.vert', 'lecture/printed-gouraud.frag');

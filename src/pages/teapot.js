@@ -8,7 +8,12 @@ import { createTeapot } from '../geometry/teapot.js';
 import { uploadMesh } from '../gl/buffers.js';
 import { createLitScene } from '../app/litScene.js';
 import { MATERIALS, material, LIGHT_RIGS, lightRig } from '../shading/materials.js';
-import { addLightControls, addMaterialControls, clampModel } from '../app/controls.js';
+import {
+  addLightControls,
+  addMaterialControls,
+  clampModel,
+  assignInPlace,
+} from '../app/controls.js';
 import { el } from '../app/dom.js';
 
 /** z-up table coordinates to y-up, scaled to about 2 units wide and centred. */
@@ -18,18 +23,6 @@ export function teapotModelMatrix(/** @type {mat4} */ out) {
   mat4.rotateX(out, out, -Math.PI / 2);
   mat4.translate(out, out, [-0.2, 0, -1.55]);
   return out;
-}
-
-/**
- * Copy src's values into dst in place (arrays element-wise), keeping dst's arrays: the control
- * panel holds references to them.
- * @param {any} dst @param {any} src
- */
-export function assignInPlace(dst, src) {
-  for (const [k, v] of Object.entries(src)) {
-    if (Array.isArray(v) && Array.isArray(dst[k])) v.forEach((x, i) => (dst[k][i] = x));
-    else dst[k] = v;
-  }
 }
 
 /** @type {import('../app/page.js').PageModule} */

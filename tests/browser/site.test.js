@@ -180,3 +180,20 @@ describe('parameters out of range', () => {
     }
   });
 });
+
+describe('presets', () => {
+  it('choosing "studio" in the panel gives the same frame as opening the page with it', async () => {
+    // One page at a time: a tab in the background gets no animation frames.
+    const a = await openPage('page.html?p=blinn-phong&capture');
+    await a.page.select('.lil-gui select', 'studio');
+    await a.page.evaluate(() => window.__lab.nextFrame());
+    const ia = await captureCanvas(a.page);
+    await a.page.close();
+    const b = await openPage('page.html?p=blinn-phong&capture&preset=studio');
+    try {
+      expect(diffImages(ia, await captureCanvas(b.page)).diffPixels).toBe(0);
+    } finally {
+      await b.page.close();
+    }
+  });
+});
