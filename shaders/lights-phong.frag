@@ -9,7 +9,13 @@ uniform vec4 specularProduct[NUM_LIGHTS];
 uniform vec3 attenuation[NUM_LIGHTS];
 uniform float shininess;
 
-varying vec3 P, N;
+varying vec3 N;
+#ifdef FRAGMENT_POSITION
+uniform mat4 inverseProjectionMatrix;
+uniform vec4 viewport;  // x, y, width, height in pixels
+#else
+varying vec3 P;
+#endif
 
 #include <blinn_phong>
 
@@ -21,6 +27,13 @@ varying vec3 P, N;
 
 void main()
 {
+#ifdef FRAGMENT_POSITION
+  // Window position and depth back to eye space (the inverse of projection and viewport).
+  vec4 ndc = vec4((gl_FragCoord.xy - viewport.xy) / viewport.zw * 2.0 - 1.0,
+                  gl_FragCoord.z * 2.0 - 1.0, 1.0);
+  vec4 eye = inverseProjectionMatrix * ndc;
+  vec3 P = eye.xyz / eye.w;
+#endif
   vec3 n = N;
 #ifdef DOUBLE_SIDED
   if (!gl_FrontFacing) n = -n;

@@ -12,6 +12,21 @@ import { createFrameUniforms, updateMatrices, updateLight } from '../shading/fra
 import { createSphere } from '../geometry/sphere.js';
 
 export const MAX_LIGHTS = 4;
+/** Above this many triangles a mesh counts as dense: FRAGMENT_POSITION (see lights-phong.vert). */
+export const DENSE_TRIANGLES = 100000;
+
+/**
+ * The #defines of a lit program: exactly the lights in use, and only the features needed.
+ * @param {{ lights: number, attenuated: boolean, doubleSided?: boolean, dense?: boolean }} f
+ */
+export function litFeatures({ lights, attenuated, doubleSided = false, dense = false }) {
+  return {
+    NUM_LIGHTS: lights,
+    NO_ATTENUATION: !attenuated,
+    DOUBLE_SIDED: doubleSided,
+    FRAGMENT_POSITION: dense,
+  };
+}
 
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
@@ -35,24 +50,34 @@ export function createLitScene(ctx) {
     normalMatrix: u.normalMatrix,
     ...packed,
     shininess: 0,
+    inverseProjectionMatrix: mat4.create(),
+    viewport: new Float32Array(4),
   };
+  const inverseProjection = values.inverseProjectionMatrix;
+  const viewport = values.viewport;
   /** @type {Map<number, import('../gl/program.js').ProgramInfo>} variants, compiled once each */
   const programs = new Map();
   const program = (
     /** @type {'phong'|'gouraud'} */ mode,
     /** @type {number} */ n,
     doubleSided = false,
+    dense = false,
   ) => {
     const key =
-      (mode === 'gouraud' ? 1 : 0) + 2 * (doubleSided ? 1 : 0) + 4 * (attenuated ? 1 : 0) + 8 * n;
+      (mode === 'gouraud' ? 1 : 0) +
+      2 * (doubleSided ? 1 : 0) +
+      4 * (attenuated ? 1 : 0) +
+      8 * (dense ? 1 : 0) +
+      16 * n;
     let p = programs.get(key);
     if (!p) {
-      const features = { NUM_LIGHTS: n, NO_ATTENUATION: !attenuated };
       p =
         mode === 'gouraud'
-          ? requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', { defines: features })
+          ? requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', {
+              defines: litFeatures({ lights: n, attenuated }),
+            })
           : requireProgram(gl, 'lights-phong.vert', 'lights-phong.frag', {
-              defines: { ...features, DOUBLE_SIDED: doubleSided },
+              defines: litFeatures({ lights: n, attenuated, doubleSided, dense }),
             });
       programs.set(key, p);
     }
@@ -113,7 +138,15 @@ export function createLitScene(ctx) {
       else mat4.identity(u.model);
       updateMatrices(u, rect[2] / rect[3]);
       if (count === 0) return; // no light: nothing but the background
-      const p = program(mode, count, !!opts.doubleSided);
+      const dense = mode === 'phong' && mesh.count / 3 > DENSE_TRIANGLES;
+      const p = program(mode, count, !!opts.doubleSided, dense);
+      if (dense) {
+        mat4.invert(inverseProjection, u.projectionMatrix);
+        viewport[0] = rect[0];
+        viewport[1] = rect[1];
+        viewport[2] = rect[2];
+        viewport[3] = rect[3];
+      }
       if (opts.doubleSided) gl.disable(gl.CULL_FACE);
       else gl.enable(gl.CULL_FACE);
       gl.useProgram(p.program);

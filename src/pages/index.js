@@ -148,6 +148,7 @@ export const pages = [
       { name: 'lecture', query: 'material=lecture&lights=lecture' },
       { name: 'chrome-four-lights', query: 'material=chrome&lights=four%20colours' },
       { name: 'gouraud-averaged', query: 'shading=gouraud&normals=averaged&level=6' },
+      { name: 'level-60', query: 'level=60' },
     ],
   },
   {

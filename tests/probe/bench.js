@@ -13,6 +13,7 @@ import { requireProgram } from '/src/app/programs.js';
 import { createTeapot } from '/src/geometry/teapot.js';
 import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
 import { material } from '/src/shading/materials.js';
+import { litFeatures, DENSE_TRIANGLES } from '/src/app/litScene.js';
 
 const SIZE = 512;
 const LIGHT = {
@@ -24,7 +25,6 @@ const LIGHT = {
 };
 const MAT = material('gold');
 const EYE = [0, 1.5, 5];
-const FEATURES = { NUM_LIGHTS: 1, NO_ATTENUATION: true };
 
 function median(/** @type {number[]} */ t) {
   const s = [...t].sort((a, b) => a - b);
@@ -40,9 +40,9 @@ function modelMatrix() {
   return m;
 }
 
-function oursRenderer(/** @type {any} */ teapot) {
+function oursRenderer(/** @type {any} */ teapot, forceDense = /** @type {boolean|null} */ (null)) {
   const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('ours'));
-  const gl = createContext(canvas);
+  const gl = createContext(canvas, { preserveDrawingBuffer: true });
   const mesh = uploadMesh(gl, teapot, { attributes: ['positions', 'normals'] });
   const u = createFrameUniforms(1);
   mat4.lookAt(u.view, EYE, [0, 0, 0], [0, 1, 0]);
@@ -53,6 +53,8 @@ function oursRenderer(/** @type {any} */ teapot) {
     modelViewMatrix: u.modelViewMatrix,
     projectionMatrix: u.projectionMatrix,
     modelViewProjectionMatrix: u.modelViewProjectionMatrix,
+    inverseProjectionMatrix: mat4.invert(mat4.create(), u.projectionMatrix),
+    viewport: [0, 0, SIZE, SIZE],
     normalMatrix: u.normalMatrix,
     lightPosition: t.position,
     ambientProduct: t.ambientProduct,
@@ -61,10 +63,15 @@ function oursRenderer(/** @type {any} */ teapot) {
     attenuation: t.attenuation,
     shininess: MAT.shininess,
   };
-  // The features the teapot page builds for this light (one light, no attenuation).
+  // The features the teapot page builds for this light and mesh (litScene's rule).
+  const dense = forceDense ?? teapot.indices.length / 3 > DENSE_TRIANGLES;
   const programs = {
-    phong: requireProgram(gl, 'lights-phong.vert', 'lights-phong.frag', { defines: FEATURES }),
-    gouraud: requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', { defines: FEATURES }),
+    phong: requireProgram(gl, 'lights-phong.vert', 'lights-phong.frag', {
+      defines: litFeatures({ lights: 1, attenuated: false, dense }),
+    }),
+    gouraud: requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', {
+      defines: litFeatures({ lights: 1, attenuated: false }),
+    }),
   };
   const one = new Uint8Array(4);
   gl.enable(gl.DEPTH_TEST);
@@ -166,5 +173,20 @@ window.runBench = ({ level, frames = 61 }) => {
     oursOverThree: median(ratio),
     gouraudOverPhong: median(gRatio),
   };
+};
+/**
+ * The Phong teapot's pixels with the position interpolated or recovered per fragment
+ * (FRAGMENT_POSITION), for the test that the two agree.
+ * @param {{ level: number, dense: boolean }} opts
+ */
+window.renderTeapot = ({ level, dense }) => {
+  const draw = oursRenderer(createTeapot({ level }), dense);
+  draw('phong');
+  const gl = /** @type {WebGL2RenderingContext} */ (
+    /** @type {HTMLCanvasElement} */ (document.getElementById('ours')).getContext('webgl2')
+  );
+  const px = new Uint8Array(SIZE * SIZE * 4);
+  gl.readPixels(0, 0, SIZE, SIZE, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  return Array.from(px);
 };
 window.benchReady = true;
