@@ -173,6 +173,8 @@ async function main() {
     },
     {
       after() {
+        // A frame before the page is mounted (a resize) draws nothing and does not count.
+        if (!view || lost) return;
         if (capture) {
           const errs = glErrors(gl);
           if (errs.length) fail(`WebGL error after frame ${lab.frames}: ${errs.join(', ')}`);
@@ -326,13 +328,7 @@ async function main() {
     },
   });
 
-  try {
-    await mountPage();
-  } catch (e) {
-    status(`${/** @type {Error} */ (e).message}`, 'error');
-    fail(`page ${entry.id} failed to mount: ${/** @type {Error} */ (e).stack || e}`);
-    return;
-  }
+  // Test hooks first: the first frame can come as soon as the page is mounted.
   lab.orbit = orbit;
   /** Test hook: change page parameters and resolve after the next frame. */
   lab.update = (/** @type {(p: any) => void} */ fn) =>
@@ -351,6 +347,14 @@ async function main() {
     });
   /** Test hook: draw the current frame into a float target; how many pixels are NaN or infinite. */
   lab.nonFinitePixels = () => countNonFinitePixels(gl, () => view?.draw());
+
+  try {
+    await mountPage();
+  } catch (e) {
+    status(`${/** @type {Error} */ (e).message}`, 'error');
+    fail(`page ${entry.id} failed to mount: ${/** @type {Error} */ (e).stack || e}`);
+    return;
+  }
 }
 
 main().catch((e) => fail(`page host failed: ${e?.stack || e}`));

@@ -15,6 +15,7 @@ import {
   assignInPlace,
 } from '../app/controls.js';
 import { el } from '../app/dom.js';
+import { bindLightDragging } from '../app/lightDrag.js';
 
 /** z-up table coordinates to y-up, scaled to about 2 units wide and centred. */
 export function teapotModelMatrix(/** @type {mat4} */ out) {
@@ -104,11 +105,23 @@ export default {
     });
 
     const lights = params.lights;
+    const dragging = bindLightDragging(
+      ctx,
+      scene,
+      lights,
+      () => {
+        ctx.gui.controllersRecursive().forEach((/** @type {any} */ c) => c.updateDisplay());
+        changed();
+      },
+      () => params.markers,
+    );
     /** @type {import('../app/viewports.js').Rect} */
     const full = [0, 0, 0, 0];
     const drawOptions = { model, doubleSided: true };
     return {
       params,
+      /** Where light i's marker is on screen (for tests). */
+      lightOnScreen: dragging.project,
       draw() {
         if (Math.round(params.level) !== builtLevel || params.normals !== builtNormals) {
           builtLevel = Math.round(params.level);

@@ -197,3 +197,40 @@ describe('presets', () => {
     }
   });
 });
+
+describe('teapot lights', () => {
+  it('a light marker can be dragged in the scene (and the camera does not orbit)', async () => {
+    const { page, errors } = await openPage('page.html?p=teapot&lang=en');
+    try {
+      await page.evaluate(() => window.__lab.nextFrame());
+      const before = await page.evaluate(() => [...window.__lab.view.params.lights[0].position]);
+      const s = await page.evaluate(() => window.__lab.view.lightOnScreen(0));
+      const box = await page.$eval('canvas', (c) => {
+        const r = c.getBoundingClientRect();
+        return { x: r.x, y: r.y };
+      });
+      expect(s).not.toBeNull();
+      await page.mouse.move(box.x + s.x, box.y + s.y);
+      await page.mouse.down();
+      await page.mouse.move(box.x + s.x + 80, box.y + s.y + 30, { steps: 6 });
+      await page.mouse.up();
+      await page.evaluate(() => window.__lab.nextFrame());
+      const after = await page.evaluate(() => [...window.__lab.view.params.lights[0].position]);
+      expect(
+        Math.hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]),
+      ).toBeGreaterThan(0.1);
+      expect(after[3]).toBe(1);
+      const moved = await page.evaluate(() => window.__lab.view.lightOnScreen(0));
+      expect(moved.x - s.x).toBeCloseTo(80, 0);
+      expect(await page.evaluate(() => window.__lab.orbit.state.yaw)).toBeCloseTo(0.6, 9);
+      // The panel shows the new x.
+      const shown = await page.$$eval('.lil-controller.lil-number input', (i) =>
+        i.map((x) => /** @type {HTMLInputElement} */ (x).value),
+      );
+      expect(shown.some((v) => Math.abs(Number(v) - after[0]) < 1e-6)).toBe(true);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
