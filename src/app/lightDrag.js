@@ -64,7 +64,7 @@ export function bindLightDragging(ctx, scene, lights, changed, active = () => tr
       e.stopImmediatePropagation();
       e.preventDefault();
     },
-    { capture: true },
+    { capture: true, signal: ctx.signal },
   );
   canvas.addEventListener(
     'pointermove',
@@ -85,14 +85,14 @@ export function bindLightDragging(ctx, scene, lights, changed, active = () => tr
       pos[2] = p[2] / p[3];
       changed();
     },
-    { capture: true },
+    { capture: true, signal: ctx.signal },
   );
   const end = (/** @type {PointerEvent} */ e) => {
     if (!drag || e.pointerId !== drag.id) return;
     drag = null;
     e.stopImmediatePropagation();
   };
-  canvas.addEventListener('pointerup', end, { capture: true });
-  canvas.addEventListener('pointercancel', end, { capture: true });
+  canvas.addEventListener('pointerup', end, { capture: true, signal: ctx.signal });
+  canvas.addEventListener('pointercancel', end, { capture: true, signal: ctx.signal });
   return { project };
 }

@@ -29,6 +29,7 @@ import { sources, chunks } from '../gl/shaderLib.js';
  * @property {HTMLElement} stage  the element around the canvas, for overlays (labels)
  * @property {URLSearchParams} params
  * @property {boolean} capture
+ * @property {AbortSignal} signal  pass to addEventListener: the listeners go with a remount
  * @property {ReturnType<typeof createOrbit>} orbit
  * @property {() => void} invalidate
  * @property {(msg: Msg|string|null, level?: 'error'|'warn'|'info') => void} status
@@ -228,7 +229,11 @@ async function main() {
   const paramMessages = [];
 
   /** Build the control panel and text column afresh and mount the page (again after a context loss). */
+  /** @type {AbortController|null} removes the listeners of the previous mount */
+  let mounted = null;
   const mountPage = async () => {
+    mounted?.abort();
+    mounted = new AbortController();
     gui.children.slice().forEach((c) => c.destroy());
     text.replaceChildren();
     stage.querySelectorAll('.vlabel').forEach((e) => e.remove());
@@ -241,6 +246,7 @@ async function main() {
       stage,
       params,
       capture,
+      signal: mounted.signal,
       orbit,
       invalidate,
       status: pageStatus,

@@ -70,18 +70,27 @@ export default {
     };
     const mouse = { x: 0.5, y: 0.5, down: false, clickX: 0, clickY: 0 };
     if (!ctx.capture) {
-      canvas.addEventListener('pointermove', (e) => {
-        const r = canvas.getBoundingClientRect();
-        mouse.x = (e.clientX - r.left) / r.width;
-        mouse.y = 1 - (e.clientY - r.top) / r.height;
-        if (!clock.playing) ctx.invalidate();
-      });
-      canvas.addEventListener('pointerdown', () => {
-        mouse.down = true;
-        mouse.clickX = mouse.x;
-        mouse.clickY = mouse.y;
-      });
-      canvas.addEventListener('pointerup', () => (mouse.down = false));
+      const on = { signal: ctx.signal };
+      canvas.addEventListener(
+        'pointermove',
+        (e) => {
+          const r = canvas.getBoundingClientRect();
+          mouse.x = (e.clientX - r.left) / r.width;
+          mouse.y = 1 - (e.clientY - r.top) / r.height;
+          if (!clock.playing) ctx.invalidate();
+        },
+        on,
+      );
+      canvas.addEventListener(
+        'pointerdown',
+        () => {
+          mouse.down = true;
+          mouse.clickX = mouse.x;
+          mouse.clickY = mouse.y;
+        },
+        on,
+      );
+      canvas.addEventListener('pointerup', () => (mouse.down = false), on);
     }
     const fpsEl = el('p', { 'data-testid': 'fps' }, ctx.text);
     let fpsFrames = 0;
