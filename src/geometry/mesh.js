@@ -153,3 +153,15 @@ export function fitToSphere(p, radius = 1) {
     for (let k = 0; k < 3; k++) p[i + k] = (p[i + k] - c[k]) * s;
   return p;
 }
+
+/**
+ * Weld an indexed mesh's vertices by position (seams, poles, patch borders): `map` sends each
+ * input vertex to its welded one; triangles that then repeat a vertex are dropped.
+ * @param {Float32Array} positions @param {ArrayLike<number>} indices @param {number} [tolerance]
+ */
+export function weldIndexed(positions, indices, tolerance = 1e-5) {
+  const { positions: wp, indices: map } = weld(positions, { tolerance });
+  const wi = new Uint32Array(indices.length);
+  for (let i = 0; i < indices.length; i++) wi[i] = map[indices[i]];
+  return { positions: wp, indices: dropDegenerate(wi), map };
+}

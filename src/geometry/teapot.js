@@ -9,7 +9,7 @@
 import { PATCHES, VERTICES } from './teapot-data.js';
 import { evalPatch } from './bezier.js';
 import { tessellate } from './parametric.js';
-import { weld, dropDegenerate } from './mesh.js';
+import { weld, weldIndexed } from './mesh.js';
 import { vertexNormals } from './normals.js';
 
 export const PATCH_COUNT = PATCHES.length / 16;
@@ -80,20 +80,9 @@ export function createTeapot({ level = 8, normals = 'patch' } = {}) {
   return mesh;
 }
 
-/**
- * Weld an indexed mesh's vertices by position: `map` sends each input vertex to its welded one.
- * @param {Float32Array} positions @param {ArrayLike<number>} indices @param {number} [tolerance]
- */
-export function weldIndexed(positions, indices, tolerance = 1e-5) {
-  const { positions: wp, indices: map } = weld(positions, { tolerance });
-  const wi = new Uint32Array(indices.length);
-  for (let i = 0; i < indices.length; i++) wi[i] = map[indices[i]];
-  return { positions: wp, indices: dropDegenerate(wi), map };
-}
-
 /** Drop triangles two of whose corners coincide in position. */
 function dropCollapsed(/** @type {Float32Array} */ p, /** @type {Uint16Array|Uint32Array} */ idx) {
-  const { map } = weldIndexed(p, new Uint32Array(0));
+  const { indices: map } = weld(p, { tolerance: 1e-5 });
   const keep = [];
   for (let t = 0; t < idx.length; t += 3) {
     const a = map[idx[t]];

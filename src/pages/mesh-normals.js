@@ -4,7 +4,7 @@
  * n = (n1 + n2 + n3 + n4) / |...|), or the area- or angle-weighted average, with a crease angle
  * above which a vertex is split. On surfaces with analytic normals, each method's angular error.
  */
-import { weld, dropDegenerate } from '../geometry/mesh.js';
+import { weld, weldIndexed } from '../geometry/mesh.js';
 import { vertexNormals, splitByCrease, angularError, flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, torus } from '../geometry/surfaces.js';
@@ -18,13 +18,11 @@ import { el } from '../app/dom.js';
  */
 function weldedSurface(s, nu, nv) {
   const g = tessellate(s, { nu, nv });
-  const { indices: group, positions } = weld(g.positions, { tolerance: 1e-6 });
+  const { positions, indices, map } = weldIndexed(g.positions, g.indices, 1e-6);
   const analytic = new Float32Array(positions.length);
-  for (let i = group.length - 1; i >= 0; i--)
-    analytic.set(/** @type {Float32Array} */ (g.normals).subarray(i * 3, i * 3 + 3), group[i] * 3);
-  const indices = new Uint32Array(g.indices.length);
-  for (let i = 0; i < indices.length; i++) indices[i] = group[g.indices[i]];
-  return { positions, indices: /** @type {Uint32Array} */ (dropDegenerate(indices)), analytic };
+  for (let i = map.length - 1; i >= 0; i--)
+    analytic.set(/** @type {Float32Array} */ (g.normals).subarray(i * 3, i * 3 + 3), map[i] * 3);
+  return { positions, indices: /** @type {Uint32Array} */ (indices), analytic };
 }
 
 function cube() {

@@ -3,7 +3,7 @@
  * list and as verts + tInd, the two arrays shown as on the slide, and the bytes each layout takes
  * for a large one.
  */
-import { weld, unweld, layoutBytes, dropDegenerate } from '../geometry/mesh.js';
+import { weld, weldIndexed, layoutBytes } from '../geometry/mesh.js';
 import { flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid } from '../geometry/surfaces.js';
@@ -69,10 +69,8 @@ export default {
       const n = Math.round(params.divisions);
       const big = tessellate(ellipsoid(), { nu: n, nv: n / 2, normals: false });
       // Weld the grid's seam and pole copies, as a real indexed mesh would.
-      const welded = weld(unweld({ positions: big.positions, indices: big.indices }), {
-        tolerance: 1e-6,
-      });
-      const nt = dropDegenerate(welded.indices).length / 3;
+      const welded = weldIndexed(big.positions, big.indices, 1e-6);
+      const nt = welded.indices.length / 3;
       const b = layoutBytes(nt, welded.positions.length / 3);
       ctx.bindText(bytes, {
         pt: `Esfera ${n}×${n / 2}: ${fmt(nt)} triângulos, ${fmt(welded.positions.length / 3)} vértices. Lista de triângulos: ${fmt(b.triangleList)} bytes; indexada: ${fmt(b.indexed)} bytes (índices de ${b.indexBytes * 8} bits), ${(b.triangleList / b.indexed).toFixed(2)}× menor.`,

@@ -4,7 +4,7 @@
  * flipped on purpose; a button repairs them by flipping across shared edges, and the report says
  * when that cannot work (Möbius strip, Klein bottle).
  */
-import { weld, unweld, dropDegenerate, fitToSphere } from '../geometry/mesh.js';
+import { weldIndexed, fitToSphere } from '../geometry/mesh.js';
 import { checkOrientation, orient } from '../geometry/orientation.js';
 import { flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
@@ -67,8 +67,8 @@ export default {
     const build = () => {
       const g = tessellate(MODELS[params.model](), { nu: 32, nv: 16, normals: false });
       fitToSphere(g.positions, 1.3);
-      const w = weld(unweld({ positions: g.positions, indices: g.indices }), { tolerance: 1e-5 });
-      topo = { positions: w.positions, indices: dropDegenerate(w.indices) };
+      const w = weldIndexed(g.positions, g.indices, 1e-5);
+      topo = { positions: w.positions, indices: w.indices };
       current = scramble(topo.indices, params.flipped);
       upload();
     };

@@ -7,7 +7,7 @@
  */
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, ellipsoidGradient, kleinBottle, supertoroid } from '../geometry/surfaces.js';
-import { fitToSphere, weld, unweld } from '../geometry/mesh.js';
+import { fitToSphere, weldIndexed } from '../geometry/mesh.js';
 import { angularError } from '../geometry/normals.js';
 import { orient } from '../geometry/orientation.js';
 import { glyphField } from '../geometry/glyphs.js';
@@ -67,7 +67,7 @@ export default {
         };
       } else if (params.surface === 'klein') {
         const m = tessellate(kleinBottle(), { nu: 2 * n, nv: n, analytic: false });
-        const w = weld(unweld(m), { tolerance: 1e-4 });
+        const w = weldIndexed(m.positions, m.indices, 1e-4);
         const r = orient(w.indices);
         mesh = m;
         msg = {

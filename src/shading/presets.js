@@ -1,6 +1,8 @@
 /**
- * Lights and materials as plain data (RGBA arrays, eye or world coordinates as stated).
+ * One light and one material for the one-light pages, as plain data (RGBA arrays, world
+ * coordinates). The slide's values themselves live in materials.js.
  */
+import { LIGHT_RIGS, MATERIALS } from './materials.js';
 
 /**
  * The lecture's values (slides "Especificando fontes de luz" and "Especificando materiais").
@@ -9,19 +11,8 @@
  * what the slide's numbers give; the "studio" preset shows the model's terms.
  */
 export const LECTURE = Object.freeze({
-  light: {
-    position: [1, 2, 3, 1],
-    ambient: [1, 0, 0, 1],
-    diffuse: [1, 0, 0, 1],
-    specular: [1, 0, 0, 1],
-    attenuation: [1, 0, 0],
-  },
-  material: {
-    ambient: [1, 0, 1, 1],
-    diffuse: [1, 0.8, 0, 1],
-    specular: [1, 0.8, 0, 1],
-    shininess: 100,
-  },
+  light: LIGHT_RIGS.lecture[0],
+  material: MATERIALS.lecture,
 });
 
 /** A white point light on orange plastic: every term of the model visible and unsaturated. */

@@ -1,7 +1,8 @@
 import { describe, it, expect } from 'vitest';
 import { angle } from '../support/angles.js';
 import { bernstein3, evalPatch } from '../../src/geometry/bezier.js';
-import { createTeapot, teapotPatch, weldIndexed, PATCH_COUNT } from '../../src/geometry/teapot.js';
+import { createTeapot, teapotPatch, PATCH_COUNT } from '../../src/geometry/teapot.js';
+import { weldIndexed } from '../../src/geometry/mesh.js';
 import { PATCHES, VERTICES } from '../../src/geometry/teapot-data.js';
 import { checkOrientation, signedVolume } from '../../src/geometry/orientation.js';
 import { surfaceNormal } from '../../src/geometry/parametric.js';
