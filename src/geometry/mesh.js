@@ -165,3 +165,40 @@ export function weldIndexed(positions, indices, tolerance = 1e-5) {
   for (let i = 0; i < indices.length; i++) wi[i] = map[indices[i]];
   return { positions: wp, indices: dropDegenerate(wi), map };
 }
+
+/** Floats a vertex of each per-vertex array of a mesh (the widths buffers.js uploads). */
+const VERTEX_WIDTHS = /** @type {const} */ ({ positions: 3, normals: 3, uvs: 2, tangents: 4 });
+
+/**
+ * Renumber the vertices in the order the triangles first use them: indices rewritten and the
+ * per-vertex arrays (positions, normals, uvs, tangents) permuted, in place; unused vertices go
+ * last. The triangles themselves do not change. Vertices used close together in the index stream
+ * get close numbers, so a direct-mapped post-transform cache keyed by the index's low bits
+ * (SwiftShader's, see vertexCache.js) sees no collisions among them, and vertex fetches walk the
+ * buffer forwards.
+ * @template {IndexedMesh} M
+ * @param {M} mesh
+ * @returns {M}
+ */
+export function renumberByFirstUse(mesh) {
+  const idx = mesh.indices;
+  const nv = mesh.positions.length / 3;
+  const newOf = new Int32Array(nv).fill(-1);
+  let next = 0;
+  for (let i = 0; i < idx.length; i++) {
+    const v = idx[i];
+    if (newOf[v] < 0) newOf[v] = next++;
+    idx[i] = newOf[v];
+  }
+  for (let v = 0; v < nv; v++) if (newOf[v] < 0) newOf[v] = next++;
+  for (const [name, w] of Object.entries(VERTEX_WIDTHS)) {
+    const src = /** @type {Float32Array|undefined} */ (
+      mesh[/** @type {keyof IndexedMesh} */ (name)]
+    );
+    if (!src) continue;
+    const copy = src.slice();
+    for (let v = 0; v < nv; v++)
+      for (let c = 0; c < w; c++) src[newOf[v] * w + c] = copy[v * w + c];
+  }
+  return mesh;
+}

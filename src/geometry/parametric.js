@@ -16,7 +16,7 @@
  *   the ones that agree in direction), so shading is continuous; their uvs stay apart for texturing.
  *   Where the normals disagree (the Klein bottle's one-sided wrap) they are left as they are.
  */
-import { weld } from './mesh.js';
+import { weld, renumberByFirstUse } from './mesh.js';
 
 export const FD_STEP = 2 ** -17;
 export const LIMIT_STEP = 1e-4;
@@ -150,7 +150,9 @@ export function surfaceNormal(out, s, u, v, { analytic = true, stats } = {}) {
 
 /**
  * Tessellate into an indexed grid mesh of (nu + 1) x (nv + 1) vertices, counter-clockwise seen
- * from the side the normal points to.
+ * from the side the normal points to. Triangles come in vertex-cache order and vertices are
+ * numbered by first use (renumberByFirstUse), not row by row: read positions through the indices
+ * or the uvs, never by grid arithmetic.
  * @param {ParametricSurface} s
  * @param {{ nu?: number, nv?: number, analytic?: boolean, normals?: boolean }} [opts]
  */
@@ -193,25 +195,69 @@ export function tessellate(
   const indices = count <= 65536 ? new Uint16Array(nt * 3) : new Uint32Array(nt * 3);
   const flip = (s.orientation ?? 1) < 0;
   let t = 0;
+  /** Append triangle (x, y, z), rotated `r` places (a rotation keeps the winding). */
+  const put = (
+    /** @type {number} */ x,
+    /** @type {number} */ y,
+    /** @type {number} */ z,
+    r = 0,
+  ) => {
+    const c = r === 0 ? [x, y, z] : r === 1 ? [y, z, x] : [z, x, y];
+    indices[t] = c[0];
+    indices[t + 1] = c[1];
+    indices[t + 2] = c[2];
+    t += 3;
+  };
+  // Quad (i, j): a = (i, j), b = (i+1, j) on the row the strip has already used; c = (i, j+1),
+  // d = (i+1, j+1) on the new row. (u, v) counter-clockwise in the parameter plane is
+  // counter-clockwise around Pu x Pv. Corner order in each triple: [old row..., new row...] or
+  // as rotated below; rotations never change the winding.
+  const lower = (/** @type {number} */ i, /** @type {number} */ j) => {
+    const a = j * (nu + 1) + i;
+    const c = a + nu + 1;
+    // Triangle (a, d, c): one old corner, two new. Rotation 0 puts the old corner first.
+    return flip ? [a, c, c + 1] : [a, c + 1, c];
+  };
+  const upper = (/** @type {number} */ i, /** @type {number} */ j) => {
+    const a = j * (nu + 1) + i;
+    const d = a + nu + 2;
+    // Triangle (a, b, d): two old corners, one new. Rotation 2 puts the new corner first.
+    return flip ? [a, d, a + 1] : [a, a + 1, d];
+  };
   // Quads in vertical strips STRIP columns wide: consecutive rows of a strip share vertices
-  // while they are still in the GPU's post-transform vertex cache (a whole grid row is not).
+  // while they are still in the post-transform vertex cache (a whole grid row is not). Within a
+  // row, the triangles that bring in the new row's vertices come first, rotated so that the new
+  // vertices follow each other in the index stream: SwiftShader shades the four indices from a
+  // cache miss on together (see vertexCache.js), so four new vertices share one shader run
+  // instead of one each. The rest of the row then finds all its corners in the cache.
   for (let i0 = 0; i0 < nu; i0 += STRIP) {
     const i1 = Math.min(nu, i0 + STRIP);
-    for (let j = 0; j < nv; j++)
-      for (let i = i0; i < i1; i++) {
-        const a = j * (nu + 1) + i;
-        const b = a + 1;
-        const c = a + nu + 1;
-        const d = c + 1;
-        // (u, v) counter-clockwise in the parameter plane is counter-clockwise around Pu x Pv.
-        indices[t] = a;
-        indices[t + 1] = flip ? d : b;
-        indices[t + 2] = flip ? b : d;
-        indices[t + 3] = a;
-        indices[t + 4] = flip ? c : d;
-        indices[t + 5] = flip ? d : c;
-        t += 6;
+    const w = i1 - i0;
+    for (let j = 0; j < nv; j++) {
+      // The lower triangles of the even quads carry new vertices 0..w (w+1 of them when w is odd).
+      let k = 0;
+      for (let q = 0; q < w; q += 2, k++) {
+        const [x, y, z] = lower(i0 + q, j);
+        // Alternate old-corner-first and old-corner-last: ...new new | new new...
+        put(x, y, z, k % 2 === 0 ? 0 : 1);
       }
+      // When w is even, new vertex w is only in the last quad: its upper triangle, new corner first.
+      const lastUpper = w % 2 === 0 ? w - 1 : -1;
+      if (lastUpper >= 0) {
+        const [x, y, z] = upper(i0 + lastUpper, j);
+        put(x, y, z, 2);
+      }
+      for (let q = 0; q < w; q++) {
+        if (q !== lastUpper) {
+          const [x, y, z] = upper(i0 + q, j);
+          put(x, y, z);
+        }
+        if (q % 2 === 1) {
+          const [x, y, z] = lower(i0 + q, j);
+          put(x, y, z);
+        }
+      }
+    }
   }
   if (normals && s.seams !== false) {
     // Seams and poles lie on the grid's border: only those vertices can coincide.
@@ -223,7 +269,8 @@ export function tessellate(
     }
     weldSeamNormals(positions, normals, border);
   }
-  return { positions, normals, uvs, indices, stats };
+  // Vertices numbered in the order the triangles first use them (no longer row by row).
+  return renumberByFirstUse({ positions, normals, uvs, indices, stats });
 }
 
 /**

@@ -11,6 +11,7 @@ import { uploadMesh, drawMesh } from '/src/gl/buffers.js';
 import { setUniforms } from '/src/gl/program.js';
 import { requireProgram } from '/src/app/programs.js';
 import { createTeapot } from '/src/geometry/teapot.js';
+import { vertexShaderRuns } from '/src/geometry/vertexCache.js';
 import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
 import { material } from '/src/shading/materials.js';
 import { litFeatures, DENSE_TRIANGLES } from '/src/app/litScene.js';
@@ -164,9 +165,12 @@ window.runBench = ({ level, frames = 61 }) => {
     ratio.push(p / t);
     gRatio.push(g / p);
   }
+  const cache = vertexShaderRuns(teapot.indices);
   return {
     triangles: teapot.indices.length / 3,
     vertices: teapot.positions.length / 3,
+    // SwiftShader's vertex cache, modelled (vertexCache.js): shader lanes per distinct vertex.
+    vertexShaderLanesPerVertex: cache.lanesPerVertex,
     oursPhongMs: median(phong),
     threePhongMs: median(threeT),
     oursGouraudMs: median(gouraud),
