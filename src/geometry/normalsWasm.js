@@ -1,15 +1,23 @@
 /**
  * Area-weighted vertex normals through a WebAssembly SIMD kernel (wasm/normals.wat): the same
  * result as normals.js `vertexNormals(..., { weighting: 'area' })` to float32 rounding, several
- * times faster on large meshes. Falls back to null where WebAssembly SIMD is missing.
+ * times faster on large meshes. Everything returns null where WebAssembly SIMD is missing.
  *
- * Indices must be below the vertex count (as for any index buffer); the kernel works in its own
- * memory, so bad indices can only spoil this result.
+ * Two ways in:
+ * - `createNormalsWorkspace`: the mesh lives in the kernel's own memory (typed-array views the
+ *   caller fills, or keeps deforming, in place); `compute()` touches only the bytes the work needs
+ *   (indices and positions read, normals written, plus the kernel's accumulator) and allocates
+ *   nothing, so it can run every frame;
+ * - `areaVertexNormalsWasm`: for meshes in ordinary typed arrays, copied into a shared workspace
+ *   and the normals copied out (the copies cost about as much as the kernel itself).
+ *
+ * Indices must be below the vertex count (as for any index buffer). Each workspace has a memory of
+ * its own, so bad indices can only spoil that workspace's result (or trap in the kernel).
  */
 import { NORMALS_WASM_BASE64 } from './wasm/normals-wasm.js';
 
-/** @type {{ exports: any, memory: WebAssembly.Memory }|null|false} */
-let kernel = null;
+/** @type {WebAssembly.Module|null|false} */
+let compiled = null;
 
 function decode(/** @type {string} */ b64) {
   const bin = atob(b64);
@@ -18,24 +26,78 @@ function decode(/** @type {string} */ b64) {
   return out;
 }
 
-/** The instantiated kernel, or null where WebAssembly (SIMD) is not available. */
+/** The compiled kernel, or null where WebAssembly (SIMD) is not available. */
 export function wasmKernel() {
-  if (kernel === null) {
+  if (compiled === null) {
     try {
-      const mod = new WebAssembly.Module(decode(NORMALS_WASM_BASE64));
-      const inst = new WebAssembly.Instance(mod, {});
-      kernel = {
-        exports: inst.exports,
-        memory: /** @type {WebAssembly.Memory} */ (inst.exports.memory),
-      };
+      compiled = new WebAssembly.Module(decode(NORMALS_WASM_BASE64));
     } catch {
-      kernel = false;
+      compiled = false;
     }
   }
-  return kernel || null;
+  return compiled || null;
 }
 
 const align16 = (/** @type {number} */ n) => (n + 15) & ~15;
+
+/**
+ * @typedef {object} NormalsWorkspace
+ * @property {number} maxVertices
+ * @property {number} maxIndices
+ * @property {Uint32Array} indices  maxIndices entries, in the kernel's memory
+ * @property {Float32Array} positions  3 floats a vertex, in the kernel's memory
+ * @property {Float32Array} normals  3 floats a vertex: compute()'s output
+ * @property {(vertexCount?: number, indexCount?: number) => Float32Array} compute  area-weighted
+ *   unit normals of the first vertexCount positions over the first indexCount indices (default:
+ *   all) into `normals`, which it returns; zero or non-finite sums give (0, 0, 1)
+ */
+
+/**
+ * A mesh of up to `maxVertices` vertices and `maxIndices` indices in the kernel's memory.
+ * Layout: indices (u32), positions (3 x f32, 16 bytes of padding after the last: the kernel reads
+ * a position as one 128-bit word), accumulator (4 x f32 a vertex: each sum is one aligned 128-bit
+ * add; at the 12-byte stride neighbouring sums would overlap and defeat store forwarding),
+ * normals (3 x f32 a vertex).
+ * @param {number} maxVertices
+ * @param {number} maxIndices
+ * @returns {NormalsWorkspace|null}
+ */
+export function createNormalsWorkspace(maxVertices, maxIndices) {
+  const mod = wasmKernel();
+  if (!mod) return null;
+  const inst = new WebAssembly.Instance(mod, {});
+  const k =
+    /** @type {{ memory: WebAssembly.Memory, accumulate: Function, normalize: Function }} */ (
+      /** @type {unknown} */ (inst.exports)
+    );
+  const posOff = align16(maxIndices * 4);
+  const accOff = align16(posOff + maxVertices * 12 + 16);
+  const outOff = accOff + maxVertices * 16;
+  const need = outOff + maxVertices * 12;
+  const have = k.memory.buffer.byteLength;
+  if (need > have) k.memory.grow(Math.ceil((need - have) / 65536));
+  const buf = k.memory.buffer;
+  const acc = new Float32Array(buf, accOff, maxVertices * 4);
+  const normals = new Float32Array(buf, outOff, maxVertices * 3);
+  return {
+    maxVertices,
+    maxIndices,
+    indices: new Uint32Array(buf, 0, maxIndices),
+    positions: new Float32Array(buf, posOff, maxVertices * 3),
+    normals,
+    compute(vertexCount = maxVertices, indexCount = maxIndices) {
+      const nv = Math.max(0, Math.min(maxVertices, vertexCount | 0));
+      const ni = Math.max(0, Math.min(maxIndices, indexCount | 0));
+      acc.fill(0, 0, nv * 4);
+      k.accumulate(0, ni - (ni % 3), posOff, accOff);
+      k.normalize(accOff, nv, outOff);
+      return normals;
+    },
+  };
+}
+
+/** @type {NormalsWorkspace|null} */
+let shared = null;
 
 /**
  * @param {Float32Array} positions
@@ -44,23 +106,21 @@ const align16 = (/** @type {number} */ n) => (n + 15) & ~15;
  * @returns {Float32Array|null} null when the kernel is not available
  */
 export function areaVertexNormalsWasm(positions, indices, out) {
-  const k = wasmKernel();
-  if (!k) return null;
+  if (!wasmKernel()) return null;
   const nv = positions.length / 3;
   const ni = indices.length - (indices.length % 3);
-  const posOff = align16(ni * 4);
-  const accOff = align16(posOff + nv * 12 + 16);
-  const outOff = accOff + nv * 16;
-  const need = outOff + nv * 12;
-  const have = k.memory.buffer.byteLength;
-  if (need > have) k.memory.grow(Math.ceil((need - have) / 65536));
-  const buf = k.memory.buffer;
-  new Uint32Array(buf, 0, ni).set(ni === indices.length ? indices : indices.subarray(0, ni));
-  new Float32Array(buf, posOff, nv * 3).set(positions);
-  new Float32Array(buf, accOff, nv * 4).fill(0);
-  k.exports.accumulate(0, ni, posOff, accOff);
-  k.exports.normalize(accOff, nv, outOff);
+  if (!shared || shared.maxVertices < nv || shared.maxIndices < ni) {
+    // Grow geometrically, so that meshes growing a little at a time do not rebuild it each call.
+    const grow = (/** @type {number} */ need, /** @type {number} */ had) =>
+      Math.max(need, Math.ceil(had * 1.5));
+    shared = /** @type {NormalsWorkspace} */ (
+      createNormalsWorkspace(grow(nv, shared?.maxVertices ?? 0), grow(ni, shared?.maxIndices ?? 0))
+    );
+  }
+  shared.indices.set(ni === indices.length ? indices : indices.subarray(0, ni));
+  shared.positions.set(positions);
+  const normals = shared.compute(nv, ni);
   const result = out ?? new Float32Array(nv * 3);
-  result.set(new Float32Array(buf, outOff, nv * 3));
+  result.set(normals.subarray(0, nv * 3));
   return result;
 }

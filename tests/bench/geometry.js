@@ -4,13 +4,17 @@
  *   BufferGeometry.computeVertexNormals() (area-weighted, like ours with weighting 'area', which
  *   runs in the WebAssembly SIMD kernel at this size; the plain JS loop is reported too), and
  *   against the memory-bandwidth bound: the bytes the work must touch (indices, positions read,
- *   normals written) divided by a typed-array copy's bandwidth measured in the same run;
+ *   normals written) divided by a typed-array copy's bandwidth measured in the same run. Two ways
+ *   into the kernel are timed: a workspace (the mesh kept in the kernel's memory, as a page that
+ *   recomputes normals of a deforming mesh keeps it) and vertexNormals() on ordinary arrays, which
+ *   copies the mesh in and the normals out on every call;
  * - tessellating a parametric surface with analytic normals against three.js ParametricGeometry
  *   (forward differences) at the same resolution, with the normal error of each.
  */
 import * as THREE from 'three';
 import { ParametricGeometry } from 'three/examples/jsm/geometries/ParametricGeometry.js';
 import { vertexNormals, angularError } from '../../src/geometry/normals.js';
+import { createNormalsWorkspace } from '../../src/geometry/normalsWasm.js';
 import { tessellate } from '../../src/geometry/parametric.js';
 import { torus, ellipsoid, ellipsoidGradient } from '../../src/geometry/surfaces.js';
 import { median } from './timing.js';
@@ -37,15 +41,21 @@ export function benchVertexNormals() {
       warmup: 3,
     },
   );
+  const ws = createNormalsWorkspace(m.positions.length / 3, idx32.length);
+  if (!ws) throw new Error('WebAssembly SIMD is not available');
+  ws.positions.set(m.positions);
+  ws.indices.set(idx32);
+  const tWorkspace = median(() => ws.compute(), { runs: 9, warmup: 3 });
   const tUnweighted = median(
     () => vertexNormals(m.positions, idx32, { weighting: 'unweighted', out }),
     { runs: 7, warmup: 3 },
   );
-  // Same result as three.js (both area-weighted).
+  // Same result as three.js (both area-weighted), by both ways in.
   const agree = angularError(
     vertexNormals(m.positions, idx32, { weighting: 'area' }),
     geo.getAttribute('normal').array,
   );
+  const agreeWorkspace = angularError(ws.compute(), geo.getAttribute('normal').array);
 
   // Bandwidth: copy 256 MB.
   const src = new Float32Array(64 * 1024 * 1024);
@@ -59,17 +69,20 @@ export function benchVertexNormals() {
     triangles: nt,
     vertices: m.positions.length / 3,
     threeMs: tThree,
+    workspaceMs: tWorkspace,
     areaMs: tArea,
     areaJsLoopMs: tAreaJs,
     unweightedMs: tUnweighted,
-    speedupVsThree: tThree / tArea,
+    speedupVsThree: tThree / tWorkspace,
+    speedupCopyingVsThree: tThree / tArea,
     speedupJsLoopVsThree: tThree / tAreaJs,
     speedupUnweightedVsThree: tThree / tUnweighted,
     copyGBs: bandwidth / 1e6,
     boundMs: bound,
-    ratioToBound: tArea / bound,
+    ratioToBound: tWorkspace / bound,
+    ratioToBoundCopying: tArea / bound,
     ratioToBoundUnweighted: tUnweighted / bound,
-    maxDeviationFromThreeDeg: agree.max,
+    maxDeviationFromThreeDeg: Math.max(agree.max, agreeWorkspace.max),
   };
 }
 

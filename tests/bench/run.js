@@ -19,8 +19,10 @@ const only = process.argv[2];
 if (!only || only === 'geometry') {
   const n = benchVertexNormals();
   report('Smooth vertex normals, 1M-triangle indexed mesh', n, [
-    ['>= 5x faster than three.js computeVertexNormals', n.speedupVsThree >= 5],
-    ['within 4x of the memory-bandwidth bound', n.ratioToBound <= 4],
+    ['workspace: >= 5x faster than three.js', n.speedupVsThree >= 5],
+    ['workspace: within 4x of the memory-bandwidth bound', n.ratioToBound <= 4],
+    ['copying API: >= 5x faster than three.js', n.speedupCopyingVsThree >= 5],
+    ['copying API: within 4x of the memory-bandwidth bound', n.ratioToBoundCopying <= 4],
   ]);
   const t = benchTessellation();
   report('Parametric tessellation with analytic normals', t, [

@@ -42,10 +42,61 @@
         (br $tri))))
 
   ;; out[v] = acc[v].xyz / |acc[v].xyz|, or (0, 0, 1) where the sum is zero or not finite.
+  ;; Four vertices at a time: the four sums transposed to x, y, z lanes (one sqrt and one divide
+  ;; for the four), and written back as the three 128-bit words their 48 output bytes make.
+  ;; The last count % 4 vertices go through the scalar loop.
   (func (export "normalize") (param $acc i32) (param $count i32) (param $out i32)
     (local $end i32) (local $v v128) (local $x f32) (local $y f32) (local $z f32) (local $l2 f32)
     (local $s f32)
-    (local.set $end (i32.add (local.get $acc) (i32.shl (local.get $count) (i32.const 4))))
+    (local $a0 v128) (local $a1 v128) (local $a2 v128) (local $a3 v128)
+    (local $t0 v128) (local $t1 v128) (local $t2 v128) (local $t3 v128)
+    (local $X v128) (local $Y v128) (local $Z v128) (local $L v128) (local $m v128)
+    (local $p0 v128) (local $p1 v128)
+    (local.set $end (i32.add (local.get $acc)
+      (i32.shl (i32.and (local.get $count) (i32.const -4)) (i32.const 4))))
+    (block $done4
+      (loop $four
+        (br_if $done4 (i32.ge_u (local.get $acc) (local.get $end)))
+        (local.set $a0 (v128.load (local.get $acc)))
+        (local.set $a1 (v128.load offset=16 (local.get $acc)))
+        (local.set $a2 (v128.load offset=32 (local.get $acc)))
+        (local.set $a3 (v128.load offset=48 (local.get $acc)))
+        ;; t0 = x0 x1 y0 y1, t1 = x2 x3 y2 y3, t2 = z0 z1 . ., t3 = z2 z3 . .
+        (local.set $t0 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $a0) (local.get $a1)))
+        (local.set $t1 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $a2) (local.get $a3)))
+        (local.set $t2 (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $a0) (local.get $a1)))
+        (local.set $t3 (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $a2) (local.get $a3)))
+        (local.set $X (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 (local.get $t0) (local.get $t1)))
+        (local.set $Y (i8x16.shuffle 8 9 10 11 12 13 14 15 24 25 26 27 28 29 30 31 (local.get $t0) (local.get $t1)))
+        (local.set $Z (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23 (local.get $t2) (local.get $t3)))
+        (local.set $L (f32x4.add (f32x4.add
+          (f32x4.mul (local.get $X) (local.get $X))
+          (f32x4.mul (local.get $Y) (local.get $Y)))
+          (f32x4.mul (local.get $Z) (local.get $Z))))
+        ;; Lanes with 0 < l2 < inf get v / |v|; the others (0, 0, 1), as in the scalar loop.
+        (local.set $m (v128.and
+          (f32x4.gt (local.get $L) (v128.const f32x4 0 0 0 0))
+          (f32x4.lt (local.get $L) (v128.const f32x4 inf inf inf inf))))
+        (local.set $L (f32x4.div (v128.const f32x4 1 1 1 1) (f32x4.sqrt (local.get $L))))
+        (local.set $X (v128.and (f32x4.mul (local.get $X) (local.get $L)) (local.get $m)))
+        (local.set $Y (v128.and (f32x4.mul (local.get $Y) (local.get $L)) (local.get $m)))
+        (local.set $Z (v128.bitselect (f32x4.mul (local.get $Z) (local.get $L))
+          (v128.const f32x4 1 1 1 1) (local.get $m)))
+        ;; p0 = x0 y0 x1 y1, p1 = x2 y2 x3 y3; out = x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
+        (local.set $p0 (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23 (local.get $X) (local.get $Y)))
+        (local.set $p1 (i8x16.shuffle 8 9 10 11 24 25 26 27 12 13 14 15 28 29 30 31 (local.get $X) (local.get $Y)))
+        (v128.store (local.get $out)
+          (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 8 9 10 11 (local.get $p0) (local.get $Z)))
+        (v128.store offset=16 (local.get $out)
+          (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 20 21 22 23
+            (i8x16.shuffle 12 13 14 15 20 21 22 23 0 1 2 3 0 1 2 3 (local.get $p0) (local.get $Z))
+            (local.get $p1)))
+        (v128.store offset=32 (local.get $out)
+          (i8x16.shuffle 24 25 26 27 8 9 10 11 12 13 14 15 28 29 30 31 (local.get $p1) (local.get $Z)))
+        (local.set $acc (i32.add (local.get $acc) (i32.const 64)))
+        (local.set $out (i32.add (local.get $out) (i32.const 48)))
+        (br $four)))
+    (local.set $end (i32.add (local.get $end) (i32.shl (i32.and (local.get $count) (i32.const 3)) (i32.const 4))))
     (block $done
       (loop $vert
         (br_if $done (i32.ge_u (local.get $acc) (local.get $end)))
