@@ -57,13 +57,35 @@ export function benchVertexNormals() {
   );
   const agreeWorkspace = angularError(ws.compute(), geo.getAttribute('normal').array);
 
-  // Bandwidth: copy 256 MB.
+  // Bandwidth: copy 256 MB. The ratios to the bound are medians of paired runs (one copy, then
+  // each kernel), so that drift in the machine's speed hits both sides of a ratio alike; the copy
+  // also flushes the caches, so the kernel reads the mesh from memory, as the bound assumes.
+  // The warm ratio (the kernel run back to back, the mesh partly still in cache) is reported too.
   const src = new Float32Array(64 * 1024 * 1024);
   const dst = new Float32Array(src.length);
   src.fill(1);
-  const tCopy = median(() => dst.set(src), { runs: 5 });
-  const bandwidth = (2 * src.byteLength) / tCopy; // bytes per ms, read + write
   const bytes = idx32.byteLength + m.positions.byteLength + out.byteLength;
+  const time = (/** @type {() => void} */ f) => {
+    const t0 = performance.now();
+    f();
+    return performance.now() - t0;
+  };
+  const copyMs = [];
+  const pairedWorkspace = [];
+  const pairedCopying = [];
+  for (let i = 0; i < 13; i++) {
+    const c = time(() => dst.set(src));
+    const w = time(() => ws.compute());
+    const a = time(() => vertexNormals(m.positions, idx32, { weighting: 'area', out }));
+    const boundOfPair = bytes / ((2 * src.byteLength) / c);
+    if (i < 2) continue; // warm-up
+    copyMs.push(c);
+    pairedWorkspace.push(w / boundOfPair);
+    pairedCopying.push(a / boundOfPair);
+  }
+  const mid = (/** @type {number[]} */ x) => [...x].sort((p, q) => p - q)[x.length >> 1];
+  const tCopy = mid(copyMs);
+  const bandwidth = (2 * src.byteLength) / tCopy; // bytes per ms, read + write
   const bound = bytes / bandwidth;
   return {
     triangles: nt,
@@ -79,8 +101,9 @@ export function benchVertexNormals() {
     speedupUnweightedVsThree: tThree / tUnweighted,
     copyGBs: bandwidth / 1e6,
     boundMs: bound,
-    ratioToBound: tWorkspace / bound,
-    ratioToBoundCopying: tArea / bound,
+    ratioToBound: mid(pairedWorkspace),
+    ratioToBoundWarm: tWorkspace / bound,
+    ratioToBoundCopying: mid(pairedCopying),
     ratioToBoundUnweighted: tUnweighted / bound,
     maxDeviationFromThreeDeg: Math.max(agree.max, agreeWorkspace.max),
   };
