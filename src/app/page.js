@@ -228,10 +228,36 @@ async function main() {
   /** @type {Msg[]} messages about URL parameters out of range */
   const paramMessages = [];
 
+  /**
+   * The panel's settings, controller by controller in build order (lil-gui's own save format:
+   * numbers as they are, colours as hex), to put back after a remount.
+   */
+  const panelSettings = () =>
+    gui
+      .controllersRecursive()
+      .map((c) => ({ property: c.property, value: c.save() }))
+      .filter((s) => typeof s.value !== 'function');
+  /**
+   * After a remount, give each controller that the student had changed its value back, through
+   * the controller (so the page rebuilds what depends on it). A panel of another shape (the page
+   * built different controllers) is left as mounted.
+   * @param {{ property: string, value: unknown }[]} saved
+   */
+  const restorePanel = (saved) => {
+    const now = gui.controllersRecursive().filter((c) => typeof c.save() !== 'function');
+    if (now.length !== saved.length) return;
+    now.forEach((c, i) => {
+      const s = saved[i];
+      if (s.property !== c.property) return;
+      if (JSON.stringify(c.save()) !== JSON.stringify(s.value)) c.load(s.value);
+    });
+  };
+
   /** Build the control panel and text column afresh and mount the page (again after a context loss). */
   /** @type {AbortController|null} removes the listeners of the previous mount */
   let mounted = null;
   const mountPage = async () => {
+    const saved = mounted ? panelSettings() : null;
     mounted?.abort();
     mounted = new AbortController();
     gui.children.slice().forEach((c) => c.destroy());
@@ -298,6 +324,7 @@ async function main() {
         'warn',
       );
     }
+    if (saved) restorePanel(saved);
     lab.view = view;
     editor?.refresh();
     invalidate();
@@ -323,8 +350,8 @@ async function main() {
         lab.contextLost = false;
         status(
           {
-            pt: 'O contexto WebGL voltou; tudo foi recriado.',
-            en: 'The WebGL context is back; everything was rebuilt.',
+            pt: 'O contexto WebGL voltou; tudo foi recriado, com os seus ajustes.',
+            en: 'The WebGL context is back; everything was rebuilt, with your settings.',
           },
           'warn',
         );

@@ -160,6 +160,44 @@ describe('the shader editor', () => {
     expect(await page.evaluate(() => window.__lab.error)).toBeNull();
   });
 
+  it('panel settings survive a lost context: the restored page draws what the student had set', async () => {
+    const { page } = await open('page.html?p=blinn-phong&capture&preset=studio&lang=en');
+    const fresh = await captureCanvas(page);
+    // Set shininess in the panel as a student does: type into its box and commit.
+    await page.evaluate(() => {
+      const row = [...document.querySelectorAll('.lil-controller.lil-number')].find((c) =>
+        /shininess/.test(c.querySelector('.lil-name')?.textContent ?? ''),
+      );
+      const input = /** @type {HTMLInputElement} */ (row?.querySelector('input'));
+      input.value = '3';
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+      input.dispatchEvent(new Event('change', { bubbles: true }));
+    });
+    await page.evaluate(() => window.__lab.nextFrame());
+    const set = await captureCanvas(page);
+    expect(same(set, fresh)).toBe(false);
+    await page.evaluate(() => {
+      const c = /** @type {HTMLCanvasElement} */ (document.querySelector('canvas'));
+      const lose = /** @type {WebGL2RenderingContext} */ (c.getContext('webgl2')).getExtension(
+        'WEBGL_lose_context',
+      );
+      /** @type {any} */ (window).__lose = lose;
+      lose?.loseContext();
+    });
+    await page.waitForFunction('window.__lab.contextLost === true');
+    await page.evaluate(() => /** @type {any} */ (window).__lose.restoreContext());
+    await page.waitForFunction('window.__lab.contextLost === false');
+    await page.evaluate(() => window.__lab.nextFrame());
+    expect(same(await captureCanvas(page), set)).toBe(true);
+    const shown = await page.evaluate(() =>
+      [...document.querySelectorAll('.lil-controller.lil-number')]
+        .filter((c) => /shininess/.test(c.querySelector('.lil-name')?.textContent ?? ''))
+        .map((c) => /** @type {HTMLInputElement} */ (c.querySelector('input')).value),
+    );
+    expect(shown).toEqual(['3']);
+    expect(await page.evaluate(() => window.__lab.error)).toBeNull();
+  });
+
   it("the pipeline panel lists attributes, varyings and uniforms, with controls for the page's free uniforms", async () => {
     const { page } = await open('page.html?p=playground&capture');
     await edit(page, 'playground/book.frag');
