@@ -24,27 +24,39 @@ export function weld(tris, { tolerance = 1e-6 } = {}) {
     Array.isArray(tris) && Array.isArray(tris[0])
       ? /** @type {number[][][]} */ (tris).flat(2)
       : /** @type {ArrayLike<number>} */ (tris);
-  const n = flat.length / 3;
-  /** @type {Map<string, number[]>} */
-  const cells = new Map();
-  const out = [];
+  const n = Math.floor(flat.length / 3);
+  // A hash table of grid cells (typed arrays, chained by vertex): bucket -> first vertex, and
+  // next[v] -> the next vertex in v's bucket. Cells that share a bucket are only extra candidates:
+  // the distance test decides. Cell coordinates wrap to 32 bits for hashing (positions of 1e6 at a
+  // tolerance of 1e-6 are 1e12 cells), which again only adds candidates.
+  let size = 16;
+  while (size < 2 * n) size *= 2;
+  const mask = size - 1;
+  const head = new Int32Array(size).fill(-1);
+  const next = new Int32Array(Math.max(1, n));
+  const out = new Float64Array(n * 3);
   const indices = new Uint32Array(n);
   const inv = tolerance > 0 ? 1 / tolerance : 0;
+  const bits = new Float32Array(3);
+  const bitsU = new Uint32Array(bits.buffer);
+  const hash = (/** @type {number} */ a, /** @type {number} */ b, /** @type {number} */ c) =>
+    (Math.imul(a | 0, 73856093) ^ Math.imul(b | 0, 19349663) ^ Math.imul(c | 0, 83492791)) & mask;
+  let nv = 0;
   for (let i = 0; i < n; i++) {
     const x = flat[i * 3];
     const y = flat[i * 3 + 1];
     const z = flat[i * 3 + 2];
     let found = -1;
+    let home;
     if (tolerance > 0) {
       const cx = Math.floor(x * inv);
       const cy = Math.floor(y * inv);
       const cz = Math.floor(z * inv);
+      home = hash(cx, cy, cz);
       search: for (let dx = -1; dx <= 1; dx++) {
         for (let dy = -1; dy <= 1; dy++) {
           for (let dz = -1; dz <= 1; dz++) {
-            const list = cells.get(`${cx + dx},${cy + dy},${cz + dz}`);
-            if (!list) continue;
-            for (const v of list) {
+            for (let v = head[hash(cx + dx, cy + dy, cz + dz)]; v >= 0; v = next[v]) {
               if (
                 Math.abs(out[v * 3] - x) <= tolerance &&
                 Math.abs(out[v * 3 + 1] - y) <= tolerance &&
@@ -57,30 +69,32 @@ export function weld(tris, { tolerance = 1e-6 } = {}) {
           }
         }
       }
-      if (found < 0) {
-        found = out.length / 3;
-        const key = `${cx},${cy},${cz}`;
-        const list = cells.get(key);
-        if (list) list.push(found);
-        else cells.set(key, [found]);
-        out.push(x, y, z);
-      }
     } else {
-      const key = `${x},${y},${z}`;
-      const list = cells.get(key);
-      if (list) found = list[0];
-      else {
-        found = out.length / 3;
-        cells.set(key, [found]);
-        out.push(x, y, z);
+      // Bit-equal positions (as float32, what the mesh stores) share a vertex.
+      bits[0] = x + 0; // -0 and 0 are equal: one bucket
+      bits[1] = y + 0;
+      bits[2] = z + 0;
+      home = hash(bitsU[0], bitsU[1], bitsU[2]);
+      for (let v = head[home]; v >= 0; v = next[v]) {
+        if (out[v * 3] === x && out[v * 3 + 1] === y && out[v * 3 + 2] === z) {
+          found = v;
+          break;
+        }
       }
+    }
+    if (found < 0) {
+      found = nv++;
+      out[found * 3] = x;
+      out[found * 3 + 1] = y;
+      out[found * 3 + 2] = z;
+      next[found] = head[home];
+      head[home] = found;
     }
     indices[i] = found;
   }
-  const nv = out.length / 3;
   const idx = indexArray(n, nv);
   idx.set(indices);
-  return { positions: Float32Array.from(out), indices: idx };
+  return { positions: Float32Array.from(out.subarray(0, nv * 3)), indices: idx };
 }
 
 /**

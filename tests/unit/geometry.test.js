@@ -92,6 +92,16 @@ describe('indexed meshes', () => {
     expect(Array.from(unweld(mesh))).toEqual(soup.flat(2));
   });
 
+  it('welds bit-equal positions at tolerance 0 (-0 is 0), and far from the origin', () => {
+    const exact = weld([0, 0, 0, 1, 0, 0, 0, 1, 0, -0, 0, 0, 1, 0, -0, 1, 1e-7, 0], {
+      tolerance: 0,
+    });
+    expect(Array.from(exact.indices)).toEqual([0, 1, 2, 0, 1, 3]);
+    // 1e6 with a tolerance of 1e-6 puts cells at 1e12: past 32 bits, still welded right.
+    const big = Float64Array.from([1e6, 2e6, -3e6, 1e6 + 5e-7, 2e6, -3e6, 1e6 + 3e-6, 2e6, -3e6]);
+    expect(Array.from(weld(big, { tolerance: 1e-6 }).indices)).toEqual([0, 0, 1]);
+  });
+
   it('welds within the stated tolerance, also across grid cells, and not beyond', () => {
     const near = weld(
       [
