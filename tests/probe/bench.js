@@ -50,6 +50,7 @@ function oursRenderer(/** @type {any} */ teapot, forceDense = /** @type {boolean
   mat4.copy(u.model, modelMatrix());
   updateMatrices(u, 1);
   const t = updateLight(u, 0, LIGHT, MAT);
+  /** @type {Record<string, any>} */
   const values = {
     modelViewMatrix: u.modelViewMatrix,
     projectionMatrix: u.projectionMatrix,
@@ -73,11 +74,14 @@ function oursRenderer(/** @type {any} */ teapot, forceDense = /** @type {boolean
     gouraud: requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', {
       defines: litFeatures({ lights: 1, attenuated: false }),
     }),
+    // The same mesh with no lighting and no varyings: what every frame costs before shading.
+    floor: requireProgram(gl, 'unlit.vert', 'unlit.frag'),
   };
+  values.color = [0.8, 0.6, 0.2, 1];
   const one = new Uint8Array(4);
   gl.enable(gl.DEPTH_TEST);
   gl.enable(gl.CULL_FACE);
-  return (/** @type {'phong'|'gouraud'} */ mode) => {
+  return (/** @type {'phong'|'gouraud'|'floor'} */ mode) => {
     gl.viewport(0, 0, SIZE, SIZE);
     gl.clearColor(0.06, 0.07, 0.08, 1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
@@ -130,8 +134,8 @@ function threeRenderer(/** @type {any} */ teapot) {
 }
 
 /**
- * Frames are timed in triples (ours Phong, three.js, ours Gouraud) one after the other, so that
- * drift and load hit all three alike; the ratios are medians of the per-triple ratios.
+ * Frames are timed in rounds (ours Phong, three.js, ours Gouraud, ours unlit) one after the other,
+ * so that drift and load hit all alike; the ratios are medians of the per-round ratios.
  * @param {{ level: number, frames?: number }} opts
  */
 window.runBench = ({ level, frames = 61 }) => {
@@ -145,20 +149,27 @@ window.runBench = ({ level, frames = 61 }) => {
   };
   const phongFrame = () => ours('phong');
   const gouraudFrame = () => ours('gouraud');
+  const floorFrame = () => ours('floor');
   for (let i = 0; i < 5; i++) {
     phongFrame();
     three();
     gouraudFrame();
+    floorFrame();
   }
   const phong = [];
   const threeT = [];
   const gouraud = [];
   const ratio = [];
   const gRatio = [];
+  const phongShading = [];
+  const gouraudShading = [];
   for (let i = 0; i < frames; i++) {
     const p = time(phongFrame);
     const t = time(three);
     const g = time(gouraudFrame);
+    const f = time(floorFrame);
+    phongShading.push(p - f);
+    gouraudShading.push(g - f);
     phong.push(p);
     threeT.push(t);
     gouraud.push(g);
@@ -174,6 +185,9 @@ window.runBench = ({ level, frames = 61 }) => {
     oursPhongMs: median(phong),
     threePhongMs: median(threeT),
     oursGouraudMs: median(gouraud),
+    // Frame time above the unlit floor: what per-fragment and per-vertex shading each add.
+    phongShadingMs: median(phongShading),
+    gouraudShadingMs: median(gouraudShading),
     oursOverThree: median(ratio),
     gouraudOverPhong: median(gRatio),
   };
