@@ -30,6 +30,7 @@ export function litFeatures({ lights, attenuated, doubleSided = false, dense = f
 
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
+const UNLIT_COLOR = [0.7, 0.7, 0.7, 1];
 /**
  * @param {import('./page.js').PageContext} ctx
  */
@@ -151,6 +152,26 @@ export function createLitScene(ctx) {
       else gl.enable(gl.CULL_FACE);
       gl.useProgram(p.program);
       setUniforms(p, values);
+      drawMesh(gl, mesh);
+    },
+    /**
+     * The mesh with no lighting and no varyings (one flat colour): the floor a shaded frame is
+     * measured against (what rasterising the mesh costs before any shading).
+     * @param {import('../gl/buffers.js').GpuMesh} mesh
+     * @param {import('./viewports.js').Rect} rect
+     * @param {{ model?: mat4, doubleSided?: boolean }} [opts]
+     */
+    drawUnlit(mesh, rect, opts = NO_OPTIONS) {
+      gl.viewport(rect[0], rect[1], rect[2], rect[3]);
+      if (opts.model) mat4.copy(u.model, opts.model);
+      else mat4.identity(u.model);
+      updateMatrices(u, rect[2] / rect[3]);
+      if (opts.doubleSided) gl.disable(gl.CULL_FACE);
+      else gl.enable(gl.CULL_FACE);
+      gl.useProgram(unlit.program);
+      mat4.copy(markerValues.modelViewMatrix, u.modelViewMatrix);
+      markerValues.color.set(UNLIT_COLOR);
+      setUniforms(unlit, markerValues);
       drawMesh(gl, mesh);
     },
     /**

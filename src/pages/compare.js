@@ -95,13 +95,21 @@ export default {
     // Draw options made once (nothing is allocated per frame).
     const singleSided = { model, doubleSided: false };
     const doubleSided = { model, doubleSided: true };
-    const drawView = (mode, rect, m = meshes) => {
+    // Per-vertex lighting cannot tell the side a fragment shows, so Gouraud draws front faces
+    // only; the per-fragment views light both sides (the inside shows through the lid and spout).
+    // `sides` overrides that: the timings draw every view single-sided, the same work as Gouraud's.
+    const drawView = (
+      mode,
+      rect,
+      m = meshes,
+      sides = mode === 'gouraud' ? singleSided : doubleSided,
+    ) => {
       if (!m) return;
       scene.draw(
         mode === 'flat' ? m.flat : m.smooth,
         rect,
         mode === 'gouraud' ? 'gouraud' : 'phong',
-        mode === 'gouraud' ? singleSided : doubleSided,
+        sides,
       );
     };
     const clear = () => {
@@ -111,6 +119,8 @@ export default {
 
     function measure() {
       if (!meshes) build();
+      // The frame leaves depth testing off (for the difference quad): every measured frame needs it.
+      gl.enable(gl.DEPTH_TEST);
       const size = MEASURE_SIZE;
       const target = createTarget(gl, size, size);
       const rect = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, size, size]);
@@ -125,20 +135,44 @@ export default {
         gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, px);
         return px;
       };
-      const time = (/** @type {'flat'|'gouraud'|'phong'} */ mode) => {
-        const t = [];
+      /** The mesh unlit (the floor): what every view costs before shading. */
+      const drawFloor = () => {
+        if (meshes) scene.drawUnlit(meshes.smooth, rect, singleSided);
+      };
+      /**
+       * Frame times, in rounds of one frame of each view then the floor (so that drift hits all
+       * alike), each forced to completion and drawn single-sided (the views differ only in where
+       * they light); the medians, and each view's median time above the floor of its own round.
+       */
+      const time = () => {
+        const modes = /** @type {const} */ (['flat', 'gouraud', 'phong']);
+        /** @type {Record<string, number[]>} */
+        const t = { flat: [], gouraud: [], phong: [], floor: [] };
         gl.bindFramebuffer(gl.FRAMEBUFFER, target.fbo);
-        for (let i = 0; i < 9; i++) {
+        const frame = (/** @type {() => void} */ draw) => {
           const t0 = performance.now();
           gl.viewport(0, 0, size, size);
           clear();
           scene.begin(params.lights, params.surface);
-          drawView(mode, rect);
+          draw();
           gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one); // forces completion
-          t.push(performance.now() - t0);
+          return performance.now() - t0;
+        };
+        for (let r = 0; r < 10; r++) {
+          for (const mode of modes)
+            t[mode].push(frame(() => drawView(mode, rect, meshes, singleSided)));
+          t.floor.push(frame(drawFloor));
         }
-        t.sort((a, b) => a - b);
-        return t[4];
+        const median = (/** @type {number[]} */ x) =>
+          [...x.slice(1)].sort((a, b) => a - b)[(x.length - 1) >> 1]; // round 0 warms up
+        /** @type {Record<string, { ms: number, shading: number }>} */
+        const out = {};
+        for (const mode of [...modes, 'floor'])
+          out[mode] = {
+            ms: median(t[mode]),
+            shading: median(t[mode].map((v, i) => v - t.floor[i])),
+          };
+        return out;
       };
       const t = createTeapot({ level: 32 });
       const fine = {
@@ -152,15 +186,17 @@ export default {
       for (const h of [
         { pt: 'vista', en: 'view' },
         { pt: 'tempo (mediana)', en: 'time (median)' },
+        { pt: 'acima do sem luz', en: 'above unlit' },
         { pt: 'erro médio', en: 'mean error' },
         { pt: 'erro máximo', en: 'max error' },
       ]) {
         ctx.bindText(el('th', {}, head), h);
       }
-      /** @type {Record<string, { ms: number, mean: number, max: number }>} */
+      /** @type {Record<string, { ms: number, shading: number, mean: number, max: number }>} */
       const out = {};
+      const times = time();
       for (const mode of /** @type {const} */ (['flat', 'gouraud', 'phong'])) {
-        const ms = time(mode);
+        const { ms, shading } = times[mode];
         const px = read(mode, meshes);
         let sum = 0;
         let max = 0;
@@ -177,20 +213,28 @@ export default {
           if (d > max) max = d;
           n++;
         }
-        out[mode] = { ms, mean: n ? sum / n : 0, max };
+        out[mode] = { ms, shading, mean: n ? sum / n : 0, max };
         const tr = el('tr', { 'data-mode': mode }, results);
         el('td', {}, tr).textContent = mode;
         el('td', {}, tr).textContent = `${ms.toFixed(2)} ms`;
+        el('td', {}, tr).textContent = `${shading.toFixed(2)} ms`;
         el('td', {}, tr).textContent = out[mode].mean.toFixed(2);
         el('td', {}, tr).textContent = max.toFixed(0);
       }
+      const floorRow = el('tr', { 'data-mode': 'unlit' }, results);
+      ctx.bindText(el('td', {}, floorRow), { pt: 'sem luz (piso)', en: 'unlit (floor)' });
+      el('td', {}, floorRow).textContent = `${times.floor.ms.toFixed(2)} ms`;
+      for (let i = 0; i < 3; i++) el('td', {}, floorRow).textContent = '—';
+      out.unlit = { ms: times.floor.ms, shading: 0, mean: NaN, max: NaN };
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       target.dispose();
       const note = el('tr', {}, results);
-      const td = el('td', { colspan: '4' }, note);
+      const td = el('td', { colspan: '5' }, note);
+      const whole = (out.phong.ms / out.gouraud.ms).toFixed(2);
+      const shadingOnly = (out.phong.shading / Math.max(out.gouraud.shading, 1e-3)).toFixed(1);
       ctx.bindText(td, {
-        pt: `${size}×${size} px, nível ${builtLevel}; erro em níveis de 8 bits contra Phong no nível 32. Phong/Gouraud: ${(out.phong.ms / out.gouraud.ms).toFixed(2)}× o tempo.`,
-        en: `${size}×${size} px, level ${builtLevel}; error in 8-bit levels against Phong at level 32. Phong/Gouraud: ${(out.phong.ms / out.gouraud.ms).toFixed(2)}× the time.`,
+        pt: `${size}×${size} px, nível ${builtLevel}, tempos só com as faces da frente; erro em níveis de 8 bits contra Phong no nível 32. Phong/Gouraud: ${whole}× o tempo do quadro, ${shadingOnly}× o tempo de tonalização (acima do quadro sem luz). Com mais vértices que pixels (nível alto), Gouraud passa a custar mais: ilumina cada vértice, Phong só os pixels visíveis.`,
+        en: `${size}×${size} px, level ${builtLevel}, times with front faces only; error in 8-bit levels against Phong at level 32. Phong/Gouraud: ${whole}× the frame time, ${shadingOnly}× the shading time (above the unlit frame). With more vertices than pixels (high levels) Gouraud costs more: it lights every vertex, Phong only the visible pixels.`,
       });
       lab.measurements = out;
       ctx.invalidate();

@@ -234,3 +234,34 @@ describe('teapot lights', () => {
     }
   });
 });
+
+describe('Gouraud against Phong, measured on the page', () => {
+  it('the table has every view, the unlit floor, times above it, and errors that follow the slide', async () => {
+    const { page, errors } = await openPage('page.html?p=compare&capture&level=3');
+    try {
+      const out = await page.evaluate(() => window.__lab.view.measure());
+      for (const mode of ['flat', 'gouraud', 'phong', 'unlit']) {
+        expect(Number.isFinite(out[mode].ms) && out[mode].ms > 0).toBe(true);
+        expect(Number.isFinite(out[mode].shading)).toBe(true);
+      }
+      // At level 3 (coarse, curved) Gouraud loses the highlight: its error against the fine
+      // Phong reference is above Phong's own, and flat shading's is above both.
+      expect(out.gouraud.mean).toBeGreaterThan(out.phong.mean);
+      expect(out.flat.mean).toBeGreaterThan(out.gouraud.mean);
+      const rows = await page.$$eval('[data-testid=measurements] tr', (trs) =>
+        trs.map((tr) => [tr.getAttribute('data-mode'), tr.children.length]),
+      );
+      expect(rows).toEqual([
+        [null, 5],
+        ['flat', 5],
+        ['gouraud', 5],
+        ['phong', 5],
+        ['unlit', 5],
+        [null, 1],
+      ]);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
