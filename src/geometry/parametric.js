@@ -195,34 +195,40 @@ export function tessellate(
   const indices = count <= 65536 ? new Uint16Array(nt * 3) : new Uint32Array(nt * 3);
   const flip = (s.orientation ?? 1) < 0;
   let t = 0;
-  /** Append triangle (x, y, z), rotated `r` places (a rotation keeps the winding). */
+  /** Append triangle (x, y, z), or its rotation (y, z, x) when `rotate` (the same winding). */
   const put = (
     /** @type {number} */ x,
     /** @type {number} */ y,
     /** @type {number} */ z,
-    r = 0,
+    /** @type {boolean} */ rotate,
   ) => {
-    const c = r === 0 ? [x, y, z] : r === 1 ? [y, z, x] : [z, x, y];
-    indices[t] = c[0];
-    indices[t + 1] = c[1];
-    indices[t + 2] = c[2];
+    indices[t] = rotate ? y : x;
+    indices[t + 1] = rotate ? z : y;
+    indices[t + 2] = rotate ? x : z;
     t += 3;
   };
   // Quad (i, j): a = (i, j), b = (i+1, j) on the row the strip has already used; c = (i, j+1),
   // d = (i+1, j+1) on the new row. (u, v) counter-clockwise in the parameter plane is
-  // counter-clockwise around Pu x Pv. Corner order in each triple: [old row..., new row...] or
-  // as rotated below; rotations never change the winding.
-  const lower = (/** @type {number} */ i, /** @type {number} */ j) => {
+  // counter-clockwise around Pu x Pv.
+  /** Triangle (a, d, c): one old corner, two new; the old one first, or last when `oldLast`. */
+  const lower = (/** @type {number} */ i, /** @type {number} */ j, oldLast = false) => {
     const a = j * (nu + 1) + i;
     const c = a + nu + 1;
-    // Triangle (a, d, c): one old corner, two new. Rotation 0 puts the old corner first.
-    return flip ? [a, c, c + 1] : [a, c + 1, c];
+    if (flip) put(a, c, c + 1, oldLast);
+    else put(a, c + 1, c, oldLast);
   };
-  const upper = (/** @type {number} */ i, /** @type {number} */ j) => {
+  /** Triangle (a, b, d): two old corners, one new; as it is, or the new one first (`newFirst`). */
+  const upper = (/** @type {number} */ i, /** @type {number} */ j, newFirst = false) => {
     const a = j * (nu + 1) + i;
     const d = a + nu + 2;
-    // Triangle (a, b, d): two old corners, one new. Rotation 2 puts the new corner first.
-    return flip ? [a, d, a + 1] : [a, a + 1, d];
+    if (!newFirst) {
+      if (flip) put(a, d, a + 1, false);
+      else put(a, a + 1, d, false);
+    } else if (flip) {
+      put(d, a + 1, a, false); // a rotation of (a, d, a + 1)
+    } else {
+      put(d, a, a + 1, false); // a rotation of (a, a + 1, d)
+    }
   };
   // Quads in vertical strips STRIP columns wide: consecutive rows of a strip share vertices
   // while they are still in the post-transform vertex cache (a whole grid row is not). Within a
@@ -234,28 +240,15 @@ export function tessellate(
     const i1 = Math.min(nu, i0 + STRIP);
     const w = i1 - i0;
     for (let j = 0; j < nv; j++) {
-      // The lower triangles of the even quads carry new vertices 0..w (w+1 of them when w is odd).
-      let k = 0;
-      for (let q = 0; q < w; q += 2, k++) {
-        const [x, y, z] = lower(i0 + q, j);
-        // Alternate old-corner-first and old-corner-last: ...new new | new new...
-        put(x, y, z, k % 2 === 0 ? 0 : 1);
-      }
+      // The lower triangles of the even quads carry new vertices 0..w (all w+1 when w is odd),
+      // old corner first and last by turns: ...new new | new new...
+      for (let q = 0, k = 0; q < w; q += 2, k++) lower(i0 + q, j, k % 2 === 1);
       // When w is even, new vertex w is only in the last quad: its upper triangle, new corner first.
       const lastUpper = w % 2 === 0 ? w - 1 : -1;
-      if (lastUpper >= 0) {
-        const [x, y, z] = upper(i0 + lastUpper, j);
-        put(x, y, z, 2);
-      }
+      if (lastUpper >= 0) upper(i0 + lastUpper, j, true);
       for (let q = 0; q < w; q++) {
-        if (q !== lastUpper) {
-          const [x, y, z] = upper(i0 + q, j);
-          put(x, y, z);
-        }
-        if (q % 2 === 1) {
-          const [x, y, z] = lower(i0 + q, j);
-          put(x, y, z);
-        }
+        if (q !== lastUpper) upper(i0 + q, j);
+        if (q % 2 === 1) lower(i0 + q, j);
       }
     }
   }

@@ -2,7 +2,9 @@ import { describe, it, expect } from 'vitest';
 import { vertexShaderRuns } from '../../src/geometry/vertexCache.js';
 import { renumberByFirstUse } from '../../src/geometry/mesh.js';
 import { tessellate, STRIP } from '../../src/geometry/parametric.js';
-import { torus } from '../../src/geometry/surfaces.js';
+import { torus, ellipsoid } from '../../src/geometry/surfaces.js';
+import { checkOrientation, signedVolume } from '../../src/geometry/orientation.js';
+import { weldIndexed, dropDegenerate } from '../../src/geometry/mesh.js';
 import { createTeapot } from '../../src/geometry/teapot.js';
 
 /** The plain order: quad by quad along each strip row, (a, b, d) then (a, d, c), row-major numbers. */
@@ -51,6 +53,39 @@ describe('SwiftShader vertex-cache model', () => {
       expect(ours.runsPerTriangle).toBeLessThan(0.27);
       expect(ours.runs).toBeLessThan(0.55 * plain.runs);
     }
+  });
+
+  it('keeps every triangle, outward and consistent, with either winding of the surface', () => {
+    for (const s of [torus(1, 0.4), ellipsoid(1.5, 1, 0.6)]) {
+      for (const [nu, nv] of [
+        [12, 6],
+        [17, 9],
+      ]) {
+        const m = tessellate(s, { nu, nv, normals: false });
+        expect(m.indices.length).toBe(nu * nv * 6);
+        const w = weldIndexed(m.positions, m.indices);
+        const closed = dropDegenerate(w.indices); // the ellipsoid's poles collapse
+        expect(signedVolume(w.positions, closed)).toBeGreaterThan(0);
+        const r = checkOrientation(closed);
+        expect(r.inconsistentEdges).toBe(0);
+        expect(r.boundaryEdges).toBe(0);
+        // Every quad of the grid is there, each once.
+        const quads = new Set();
+        for (let t = 0; t < m.indices.length; t += 3) {
+          const key = [0, 1, 2]
+            .map((k) => m.indices[t + k])
+            .sort((a, b) => a - b)
+            .join();
+          expect(quads.has(key)).toBe(false);
+          quads.add(key);
+        }
+      }
+    }
+    expect(ellipsoid().orientation ?? 1).toBe(-1); // the flipped winding is covered
+    const runs = vertexShaderRuns(
+      tessellate(ellipsoid(), { nu: 64, nv: 32, normals: false }).indices,
+    );
+    expect(runs.runsPerTriangle).toBeLessThan(0.27);
   });
 
   it('the dense teapot keeps that order through its assembly', () => {
