@@ -249,7 +249,12 @@ async function main() {
     now.forEach((c, i) => {
       const s = saved[i];
       if (s.property !== c.property) return;
-      if (JSON.stringify(c.save()) !== JSON.stringify(s.value)) c.load(s.value);
+      if (JSON.stringify(c.save()) === JSON.stringify(s.value)) return;
+      try {
+        c.load(s.value);
+      } catch {
+        // A controller an earlier one's change rebuilt away: the page's own value stands.
+      }
     });
   };
 
