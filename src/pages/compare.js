@@ -231,10 +231,19 @@ export default {
       const note = el('tr', {}, results);
       const td = el('td', { colspan: '5' }, note);
       const whole = (out.phong.ms / out.gouraud.ms).toFixed(2);
-      const shadingOnly = (out.phong.shading / Math.max(out.gouraud.shading, 1e-3)).toFixed(1);
+      // performance.now() is coarse (0.1 ms in most browsers): a shading time below a few of its
+      // steps is not a ratio worth printing.
+      const resolvable = out.gouraud.shading >= 0.3 && out.phong.shading >= 0.3;
+      const ratio = (out.phong.shading / out.gouraud.shading).toFixed(1);
+      const shading = resolvable
+        ? { pt: `${ratio}× o tempo de tonalização`, en: `${ratio}× the shading time` }
+        : {
+            pt: 'tempos de tonalização abaixo do que o relógio resolve',
+            en: 'shading times below what the clock resolves',
+          };
       ctx.bindText(td, {
-        pt: `${size}×${size} px, nível ${builtLevel}, tempos só com as faces da frente; erro em níveis de 8 bits contra Phong no nível 32. Phong/Gouraud: ${whole}× o tempo do quadro, ${shadingOnly}× o tempo de tonalização (acima do quadro sem luz). Com mais vértices que pixels (nível alto), Gouraud passa a custar mais: ilumina cada vértice, Phong só os pixels visíveis.`,
-        en: `${size}×${size} px, level ${builtLevel}, times with front faces only; error in 8-bit levels against Phong at level 32. Phong/Gouraud: ${whole}× the frame time, ${shadingOnly}× the shading time (above the unlit frame). With more vertices than pixels (high levels) Gouraud costs more: it lights every vertex, Phong only the visible pixels.`,
+        pt: `${size}×${size} px, nível ${builtLevel}, tempos só com as faces da frente; erro em níveis de 8 bits contra Phong no nível 32. Phong/Gouraud: ${whole}× o tempo do quadro, ${shading.pt} (acima do quadro sem luz). Com mais vértices que pixels (nível alto), Gouraud passa a custar mais: ilumina cada vértice, Phong só os pixels visíveis.`,
+        en: `${size}×${size} px, level ${builtLevel}, times with front faces only; error in 8-bit levels against Phong at level 32. Phong/Gouraud: ${whole}× the frame time, ${shading.en} (above the unlit frame). With more vertices than pixels (high levels) Gouraud costs more: it lights every vertex, Phong only the visible pixels.`,
       });
       lab.measurements = out;
       ctx.invalidate();
