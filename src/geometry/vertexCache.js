@@ -6,9 +6,12 @@
  * src/Device/Renderer.cpp):
  * - a draw is cut into batches of 128 triangles (128 / samples with multisampling), in order from
  *   the draw's first index; each batch's vertex task checks its indices one at a time;
- * - the cache is direct-mapped, 64 entries, slot = index & 63, tagged with the index; it starts
- *   empty for a new draw (a batch may inherit another batch's entries of the same draw; this model
- *   starts every batch empty, the pessimistic case);
+ * - the cache is direct-mapped, 64 entries, slot = index & 63, tagged with the index, kept in the
+ *   batch's pooled task data: cleared for a new draw, but a batch can find the entries of an
+ *   earlier batch of the same draw. tests/probe/cache.js measures that (in `npm run bench`): batches
+ *   that all walk the same 64 vertices take about half the time of batches with 64 vertices each
+ *   of their own, so entries do carry over. This model starts every batch empty, the pessimistic
+ *   case; `{ batch: Infinity }` gives the other bound (one cache for the whole draw);
  * - on a miss at index-stream position k the shader runs once, SIMD-wide (4 lanes), on the four
  *   stream entries k..k+3, whatever they are, and writes all four to the cache (k last, so it stays).
  * So a run costs the same whether its four lanes hold four new vertices or one: an order whose new

@@ -15,6 +15,15 @@ export async function runBrowserBenches(report) {
     args: chromiumArgs(),
   });
   try {
+    {
+      const page = await browser.newPage();
+      await page.goto(new URL('tests/probe/cache.html', site.url).href);
+      await page.waitForFunction('window.cacheReady === true', { timeout: 60_000 });
+      const r = await page.evaluate(() => /** @type {any} */ (window).runCacheProbe());
+      await page.close();
+      // Reported, not a target: it tells how far vertexCache.js's per-batch model is pessimistic.
+      report('SwiftShader vertex cache across batches (probe)', r, []);
+    }
     for (const [level, target] of /** @type {[number, number][]} */ ([
       [10, 0.85],
       [60, 0.95],

@@ -177,11 +177,13 @@ window.runBench = ({ level, frames = 61 }) => {
     gRatio.push(g / p);
   }
   const cache = vertexShaderRuns(teapot.indices);
+  const carried = vertexShaderRuns(teapot.indices, { batch: Infinity });
   return {
     triangles: teapot.indices.length / 3,
     vertices: teapot.positions.length / 3,
     // SwiftShader's vertex cache, modelled (vertexCache.js): shader lanes per distinct vertex.
-    vertexShaderLanesPerVertex: cache.lanesPerVertex,
+    // Between the cache cleared every batch and kept for the whole draw (see the cache probe).
+    vertexShaderLanesPerVertex: `${cache.lanesPerVertex.toFixed(2)} .. ${carried.lanesPerVertex.toFixed(2)}`,
     oursPhongMs: median(phong),
     threePhongMs: median(threeT),
     oursGouraudMs: median(gouraud),

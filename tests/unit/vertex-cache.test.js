@@ -38,6 +38,7 @@ describe('SwiftShader vertex-cache model', () => {
     expect(vertexShaderRuns(one).runs).toBe(1);
     expect(vertexShaderRuns([...one, 0, 1, 2]).runs).toBe(2);
     expect(vertexShaderRuns([...one, 0, 1, 2], { batch: 256 }).runs).toBe(1);
+    expect(vertexShaderRuns([...one, 0, 1, 2], { batch: Infinity }).runs).toBe(1);
   });
 
   it("the tessellator's order needs about half the runs of the plain strip order", () => {
