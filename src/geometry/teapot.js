@@ -9,7 +9,7 @@
 import { PATCHES, VERTICES } from './teapot-data.js';
 import { evalPatch } from './bezier.js';
 import { tessellate } from './parametric.js';
-import { weld, weldIndexed, renumberByFirstUse } from './mesh.js';
+import { weld, weldIndexed } from './mesh.js';
 import { vertexNormals } from './normals.js';
 
 export const PATCH_COUNT = PATCHES.length / 16;
@@ -70,7 +70,9 @@ export function createTeapot({ level = 8, normals = 'patch' } = {}) {
   }
   // Collapsed edges leave zero-area triangles (repeated positions): drop them.
   const indices = dropCollapsed(positions, all);
-  const mesh = renumberByFirstUse({ positions, normals: nrm, uvs, indices, stats });
+  // Each patch comes numbered by first use (tessellate) and the patches are concatenated in
+  // order, so the whole teapot already is: no second renumbering pass.
+  const mesh = { positions, normals: nrm, uvs, indices, stats };
   if (normals === 'averaged') {
     // Average over the welded mesh so that patch seams share one normal.
     const w = weldIndexed(positions, indices);
