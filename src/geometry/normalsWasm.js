@@ -12,7 +12,9 @@
  *   and the normals copied out (the copies cost about as much as the kernel itself).
  *
  * Indices must be below the vertex count (as for any index buffer). Each workspace has a memory of
- * its own, so bad indices can only spoil that workspace's result (or trap in the kernel).
+ * its own, so bad indices can only spoil what is in that memory (addresses wrap at 32 bits: the
+ * result, even the positions and indices) or trap in the kernel; the calls after a trapped one, or
+ * after indices past their vertex count, are still right (tests/unit/normals-wasm.test.js).
  */
 import { NORMALS_WASM_BASE64 } from './wasm/normals-wasm.js';
 
@@ -54,10 +56,10 @@ const align16 = (/** @type {number} */ n) => (n + 15) & ~15;
 
 /**
  * A mesh of up to `maxVertices` vertices and `maxIndices` indices in the kernel's memory.
- * Layout: indices (u32), positions (3 x f32, 16 bytes of padding after the last: the kernel reads
- * a position as one 128-bit word), accumulator (4 x f32 a vertex: each sum is one aligned 128-bit
- * add; at the 12-byte stride neighbouring sums would overlap and defeat store forwarding),
- * normals (3 x f32 a vertex).
+ * Layout: positions (3 x f32) at address 0, where the kernel finds a position at index * 12 with
+ * no base to add, then 16 bytes of padding (it reads a position as one 128-bit word); indices
+ * (u32); accumulator (4 x f32 a vertex: each sum is one aligned 128-bit add; at the 12-byte stride
+ * neighbouring sums would overlap and defeat store forwarding); normals (3 x f32 a vertex).
  * @param {number} maxVertices
  * @param {number} maxIndices
  * @returns {NormalsWorkspace|null}
@@ -70,8 +72,8 @@ export function createNormalsWorkspace(maxVertices, maxIndices) {
     /** @type {{ memory: WebAssembly.Memory, accumulate: Function, normalize: Function }} */ (
       /** @type {unknown} */ (inst.exports)
     );
-  const posOff = align16(maxIndices * 4);
-  const accOff = align16(posOff + maxVertices * 12 + 16);
+  const idxOff = align16(maxVertices * 12 + 16);
+  const accOff = align16(idxOff + maxIndices * 4);
   const outOff = accOff + maxVertices * 16;
   const need = outOff + maxVertices * 12;
   const have = k.memory.buffer.byteLength;
@@ -79,18 +81,25 @@ export function createNormalsWorkspace(maxVertices, maxIndices) {
   const buf = k.memory.buffer;
   const acc = new Float32Array(buf, accOff, maxVertices * 4);
   const normals = new Float32Array(buf, outOff, maxVertices * 3);
+  // acc[0, zeroBelow) is known to be zero (a new memory is all zeros).
+  let zeroBelow = maxVertices;
   return {
     maxVertices,
     maxIndices,
-    indices: new Uint32Array(buf, 0, maxIndices),
-    positions: new Float32Array(buf, posOff, maxVertices * 3),
+    indices: new Uint32Array(buf, idxOff, maxIndices),
+    positions: new Float32Array(buf, 0, maxVertices * 3),
     normals,
     compute(vertexCount = maxVertices, indexCount = maxIndices) {
       const nv = Math.max(0, Math.min(maxVertices, vertexCount | 0));
       const ni = Math.max(0, Math.min(maxIndices, indexCount | 0));
-      acc.fill(0, 0, nv * 4);
-      k.accumulate(0, ni - (ni % 3), posOff, accOff);
+      // normalize() leaves the sums it read at zero, so a run of calls at one vertex count never
+      // clears the accumulator separately; slots past the last count may have been written by
+      // out-of-range indices, so they are cleared when the count grows over them.
+      if (nv > zeroBelow) acc.fill(0, zeroBelow * 4, nv * 4);
+      zeroBelow = 0; // until normalize() has run
+      k.accumulate(idxOff, ni - (ni % 3), accOff);
       k.normalize(accOff, nv, outOff);
+      zeroBelow = nv;
       return normals;
     },
   };

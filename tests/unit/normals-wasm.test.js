@@ -104,4 +104,33 @@ describe('the WebAssembly vertex-normal kernel', () => {
       ).max,
     ).toBeLessThan(1e-3);
   });
+
+  it('a workspace stays right after out-of-range indices and a trapped call (its accumulator is reused)', () => {
+    const m = tessellate(torus(1, 0.4), { nu: 8, nv: 4, normals: false });
+    const nv = m.positions.length / 3;
+    const fresh = () => {
+      const w = /** @type {NonNullable<ReturnType<typeof createNormalsWorkspace>>} */ (
+        createNormalsWorkspace(nv, m.indices.length)
+      );
+      w.positions.set(m.positions);
+      w.indices.set(m.indices);
+      return Float32Array.from(w.compute());
+    };
+    const want = fresh();
+    const ws = /** @type {NonNullable<ReturnType<typeof createNormalsWorkspace>>} */ (
+      createNormalsWorkspace(nv, m.indices.length)
+    );
+    ws.positions.set(m.positions);
+    // A call over the first 4 vertices whose indices reach past them: those sums are not
+    // normalised (nor cleared) by that call, and must not leak into the next, larger one.
+    ws.indices.set([0, 1, 2, nv - 1, nv - 2, nv - 3]);
+    ws.compute(4, 6);
+    ws.indices.set(m.indices);
+    expect(Array.from(ws.compute())).toEqual(Array.from(want));
+    // An index far outside the memory traps in the kernel after part of the sums were made.
+    ws.indices.set([0, 1, 2, 0, 1, 2 ** 28 + 5]); // its position lies past the end of the memory
+    expect(() => ws.compute(nv, 6)).toThrow();
+    ws.indices.set(m.indices);
+    expect(Array.from(ws.compute())).toEqual(Array.from(want));
+  });
 });
