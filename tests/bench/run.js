@@ -3,6 +3,7 @@
  * targets. Benchmarks report; tests never check wall-clock time.
  */
 import { benchVertexNormals, benchTessellation } from './geometry.js';
+import { pinToQuietestCpu } from './cpu.js';
 
 const fmt = (/** @type {number} */ x) =>
   Math.abs(x) >= 100 ? x.toFixed(0) : Math.abs(x) >= 1 ? x.toFixed(2) : x.toPrecision(3);
@@ -17,6 +18,8 @@ function report(title, r, targets) {
 
 const only = process.argv[2];
 if (!only || only === 'geometry') {
+  const cpu = pinToQuietestCpu();
+  console.log(`\nNode benchmarks: ${cpu.report}`);
   const n = benchVertexNormals();
   report('Smooth vertex normals, 1M-triangle indexed mesh', n, [
     ['workspace: >= 5x faster than three.js', n.speedupVsThree >= 5],
@@ -29,6 +32,7 @@ if (!only || only === 'geometry') {
     ['faster than three.js ParametricGeometry', t.speedup > 1],
     ['lower normal error than ParametricGeometry', t.oursMeanErrDeg < t.threeMeanErrDeg],
   ]);
+  cpu.restore();
 }
 if (!only || only === 'browser') {
   const { runBrowserBenches } = await import('./browser.js');
