@@ -18,7 +18,9 @@
     (local $a0 i32) (local $b0 i32) (local $c0 i32) (local $a1 i32) (local $b1 i32) (local $c1 i32)
     (local $pa v128) (local $e1 v128) (local $e2 v128) (local $n v128) (local $addr i32)
     (local.set $end (i32.add (local.get $idx) (i32.shl (local.get $count) (i32.const 2))))
-    ;; Two triangles (24 bytes of indices) an iteration, then the odd one.
+    ;; Two triangles (24 bytes of indices) an iteration, then the odd one. The triangle's code is
+    ;; written out each time: V8 (Node 20) does not inline a small function here, and calling
+    ;; one per triangle made the loop twice as slow.
     (local.set $pairs (i32.add (local.get $idx)
       (i32.mul (i32.div_u (local.get $count) (i32.const 6)) (i32.const 24))))
     (block $done
