@@ -1,15 +1,17 @@
 /**
- * "Edit shaders": the page's GLSL files in CodeMirror 6 (loaded only when opened), recompiled as
- * the student types (debounced); errors inline at the line the student sees (gutter and message),
- * while the last program that compiled keeps rendering. Reset to the lecture's version, edits
- * kept in the browser's storage, download/upload of .glsl files, a share link, and the pipeline
- * panel: the program's active attributes, uniforms and varyings, with a control for each uniform
- * the page does not drive itself.
+ * "Edit shaders": the page's GLSL files in CodeMirror 6 (loaded only when opened; GLSL ES
+ * highlighting and completion from glsl.js), recompiled as the student types (debounced); errors
+ * inline at the line the student sees (gutter and message), while the last program that compiled
+ * keeps rendering. Reset to the lecture's version, edits kept in the browser's storage,
+ * download/upload of .glsl files, a share link, and the pipeline panel: the program's active
+ * attributes, uniforms and varyings, with a control for each uniform the page does not drive
+ * itself.
  */
 import { EditorView, basicSetup } from 'codemirror';
 import { EditorState } from '@codemirror/state';
 import { StreamLanguage } from '@codemirror/language';
-import { shader } from '@codemirror/legacy-modes/mode/clike';
+import { completeAnyWord } from '@codemirror/autocomplete';
+import { glslEs } from './glsl.js';
 import { setDiagnostics, lintGutter } from '@codemirror/lint';
 import GUI from 'lil-gui';
 import { el } from './dom.js';
@@ -99,7 +101,9 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
 
   const extensions = [
     basicSetup,
-    StreamLanguage.define(shader),
+    StreamLanguage.define(glslEs),
+    // The student's own names (uniforms, varyings, functions) next to the built-in ones.
+    EditorState.languageData.of(() => [{ autocomplete: completeAnyWord }]),
     lintGutter(),
     EditorView.updateListener.of((u) => {
       if (!u.docChanged) return;
