@@ -66,7 +66,13 @@ function partials(s, u, v, analytic) {
   for (let k = 0; k < 3; k++) DV[k] = (P1[k] - P0[k]) / (2 * hv);
 }
 
-/** Unit Pu x Pv (times orientation) into out; false when degenerate. */
+/**
+ * Unit Pu x Pv (times orientation) into out; false when degenerate.
+ * @param {Float64Array} out
+ * @param {ParametricSurface} s
+ * @param {number} u @param {number} v
+ * @param {boolean} analytic
+ */
 function crossNormal(out, s, u, v, analytic) {
   partials(s, u, v, analytic);
   const x = DU[1] * DV[2] - DU[2] * DV[1];

@@ -119,8 +119,12 @@ function directionFromLogs(out, c) {
  * Barr's closed-form normal shared by the superellipsoid and the supertoroid:
  * n = (c(eta, 2 - e1) c(w, 2 - e2) / a1, c(eta, 2 - e1) s(w, 2 - e2) / a2, s(eta, 2 - e1) / a3).
  * Finite for every exponent: computed in (sign, log) form and scaled by its largest component.
+ * @param {Float64Array} out
+ * @param {number} eta @param {number} w  the angles
+ * @param {number} e1 @param {number} e2  the exponents
+ * @param {number} a1 @param {number} a2 @param {number} a3  the scale factors
  */
-function barrNormal(/** @type {Float64Array} */ out, eta, w, e1, e2, a1, a2, a3) {
+function barrNormal(out, eta, w, e1, e2, a1, a2, a3) {
   const A = signedPowLog(cosS(eta), 2 - e1);
   const B = signedPowLog(sinS(eta), 2 - e1);
   const C = signedPowLog(cosS(w), 2 - e2);

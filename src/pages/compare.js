@@ -99,8 +99,8 @@ export default {
     // only; the per-fragment views light both sides (the inside shows through the lid and spout).
     // `sides` overrides that: the timings draw every view single-sided, the same work as Gouraud's.
     const drawView = (
-      mode,
-      rect,
+      /** @type {'flat'|'gouraud'|'phong'} */ mode,
+      /** @type {import('../app/viewports.js').Rect} */ rect,
       m = meshes,
       sides = mode === 'gouraud' ? singleSided : doubleSided,
     ) => {
@@ -202,7 +202,8 @@ export default {
         let max = 0;
         let n = 0;
         for (let i = 0; i < px.length; i += 4) {
-          const bg = (p) => p[i] === 15 && p[i + 1] === 18 && p[i + 2] === 20;
+          const bg = (/** @type {Uint8Array} */ p) =>
+            p[i] === 15 && p[i + 1] === 18 && p[i + 2] === 20;
           if (bg(px) && bg(ref)) continue;
           const d =
             (Math.abs(px[i] - ref[i]) +

@@ -99,6 +99,9 @@ const Ev = new Float64Array(3);
 
 /**
  * Normalise `v` into `out`, or copy `fallback` when |v| <= EPSILON.
+ * @param {Float64Array|number[]} out
+ * @param {number} x @param {number} y @param {number} z
+ * @param {ArrayLike<number>} fallback
  * @returns {number} the length of v
  */
 function safeNormalize(out, x, y, z, fallback) {
