@@ -98,40 +98,24 @@ export const GLSL_FUNCTIONS = [
   { sig: 'vec4 texture2DProjLod(sampler2D sampler, vec3 coord, float lod)', versions: ES1, stage },
   { sig: 'vec4 textureCube(samplerCube sampler, vec3 coord)', versions: ES1 },
   { sig: 'vec4 textureCubeLod(samplerCube sampler, vec3 coord, float lod)', versions: ES1, stage },
-  // Texture lookup, ES 3.00
-  { sig: 'ivec2 textureSize(sampler2D sampler, int lod)', versions: ES3 },
-  { sig: 'vec4 texture(sampler2D sampler, vec2 P)', versions: ES3 },
-  { sig: 'vec4 textureProj(sampler2D sampler, vec3 P)', versions: ES3 },
-  { sig: 'vec4 textureLod(sampler2D sampler, vec2 P, float lod)', versions: ES3 },
-  { sig: 'vec4 textureOffset(sampler2D sampler, vec2 P, ivec2 offset)', versions: ES3 },
-  { sig: 'vec4 texelFetch(sampler2D sampler, ivec2 P, int lod)', versions: ES3 },
-  {
-    sig: 'vec4 texelFetchOffset(sampler2D sampler, ivec2 P, int lod, ivec2 offset)',
-    versions: ES3,
-  },
-  { sig: 'vec4 textureProjOffset(sampler2D sampler, vec3 P, ivec2 offset)', versions: ES3 },
-  {
-    sig: 'vec4 textureLodOffset(sampler2D sampler, vec2 P, float lod, ivec2 offset)',
-    versions: ES3,
-  },
-  { sig: 'vec4 textureProjLod(sampler2D sampler, vec3 P, float lod)', versions: ES3 },
-  {
-    sig: 'vec4 textureProjLodOffset(sampler2D sampler, vec3 P, float lod, ivec2 offset)',
-    versions: ES3,
-  },
-  { sig: 'vec4 textureGrad(sampler2D sampler, vec2 P, vec2 dPdx, vec2 dPdy)', versions: ES3 },
-  {
-    sig: 'vec4 textureGradOffset(sampler2D sampler, vec2 P, vec2 dPdx, vec2 dPdy, ivec2 offset)',
-    versions: ES3,
-  },
-  {
-    sig: 'vec4 textureProjGrad(sampler2D sampler, vec3 P, vec2 dPdx, vec2 dPdy)',
-    versions: ES3,
-  },
-  {
-    sig: 'vec4 textureProjGradOffset(sampler2D sampler, vec3 P, vec2 dPdx, vec2 dPdy, ivec2 offset)',
-    versions: ES3,
-  },
+  // Texture lookup, ES 3.00 (each also for the other sampler types; sampler2D shown)
+  ...[
+    'ivec2 textureSize(sampler2D sampler, int lod)',
+    'vec4 texture(sampler2D sampler, vec2 P)',
+    'vec4 textureProj(sampler2D sampler, vec3 P)',
+    'vec4 textureLod(sampler2D sampler, vec2 P, float lod)',
+    'vec4 textureOffset(sampler2D sampler, vec2 P, ivec2 offset)',
+    'vec4 texelFetch(sampler2D sampler, ivec2 P, int lod)',
+    'vec4 texelFetchOffset(sampler2D sampler, ivec2 P, int lod, ivec2 offset)',
+    'vec4 textureProjOffset(sampler2D sampler, vec3 P, ivec2 offset)',
+    'vec4 textureLodOffset(sampler2D sampler, vec2 P, float lod, ivec2 offset)',
+    'vec4 textureProjLod(sampler2D sampler, vec3 P, float lod)',
+    'vec4 textureProjLodOffset(sampler2D sampler, vec3 P, float lod, ivec2 offset)',
+    'vec4 textureGrad(sampler2D sampler, vec2 P, vec2 dPdx, vec2 dPdy)',
+    'vec4 textureGradOffset(sampler2D sampler, vec2 P, vec2 dPdx, vec2 dPdy, ivec2 offset)',
+    'vec4 textureProjGrad(sampler2D sampler, vec3 P, vec2 dPdx, vec2 dPdy)',
+    'vec4 textureProjGradOffset(sampler2D sampler, vec3 P, vec2 dPdx, vec2 dPdy, ivec2 offset)',
+  ].map((sig) => ({ sig, versions: ES3 })),
   // Fragment processing (ES 1.00 has them only through OES_standard_derivatives)
   ...['dFdx', 'dFdy', 'fwidth'].map((f) => ({ sig: `genType ${f}(genType p)`, versions: ES3 })),
 ];

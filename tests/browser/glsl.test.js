@@ -96,6 +96,19 @@ async function compileAll(/** @type {{ stage: string, src: string }[]} */ jobs) 
   }, jobs);
 }
 
+/**
+ * Compile every job; the ones whose outcome is not the one wanted, with the compiler's first
+ * line where it failed.
+ * @param {{ stage: string, src: string, what: string, want: boolean }[]} jobs
+ */
+async function mismatches(jobs) {
+  const logs = await compileAll(jobs);
+  return jobs
+    .map((j, i) => ({ ...j, log: logs[i] }))
+    .filter((j) => (j.log === '') !== j.want)
+    .map((j) => `${j.what}: ${j.want ? j.log.split('\n')[0] : 'compiled'}`);
+}
+
 describe('GLSL ES completion tables', () => {
   it('every built-in function compiles in the versions listed, and only there', async () => {
     /** @type {{ stage: string, src: string, what: string, want: boolean }[]} */
@@ -110,12 +123,7 @@ describe('GLSL ES completion tables', () => {
           want: f.versions.includes(v),
         });
       }
-    const logs = await compileAll(jobs);
-    const wrong = jobs
-      .map((j, i) => ({ ...j, log: logs[i] }))
-      .filter((j) => (j.log === '') !== j.want)
-      .map((j) => `${j.what}: ${j.want ? j.log.split('\n')[0] : 'compiled'}`);
-    expect(wrong).toEqual([]);
+    expect(await mismatches(jobs)).toEqual([]);
     expect(jobs.length).toBeGreaterThan(150);
   });
 
@@ -140,12 +148,7 @@ describe('GLSL ES completion tables', () => {
           want: versions.includes(v),
         });
       }
-    const logs = await compileAll(jobs);
-    const wrong = jobs
-      .map((j, i) => ({ ...j, log: logs[i] }))
-      .filter((j) => (j.log === '') !== j.want)
-      .map((j) => `${j.what}: ${j.want ? j.log.split('\n')[0] : 'compiled'}`);
-    expect(wrong).toEqual([]);
+    expect(await mismatches(jobs)).toEqual([]);
   });
 });
 
