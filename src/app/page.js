@@ -154,8 +154,13 @@ async function main() {
       return;
     }
     const dpr = Math.min(2, window.devicePixelRatio || 1);
-    const w = Math.max(320, stage.clientWidth);
-    const h = Math.round((w * CAPTURE_SIZE.height) / CAPTURE_SIZE.width);
+    const aspect = CAPTURE_SIZE.width / CAPTURE_SIZE.height;
+    // Full screen: the largest canvas of the page's shape that fits the screen (letterboxed).
+    const full = document.fullscreenElement === stage;
+    const w = full
+      ? Math.floor(Math.min(stage.clientWidth, stage.clientHeight * aspect))
+      : Math.max(320, stage.clientWidth);
+    const h = Math.round(w / aspect);
     canvas.style.width = `${w}px`;
     canvas.style.height = `${h}px`;
     canvas.width = Math.round(w * dpr);
@@ -224,6 +229,49 @@ async function main() {
     }
     editor.open();
   });
+
+  // Full screen, for the projector: the stage (the canvas and its labels) fills the screen. The
+  // button or the F key (outside text fields) toggles it; Esc leaves it too.
+  if (!capture && document.fullscreenEnabled) {
+    const fullButton = el(
+      'button',
+      { type: 'button', class: 'full', 'data-testid': 'fullscreen' },
+      header,
+    );
+    const showFull = () =>
+      (fullButton.textContent = t(
+        document.fullscreenElement === stage
+          ? { pt: 'Sair da tela cheia', en: 'Exit full screen' }
+          : { pt: 'Tela cheia (F)', en: 'Full screen (F)' },
+      ));
+    onLang(showFull);
+    const toggleFull = () => {
+      const done =
+        document.fullscreenElement === stage
+          ? document.exitFullscreen()
+          : stage.requestFullscreen();
+      done.catch((/** @type {Error} */ e) =>
+        status(
+          { pt: `Tela cheia recusada: ${e.message}`, en: `Full screen refused: ${e.message}` },
+          'warn',
+        ),
+      );
+    };
+    fullButton.addEventListener('click', toggleFull);
+    document.addEventListener('keydown', (e) => {
+      const target = /** @type {HTMLElement|null} */ (e.target);
+      if (e.key !== 'f' && e.key !== 'F') return;
+      if (e.ctrlKey || e.metaKey || e.altKey) return;
+      if (target?.closest('input, textarea, select, [contenteditable], .cm-editor')) return;
+      e.preventDefault();
+      toggleFull();
+    });
+    document.addEventListener('fullscreenchange', () => {
+      showFull();
+      size();
+      invalidate();
+    });
+  }
 
   /** @type {Msg[]} messages about URL parameters out of range */
   const paramMessages = [];

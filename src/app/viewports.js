@@ -45,28 +45,33 @@ export function addViewportLabels(ctx, names) {
     return e;
   });
   // What the labels were last placed for: they move only when the layout changes.
-  const last = new Float64Array(names.length * 3 + 2).fill(NaN);
+  const last = new Float64Array(names.length * 3 + 4).fill(NaN);
   return {
     /** @param {Rect[]} rects */
     place(rects) {
       const sx = ctx.canvas.clientWidth / ctx.canvas.width;
       const h = ctx.canvas.height;
-      let same = last[0] === sx && last[1] === h;
+      // The canvas's place in the stage (not at its corner when full screen letterboxes it).
+      const ox = ctx.canvas.offsetLeft;
+      const oy = ctx.canvas.offsetTop;
+      let same = last[0] === sx && last[1] === h && last[2] === ox && last[3] === oy;
       for (let i = 0; i < els.length && i < rects.length; i++) {
         const r = rects[i];
         same =
-          same && last[2 + i * 3] === r[0] && last[3 + i * 3] === r[1] && last[4 + i * 3] === r[3];
+          same && last[4 + i * 3] === r[0] && last[5 + i * 3] === r[1] && last[6 + i * 3] === r[3];
       }
       if (same) return;
       last[0] = sx;
       last[1] = h;
+      last[2] = ox;
+      last[3] = oy;
       for (let i = 0; i < els.length && i < rects.length; i++) {
         const r = rects[i];
-        last[2 + i * 3] = r[0];
-        last[3 + i * 3] = r[1];
-        last[4 + i * 3] = r[3];
-        els[i].style.left = `${r[0] * sx + 4}px`;
-        els[i].style.top = `${(h - r[1] - r[3]) * sx + 4}px`;
+        last[4 + i * 3] = r[0];
+        last[5 + i * 3] = r[1];
+        last[6 + i * 3] = r[3];
+        els[i].style.left = `${ox + r[0] * sx + 4}px`;
+        els[i].style.top = `${oy + (h - r[1] - r[3]) * sx + 4}px`;
       }
     },
   };

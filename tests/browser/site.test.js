@@ -120,6 +120,65 @@ describe('camera and rendering on demand', () => {
     }
   });
 
+  it('full screen (button or F) fills the screen at the page shape, labels on their views', async () => {
+    const { page, errors } = await openPage('page.html?p=blinn-phong&lang=en', {
+      width: 1280,
+      height: 900,
+    });
+    try {
+      const layout = () =>
+        page.evaluate(() => {
+          const c = /** @type {HTMLCanvasElement} */ (document.querySelector('canvas'));
+          const r = c.getBoundingClientRect();
+          const labels = [...document.querySelectorAll('.vlabel')].map((e) => {
+            const b = e.getBoundingClientRect();
+            return { x: b.x, y: b.y };
+          });
+          return {
+            full: document.fullscreenElement?.className ?? null,
+            css: [r.x, r.y, r.width, r.height].map(Math.round),
+            buffer: [c.width, c.height],
+            labels,
+            frames: window.__lab.frames,
+            button: document.querySelector('[data-testid=fullscreen]')?.textContent,
+          };
+        });
+      const before = await layout();
+      expect(before.full).toBeNull();
+      expect(before.button).toBe('Full screen (F)');
+      await page.click('[data-testid=fullscreen]');
+      await page.waitForFunction(
+        (n) => document.fullscreenElement && window.__lab.frames > n,
+        {},
+        before.frames,
+      );
+      const full = await layout();
+      expect(full.full).toBe('stage');
+      expect(full.button).toBe('Exit full screen');
+      // 1280 x 900 holds a 16:9 canvas of 1280 x 720, centred: 90 px above and below.
+      expect(full.css).toEqual([0, 90, 1280, 720]);
+      expect(full.buffer).toEqual([1280, 720]);
+      // Each view's label sits at the top left of its view, inside the canvas.
+      expect(full.labels.length).toBe(2);
+      expect(full.labels[0].y).toBe(94);
+      expect(full.labels[1].x).toBeCloseTo(640 + 4, 0);
+      // F leaves it again (the key works outside text fields) and the page is as before.
+      await page.keyboard.press('f');
+      await page.waitForFunction(() => !document.fullscreenElement);
+      await page.waitForFunction(
+        (w) => document.querySelector('canvas')?.width === w,
+        {},
+        before.buffer[0],
+      );
+      const after = await layout();
+      expect(after.css).toEqual(before.css);
+      expect(after.labels).toEqual(before.labels);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
   it('capture mode ignores the viewport size and device pixel ratio', async () => {
     const a = await openPage('page.html?p=blinn-phong&capture', { width: 1000, height: 700 });
     const b = await openPage('page.html?p=blinn-phong&capture', { width: 1600, height: 1000 });
