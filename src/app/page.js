@@ -230,8 +230,9 @@ async function main() {
     editor.open();
   });
 
-  // Full screen, for the projector: the stage (the canvas and its labels) fills the screen. The
-  // button or the F key (outside text fields) toggles it; Esc leaves it too.
+  // Full screen, for the projector: the stage (the canvas and its labels) fills the screen, with
+  // the control panel floating over it, folded until opened. The button or the F key (outside
+  // text fields) toggles it; Esc leaves it too.
   if (!capture && document.fullscreenEnabled) {
     const fullButton = el(
       'button',
@@ -266,7 +267,17 @@ async function main() {
       e.preventDefault();
       toggleFull();
     });
+    let panelWasOpen = true;
     document.addEventListener('fullscreenchange', () => {
+      const full = document.fullscreenElement === stage;
+      if (full && guiHost.parentElement !== stage) {
+        panelWasOpen = !gui._closed;
+        stage.appendChild(guiHost);
+        gui.close();
+      } else if (!full && guiHost.parentElement === stage) {
+        aside.prepend(guiHost);
+        gui.open(panelWasOpen);
+      }
       showFull();
       size();
       invalidate();

@@ -141,6 +141,12 @@ describe('camera and rendering on demand', () => {
             labels,
             frames: window.__lab.frames,
             button: document.querySelector('[data-testid=fullscreen]')?.textContent,
+            // Where the control panel is, and whether it is folded.
+            panelIn: document.querySelector('.lil-gui.lil-root')?.closest('.stage, .side')
+              ?.className,
+            panelClosed: document
+              .querySelector('.lil-gui.lil-root')
+              ?.classList.contains('lil-closed'),
           };
         });
       const before = await layout();
@@ -162,6 +168,8 @@ describe('camera and rendering on demand', () => {
       expect(full.labels.length).toBe(2);
       expect(full.labels[0].y).toBe(94);
       expect(full.labels[1].x).toBeCloseTo(640 + 4, 0);
+      // The control panel floats over the stage, folded until the lecturer opens it.
+      expect([full.panelIn, full.panelClosed]).toEqual(['stage', true]);
       // F leaves it again (the key works outside text fields) and the page is as before.
       await page.keyboard.press('f');
       await page.waitForFunction(() => !document.fullscreenElement);
@@ -173,6 +181,8 @@ describe('camera and rendering on demand', () => {
       const after = await layout();
       expect(after.css).toEqual(before.css);
       expect(after.labels).toEqual(before.labels);
+      expect([before.panelIn, before.panelClosed]).toEqual(['side', false]);
+      expect([after.panelIn, after.panelClosed]).toEqual(['side', false]);
       expect(errors).toEqual([]);
     } finally {
       await page.close();
