@@ -2,6 +2,8 @@
  * A small renderer for the geometry pages: meshes drawn per fragment (shaders/phong.vert +
  * shaders/surface.frag) under one studio light, in one or more viewports with the page's camera.
  * The features a scene asks for become #defines (DOUBLE_SIDED, TWO_TONE); each variant compiles once.
+ * Line segments (normals made visible) are drawn in one flat colour (shaders/unlit.*), compiled
+ * only when a page draws lines.
  */
 import { mat4 } from 'gl-matrix';
 import { uploadMesh, drawMesh } from '../gl/buffers.js';
@@ -42,6 +44,14 @@ export function createMeshScene(ctx) {
     return (variants[key] ??= requireProgram(gl, 'phong.vert', 'surface.frag', {
       defines: { DOUBLE_SIDED: !!f.doubleSided, TWO_TONE: !!f.twoTone },
     }));
+  };
+
+  /** @type {import('../gl/program.js').ProgramInfo|null} */
+  let unlit = null;
+  const lineValues = {
+    modelViewMatrix: u.modelViewMatrix,
+    projectionMatrix: u.projectionMatrix,
+    color: new Float32Array(4),
   };
 
   /** @type {import('./viewports.js').Rect} */
@@ -95,6 +105,35 @@ export function createMeshScene(ctx) {
       const p = program(opts);
       gl.useProgram(p.program);
       setUniforms(p, values);
+      drawMesh(gl, gpu);
+    },
+    /**
+     * Line segments (6 floats each: two points) for drawLines.
+     * @param {Float32Array} segments
+     */
+    uploadLines(segments) {
+      return uploadMesh(gl, { positions: segments }, { attributes: ['positions'], mode: gl.LINES });
+    },
+    /**
+     * Segments in one colour, in the same view and model transform as draw(); hidden where the
+     * surface is in front of them.
+     * @param {import('../gl/buffers.js').GpuMesh} gpu
+     * @param {import('./viewports.js').Rect} rect
+     * @param {ArrayLike<number>} color  RGB
+     * @param {{ model?: mat4 }} [opts]
+     */
+    drawLines(gpu, rect, color, opts = NO_OPTIONS) {
+      gl.viewport(rect[0], rect[1], rect[2], rect[3]);
+      if (opts.model) mat4.copy(u.model, opts.model);
+      else mat4.identity(u.model);
+      updateMatrices(u, rect[2] / rect[3]);
+      unlit ??= requireProgram(gl, 'unlit.vert', 'unlit.frag');
+      gl.useProgram(unlit.program);
+      lineValues.color[0] = color[0];
+      lineValues.color[1] = color[1];
+      lineValues.color[2] = color[2];
+      lineValues.color[3] = 1;
+      setUniforms(unlit, lineValues);
       drawMesh(gl, gpu);
     },
   };

@@ -106,7 +106,11 @@ export const pages = [
       en: 'Averaged face normals, area- or angle-weighted, and a crease angle.',
     },
     load: () => import('./mesh-normals.js'),
-    captures: [{ name: 'default' }],
+    captures: [
+      { name: 'default' },
+      { name: 'vectors', query: 'vectors=1' },
+      { name: 'cube-crease', query: 'model=cube&crease=60&vectors=1' },
+    ],
   },
   {
     id: 'compare',

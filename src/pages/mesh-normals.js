@@ -3,11 +3,14 @@
  * malhas"): face normals on the left; on the right Gouraud's unweighted average (the slide's
  * n = (n1 + n2 + n3 + n4) / |...|), or the area- or angle-weighted average, with a crease angle
  * above which a vertex is split. On surfaces with analytic normals, each method's angular error.
+ * URL: `model`, `crease`, `vectors=1`. "Show the normals" draws them as segments, as the slides do: each face's from
+ * its centroid on the left, each vertex's on the right (after the split, one per copy).
  */
 import { weld, weldIndexed } from '../geometry/mesh.js';
 import { vertexNormals, splitByCrease, angularError, flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, torus } from '../geometry/surfaces.js';
+import { faceNormalSegments, normalSegments, normalLength } from '../geometry/normalLines.js';
 import { createMeshScene } from '../app/meshScene.js';
 import { addViewportLabels, viewports } from '../app/viewports.js';
 import { el } from '../app/dom.js';
@@ -78,14 +81,28 @@ const MODELS = {
 };
 
 const METHODS = /** @type {const} */ (['unweighted', 'area', 'angle']);
+/** Face normals in cyan, vertex normals in yellow: both stand out on the orange surface. */
+const FACE_COLOUR = [0.3, 0.85, 1];
+const VERTEX_COLOUR = [1, 0.92, 0.3];
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
     const scene = createMeshScene(ctx);
-    const params = { model: 'sphere', weighting: 'unweighted', crease: 180 };
+    const model = ctx.params.get('model');
+    const params = {
+      model: model && model in MODELS ? model : 'sphere',
+      weighting: 'unweighted',
+      crease: ctx.number('crease', 180, 0, 180),
+      vectors: ctx.number('vectors', 0, 0, 1) === 1,
+    };
     /** @type {import('../gl/buffers.js').GpuMesh[]} */
     let gpu = [];
+    /** The normals as segments: face normals (left), vertex normals (right); built when shown. */
+    /** @type {import('../gl/buffers.js').GpuMesh[]} */
+    let lines = [];
+    /** @type {(() => void)|null} */
+    let buildLines = null;
     const table = el('table', { 'data-testid': 'errors' }, ctx.text);
     const build = () => {
       for (const g of gpu) g.dispose();
@@ -107,6 +124,19 @@ export default {
               }),
             };
       gpu = [scene.upload(flat), scene.upload(smooth)];
+      buildLines = () => {
+        for (const g of lines) g.dispose();
+        lines = [];
+        if (!params.vectors) return;
+        const len = normalLength(m.positions);
+        lines = [
+          scene.uploadLines(faceNormalSegments(m.positions, m.indices, len)),
+          scene.uploadLines(
+            normalSegments(smooth.positions, /** @type {Float32Array} */ (smooth.normals), len),
+          ),
+        ];
+      };
+      buildLines();
       // Angular error of each method against the analytic normals.
       table.replaceChildren();
       const head = el('tr', {}, table);
@@ -143,6 +173,13 @@ export default {
       pt: 'ângulo de quina (°)',
       en: 'crease angle (°)',
     });
+    ctx.label(
+      ctx.gui.add(params, 'vectors').onChange(() => {
+        buildLines?.();
+        ctx.invalidate();
+      }),
+      { pt: 'mostrar as normais', en: 'show the normals' },
+    );
     ctx.bindText(el('p', {}, ctx.text), {
       pt: 'Gouraud propôs a média das normais das faces em volta de cada vértice. A tabela mede, contra a normal analítica, o erro angular de cada média. No cubo, um ângulo de quina abaixo de 90° separa os vértices das arestas vivas.',
       en: "Gouraud proposed averaging the normals of the faces around each vertex. The table measures each average's angular error against the analytic normal. On the cube, a crease angle below 90° splits the vertices of the sharp edges.",
@@ -161,6 +198,10 @@ export default {
         viewports(ctx.gl.drawingBufferWidth, ctx.gl.drawingBufferHeight, 2, 1, vps);
         scene.draw(gpu[0], vps[0]);
         scene.draw(gpu[1], vps[1]);
+        if (lines.length) {
+          scene.drawLines(lines[0], vps[0], FACE_COLOUR);
+          scene.drawLines(lines[1], vps[1], VERTEX_COLOUR);
+        }
         labels.place(vps);
       },
     };

@@ -267,6 +267,36 @@ describe('presets', () => {
   });
 });
 
+describe('normals made visible', () => {
+  it('ticking "show the normals" draws the same frame as vectors=1, and unticking removes them', async () => {
+    const a = await openPage('page.html?p=mesh-normals&capture');
+    const plain = await captureCanvas(a.page);
+    const tick = () =>
+      a.page.evaluate(() => {
+        const row = [...document.querySelectorAll('.lil-controller')].find(
+          (c) => c.querySelector('.lil-name')?.textContent === 'show the normals',
+        );
+        const box = row?.querySelector('input');
+        if (!box) throw new Error('no "show the normals" checkbox');
+        box.click();
+        return window.__lab.nextFrame();
+      });
+    await tick();
+    const shown = await captureCanvas(a.page);
+    await tick();
+    const hidden = await captureCanvas(a.page);
+    await a.page.close();
+    const b = await openPage('page.html?p=mesh-normals&capture&vectors=1');
+    try {
+      expect(diffImages(shown, await captureCanvas(b.page)).diffPixels).toBe(0);
+      expect(diffImages(plain, shown).diffPixels).toBeGreaterThan(500);
+      expect(diffImages(plain, hidden).diffPixels).toBe(0);
+    } finally {
+      await b.page.close();
+    }
+  });
+});
+
 describe('teapot lights', () => {
   it('a light marker can be dragged in the scene (and the camera does not orbit)', async () => {
     const { page, errors } = await openPage('page.html?p=teapot&lang=en');
