@@ -75,6 +75,7 @@ export const pages = [
       { name: 'supertoroid-0.05', query: 'surface=supertoroid&e1=0.05&e2=0.05' },
       { name: 'supertoroid-10', query: 'surface=supertoroid&e1=10&e2=10' },
       { name: 'glyphs', query: 'surface=glyphs' },
+      { name: 'ellipsoid-vectors', query: 'vectors=1&resolution=12' },
     ],
   },
   {

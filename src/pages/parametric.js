@@ -3,7 +3,9 @@
  * "Superfícies paramétricas", "Klein bottle", "Supertoróides"): the ellipsoid with analytic
  * partials (and the limit at its poles), the Klein bottle exactly as the slide's code (central
  * differences, double-sided), Barr's supertoroids with robust normals, and a field of supertoroid
- * glyphs from a synthetic tensor field.
+ * glyphs from a synthetic tensor field. "Show the normals" (URL `vectors=1`, with `resolution`)
+ * draws each vertex's normal as a segment: at the ellipsoid's poles every copy of the pole vertex
+ * shows the same limit direction.
  */
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, ellipsoidGradient, kleinBottle, supertoroid } from '../geometry/surfaces.js';
@@ -11,6 +13,7 @@ import { fitToSphere, weldIndexed } from '../geometry/mesh.js';
 import { angularError } from '../geometry/normals.js';
 import { orient } from '../geometry/orientation.js';
 import { glyphField } from '../geometry/glyphs.js';
+import { normalSegments, normalLength } from '../geometry/normalLines.js';
 import { createMeshScene } from '../app/meshScene.js';
 import { el } from '../app/dom.js';
 
@@ -18,6 +21,7 @@ const SURFACES = ['ellipsoid', 'klein', 'supertoroid', 'glyphs'];
 
 const DOUBLE = Object.freeze({ doubleSided: true });
 const SINGLE = Object.freeze({});
+const NORMAL_COLOUR = [1, 0.92, 0.3];
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
@@ -31,11 +35,16 @@ export default {
       c: 0.6,
       e1: ctx.number('e1', 0.3, 0.05, 10),
       e2: ctx.number('e2', 3, 0.05, 10),
-      resolution: 48,
+      resolution: ctx.number('resolution', 48, 4, 128),
       normals: 'analytic',
+      vectors: ctx.number('vectors', 0, 0, 1) === 1,
     };
     /** @type {import('../gl/buffers.js').GpuMesh|null} */
     let gpu = null;
+    /** @type {import('../gl/buffers.js').GpuMesh|null} the normals as segments, when shown */
+    let lines = null;
+    /** @type {import('../app/viewports.js').Rect} */
+    const full = [0, 0, 0, 0];
     const info = el('p', { 'data-testid': 'info' }, ctx.text);
     const build = () => {
       const n = Math.round(params.resolution);
@@ -89,6 +98,16 @@ export default {
       if (params.surface !== 'glyphs') fitToSphere(mesh.positions, 1.4);
       gpu?.dispose();
       gpu = scene.upload(mesh);
+      lines?.dispose();
+      lines = params.vectors
+        ? scene.uploadLines(
+            normalSegments(
+              mesh.positions,
+              /** @type {Float32Array} */ (mesh.normals),
+              0.6 * normalLength(mesh.positions),
+            ),
+          )
+        : null;
       ctx.bindText(info, msg);
       ctx.invalidate();
     };
@@ -108,11 +127,20 @@ export default {
     for (const k of ['a', 'b', 'c']) ell.add(params, k, 0.1, 3, 0.05).onChange(build);
     const st = ctx.label(ctx.gui.addFolder(''), { pt: 'supertoróide', en: 'supertoroid' });
     for (const k of ['e1', 'e2']) st.add(params, k, 0.05, 10, 0.05).onChange(build);
+    ctx.label(ctx.gui.add(params, 'vectors').onChange(build), {
+      pt: 'mostrar as normais',
+      en: 'show the normals',
+    });
     build();
     return {
       params,
       draw() {
         scene.drawFull(/** @type {any} */ (gpu), params.surface === 'klein' ? DOUBLE : SINGLE);
+        if (lines) {
+          full[2] = ctx.gl.drawingBufferWidth;
+          full[3] = ctx.gl.drawingBufferHeight;
+          scene.drawLines(lines, full, NORMAL_COLOUR);
+        }
       },
     };
   },
