@@ -15,6 +15,10 @@
  * - Seams: vertices at the same position on a closed seam share one normal (the normalised sum of
  *   the ones that agree in direction), so shading is continuous; their uvs stay apart for texturing.
  *   Where the normals disagree (the Klein bottle's one-sided wrap) they are left as they are.
+ * - Tangents (on request, for bump mapping): t = dP/du made orthogonal to the normal, w = the
+ *   handedness (bitangent = w n x t lies along dP/dv). Where dP/du vanishes (a pole) t is its limit
+ *   direction, found like the normal's; each copy of a pole vertex keeps its own u, so its own
+ *   limit. Where no direction can be found, any unit vector orthogonal to n.
  */
 import { weld, renumberByFirstUse } from './mesh.js';
 
@@ -44,6 +48,8 @@ const DU = new Float64Array(3);
 const DV = new Float64Array(3);
 const N1 = new Float64Array(3);
 const N2 = new Float64Array(3);
+const T1 = new Float64Array(3);
+const T2 = new Float64Array(3);
 
 /**
  * dP/du and dP/dv at (u, v): analytic, else central differences.
@@ -155,22 +161,127 @@ export function surfaceNormal(out, s, u, v, { analytic = true, stats } = {}) {
 }
 
 /**
+ * dP/du at (u, v) made orthogonal to `n` and normalised, into out; false when too short to tell.
+ * @param {Float64Array} out
+ * @param {ParametricSurface} s
+ * @param {number} u @param {number} v
+ * @param {ArrayLike<number>} n
+ * @param {boolean} analytic
+ */
+function projectedTangent(out, s, u, v, n, analytic) {
+  partials(s, u, v, analytic);
+  const d = DU[0] * n[0] + DU[1] * n[1] + DU[2] * n[2];
+  const x = DU[0] - d * n[0];
+  const y = DU[1] - d * n[1];
+  const z = DU[2] - d * n[2];
+  const len = Math.hypot(x, y, z);
+  if (!(len > DEGENERATE_LENGTH && len < Infinity)) return false;
+  out[0] = x / len;
+  out[1] = y / len;
+  out[2] = z / len;
+  return true;
+}
+
+/**
+ * A unit vector orthogonal to the unit `n`, continuous except where n = -z (Duff et al., "Building
+ * an Orthonormal Basis, Revisited", JCGT 2017).
+ * @param {Float64Array|number[]} out
+ * @param {ArrayLike<number>} n
+ */
+function anyOrthogonal(out, n) {
+  const sign = n[2] >= 0 ? 1 : -1;
+  const a = -1 / (sign + n[2]);
+  const b = n[0] * n[1] * a;
+  out[0] = 1 + sign * n[0] * n[0] * a;
+  out[1] = sign * b;
+  out[2] = -sign * n[0];
+  return out;
+}
+
+/**
+ * The unit tangent of `s` at (u, v) along dP/du, orthogonal to the unit normal `n`, and its
+ * handedness w (= +-1: the bitangent w n x t points along dP/dv), into out = [tx, ty, tz, w].
+ * Never NaN: where dP/du vanishes, its limit stepping into the domain in v (Richardson, as for
+ * the normal); else any vector orthogonal to n, with w = 1.
+ * @param {Float64Array|number[]} out
+ * @param {ParametricSurface} s
+ * @param {number} u @param {number} v
+ * @param {ArrayLike<number>} n  the unit normal at (u, v)
+ * @param {{ analytic?: boolean }} [opts]
+ */
+export function surfaceTangent(out, s, u, v, n, { analytic = true } = {}) {
+  let found = projectedTangent(T1, s, u, v, n, analytic);
+  if (found) {
+    out[0] = T1[0];
+    out[1] = T1[1];
+    out[2] = T1[2];
+  } else {
+    const [v0, v1] = s.v;
+    const dv = LIMIT_STEP * (v1 - v0) * (v - v0 < v1 - v ? 1 : -1);
+    if (
+      projectedTangent(T1, s, u, v + dv, n, analytic) &&
+      projectedTangent(T2, s, u, v + 2 * dv, n, analytic)
+    ) {
+      // Extrapolated to the edge, then made orthogonal to the normal there.
+      let x = 2 * T1[0] - T2[0];
+      let y = 2 * T1[1] - T2[1];
+      let z = 2 * T1[2] - T2[2];
+      const d = x * n[0] + y * n[1] + z * n[2];
+      x -= d * n[0];
+      y -= d * n[1];
+      z -= d * n[2];
+      const len = Math.hypot(x, y, z);
+      if (len > 0 && len < Infinity) {
+        out[0] = x / len;
+        out[1] = y / len;
+        out[2] = z / len;
+        found = true;
+      }
+    }
+    if (!found) anyOrthogonal(out, n);
+  }
+  // Handedness from dP/dv (or, where it vanishes, from a step into the domain in u).
+  partials(s, u, v, analytic);
+  const bx = n[1] * out[2] - n[2] * out[1];
+  const by = n[2] * out[0] - n[0] * out[2];
+  const bz = n[0] * out[1] - n[1] * out[0];
+  let side = bx * DV[0] + by * DV[1] + bz * DV[2];
+  if (!(Math.abs(side) > DEGENERATE_LENGTH * DEGENERATE_LENGTH)) {
+    const [u0, u1] = s.u;
+    partials(s, u + LIMIT_STEP * (u1 - u0) * (u - u0 < u1 - u ? 1 : -1), v, analytic);
+    side = bx * DV[0] + by * DV[1] + bz * DV[2];
+  }
+  out[3] = side < 0 ? -1 : 1;
+  return out;
+}
+
+/**
  * Tessellate into an indexed grid mesh of (nu + 1) x (nv + 1) vertices, counter-clockwise seen
  * from the side the normal points to. Triangles come in vertex-cache order and vertices are
  * numbered by first use (renumberByFirstUse), not row by row: read positions through the indices
  * or the uvs, never by grid arithmetic.
  * @param {ParametricSurface} s
- * @param {{ nu?: number, nv?: number, analytic?: boolean, normals?: boolean }} [opts]
+ * @param {{ nu?: number, nv?: number, analytic?: boolean, normals?: boolean, tangents?: boolean }} [opts]
+ *   tangents: also a vec4 tangent a vertex (xyz unit along dP/du, w the handedness), for bump
+ *   mapping; needs the normals, which are then made too
  */
 export function tessellate(
   s,
-  { nu = 64, nv = 32, analytic = true, normals: wantNormals = true } = {},
+  {
+    nu = 64,
+    nv = 32,
+    analytic = true,
+    normals: wantNormals = true,
+    tangents: wantTangents = false,
+  } = {},
 ) {
   nu = Math.max(1, Math.floor(nu));
   nv = Math.max(1, Math.floor(nv));
   const count = (nu + 1) * (nv + 1);
   const positions = new Float32Array(count * 3);
-  const normals = wantNormals ? new Float32Array(count * 3) : undefined;
+  const normals = wantNormals || wantTangents ? new Float32Array(count * 3) : undefined;
+  const tangents = wantTangents ? new Float32Array(count * 4) : undefined;
+  const tan = new Float64Array(4);
   const uvs = new Float32Array(count * 2);
   const stats = { limit: 0, fallback: 0 };
   const p = new Float64Array(3);
@@ -191,6 +302,10 @@ export function tessellate(
         normals[k * 3] = n[0];
         normals[k * 3 + 1] = n[1];
         normals[k * 3 + 2] = n[2];
+        if (tangents) {
+          surfaceTangent(tan, s, u, v, n, { analytic });
+          tangents.set(tan, k * 4);
+        }
       }
       uvs[k * 2] = tu;
       uvs[k * 2 + 1] = tv;
@@ -267,9 +382,38 @@ export function tessellate(
       }
     }
     weldSeamNormals(positions, normals, border);
+    // A welded normal moved: keep each border tangent orthogonal to it.
+    if (tangents) for (const v of border) orthogonalizeTangent(tangents, normals, v);
   }
   // Vertices numbered in the order the triangles first use them (no longer row by row).
-  return renumberByFirstUse({ positions, normals, uvs, indices, stats });
+  return renumberByFirstUse({ positions, normals, uvs, tangents, indices, stats });
+}
+
+/**
+ * Tangent v made orthogonal to normal v again (Gram-Schmidt), unit; any orthogonal vector where
+ * it has become parallel to the normal.
+ * @param {Float32Array} tangents  4 floats a vertex
+ * @param {Float32Array} normals  3 floats a vertex
+ * @param {number} v
+ */
+function orthogonalizeTangent(tangents, normals, v) {
+  const n = normals.subarray(v * 3, v * 3 + 3);
+  const t = v * 4;
+  const d = tangents[t] * n[0] + tangents[t + 1] * n[1] + tangents[t + 2] * n[2];
+  const x = tangents[t] - d * n[0];
+  const y = tangents[t + 1] - d * n[1];
+  const z = tangents[t + 2] - d * n[2];
+  const len = Math.hypot(x, y, z);
+  if (len > 1e-6) {
+    tangents[t] = x / len;
+    tangents[t + 1] = y / len;
+    tangents[t + 2] = z / len;
+  } else {
+    anyOrthogonal(T1, n);
+    tangents[t] = T1[0];
+    tangents[t + 1] = T1[1];
+    tangents[t + 2] = T1[2];
+  }
 }
 
 /**
