@@ -17,6 +17,7 @@ import { material } from '/src/shading/materials.js';
 import { litFeatures, DENSE_TRIANGLES } from '/src/app/litScene.js';
 
 const SIZE = 512;
+/** @type {import('/src/shading/blinnPhong.js').Light} */
 const LIGHT = {
   position: [3, 4, 5, 1],
   ambient: [0.15, 0.15, 0.15, 1],

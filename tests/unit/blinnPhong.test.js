@@ -75,7 +75,7 @@ describe('Blinn-Phong reference, hand-computed values', () => {
 });
 
 describe('Blinn-Phong reference at the extremes: finite, documented results', () => {
-  const finite = (/** @type {ArrayLike<number>} */ c) => [...c].every(Number.isFinite);
+  const finite = (/** @type {ArrayLike<number>} */ c) => Array.from(c).every(Number.isFinite);
 
   it('shininess 0: the specular factor is 1 wherever the point is lit, also where n.h = 0', () => {
     // n = +z, l = (0.6, 0, 0.8), e = (0.6, 0, -0.8): l + e is perpendicular to n.

@@ -44,11 +44,11 @@ describe('share links', () => {
       `#shaders=${'A'.repeat(MAX_LINK_CHARS + 1)}`,
     ]) {
       const r = decodeShareLink(hash, known);
-      expect(r.present && !r.ok && r.message.en.length > 10).toBe(true);
+      expect(r.present && r.ok === false && r.message.en.length > 10).toBe(true);
     }
     const foreign = encodeShareLink({ '../../etc/passwd': 'x' });
     const r = decodeShareLink(foreign, known);
-    expect(r.present && !r.ok && /unknown shader/.test(r.message.en)).toBe(true);
+    expect(r.present && r.ok === false && /unknown shader/.test(r.message.en)).toBe(true);
     const nonString = decodeShareLink(
       encodeShareLink(/** @type {any} */ ({ 'phong.frag': 5 })),
       known,

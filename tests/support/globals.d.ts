@@ -1,0 +1,23 @@
+// Types for the test suite's type check (jsconfig.tests.json): what the pages and probes put on
+// window for the tests, and what the browser suite's global set-up provides.
+export {};
+
+declare global {
+  interface Window {
+    /** The page host's state for tests and capture (src/app/page.js). */
+    __lab: any;
+    /** tests/probe/*.js */
+    renderTeapot: any;
+    runProbe: any;
+    probeReady: boolean;
+    runBench: any;
+    benchReady: boolean;
+  }
+}
+
+declare module 'vitest' {
+  export interface ProvidedContext {
+    wsEndpoint: string;
+    baseUrl: string;
+  }
+}
