@@ -89,8 +89,10 @@ async function main() {
   const main = el('main', { class: 'layout' }, root);
   const stage = el('figure', { class: 'stage' }, main);
   const canvas = /** @type {HTMLCanvasElement} */ (
-    el('canvas', { 'data-testid': 'canvas' }, stage)
+    el('canvas', { 'data-testid': 'canvas', role: 'img' }, stage)
   );
+  // Named for assistive technology: the page's title (the scene the canvas shows).
+  onLang(() => canvas.setAttribute('aria-label', t(entry.title)));
   const statusEl = el('p', { class: 'status', role: 'status', 'aria-live': 'polite' }, stage);
   const aside = el('aside', { class: 'side' }, main);
   const guiHost = el('div', { class: 'gui-host' }, aside);

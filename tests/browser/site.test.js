@@ -44,6 +44,8 @@ describe('language', () => {
       await page.click('button[data-testid="lang"]');
       const after = await page.$eval('h1', (h) => h.textContent);
       expect(after).not.toBe(before);
+      // The canvas is named after the scene, in the language shown.
+      expect(await page.$eval('canvas', (c) => c.getAttribute('aria-label'))).toBe(after);
       expect([before, after].sort()).toEqual(
         [
           'Blinn-Phong na esfera: por vértice e por fragmento',
