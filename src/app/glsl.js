@@ -11,6 +11,7 @@
  * of every function, with arguments of those types, in each version it is listed for.
  */
 import { clike } from '@codemirror/legacy-modes/mode/clike';
+import { lang } from './i18n.js';
 
 /**
  * @typedef {object} GlslFunction
@@ -157,12 +158,25 @@ export const functionName = (/** @type {string} */ sig) =>
 const versionText = (/** @type {readonly string[]} */ v) =>
   `GLSL ES ${v.map((x) => (x === '100' ? '1.00' : '3.00')).join(', ')}`;
 
+/** Where a built-in lives, in the page's language. */
+const STAGE_TEXT = {
+  pt: { vertex: 'no vertex shader', fragment: 'no fragment shader', only: 'só no vertex shader' },
+  en: {
+    vertex: 'in the vertex shader',
+    fragment: 'in the fragment shader',
+    only: 'vertex shaders only',
+  },
+};
+
 /**
  * Completion options, for CodeMirror's autocompletion: functions with their signature, built-in
- * variables with their type, keywords and types; each says which ES versions have it.
+ * variables with their type, keywords and types; each says which ES versions (and, where it
+ * matters, which shader stage) have it, in `language`.
+ * @param {'pt'|'en'} [language]
  * @returns {{ label: string, type: string, detail?: string, info: string }[]}
  */
-export function glslCompletions() {
+export function glslCompletions(language = 'en') {
+  const stages = STAGE_TEXT[language];
   /** @type {{ label: string, type: string, detail?: string, info: string }[]} */
   const out = [];
   const seen = new Set();
@@ -170,11 +184,16 @@ export function glslCompletions() {
     const label = functionName(f.sig);
     if (seen.has(label)) continue;
     seen.add(label);
-    const only = f.stage ? ` (vertex shaders only)` : '';
+    const only = f.stage ? `; ${stages.only}` : '';
     out.push({ label, type: 'function', detail: f.sig, info: versionText(f.versions) + only });
   }
   for (const [label, type, stage, versions] of GLSL_VARIABLES)
-    out.push({ label, type: 'variable', detail: type, info: `${versionText(versions)}, ${stage}` });
+    out.push({
+      label,
+      type: 'variable',
+      detail: type,
+      info: `${versionText(versions)}; ${stages[stage]}`,
+    });
   for (const [list, versions] of /** @type {const} */ ([
     [KEYWORDS_BOTH, BOTH],
     [KEYWORDS_ES3, ES3],
@@ -208,8 +227,27 @@ const config = {
       return 'meta';
     },
   },
-  languageData: { autocomplete: glslCompletions() },
+  languageData: { autocomplete: glslCompletionSource },
 };
+
+/** @type {Partial<Record<'pt'|'en', ReturnType<typeof glslCompletions>>>} built once per language */
+const optionsByLanguage = {};
+
+/**
+ * CodeMirror completion source: the word before the cursor, completed from the tables in the
+ * page's current language.
+ * @param {{ matchBefore: (re: RegExp) => { from: number, to: number } | null, explicit: boolean }} context
+ */
+function glslCompletionSource(context) {
+  const word = context.matchBefore(/\w*/);
+  if (!word || (word.from === word.to && !context.explicit)) return null;
+  const l = lang();
+  return {
+    from: word.from,
+    options: (optionsByLanguage[l] ??= glslCompletions(l)),
+    validFor: /^\w*$/,
+  };
+}
 
 /** The stream parser for StreamLanguage.define. */
 export const glslEs = clike(config);

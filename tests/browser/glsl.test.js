@@ -159,12 +159,15 @@ describe('completion in the editor', () => {
       await p.click('[data-testid=edit]');
       await p.waitForFunction('window.__lab.editor');
       await p.evaluate(() => window.__lab.editor.showFile('phong.frag'));
-      /** Type `word` at the end of the file and read the completion list. */
+      const original = await p.evaluate(() => window.__lab.editor.text);
+      let info = '';
+      /** Type `word` at the end of the file and read the completion list (and `info`). */
       const offered = async (/** @type {string} */ word) => {
-        await p.evaluate(() => {
+        // The file as it was, and a new line to type on (earlier words would be offered too).
+        await p.evaluate((text) => {
           const e = window.__lab.editor;
-          e.setText(e.file, `${e.text}\n`);
-        });
+          e.setText(e.file, `${text}\n`);
+        }, original);
         await p.click('.cm-content');
         await p.keyboard.down('Control');
         await p.keyboard.press('End');
@@ -177,6 +180,9 @@ describe('completion in the editor', () => {
             detail: li.querySelector('.cm-completionDetail')?.textContent ?? '',
           })),
         );
+        // The info panel beside the list describes the selected (first) option.
+        await p.waitForSelector('.cm-completionInfo', { timeout: 3000 }).catch(() => null);
+        info = await p.$eval('.cm-completionInfo', (e) => e.textContent ?? '').catch(() => '');
         await p.keyboard.press('Escape');
         return items;
       };
@@ -190,6 +196,14 @@ describe('completion in the editor', () => {
       // Desktop GLSL that WebGL rejects is not offered (the legacy mode offered it).
       const desk = await offered('ftransfor');
       expect(desk.map((i) => i.label)).not.toContain('ftransform');
+      // Versions and stage, in the page's language.
+      await offered('texture2DL');
+      expect(info).toBe('GLSL ES 1.00; vertex shaders only');
+      await p.click('button[data-testid="lang"]');
+      await offered('texture2DL');
+      expect(info).toBe('GLSL ES 1.00; só no vertex shader');
+      await offered('gl_FrontF');
+      expect(info).toBe('GLSL ES 1.00, 3.00; no fragment shader');
     } finally {
       await p.close();
     }
