@@ -50,9 +50,40 @@ const fromBase64Url = (/** @type {string} */ s) => {
   return out;
 };
 
+/**
+ * A JSON value as base64url of its deflated text: what links carry after `key=`.
+ * @param {unknown} value
+ */
+export function packJson(value) {
+  return toBase64Url(deflateSync(strToU8(JSON.stringify(value)), { level: 9 }));
+}
+
+/**
+ * packJson's inverse, bounded: data longer than maxChars, or inflating past maxBytes, is refused.
+ * @param {string} data
+ * @param {{ maxChars: number, maxBytes: number }} limits
+ * @returns {{ ok: true, value: unknown } | { ok: false, reason: 'long'|'damaged'|'json' }}
+ */
+export function unpackJson(data, { maxChars, maxBytes }) {
+  if (data.length > maxChars) return { ok: false, reason: 'long' };
+  let text;
+  try {
+    const raw = inflateSync(fromBase64Url(data), { out: undefined });
+    if (raw.length > maxBytes) throw new Error('too large');
+    text = strFromU8(raw);
+  } catch {
+    return { ok: false, reason: 'damaged' };
+  }
+  try {
+    return { ok: true, value: JSON.parse(text) };
+  } catch {
+    return { ok: false, reason: 'json' };
+  }
+}
+
 /** @param {Record<string, string>} edits @returns {string} the fragment, without '#' */
 export function encodeShareLink(edits) {
-  return `${SHARE_KEY}=${toBase64Url(deflateSync(strToU8(JSON.stringify(edits)), { level: 9 }))}`;
+  return `${SHARE_KEY}=${packJson(edits)}`;
 }
 
 /**
@@ -70,32 +101,26 @@ export function decodeShareLink(hash, known) {
     ok: /** @type {const} */ (false),
     message: { en, pt },
   });
-  if (data.length > MAX_LINK_CHARS) {
+  const unpacked = unpackJson(data, { maxChars: MAX_LINK_CHARS, maxBytes: MAX_DECODED_BYTES });
+  if (unpacked.ok === false && unpacked.reason === 'long') {
     return bad(
       `The share link is too long (${data.length} characters, at most ${MAX_LINK_CHARS}); nothing was changed.`,
       `O link compartilhado é longo demais (${data.length} caracteres, no máximo ${MAX_LINK_CHARS}); nada foi alterado.`,
     );
   }
-  let text;
-  try {
-    const raw = inflateSync(fromBase64Url(data), { out: undefined });
-    if (raw.length > MAX_DECODED_BYTES) throw new Error('too large');
-    text = strFromU8(raw);
-  } catch {
+  if (unpacked.ok === false && unpacked.reason === 'damaged') {
     return bad(
       'The share link is damaged (it does not decode); nothing was changed.',
       'O link compartilhado está danificado (não decodifica); nada foi alterado.',
     );
   }
-  let obj;
-  try {
-    obj = JSON.parse(text);
-  } catch {
+  if (unpacked.ok === false) {
     return bad(
       'The share link is damaged (not a list of shaders); nothing was changed.',
       'O link compartilhado está danificado (não é uma lista de shaders); nada foi alterado.',
     );
   }
+  const obj = unpacked.value;
   if (!obj || typeof obj !== 'object' || Array.isArray(obj)) {
     return bad(
       'The share link holds no shaders; nothing was changed.',

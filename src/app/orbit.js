@@ -40,6 +40,15 @@ export function createOrbit(init = {}) {
     reset() {
       Object.assign(state, home);
     },
+    /**
+     * Put the camera where a view link says, within the orbit's range.
+     * @param {{ yaw: number, pitch: number, distance: number }} to
+     */
+    set(to) {
+      state.yaw = to.yaw;
+      state.pitch = Math.min(MAX_PITCH, Math.max(MIN_PITCH, to.pitch));
+      state.distance = Math.min(maxDistance, Math.max(minDistance, to.distance));
+    },
     /** @param {mat4} out */
     viewMatrix(out) {
       const cp = Math.cos(state.pitch);

@@ -15,8 +15,9 @@ import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, setLang, lang, t, bindText, onLang } from './i18n.js';
 import { findPage } from '../pages/index.js';
 import { el } from './dom.js';
-import { presetEdits, takeFallbackMessage, forgetContext } from './programs.js';
-import { decodeShareLink, storedEdits } from './edits.js';
+import { presetEdits, takeFallbackMessage, forgetContext, currentEdits } from './programs.js';
+import { decodeShareLink, encodeShareLink, storedEdits } from './edits.js';
+import { decodeView, encodeView } from './viewLink.js';
 import { sources, chunks } from '../gl/shaderLib.js';
 
 /**
@@ -211,6 +212,12 @@ async function main() {
   const share = decodeShareLink(location.hash, (f) => f in sources || f in chunks);
   if (share.present && !share.ok) status(/** @type {{ message: Msg }} */ (share).message, 'error');
   presetEdits(share.present && share.ok ? share.edits : storedEdits(store, entry.id));
+  // A view link (camera and panel settings) applies once, to the first mount.
+  const viewLink = decodeView(location.hash);
+  if (viewLink.present && !viewLink.ok)
+    status(/** @type {{ message: Msg }} */ (viewLink).message, 'error');
+  /** @type {import('./viewLink.js').View|null} */
+  let linkedView = viewLink.present && viewLink.ok ? viewLink.view : null;
 
   /** @type {{ open: () => void, refresh: () => void }|null} */
   let editor = null;
@@ -286,6 +293,32 @@ async function main() {
     });
   }
 
+  // "Link to this view": the camera, the panel and any shader edits, in one URL to open later.
+  const viewButton = el(
+    'button',
+    { type: 'button', class: 'view-link', 'data-testid': 'view-link' },
+    header,
+  );
+  bindText(viewButton, { pt: 'Link para esta vista', en: 'Link to this view' });
+  const viewOut = /** @type {HTMLInputElement} */ (
+    el(
+      'input',
+      { type: 'text', readonly: '', class: 'view-url', 'data-testid': 'view-url' },
+      header,
+    )
+  );
+  viewOut.hidden = true;
+  viewButton.addEventListener('click', () => {
+    const edits = currentEdits();
+    const parts = [encodeView({ camera: orbit.state, panel: panelSettings() })];
+    if (Object.keys(edits).length) parts.push(encodeShareLink(edits));
+    const url = `${location.origin}${location.pathname}${location.search}#${parts.join('&')}`;
+    viewOut.hidden = false;
+    viewOut.value = url;
+    viewOut.select();
+    navigator.clipboard?.writeText(url).catch(() => {});
+  });
+
   /** @type {Msg[]} messages about URL parameters out of range */
   const paramMessages = [];
 
@@ -303,10 +336,11 @@ async function main() {
    * the controller (so the page rebuilds what depends on it). A panel of another shape (the page
    * built different controllers) is left as mounted.
    * @param {{ property: string, value: unknown }[]} saved
+   * @returns {boolean} false when the panel is of another shape (nothing was changed)
    */
   const restorePanel = (saved) => {
     const now = gui.controllersRecursive().filter((c) => typeof c.save() !== 'function');
-    if (now.length !== saved.length) return;
+    if (now.length !== saved.length) return false;
     now.forEach((c, i) => {
       const s = saved[i];
       if (s.property !== c.property) return;
@@ -317,13 +351,15 @@ async function main() {
         // A controller an earlier one's change rebuilt away: the page's own value stands.
       }
     });
+    return true;
   };
 
   /** Build the control panel and text column afresh and mount the page (again after a context loss). */
   /** @type {AbortController|null} removes the listeners of the previous mount */
   let mounted = null;
   const mountPage = async () => {
-    const saved = mounted ? panelSettings() : null;
+    const fromLink = mounted ? null : linkedView;
+    const saved = mounted ? panelSettings() : (fromLink?.panel ?? null);
     mounted?.abort();
     mounted = new AbortController();
     gui.children.slice().forEach((c) => c.destroy());
@@ -390,7 +426,19 @@ async function main() {
         'warn',
       );
     }
-    if (saved) restorePanel(saved);
+    if (saved && !restorePanel(saved) && fromLink) {
+      status(
+        {
+          pt: 'O link da vista é de outro painel (de outra versão da página?); a página abre com os seus próprios ajustes.',
+          en: "The view link's settings are for another panel (another version of the page?); the page opens with its own settings.",
+        },
+        'warn',
+      );
+    }
+    if (fromLink) {
+      orbit.set(fromLink.camera);
+      linkedView = null;
+    }
     lab.view = view;
     editor?.refresh();
     invalidate();

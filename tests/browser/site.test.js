@@ -269,6 +269,60 @@ describe('presets', () => {
   });
 });
 
+describe('view links', () => {
+  it('"link to this view" carries the camera and the panel: the link opens the same frame', async () => {
+    const a = await openPage('page.html?p=teapot&capture');
+    // The panel's material list: chosen through the control, as a lecturer would.
+    await a.page.evaluate(() => {
+      const row = [...document.querySelectorAll('.lil-controller')].find(
+        (c) => c.querySelector('.lil-name')?.textContent === 'material',
+      );
+      const select = row?.querySelector('select');
+      if (!select) throw new Error('no material control');
+      select.value = 'chrome';
+      select.dispatchEvent(new Event('change', { bubbles: true }));
+    });
+    await a.page.evaluate(() => {
+      window.__lab.orbit.rotate(0.8, -0.2);
+      window.__lab.orbit.zoom(1.3);
+      return window.__lab.nextFrame();
+    });
+    const before = await captureCanvas(a.page);
+    await a.page.click('[data-testid=view-link]');
+    const url = await a.page.$eval(
+      '[data-testid=view-url]',
+      (e) => /** @type {HTMLInputElement} */ (e).value,
+    );
+    await a.page.close();
+    expect(url).toMatch(/#view=/);
+    const b = await openPage(url.slice(url.indexOf('page.html')));
+    const c = await openPage('page.html?p=teapot&capture');
+    try {
+      expect(diffImages(before, await captureCanvas(b.page)).diffPixels).toBe(0);
+      expect(diffImages(before, await captureCanvas(c.page)).diffPixels).toBeGreaterThan(1000);
+      expect(b.errors).toEqual([]);
+    } finally {
+      await b.page.close();
+      await c.page.close();
+    }
+  });
+
+  it('a damaged view link says so, and the page opens with its own settings', async () => {
+    const a = await openPage('page.html?p=teapot&capture#view=not-a-view');
+    const plain = await openPage('page.html?p=teapot&capture');
+    try {
+      const status = await a.page.$eval('.status', (e) => e.textContent ?? '');
+      expect(status).toMatch(/view link is damaged/);
+      expect(
+        diffImages(await captureCanvas(a.page), await captureCanvas(plain.page)).diffPixels,
+      ).toBe(0);
+    } finally {
+      await a.page.close();
+      await plain.page.close();
+    }
+  });
+});
+
 describe('normals made visible', () => {
   it('ticking "show the normals" draws the same frame as vectors=1, and unticking removes them', async () => {
     const a = await openPage('page.html?p=mesh-normals&capture');
