@@ -6,7 +6,8 @@
 import { describe, it, expect } from 'vitest';
 import { openPage } from '../support/pages.js';
 import { captureCanvas, diffImages } from '../support/images.js';
-import { pages } from '../../src/pages/index.js';
+import { pages, readyPages } from '../../src/pages/index.js';
+import { decodeView } from '../../src/app/viewLink.js';
 
 describe('the course index', () => {
   it('lists every section in the lecture order; built ones link, others say "coming"', async () => {
@@ -304,6 +305,27 @@ describe('view links', () => {
     } finally {
       await b.page.close();
       await c.page.close();
+    }
+  });
+
+  it('every page gives a view link that decodes and opens without a message', async () => {
+    for (const entry of readyPages()) {
+      const a = await openPage(`page.html?p=${entry.id}&capture`);
+      await a.page.click('[data-testid=view-link]');
+      const url = await a.page.$eval(
+        '[data-testid=view-url]',
+        (e) => /** @type {HTMLInputElement} */ (e).value,
+      );
+      await a.page.close();
+      const decoded = decodeView(new URL(url).hash);
+      expect([entry.id, decoded.present && decoded.ok]).toEqual([entry.id, true]);
+      const b = await openPage(url.slice(url.indexOf('page.html')));
+      try {
+        const status = await b.page.$eval('.status', (e) => e.textContent ?? '');
+        expect([entry.id, status, b.errors]).toEqual([entry.id, '', []]);
+      } finally {
+        await b.page.close();
+      }
     }
   });
 
