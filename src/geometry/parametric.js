@@ -52,6 +52,34 @@ const T1 = new Float64Array(3);
 const T2 = new Float64Array(3);
 
 /**
+ * The limit step from parameter x into its range [a, b]: LIMIT_STEP of the range, towards the
+ * range's far side (away from the edge x is at or nearest).
+ * @param {number} x @param {[number, number]} range
+ */
+const inwardStep = (x, [a, b]) => LIMIT_STEP * (b - a) * (x - a < b - x ? 1 : -1);
+
+/**
+ * (x, y, z) with its component along the unit `n` removed, normalised into out; false (out
+ * untouched) when what is left is not longer than `min` or not finite.
+ * @param {Float64Array|Float32Array|number[]} out
+ * @param {number} x @param {number} y @param {number} z
+ * @param {ArrayLike<number>} n
+ * @param {number} min
+ */
+function orthonormal(out, x, y, z, n, min) {
+  const d = x * n[0] + y * n[1] + z * n[2];
+  const ox = x - d * n[0];
+  const oy = y - d * n[1];
+  const oz = z - d * n[2];
+  const len = Math.hypot(ox, oy, oz);
+  if (!(len > min && len < Infinity)) return false;
+  out[0] = ox / len;
+  out[1] = oy / len;
+  out[2] = oz / len;
+  return true;
+}
+
+/**
  * dP/du and dP/dv at (u, v): analytic, else central differences.
  * @param {ParametricSurface} s
  * @param {number} u @param {number} v
@@ -124,10 +152,8 @@ export function surfaceNormal(out, s, u, v, { analytic = true, stats } = {}) {
   partials(s, u, v, analytic);
   const lu = Math.hypot(DU[0], DU[1], DU[2]);
   const lv = Math.hypot(DV[0], DV[1], DV[2]);
-  const [u0, u1] = s.u;
-  const [v0, v1] = s.v;
-  const du = LIMIT_STEP * (u1 - u0) * (u - u0 < u1 - u ? 1 : -1);
-  const dv = LIMIT_STEP * (v1 - v0) * (v - v0 < v1 - v ? 1 : -1);
+  const du = inwardStep(u, s.u);
+  const dv = inwardStep(v, s.v);
   // Pu vanishes: the edge v = const collapsed, step in v; Pv vanishes: step in u; else both.
   const su = lu <= lv ? 0 : du;
   const sv = lu <= lv ? dv : 0;
@@ -162,7 +188,7 @@ export function surfaceNormal(out, s, u, v, { analytic = true, stats } = {}) {
 
 /**
  * dP/du at (u, v) made orthogonal to `n` and normalised, into out; false when too short to tell.
- * @param {Float64Array} out
+ * @param {Float64Array|number[]} out
  * @param {ParametricSurface} s
  * @param {number} u @param {number} v
  * @param {ArrayLike<number>} n
@@ -170,22 +196,13 @@ export function surfaceNormal(out, s, u, v, { analytic = true, stats } = {}) {
  */
 function projectedTangent(out, s, u, v, n, analytic) {
   partials(s, u, v, analytic);
-  const d = DU[0] * n[0] + DU[1] * n[1] + DU[2] * n[2];
-  const x = DU[0] - d * n[0];
-  const y = DU[1] - d * n[1];
-  const z = DU[2] - d * n[2];
-  const len = Math.hypot(x, y, z);
-  if (!(len > DEGENERATE_LENGTH && len < Infinity)) return false;
-  out[0] = x / len;
-  out[1] = y / len;
-  out[2] = z / len;
-  return true;
+  return orthonormal(out, DU[0], DU[1], DU[2], n, DEGENERATE_LENGTH);
 }
 
 /**
  * A unit vector orthogonal to the unit `n`, continuous except where n = -z (Duff et al., "Building
  * an Orthonormal Basis, Revisited", JCGT 2017).
- * @param {Float64Array|number[]} out
+ * @param {Float64Array|Float32Array|number[]} out
  * @param {ArrayLike<number>} n
  */
 function anyOrthogonal(out, n) {
@@ -210,34 +227,13 @@ function anyOrthogonal(out, n) {
  * @param {{ analytic?: boolean }} [opts]
  */
 export function surfaceTangent(out, s, u, v, n, { analytic = true } = {}) {
-  let found = projectedTangent(T1, s, u, v, n, analytic);
-  if (found) {
-    out[0] = T1[0];
-    out[1] = T1[1];
-    out[2] = T1[2];
-  } else {
-    const [v0, v1] = s.v;
-    const dv = LIMIT_STEP * (v1 - v0) * (v - v0 < v1 - v ? 1 : -1);
-    if (
+  if (!projectedTangent(out, s, u, v, n, analytic)) {
+    const dv = inwardStep(v, s.v);
+    // Extrapolated to the edge, then made orthogonal to the normal there.
+    const found =
       projectedTangent(T1, s, u, v + dv, n, analytic) &&
-      projectedTangent(T2, s, u, v + 2 * dv, n, analytic)
-    ) {
-      // Extrapolated to the edge, then made orthogonal to the normal there.
-      let x = 2 * T1[0] - T2[0];
-      let y = 2 * T1[1] - T2[1];
-      let z = 2 * T1[2] - T2[2];
-      const d = x * n[0] + y * n[1] + z * n[2];
-      x -= d * n[0];
-      y -= d * n[1];
-      z -= d * n[2];
-      const len = Math.hypot(x, y, z);
-      if (len > 0 && len < Infinity) {
-        out[0] = x / len;
-        out[1] = y / len;
-        out[2] = z / len;
-        found = true;
-      }
-    }
+      projectedTangent(T2, s, u, v + 2 * dv, n, analytic) &&
+      orthonormal(out, 2 * T1[0] - T2[0], 2 * T1[1] - T2[1], 2 * T1[2] - T2[2], n, 0);
     if (!found) anyOrthogonal(out, n);
   }
   // Handedness from dP/dv (or, where it vanishes, from a step into the domain in u).
@@ -247,8 +243,7 @@ export function surfaceTangent(out, s, u, v, n, { analytic = true } = {}) {
   const bz = n[0] * out[1] - n[1] * out[0];
   let side = bx * DV[0] + by * DV[1] + bz * DV[2];
   if (!(Math.abs(side) > DEGENERATE_LENGTH * DEGENERATE_LENGTH)) {
-    const [u0, u1] = s.u;
-    partials(s, u + LIMIT_STEP * (u1 - u0) * (u - u0 < u1 - u ? 1 : -1), v, analytic);
+    partials(s, u + inwardStep(u, s.u), v, analytic);
     side = bx * DV[0] + by * DV[1] + bz * DV[2];
   }
   out[3] = side < 0 ? -1 : 1;
@@ -398,22 +393,8 @@ export function tessellate(
  */
 function orthogonalizeTangent(tangents, normals, v) {
   const n = normals.subarray(v * 3, v * 3 + 3);
-  const t = v * 4;
-  const d = tangents[t] * n[0] + tangents[t + 1] * n[1] + tangents[t + 2] * n[2];
-  const x = tangents[t] - d * n[0];
-  const y = tangents[t + 1] - d * n[1];
-  const z = tangents[t + 2] - d * n[2];
-  const len = Math.hypot(x, y, z);
-  if (len > 1e-6) {
-    tangents[t] = x / len;
-    tangents[t + 1] = y / len;
-    tangents[t + 2] = z / len;
-  } else {
-    anyOrthogonal(T1, n);
-    tangents[t] = T1[0];
-    tangents[t + 1] = T1[1];
-    tangents[t + 2] = T1[2];
-  }
+  const t = tangents.subarray(v * 4, v * 4 + 3);
+  if (!orthonormal(t, t[0], t[1], t[2], n, 1e-6)) anyOrthogonal(t, n);
 }
 
 /**
