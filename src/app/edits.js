@@ -81,6 +81,16 @@ export function unpackJson(data, { maxChars, maxBytes }) {
   }
 }
 
+/**
+ * A link refused, with the message to show (the page then opens as without the link).
+ * @param {string} en @param {string} pt
+ */
+export const refusal = (en, pt) => ({
+  present: /** @type {const} */ (true),
+  ok: /** @type {const} */ (false),
+  message: { en, pt },
+});
+
 /** @param {Record<string, string>} edits @returns {string} the fragment, without '#' */
 export function encodeShareLink(edits) {
   return `${SHARE_KEY}=${packJson(edits)}`;
@@ -96,33 +106,28 @@ export function decodeShareLink(hash, known) {
   const params = new URLSearchParams(hash.replace(/^#/, ''));
   const data = params.get(SHARE_KEY);
   if (data === null) return { present: false };
-  const bad = (/** @type {string} */ en, /** @type {string} */ pt) => ({
-    present: /** @type {const} */ (true),
-    ok: /** @type {const} */ (false),
-    message: { en, pt },
-  });
   const unpacked = unpackJson(data, { maxChars: MAX_LINK_CHARS, maxBytes: MAX_DECODED_BYTES });
   if (unpacked.ok === false && unpacked.reason === 'long') {
-    return bad(
+    return refusal(
       `The share link is too long (${data.length} characters, at most ${MAX_LINK_CHARS}); nothing was changed.`,
       `O link compartilhado é longo demais (${data.length} caracteres, no máximo ${MAX_LINK_CHARS}); nada foi alterado.`,
     );
   }
   if (unpacked.ok === false && unpacked.reason === 'damaged') {
-    return bad(
+    return refusal(
       'The share link is damaged (it does not decode); nothing was changed.',
       'O link compartilhado está danificado (não decodifica); nada foi alterado.',
     );
   }
   if (unpacked.ok === false) {
-    return bad(
+    return refusal(
       'The share link is damaged (not a list of shaders); nothing was changed.',
       'O link compartilhado está danificado (não é uma lista de shaders); nada foi alterado.',
     );
   }
   const obj = unpacked.value;
   if (!obj || typeof obj !== 'object' || Array.isArray(obj)) {
-    return bad(
+    return refusal(
       'The share link holds no shaders; nothing was changed.',
       'O link compartilhado não tem shaders; nada foi alterado.',
     );
@@ -131,7 +136,7 @@ export function decodeShareLink(hash, known) {
   const edits = {};
   for (const [k, v] of Object.entries(obj)) {
     if (typeof v !== 'string' || !known(k)) {
-      return bad(
+      return refusal(
         `The share link names an unknown shader "${k.slice(0, 60)}"; nothing was changed.`,
         `O link compartilhado cita um shader desconhecido "${k.slice(0, 60)}"; nada foi alterado.`,
       );

@@ -23,6 +23,9 @@ export function createOrbit(init = {}) {
   const eye = vec3.create();
   const up = vec3.fromValues(0, 1, 0);
   const state = { ...home };
+  const clampPitch = (/** @type {number} */ p) => Math.min(MAX_PITCH, Math.max(MIN_PITCH, p));
+  const clampDistance = (/** @type {number} */ d) =>
+    Math.min(maxDistance, Math.max(minDistance, d));
   const orbit = {
     state,
     target,
@@ -30,12 +33,12 @@ export function createOrbit(init = {}) {
     /** @param {number} dx radians @param {number} dy radians */
     rotate(dx, dy) {
       state.yaw -= dx;
-      state.pitch = Math.min(MAX_PITCH, Math.max(MIN_PITCH, state.pitch + dy));
+      state.pitch = clampPitch(state.pitch + dy);
     },
     /** @param {number} factor > 1 moves away */
     zoom(factor) {
       if (!(factor > 0) || !Number.isFinite(factor)) return;
-      state.distance = Math.min(maxDistance, Math.max(minDistance, state.distance * factor));
+      state.distance = clampDistance(state.distance * factor);
     },
     reset() {
       Object.assign(state, home);
@@ -46,8 +49,8 @@ export function createOrbit(init = {}) {
      */
     set(to) {
       state.yaw = to.yaw;
-      state.pitch = Math.min(MAX_PITCH, Math.max(MIN_PITCH, to.pitch));
-      state.distance = Math.min(maxDistance, Math.max(minDistance, to.distance));
+      state.pitch = clampPitch(to.pitch);
+      state.distance = clampDistance(to.distance);
     },
     /** @param {mat4} out */
     viewMatrix(out) {

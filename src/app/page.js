@@ -148,6 +148,7 @@ async function main() {
     return;
   }
 
+  const isFull = () => document.fullscreenElement === stage;
   const size = () => {
     if (capture) {
       canvas.style.width = `${CAPTURE_SIZE.width}px`;
@@ -159,8 +160,7 @@ async function main() {
     const dpr = Math.min(2, window.devicePixelRatio || 1);
     const aspect = CAPTURE_SIZE.width / CAPTURE_SIZE.height;
     // Full screen: the largest canvas of the page's shape that fits the screen (letterboxed).
-    const full = document.fullscreenElement === stage;
-    const w = full
+    const w = isFull()
       ? Math.floor(Math.min(stage.clientWidth, stage.clientHeight * aspect))
       : Math.max(320, stage.clientWidth);
     const h = Math.round(w / aspect);
@@ -216,8 +216,7 @@ async function main() {
   const viewLink = decodeView(location.hash);
   if (viewLink.present && !viewLink.ok)
     status(/** @type {{ message: Msg }} */ (viewLink).message, 'error');
-  /** @type {import('./viewLink.js').View|null} */
-  let linkedView = viewLink.present && viewLink.ok ? viewLink.view : null;
+  const linkedView = viewLink.present && viewLink.ok ? viewLink.view : null;
 
   /** @type {{ open: () => void, refresh: () => void }|null} */
   let editor = null;
@@ -250,16 +249,13 @@ async function main() {
     );
     const showFull = () =>
       (fullButton.textContent = t(
-        document.fullscreenElement === stage
+        isFull()
           ? { pt: 'Sair da tela cheia', en: 'Exit full screen' }
           : { pt: 'Tela cheia (F)', en: 'Full screen (F)' },
       ));
     onLang(showFull);
     const toggleFull = () => {
-      const done =
-        document.fullscreenElement === stage
-          ? document.exitFullscreen()
-          : stage.requestFullscreen();
+      const done = isFull() ? document.exitFullscreen() : stage.requestFullscreen();
       done.catch((/** @type {Error} */ e) =>
         status(
           { pt: `Tela cheia recusada: ${e.message}`, en: `Full screen refused: ${e.message}` },
@@ -278,7 +274,7 @@ async function main() {
     });
     let panelWasOpen = true;
     document.addEventListener('fullscreenchange', () => {
-      const full = document.fullscreenElement === stage;
+      const full = isFull();
       if (full && guiHost.parentElement !== stage) {
         panelWasOpen = !gui._closed;
         stage.appendChild(guiHost);
@@ -326,11 +322,11 @@ async function main() {
    * The panel's settings, controller by controller in build order (lil-gui's own save format:
    * numbers as they are, colours as hex), to put back after a remount.
    */
+  /** The controllers that hold a setting (not buttons), in build order. */
+  const settingControllers = () =>
+    gui.controllersRecursive().filter((c) => typeof c.save() !== 'function');
   const panelSettings = () =>
-    gui
-      .controllersRecursive()
-      .map((c) => ({ property: c.property, value: c.save() }))
-      .filter((s) => typeof s.value !== 'function');
+    settingControllers().map((c) => ({ property: c.property, value: c.save() }));
   /**
    * After a remount, give each controller that the student had changed its value back, through
    * the controller (so the page rebuilds what depends on it). A panel of another shape (the page
@@ -339,7 +335,7 @@ async function main() {
    * @returns {boolean} false when the panel is of another shape (nothing was changed)
    */
   const restorePanel = (saved) => {
-    const now = gui.controllersRecursive().filter((c) => typeof c.save() !== 'function');
+    const now = settingControllers();
     if (now.length !== saved.length) return false;
     now.forEach((c, i) => {
       const s = saved[i];
@@ -435,10 +431,7 @@ async function main() {
         'warn',
       );
     }
-    if (fromLink) {
-      orbit.set(fromLink.camera);
-      linkedView = null;
-    }
+    if (fromLink) orbit.set(fromLink.camera);
     lab.view = view;
     editor?.refresh();
     invalidate();

@@ -5,7 +5,7 @@
  * opens it in class with one link. A malformed, oversized or foreign link is refused with a
  * message, and the page opens as it would without it.
  */
-import { packJson, unpackJson } from './edits.js';
+import { packJson, unpackJson, refusal } from './edits.js';
 
 export const VIEW_KEY = 'view';
 export const MAX_VIEW_CHARS = 8000;
@@ -40,19 +40,14 @@ const isValue = (/** @type {unknown} */ x) =>
 export function decodeView(hash) {
   const data = new URLSearchParams(hash.replace(/^#/, '')).get(VIEW_KEY);
   if (data === null) return { present: false };
-  const bad = (/** @type {string} */ en, /** @type {string} */ pt) => ({
-    present: /** @type {const} */ (true),
-    ok: /** @type {const} */ (false),
-    message: { en, pt },
-  });
   const unpacked = unpackJson(data, { maxChars: MAX_VIEW_CHARS, maxBytes: MAX_VIEW_BYTES });
   if (unpacked.ok === false) {
     return unpacked.reason === 'long'
-      ? bad(
+      ? refusal(
           `The view link is too long (${data.length} characters, at most ${MAX_VIEW_CHARS}); the page opens with its own settings.`,
           `O link da vista é longo demais (${data.length} caracteres, no máximo ${MAX_VIEW_CHARS}); a página abre com os seus próprios ajustes.`,
         )
-      : bad(
+      : refusal(
           'The view link is damaged (it does not decode); the page opens with its own settings.',
           'O link da vista está danificado (não decodifica); a página abre com os seus próprios ajustes.',
         );
@@ -75,7 +70,7 @@ export function decodeView(hash) {
         isValue(s[1]),
     )
   ) {
-    return bad(
+    return refusal(
       'The view link holds no camera and settings this site understands; the page opens with its own settings.',
       'O link da vista não tem câmera e ajustes que este site entenda; a página abre com os seus próprios ajustes.',
     );
