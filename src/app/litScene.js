@@ -8,7 +8,8 @@ import { mat4 } from 'gl-matrix';
 import { drawMesh, uploadMesh } from '../gl/buffers.js';
 import { setUniforms } from '../gl/program.js';
 import { requireProgram } from './programs.js';
-import { createFrameUniforms, updateMatrices, updateLight } from '../shading/frame.js';
+import { setView } from './viewports.js';
+import { createFrameUniforms, updateLight } from '../shading/frame.js';
 import { createSphere } from '../geometry/sphere.js';
 
 export const MAX_LIGHTS = 4;
@@ -134,10 +135,7 @@ export function createLitScene(ctx) {
      * @param {{ model?: mat4, doubleSided?: boolean }} [opts]
      */
     draw(mesh, rect, mode, opts = NO_OPTIONS) {
-      gl.viewport(rect[0], rect[1], rect[2], rect[3]);
-      if (opts.model) mat4.copy(u.model, opts.model);
-      else mat4.identity(u.model);
-      updateMatrices(u, rect[2] / rect[3]);
+      setView(gl, u, rect, opts.model);
       if (count === 0) return; // no light: nothing but the background
       const dense = mode === 'phong' && mesh.count / 3 > DENSE_TRIANGLES;
       const p = program(mode, count, !!opts.doubleSided, dense);
@@ -162,10 +160,7 @@ export function createLitScene(ctx) {
      * @param {{ model?: mat4, doubleSided?: boolean }} [opts]
      */
     drawUnlit(mesh, rect, opts = NO_OPTIONS) {
-      gl.viewport(rect[0], rect[1], rect[2], rect[3]);
-      if (opts.model) mat4.copy(u.model, opts.model);
-      else mat4.identity(u.model);
-      updateMatrices(u, rect[2] / rect[3]);
+      setView(gl, u, rect, opts.model);
       if (opts.doubleSided) gl.disable(gl.CULL_FACE);
       else gl.enable(gl.CULL_FACE);
       gl.useProgram(unlit.program);

@@ -5,20 +5,20 @@
  * Line segments (normals made visible) are drawn in one flat colour (shaders/unlit.*), compiled
  * only when a page draws lines.
  */
-import { mat4 } from 'gl-matrix';
 import { uploadMesh, drawMesh } from '../gl/buffers.js';
 import { setUniforms } from '../gl/program.js';
 import { requireProgram } from './programs.js';
-import {
-  createFrameUniforms,
-  updateMatrices,
-  updateLight,
-  oneLightValues,
-} from '../shading/frame.js';
+import { setView } from './viewports.js';
+import { createFrameUniforms, updateLight, oneLightValues } from '../shading/frame.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
 
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
+/**
+ * Normals drawn as segments: face normals cyan, vertex normals yellow, both clear against the
+ * orange surface.
+ */
+export const NORMAL_COLOURS = Object.freeze({ face: [0.3, 0.85, 1], vertex: [1, 0.92, 0.3] });
 /** Back faces: a cool blue, so a flipped triangle stands out against the orange front. */
 const BACK = { ambient: [0.05, 0.1, 0.25, 1], diffuse: [0.15, 0.35, 0.85, 1] };
 
@@ -56,6 +56,12 @@ export function createMeshScene(ctx) {
 
   /** @type {import('./viewports.js').Rect} */
   const full = [0, 0, 0, 0];
+  /** The whole canvas as a rect (the same array every time: no allocation per frame). */
+  const fullRect = () => {
+    full[2] = gl.drawingBufferWidth;
+    full[3] = gl.drawingBufferHeight;
+    return full;
+  };
   return {
     light: preset.light,
     material: preset.material,
@@ -86,20 +92,16 @@ export function createMeshScene(ctx) {
      */
     drawFull(gpu, opts = NO_OPTIONS) {
       this.begin();
-      full[2] = gl.drawingBufferWidth;
-      full[3] = gl.drawingBufferHeight;
-      this.draw(gpu, full, opts);
+      this.draw(gpu, fullRect(), opts);
     },
+    fullRect,
     /**
      * @param {import('../gl/buffers.js').GpuMesh} gpu
      * @param {import('./viewports.js').Rect} rect
-     * @param {{ doubleSided?: boolean, twoTone?: boolean, cull?: boolean, model?: mat4 }} [opts]
+     * @param {{ doubleSided?: boolean, twoTone?: boolean, cull?: boolean, model?: import('gl-matrix').mat4 }} [opts]
      */
     draw(gpu, rect, opts = NO_OPTIONS) {
-      gl.viewport(rect[0], rect[1], rect[2], rect[3]);
-      if (opts.model) mat4.copy(u.model, opts.model);
-      else mat4.identity(u.model);
-      updateMatrices(u, rect[2] / rect[3]);
+      setView(gl, u, rect, opts.model);
       if (opts.cull ?? !(opts.doubleSided || opts.twoTone)) gl.enable(gl.CULL_FACE);
       else gl.disable(gl.CULL_FACE);
       const p = program(opts);
@@ -120,13 +122,10 @@ export function createMeshScene(ctx) {
      * @param {import('../gl/buffers.js').GpuMesh} gpu
      * @param {import('./viewports.js').Rect} rect
      * @param {ArrayLike<number>} color  RGB
-     * @param {{ model?: mat4 }} [opts]
+     * @param {{ model?: import('gl-matrix').mat4 }} [opts]
      */
     drawLines(gpu, rect, color, opts = NO_OPTIONS) {
-      gl.viewport(rect[0], rect[1], rect[2], rect[3]);
-      if (opts.model) mat4.copy(u.model, opts.model);
-      else mat4.identity(u.model);
-      updateMatrices(u, rect[2] / rect[3]);
+      setView(gl, u, rect, opts.model);
       unlit ??= requireProgram(gl, 'unlit.vert', 'unlit.frag');
       gl.useProgram(unlit.program);
       lineValues.color[0] = color[0];

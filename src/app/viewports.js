@@ -1,6 +1,9 @@
 /**
- * Split the drawing buffer into a grid of views (same camera, several shadings) and label them.
+ * Split the drawing buffer into a grid of views (same camera, several shadings), set one up for
+ * drawing, and label them.
  */
+import { mat4 } from 'gl-matrix';
+import { updateMatrices } from '../shading/frame.js';
 
 /** @typedef {[number, number, number, number]} Rect  x, y (GL, from the bottom), width, height */
 
@@ -30,6 +33,21 @@ export function viewports(width, height, cols, rows, out = []) {
   }
   out.length = n;
   return out;
+}
+
+/**
+ * Set up one view for drawing: the GL viewport to `rect`, the frame uniforms' model matrix to
+ * `model` (identity without one), and the matrices that follow at the rect's aspect.
+ * @param {WebGL2RenderingContext} gl
+ * @param {ReturnType<typeof import('../shading/frame.js').createFrameUniforms>} u
+ * @param {Rect} rect
+ * @param {mat4} [model]
+ */
+export function setView(gl, u, rect, model) {
+  gl.viewport(rect[0], rect[1], rect[2], rect[3]);
+  if (model) mat4.copy(u.model, model);
+  else mat4.identity(u.model);
+  updateMatrices(u, rect[2] / rect[3]);
 }
 
 /**

@@ -3,15 +3,16 @@
  * malhas"): face normals on the left; on the right Gouraud's unweighted average (the slide's
  * n = (n1 + n2 + n3 + n4) / |...|), or the area- or angle-weighted average, with a crease angle
  * above which a vertex is split. On surfaces with analytic normals, each method's angular error.
- * URL: `model`, `crease`, `vectors=1`. "Show the normals" draws them as segments, as the slides do: each face's from
- * its centroid on the left, each vertex's on the right (after the split, one per copy).
+ * URL: `model`, `crease`, `vectors=1`. "Show the normals" draws them as segments, as the slides
+ * do: each face's from its centroid on the left, each vertex's on the right (after the split, one
+ * per copy).
  */
 import { weld, weldIndexed } from '../geometry/mesh.js';
 import { vertexNormals, splitByCrease, angularError, flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, torus } from '../geometry/surfaces.js';
 import { faceNormalSegments, normalSegments, normalLength } from '../geometry/normalLines.js';
-import { createMeshScene } from '../app/meshScene.js';
+import { createMeshScene, NORMAL_COLOURS } from '../app/meshScene.js';
 import { addViewportLabels, viewports } from '../app/viewports.js';
 import { el } from '../app/dom.js';
 
@@ -81,9 +82,6 @@ const MODELS = {
 };
 
 const METHODS = /** @type {const} */ (['unweighted', 'area', 'angle']);
-/** Face normals in cyan, vertex normals in yellow: both stand out on the orange surface. */
-const FACE_COLOUR = [0.3, 0.85, 1];
-const VERTEX_COLOUR = [1, 0.92, 0.3];
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
@@ -101,8 +99,22 @@ export default {
     /** The normals as segments: face normals (left), vertex normals (right); built when shown. */
     /** @type {import('../gl/buffers.js').GpuMesh[]} */
     let lines = [];
-    /** @type {(() => void)|null} */
-    let buildLines = null;
+    /** The model and its averaged mesh last built (what the segments show). */
+    /** @type {{ m: { positions: Float32Array, indices: Uint32Array }, smooth: { positions: Float32Array, normals?: Float32Array } }|null} */
+    let built = null;
+    const buildLines = () => {
+      for (const g of lines) g.dispose();
+      lines = [];
+      if (!params.vectors || !built) return;
+      const { m, smooth } = built;
+      const len = normalLength(m.positions);
+      lines = [
+        scene.uploadLines(faceNormalSegments(m.positions, m.indices, len)),
+        scene.uploadLines(
+          normalSegments(smooth.positions, /** @type {Float32Array} */ (smooth.normals), len),
+        ),
+      ];
+    };
     const table = el('table', { 'data-testid': 'errors' }, ctx.text);
     const build = () => {
       for (const g of gpu) g.dispose();
@@ -124,18 +136,7 @@ export default {
               }),
             };
       gpu = [scene.upload(flat), scene.upload(smooth)];
-      buildLines = () => {
-        for (const g of lines) g.dispose();
-        lines = [];
-        if (!params.vectors) return;
-        const len = normalLength(m.positions);
-        lines = [
-          scene.uploadLines(faceNormalSegments(m.positions, m.indices, len)),
-          scene.uploadLines(
-            normalSegments(smooth.positions, /** @type {Float32Array} */ (smooth.normals), len),
-          ),
-        ];
-      };
+      built = { m, smooth };
       buildLines();
       // Angular error of each method against the analytic normals.
       table.replaceChildren();
@@ -175,7 +176,7 @@ export default {
     });
     ctx.label(
       ctx.gui.add(params, 'vectors').onChange(() => {
-        buildLines?.();
+        buildLines();
         ctx.invalidate();
       }),
       { pt: 'mostrar as normais', en: 'show the normals' },
@@ -199,8 +200,8 @@ export default {
         scene.draw(gpu[0], vps[0]);
         scene.draw(gpu[1], vps[1]);
         if (lines.length) {
-          scene.drawLines(lines[0], vps[0], FACE_COLOUR);
-          scene.drawLines(lines[1], vps[1], VERTEX_COLOUR);
+          scene.drawLines(lines[0], vps[0], NORMAL_COLOURS.face);
+          scene.drawLines(lines[1], vps[1], NORMAL_COLOURS.vertex);
         }
         labels.place(vps);
       },

@@ -14,14 +14,13 @@ import { angularError } from '../geometry/normals.js';
 import { orient } from '../geometry/orientation.js';
 import { glyphField } from '../geometry/glyphs.js';
 import { normalSegments, normalLength } from '../geometry/normalLines.js';
-import { createMeshScene } from '../app/meshScene.js';
+import { createMeshScene, NORMAL_COLOURS } from '../app/meshScene.js';
 import { el } from '../app/dom.js';
 
 const SURFACES = ['ellipsoid', 'klein', 'supertoroid', 'glyphs'];
 
 const DOUBLE = Object.freeze({ doubleSided: true });
 const SINGLE = Object.freeze({});
-const NORMAL_COLOUR = [1, 0.92, 0.3];
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
@@ -43,8 +42,6 @@ export default {
     let gpu = null;
     /** @type {import('../gl/buffers.js').GpuMesh|null} the normals as segments, when shown */
     let lines = null;
-    /** @type {import('../app/viewports.js').Rect} */
-    const full = [0, 0, 0, 0];
     const info = el('p', { 'data-testid': 'info' }, ctx.text);
     const build = () => {
       const n = Math.round(params.resolution);
@@ -136,11 +133,7 @@ export default {
       params,
       draw() {
         scene.drawFull(/** @type {any} */ (gpu), params.surface === 'klein' ? DOUBLE : SINGLE);
-        if (lines) {
-          full[2] = ctx.gl.drawingBufferWidth;
-          full[3] = ctx.gl.drawingBufferHeight;
-          scene.drawLines(lines, full, NORMAL_COLOUR);
-        }
+        if (lines) scene.drawLines(lines, scene.fullRect(), NORMAL_COLOURS.vertex);
       },
     };
   },
