@@ -4,7 +4,7 @@
  * injection), context loss and restore, the pipeline panel, and the playground's conventions.
  */
 import { describe, it, expect, afterEach } from 'vitest';
-import { openPage } from '../support/pages.js';
+import { openPage, setControl } from '../support/pages.js';
 import { captureCanvas, diffImages } from '../support/images.js';
 
 /** @type {import('puppeteer-core').Page[]} */
@@ -164,15 +164,7 @@ describe('the shader editor', () => {
     const { page } = await open('page.html?p=blinn-phong&capture&preset=studio&lang=en');
     const fresh = await captureCanvas(page);
     // Set shininess in the panel as a student does: type into its box and commit.
-    await page.evaluate(() => {
-      const row = [...document.querySelectorAll('.lil-controller.lil-number')].find((c) =>
-        /shininess/.test(c.querySelector('.lil-name')?.textContent ?? ''),
-      );
-      const input = /** @type {HTMLInputElement} */ (row?.querySelector('input'));
-      input.value = '3';
-      input.dispatchEvent(new Event('input', { bubbles: true }));
-      input.dispatchEvent(new Event('change', { bubbles: true }));
-    });
+    await setControl(page, 'shininess (β)', 3);
     await page.evaluate(() => window.__lab.nextFrame());
     const set = await captureCanvas(page);
     expect(same(set, fresh)).toBe(false);
@@ -223,15 +215,7 @@ describe('the shader editor', () => {
         (n) => n.textContent === 'gain',
       ),
     );
-    await page.evaluate(() => {
-      const row = [...document.querySelectorAll('[data-testid=pipeline] .lil-controller')].find(
-        (c) => c.querySelector('.lil-name')?.textContent === 'gain',
-      );
-      const input = /** @type {HTMLInputElement} */ (row?.querySelector('input'));
-      input.value = '1';
-      input.dispatchEvent(new Event('input', { bubbles: true }));
-      input.dispatchEvent(new Event('change', { bubbles: true }));
-    });
+    await setControl(page, 'gain', 1, '[data-testid=pipeline]');
     await page.evaluate(() => window.__lab.nextFrame());
     expect(same(await captureCanvas(page), before)).toBe(true);
   });

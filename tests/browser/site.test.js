@@ -4,7 +4,7 @@
  * on demand.
  */
 import { describe, it, expect } from 'vitest';
-import { openPage } from '../support/pages.js';
+import { openPage, setControl } from '../support/pages.js';
 import { captureCanvas, diffImages } from '../support/images.js';
 import { pages, readyPages } from '../../src/pages/index.js';
 import { decodeView } from '../../src/app/viewLink.js';
@@ -274,15 +274,7 @@ describe('view links', () => {
   it('"link to this view" carries the camera and the panel: the link opens the same frame', async () => {
     const a = await openPage('page.html?p=teapot&capture');
     // The panel's material list: chosen through the control, as a lecturer would.
-    await a.page.evaluate(() => {
-      const row = [...document.querySelectorAll('.lil-controller')].find(
-        (c) => c.querySelector('.lil-name')?.textContent === 'material',
-      );
-      const select = row?.querySelector('select');
-      if (!select) throw new Error('no material control');
-      select.value = 'chrome';
-      select.dispatchEvent(new Event('change', { bubbles: true }));
-    });
+    await setControl(a.page, 'material', 'chrome');
     await a.page.evaluate(() => {
       window.__lab.orbit.rotate(0.8, -0.2);
       window.__lab.orbit.zoom(1.3);
@@ -349,16 +341,10 @@ describe('normals made visible', () => {
   it('ticking "show the normals" draws the same frame as vectors=1, and unticking removes them', async () => {
     const a = await openPage('page.html?p=mesh-normals&capture');
     const plain = await captureCanvas(a.page);
-    const tick = () =>
-      a.page.evaluate(() => {
-        const row = [...document.querySelectorAll('.lil-controller')].find(
-          (c) => c.querySelector('.lil-name')?.textContent === 'show the normals',
-        );
-        const box = row?.querySelector('input');
-        if (!box) throw new Error('no "show the normals" checkbox');
-        box.click();
-        return window.__lab.nextFrame();
-      });
+    const tick = async () => {
+      await setControl(a.page, 'show the normals', 'click');
+      await a.page.evaluate(() => window.__lab.nextFrame());
+    };
     await tick();
     const shown = await captureCanvas(a.page);
     await tick();

@@ -37,3 +37,36 @@ export async function openPage(path, { width = 1280, height = 900, waitReady = t
   }
   return { page, errors };
 }
+
+/**
+ * Use a panel control as a student does: the lil-gui controller labelled `name` (inside `scope`)
+ * gets `value` typed into its box or chosen in its list (input and change events), or, for
+ * 'click', a click (a checkbox). Throws when there is no such control.
+ * @param {import('puppeteer-core').Page} page
+ * @param {string} name  the label, exactly as shown
+ * @param {string|number} value  or 'click'
+ * @param {string} [scope]  a selector the controller is inside
+ */
+export async function setControl(page, name, value, scope = 'body') {
+  await page.evaluate(
+    (n, v, sc) => {
+      const row = [...document.querySelectorAll(`${sc} .lil-controller`)].find(
+        (c) => c.querySelector('.lil-name')?.textContent === n,
+      );
+      const input = /** @type {HTMLInputElement|HTMLSelectElement|null|undefined} */ (
+        row?.querySelector('select, input')
+      );
+      if (!input) throw new Error(`no control "${n}"`);
+      if (v === 'click') {
+        input.click();
+        return;
+      }
+      input.value = String(v);
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+      input.dispatchEvent(new Event('change', { bubbles: true }));
+    },
+    name,
+    value,
+    scope,
+  );
+}
