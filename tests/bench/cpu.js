@@ -13,6 +13,7 @@
  */
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
+import { middle as mid } from './timing.js';
 
 /** @param {string} list e.g. "0-3,6" */
 function parseCpuList(list) {
@@ -69,7 +70,6 @@ export function pinToQuietestCpu() {
       pin(String(c));
       /** @type {number[]} */ (times.get(c)).push(loopMs());
     }
-  const mid = (/** @type {number[]} */ x) => [...x].sort((p, q) => p - q)[x.length >> 1];
   const ranked = cpus.map((c) => ({ c, ms: mid(/** @type {number[]} */ (times.get(c))) }));
   ranked.sort((p, q) => p.ms - q.ms);
   pin(String(ranked[0].c));

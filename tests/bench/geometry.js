@@ -17,7 +17,7 @@ import { vertexNormals, angularError } from '../../src/geometry/normals.js';
 import { createNormalsWorkspace } from '../../src/geometry/normalsWasm.js';
 import { tessellate } from '../../src/geometry/parametric.js';
 import { torus, ellipsoid, ellipsoidGradient } from '../../src/geometry/surfaces.js';
-import { median } from './timing.js';
+import { median, middle as mid } from './timing.js';
 
 export function benchVertexNormals() {
   // A torus grid of 1000 x 500 quads: 1M triangles, ~500k vertices.
@@ -83,7 +83,6 @@ export function benchVertexNormals() {
     pairedWorkspace.push(w / boundOfPair);
     pairedCopying.push(a / boundOfPair);
   }
-  const mid = (/** @type {number[]} */ x) => [...x].sort((p, q) => p - q)[x.length >> 1];
   const tCopy = mid(copyMs);
   const bandwidth = (2 * src.byteLength) / tCopy; // bytes per ms, read + write
   const bound = bytes / bandwidth;

@@ -1,3 +1,7 @@
+/** The middle value of `values` (the upper one of the two for an even count), not sorting them. */
+export const middle = (/** @type {number[]} */ values) =>
+  [...values].sort((a, b) => a - b)[values.length >> 1];
+
 /** Median wall time of `fn` over `runs` runs (after `warmup` runs), in milliseconds. */
 export function median(/** @type {() => void} */ fn, { runs = 7, warmup = 2 } = {}) {
   for (let i = 0; i < warmup; i++) fn();
@@ -7,6 +11,5 @@ export function median(/** @type {() => void} */ fn, { runs = 7, warmup = 2 } = 
     fn();
     t.push(performance.now() - t0);
   }
-  t.sort((a, b) => a - b);
-  return t[Math.floor(t.length / 2)];
+  return middle(t);
 }
