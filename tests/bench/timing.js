@@ -1,4 +1,4 @@
-/** The middle value of `values` (the upper one of the two for an even count), not sorting them. */
+/** The middle value of `values` (the upper of the two for an even count), from a sorted copy. */
 export const middle = (/** @type {number[]} */ values) =>
   [...values].sort((a, b) => a - b)[values.length >> 1];
 
