@@ -1,15 +1,23 @@
+import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vitest/config';
+
+// Test files run in parallel up to the CPU count; the browser files share one browser (one context
+// each, tests/support/pages.js). Timeouts are sized for a machine whose CPUs are all busy: a
+// heavy unit test takes about 3 s quiet and up to 4x that under load, never near these limits.
+const cpus = availableParallelism();
 
 export default defineConfig({
   test: {
     // The JSON report lets .ci/run print one plain closing line ("N passed, N failed").
     reporters: ['default', ['json', { outputFile: 'test-results/vitest.json' }]],
+    maxWorkers: cpus,
     projects: [
       {
         test: {
           name: 'unit',
           include: ['tests/unit/**/*.test.js'],
           environment: 'node',
+          testTimeout: 60_000,
         },
       },
       {
@@ -18,7 +26,9 @@ export default defineConfig({
           include: ['tests/browser/**/*.test.js', 'tests/screens/**/*.test.js'],
           environment: 'node',
           globalSetup: ['tests/support/global-browser.js'],
-          fileParallelism: false,
+          setupFiles: ['tests/support/renderer-check.js'],
+          // Screenshot captures run concurrently inside their file (describe.concurrent).
+          maxConcurrency: cpus,
           testTimeout: 120_000,
           hookTimeout: 300_000,
         },

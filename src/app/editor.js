@@ -10,7 +10,7 @@
 import { EditorView, basicSetup } from 'codemirror';
 import { EditorState } from '@codemirror/state';
 import { StreamLanguage } from '@codemirror/language';
-import { completeAnyWord } from '@codemirror/autocomplete';
+import { completeAnyWord, completionStatus } from '@codemirror/autocomplete';
 import { glslEs } from './glsl.js';
 import { setDiagnostics, lintGutter } from '@codemirror/lint';
 import GUI from 'lil-gui';
@@ -319,6 +319,10 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
     },
     get text() {
       return view.state.doc.toString();
+    },
+    /** Whether a completion list is shown ('active'), being computed ('pending') or not (null). */
+    get completion() {
+      return completionStatus(view.state);
     },
     get lastResult() {
       return lastResult;

@@ -41,6 +41,6 @@ export async function runBrowserBenches(report) {
     }
   } finally {
     await browser.close();
-    await site.server.close();
+    await site.close();
   }
 }

@@ -10,7 +10,7 @@ import { createServer } from 'node:http';
 import { createReadStream, existsSync, mkdtempSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize } from 'node:path';
-import { getBrowser } from '../support/pages.js';
+import { getContext } from '../support/pages.js';
 
 const SUBPATH = '/courses/shading-lab/';
 const TYPES = {
@@ -61,7 +61,7 @@ afterAll(async () => {
 
 describe('the production build', () => {
   it('runs from a subdirectory of a web server: index, a page, the editor chunk', async () => {
-    const page = await (await getBrowser()).newPage();
+    const page = await (await getContext()).newPage();
     /** @type {string[]} */
     const failures = [];
     page.on('requestfailed', (r) => failures.push(`failed: ${r.url()}`));

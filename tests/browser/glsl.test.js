@@ -161,8 +161,11 @@ describe('completion in the editor', () => {
       await p.evaluate(() => window.__lab.editor.showFile('phong.frag'));
       const original = await p.evaluate(() => window.__lab.editor.text);
       let info = '';
-      /** Type `word` at the end of the file and read the completion list (and `info`). */
-      const offered = async (/** @type {string} */ word) => {
+      /**
+       * Type `word` at the end of the file and read the completion list (and, when `withInfo`,
+       * the info panel of the selected option into `info`).
+       */
+      const offered = async (/** @type {string} */ word, withInfo = false) => {
         // The file as it was, and a new line to type on (earlier words would be offered too).
         await p.evaluate((text) => {
           const e = window.__lab.editor;
@@ -173,7 +176,16 @@ describe('completion in the editor', () => {
         await p.keyboard.press('End');
         await p.keyboard.up('Control');
         await p.keyboard.type(word, { delay: 20 });
-        await p.waitForSelector('.cm-tooltip-autocomplete li', { timeout: 3000 }).catch(() => null);
+        // Until the completion has settled: a list shown, or none to show (no fixed wait).
+        await p.waitForFunction(
+          (needInfo) =>
+            window.__lab.editor.completion === null ||
+            (window.__lab.editor.completion === 'active' &&
+              document.querySelector('.cm-tooltip-autocomplete li') &&
+              (!needInfo || document.querySelector('.cm-completionInfo'))),
+          {},
+          withInfo,
+        );
         const items = await p.$$eval('.cm-tooltip-autocomplete li', (lis) =>
           lis.map((li) => ({
             label: li.querySelector('.cm-completionLabel')?.textContent ?? '',
@@ -181,7 +193,6 @@ describe('completion in the editor', () => {
           })),
         );
         // The info panel beside the list describes the selected (first) option.
-        await p.waitForSelector('.cm-completionInfo', { timeout: 3000 }).catch(() => null);
         info = await p.$eval('.cm-completionInfo', (e) => e.textContent ?? '').catch(() => '');
         await p.keyboard.press('Escape');
         return items;
@@ -197,12 +208,12 @@ describe('completion in the editor', () => {
       const desk = await offered('ftransfor');
       expect(desk.map((i) => i.label)).not.toContain('ftransform');
       // Versions and stage, in the page's language.
-      await offered('texture2DL');
+      await offered('texture2DL', true);
       expect(info).toBe('GLSL ES 1.00; vertex shaders only');
       await p.click('button[data-testid="lang"]');
-      await offered('texture2DL');
+      await offered('texture2DL', true);
       expect(info).toBe('GLSL ES 1.00; só no vertex shader');
-      await offered('gl_FrontF');
+      await offered('gl_FrontF', true);
       expect(info).toBe('GLSL ES 1.00, 3.00; no fragment shader');
     } finally {
       await p.close();

@@ -4,7 +4,7 @@
  * on demand.
  */
 import { describe, it, expect } from 'vitest';
-import { openPage, setControl } from '../support/pages.js';
+import { animationFrames, openPage, setControl } from '../support/pages.js';
 import { captureCanvas, diffImages } from '../support/images.js';
 import { pages, readyPages } from '../../src/pages/index.js';
 import { decodeView } from '../../src/app/viewLink.js';
@@ -98,9 +98,9 @@ describe('camera and rendering on demand', () => {
       width: 1400,
     });
     try {
-      await new Promise((r) => setTimeout(r, 300)); // first frame and the first resize
+      await animationFrames(page, 10); // the first frame and the first resize
       const frames0 = await page.evaluate(() => window.__lab.frames);
-      await new Promise((r) => setTimeout(r, 400));
+      await animationFrames(page, 20);
       const idle = await page.evaluate(() => window.__lab.frames);
       expect(idle).toBe(frames0);
 
@@ -208,9 +208,9 @@ describe('camera and rendering on demand', () => {
 
 describe('without WebGL 2', () => {
   it('the page says so where the user looks, and nothing throws', async () => {
-    const { getBrowser } = await import('../support/pages.js');
+    const { getContext } = await import('../support/pages.js');
     const { inject } = await import('vitest');
-    const b = await getBrowser();
+    const b = await getContext();
     const page = await b.newPage();
     /** @type {string[]} */
     const pageErrors = [];
@@ -300,26 +300,32 @@ describe('view links', () => {
     }
   });
 
-  it('every page gives a view link that decodes and opens without a message', async () => {
-    for (const entry of readyPages()) {
-      const a = await openPage(`page.html?p=${entry.id}&capture`);
-      await a.page.click('[data-testid=view-link]');
-      const url = await a.page.$eval(
-        '[data-testid=view-url]',
-        (e) => /** @type {HTMLInputElement} */ (e).value,
-      );
-      await a.page.close();
-      const decoded = decodeView(new URL(url).hash);
-      expect([entry.id, decoded.present && decoded.ok]).toEqual([entry.id, true]);
-      const b = await openPage(url.slice(url.indexOf('page.html')));
-      try {
-        const status = await b.page.$eval('.status', (e) => e.textContent ?? '');
-        expect([entry.id, status, b.errors]).toEqual([entry.id, '', []]);
-      } finally {
-        await b.page.close();
+  // One test a page, run concurrently: each page's link is independent of the others'.
+  describe.concurrent(
+    'every page gives a view link that decodes and opens without a message',
+    () => {
+      for (const entry of readyPages()) {
+        it(entry.id, async () => {
+          const a = await openPage(`page.html?p=${entry.id}&capture`);
+          await a.page.click('[data-testid=view-link]');
+          const url = await a.page.$eval(
+            '[data-testid=view-url]',
+            (e) => /** @type {HTMLInputElement} */ (e).value,
+          );
+          await a.page.close();
+          const decoded = decodeView(new URL(url).hash);
+          expect([entry.id, decoded.present && decoded.ok]).toEqual([entry.id, true]);
+          const b = await openPage(url.slice(url.indexOf('page.html')));
+          try {
+            const status = await b.page.$eval('.status', (e) => e.textContent ?? '');
+            expect([entry.id, status, b.errors]).toEqual([entry.id, '', []]);
+          } finally {
+            await b.page.close();
+          }
+        });
       }
-    }
-  });
+    },
+  );
 
   it('a damaged view link says so, and the page opens with its own settings', async () => {
     const a = await openPage('page.html?p=teapot&capture#view=not-a-view');

@@ -7,7 +7,8 @@ import { openPage } from '../support/pages.js';
 import { captureCanvas, matchReference } from '../support/images.js';
 import { captures } from './captures.js';
 
-describe('screenshots of every page', () => {
+// Captures run concurrently (up to maxConcurrency, the CPU count): each page is independent.
+describe.concurrent('screenshots of every page', () => {
   it('the page list yields captures', () => {
     expect(captures.length).toBeGreaterThanOrEqual(2);
   });

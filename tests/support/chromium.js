@@ -1,7 +1,16 @@
 /**
- * Find the system's Chromium (never download one): $CHROME_PATH, then /usr/bin/chromium,
- * chromium-browser, google-chrome on PATH. When none is found and we run as root with apt-get,
- * install Debian's `chromium` and say so; otherwise stop with one line naming what to install.
+ * The system's Chromium and the software renderer it draws WebGL with, in one place.
+ *
+ * Find the browser (never download one): $CHROME_PATH, then /usr/bin/chromium, chromium-browser,
+ * google-chrome on PATH. When none is found and we run as root with apt-get, install Debian's
+ * `chromium` (and, for llvmpipe, Mesa's EGL and DRI drivers) and say so; otherwise stop with one
+ * line naming what to install.
+ *
+ * The renderer is chosen by one environment variable, LAB_RENDERER:
+ * - `swiftshader` (the default): ANGLE on Vulkan on SwiftShader;
+ * - `llvmpipe`: ANGLE on OpenGL ES on Mesa's llvmpipe, through EGL, with no X server.
+ * Each has the renderer string it must report; a browser that reports another one (a silent
+ * fallback) stops the suite with one line.
  */
 import { execFileSync, spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync } from 'node:fs';
@@ -9,6 +18,37 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
 const CANDIDATES = ['/usr/bin/chromium', 'chromium', 'chromium-browser', 'google-chrome'];
+
+/** @typedef {{ name: string, flags: string[], expect: RegExp, debian: string[] }} Renderer */
+
+/** @type {Record<string, Renderer>} */
+export const RENDERERS = {
+  swiftshader: {
+    name: 'swiftshader',
+    flags: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+    expect: /SwiftShader/,
+    debian: ['chromium'],
+  },
+  llvmpipe: {
+    name: 'llvmpipe',
+    flags: ['--use-angle=gl-egl', '--ignore-gpu-blocklist'],
+    expect: /llvmpipe/,
+    // Mesa's EGL vendor library and its DRI drivers (llvmpipe is in swrast_dri.so).
+    debian: ['chromium', 'libegl-mesa0', 'libgl1-mesa-dri'],
+  },
+};
+
+/** The renderer LAB_RENDERER names (swiftshader when unset); an unknown name throws. */
+export function selectedRenderer() {
+  const name = process.env.LAB_RENDERER || 'swiftshader';
+  const r = RENDERERS[name];
+  if (!r) {
+    throw new Error(
+      `LAB_RENDERER=${name} is not a renderer here: use ${Object.keys(RENDERERS).join(' or ')}`,
+    );
+  }
+  return r;
+}
 
 function which(/** @type {string} */ name) {
   if (name.startsWith('/')) return existsSync(name) ? name : null;
@@ -29,34 +69,49 @@ export function findChromium() {
   return null;
 }
 
-export function ensureChromium() {
-  const found = findChromium();
-  if (found) return found;
+/**
+ * The Debian packages besides the browser that `renderer` needs and dpkg says are missing (none
+ * when this is not a Debian system: the renderer check then says what is wrong).
+ * @param {Renderer} renderer
+ */
+function missingPackages(renderer) {
+  if (!which('dpkg-query')) return [];
+  return renderer.debian.filter((p) => {
+    if (p === 'chromium') return false;
+    const r = spawnSync('dpkg-query', ['-W', '-f=${Status}', p], { encoding: 'utf8' });
+    return !(r.status === 0 && r.stdout.includes('install ok installed'));
+  });
+}
+
+/** The browser's path, installing Debian's packages for `renderer` when we can. */
+export function ensureChromium(renderer = selectedRenderer()) {
+  let found = findChromium();
+  if (found && missingPackages(renderer).length === 0) return found;
   const isRoot = typeof process.getuid === 'function' && process.getuid() === 0;
   if (isRoot && which('apt-get')) {
+    const packages = found ? missingPackages(renderer) : renderer.debian;
     console.log(
-      '[shading-lab] No Chromium found: installing Debian\'s "chromium" with apt-get (one time).',
+      `[shading-lab] Installing Debian's ${packages.join(', ')} with apt-get (one time) for ${renderer.name}.`,
     );
-    execFileSync('apt-get', ['update', '-qq'], { stdio: 'inherit' });
-    execFileSync('apt-get', ['install', '-y', '-qq', 'chromium'], {
-      stdio: 'inherit',
-      env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' },
-    });
-    const p = findChromium();
-    if (p) return p;
+    const env = { ...process.env, DEBIAN_FRONTEND: 'noninteractive' };
+    execFileSync('apt-get', ['update', '-qq'], { stdio: 'inherit', env });
+    execFileSync('apt-get', ['install', '-y', '-qq', ...packages], { stdio: 'inherit', env });
+    found = findChromium();
+    if (found && missingPackages(renderer).length === 0) return found;
   }
   throw new Error(
-    'No Chromium found: install Debian\'s "chromium" (apt-get install chromium) or set CHROME_PATH.',
+    found
+      ? `${renderer.name} needs Debian's ${missingPackages(renderer).join(', ')}: apt-get install ${renderer.debian.join(' ')}`
+      : `No Chromium found: install Debian's "chromium" (apt-get install ${renderer.debian.join(' ')}) or set CHROME_PATH.`,
   );
 }
 
-/** The launch flags for headless Chromium on SwiftShader (WebGL 2 without a GPU). */
-export function chromiumArgs() {
+/** The launch flags for headless Chromium with WebGL 2 on `renderer`, and a fresh profile. */
+export function chromiumArgs(renderer = selectedRenderer()) {
   return [
     '--headless',
     '--no-sandbox',
-    '--use-angle=swiftshader',
-    '--enable-unsafe-swiftshader',
+    ...renderer.flags,
     '--disable-background-networking',
     '--disable-component-update',
     '--disable-sync',
@@ -65,4 +120,33 @@ export function chromiumArgs() {
     '--force-color-profile=srgb',
     `--user-data-dir=${mkdtempSync(join(tmpdir(), 'shading-lab-chromium-'))}`,
   ];
+}
+
+/**
+ * Ask the browser for its WebGL 2 renderer string; throw one line when there is no WebGL 2 or
+ * the string is not `renderer`'s.
+ * @param {import('puppeteer-core').Browser} browser
+ * @param {Renderer} renderer
+ */
+export async function checkRenderer(browser, renderer) {
+  const page = await browser.newPage();
+  try {
+    const got = await page.evaluate(() => {
+      const gl = document.createElement('canvas').getContext('webgl2');
+      if (!gl) return null;
+      const info = gl.getExtension('WEBGL_debug_renderer_info');
+      return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    });
+    if (got === null) {
+      throw new Error(`[shading-lab] ${renderer.name}: this Chromium gives no WebGL 2 context.`);
+    }
+    if (!renderer.expect.test(got)) {
+      throw new Error(
+        `[shading-lab] expected the ${renderer.name} renderer, the browser reports "${got}".`,
+      );
+    }
+    return got;
+  } finally {
+    await page.close();
+  }
 }

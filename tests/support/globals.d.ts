@@ -19,5 +19,6 @@ declare module 'vitest' {
   export interface ProvidedContext {
     wsEndpoint: string;
     baseUrl: string;
+    renderer: { name: string; string: string };
   }
 }

@@ -1,17 +1,23 @@
 /**
  * Capture a page's canvas and compare it with its reference PNG (pixelmatch). On failure the
- * actual image and the diff are written to tests/screens/out/. `UPDATE_SCREENS=1` rewrites the
- * references instead (a deliberate act: say why in the commit).
+ * actual image and the diff are written to tests/screens/out/<renderer>/. `UPDATE_SCREENS=1`
+ * rewrites the references instead (a deliberate act: say why in the commit).
+ *
+ * One set of references per renderer (tests/screens/ref/<renderer>/): SwiftShader and llvmpipe
+ * differ by a level of rounding over whole gradients (up to 1.6 % of a page's pixels), while the
+ * thresholds must catch a 10 % change of one lighting term, which can touch fewer pixels than that.
  */
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
 import { THRESHOLDS } from '../screens/thresholds.js';
+import { selectedRenderer } from './chromium.js';
 
 const ROOT = new URL('../screens/', import.meta.url).pathname;
-export const REF_DIR = join(ROOT, 'ref');
-export const OUT_DIR = join(ROOT, 'out');
+const RENDERER = selectedRenderer().name;
+export const REF_DIR = join(ROOT, 'ref', RENDERER);
+export const OUT_DIR = join(ROOT, 'out', RENDERER);
 export const UPDATING = process.env.UPDATE_SCREENS === '1';
 
 /** Read the page's canvas (capture mode keeps the drawing buffer) as a decoded PNG. */
@@ -60,7 +66,7 @@ export function matchReference(actual, name) {
   if (!existsSync(refPath)) {
     return {
       ok: false,
-      message: `no reference ${refPath}: run "npm run screens:update" on purpose`,
+      message: `no reference ${refPath}: run "LAB_RENDERER=${RENDERER} npm run screens:update" on purpose`,
     };
   }
   const ref = PNG.sync.read(readFileSync(refPath));
@@ -73,6 +79,6 @@ export function matchReference(actual, name) {
     ok: false,
     message: d.sizeMismatch
       ? `${name}: size ${actual.width}x${actual.height} differs from the reference ${ref.width}x${ref.height}`
-      : `${name}: ${d.diffPixels} pixels (${(d.ratio * 100).toFixed(3)}%) differ, more than ${(THRESHOLDS.maxDiffRatio * 100).toFixed(3)}%; see tests/screens/out/${name}.{actual,diff}.png`,
+      : `${name}: ${d.diffPixels} pixels (${(d.ratio * 100).toFixed(3)}%) differ, more than ${(THRESHOLDS.maxDiffRatio * 100).toFixed(3)}%; see tests/screens/out/${RENDERER}/${name}.{actual,diff}.png`,
   };
 }

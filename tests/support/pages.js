@@ -1,17 +1,26 @@
 /**
  * Open a page in capture mode, collect console errors and page errors, wait for its frame.
+ *
+ * Test files run in parallel against one shared browser; each file gets its own browser context
+ * (its own localStorage, cookies and cache), so one file's stored edits or language choice never
+ * reach another's pages, while pages opened by the same file share storage as one user's tabs do.
  */
 import puppeteer from 'puppeteer-core';
 import { inject } from 'vitest';
 
 /** @type {import('puppeteer-core').Browser|null} */
 let browser = null;
+/** @type {import('puppeteer-core').BrowserContext|null} */
+let context = null;
 
-export async function getBrowser() {
+/** This test file's browser context in the shared browser (made on first use). */
+export async function getContext() {
   if (!browser || !browser.connected) {
     browser = await puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint') });
+    context = null;
   }
-  return browser;
+  if (!context || context.closed) context = await browser.createBrowserContext();
+  return context;
 }
 
 /**
@@ -19,8 +28,7 @@ export async function getBrowser() {
  * @param {{ width?: number, height?: number, waitReady?: boolean }} [opts]
  */
 export async function openPage(path, { width = 1280, height = 900, waitReady = true } = {}) {
-  const b = await getBrowser();
-  const page = await b.newPage();
+  const page = await (await getContext()).newPage();
   await page.setViewport({ width, height, deviceScaleFactor: 1 });
   /** @type {string[]} */
   const errors = [];
@@ -68,5 +76,23 @@ export async function setControl(page, name, value, scope = 'body') {
     name,
     value,
     scope,
+  );
+}
+
+/**
+ * Let the page run `n` animation frames (its render loop had the chance to draw `n` times): the
+ * way to wait for "nothing happened" without a fixed sleep.
+ * @param {import('puppeteer-core').Page} page
+ * @param {number} n
+ */
+export function animationFrames(page, n) {
+  return page.evaluate(
+    (count) =>
+      new Promise((resolve) => {
+        let left = count;
+        const tick = () => (--left <= 0 ? resolve(null) : requestAnimationFrame(tick));
+        requestAnimationFrame(tick);
+      }),
+    n,
   );
 }
