@@ -5,11 +5,17 @@ import { defineConfig } from 'vitest/config';
 // each, tests/support/pages.js). Timeouts are sized for a machine whose CPUs are all busy: a
 // heavy unit test takes about 3 s quiet and up to 4x that under load, never near these limits.
 const cpus = availableParallelism();
+// One JSON report per renderer, so that CI's two runs (tests/support/summary.js) both show.
+const renderer = process.env.LAB_RENDERER || 'swiftshader';
 
 export default defineConfig({
   test: {
-    // The JSON report lets .ci/run print one plain closing line ("N passed, N failed").
-    reporters: ['default', ['json', { outputFile: 'test-results/vitest.json' }]],
+    // The JSON report lets .ci/run print plain closing lines ("N passed, N failed", capture times).
+    // LAB_REPORT puts it elsewhere (npm run test:repeat keeps one a run).
+    reporters: [
+      'default',
+      ['json', { outputFile: process.env.LAB_REPORT || `test-results/vitest-${renderer}.json` }],
+    ],
     maxWorkers: cpus,
     projects: [
       {

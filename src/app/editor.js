@@ -302,6 +302,11 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
       fillFiles();
       root.scrollIntoView({ block: 'nearest' });
     },
+    /** Gone with its page (full screen moved to another page in place). */
+    destroy() {
+      view.destroy();
+      root.remove();
+    },
     /** After the page was mounted again (context restored): files and pipeline afresh. */
     refresh() {
       if (root.hidden) return;

@@ -6,7 +6,9 @@ import { pages } from '../pages/index.js';
 import { initLang, setLang, lang, bindText, onLang } from './i18n.js';
 import { el } from './dom.js';
 
-initLang();
+// `?lang=pt` or `?lang=en` opens the index in that language, as it does a page.
+const asked = new URLSearchParams(location.search).get('lang');
+initLang({ forced: asked === 'pt' || asked === 'en' ? asked : null });
 const root = /** @type {HTMLElement} */ (document.getElementById('app'));
 const header = el('header', { class: 'bar' }, root);
 const h1 = el('h1', {}, header);

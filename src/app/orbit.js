@@ -1,5 +1,6 @@
 /**
- * Orbit camera: drag (mouse or one finger) to turn, wheel or pinch to zoom, reset.
+ * Orbit camera: drag (mouse or one finger) or the arrow keys to turn, wheel, pinch or +/- to zoom,
+ * reset (double click, 0 or Home).
  * The state is plain numbers; `viewMatrix` writes into a caller's matrix (no allocation).
  */
 import { mat4, vec3 } from 'gl-matrix';
@@ -117,6 +118,25 @@ export function bindOrbit(el, orbit, changed) {
   );
   el.addEventListener('dblclick', () => {
     orbit.reset();
+    changed();
+  });
+  // The keyboard does what the pointer does, on the focused canvas: arrows turn (a 15th of a
+  // half turn a press), + and - zoom, 0 or Home resets.
+  const STEP = Math.PI / 15;
+  el.addEventListener('keydown', (e) => {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    const turn = /** @type {Record<string, [number, number]>} */ ({
+      ArrowLeft: [-STEP, 0],
+      ArrowRight: [STEP, 0],
+      ArrowUp: [0, -STEP],
+      ArrowDown: [0, STEP],
+    })[e.key];
+    if (turn) orbit.rotate(turn[0], turn[1]);
+    else if (e.key === '+' || e.key === '=') orbit.zoom(1 / 1.1);
+    else if (e.key === '-' || e.key === '_') orbit.zoom(1.1);
+    else if (e.key === '0' || e.key === 'Home') orbit.reset();
+    else return;
+    e.preventDefault();
     changed();
   });
 }

@@ -13,7 +13,7 @@ import { createRenderLoop } from '../gl/loop.js';
 import { countNonFinitePixels } from '../gl/framebuffers.js';
 import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, setLang, lang, t, bindText, onLang } from './i18n.js';
-import { findPage } from '../pages/index.js';
+import { findPage, readyPages } from '../pages/index.js';
 import { el } from './dom.js';
 import { presetEdits, takeFallbackMessage, forgetContext, currentEdits } from './programs.js';
 import { decodeShareLink, encodeShareLink, storedEdits } from './edits.js';
@@ -55,13 +55,13 @@ function fail(/** @type {string} */ message) {
 }
 
 async function main() {
-  const params = new URLSearchParams(location.search);
+  let params = new URLSearchParams(location.search);
   const capture = params.has('capture');
   const forced = params.get('lang');
   initLang({ forced: forced === 'pt' || forced === 'en' ? forced : capture ? 'en' : null });
   if (capture) document.documentElement.classList.add('capture');
 
-  const entry = findPage(params.get('p'));
+  const found = findPage(params.get('p'));
   const root = /** @type {HTMLElement} */ (document.getElementById('app'));
   const header = el('header', { class: 'bar' }, root);
   const home = el('a', { href: './', class: 'home' }, header);
@@ -71,29 +71,35 @@ async function main() {
   onLang((l) => (switcher.textContent = l === 'pt' ? 'English' : 'Português'));
   switcher.addEventListener('click', () => setLang(lang() === 'pt' ? 'en' : 'pt'));
 
-  if (!entry || !entry.load) {
+  if (!found || !found.load) {
     const p = el('p', { class: 'status error' }, root);
     bindText(
       p,
-      entry
+      found
         ? { pt: 'Esta seção ainda não foi construída.', en: 'This section is not built yet.' }
         : { pt: 'Página desconhecida.', en: 'Unknown page.' },
     );
     if (capture) fail(`no page ${params.get('p')}`);
     return;
   }
-  bindText(h1, entry.title);
-  onLang(() => (document.title = `${t(entry.title)} · Shading Lab`));
+  /** The page shown; full screen moves to another in place (switchTo). */
+  let entry = found;
   const slides = el('p', { class: 'slides' }, root);
-  bindText(slides, { pt: `Slides: ${entry.slides.pt}`, en: `Slides: ${entry.slides.en}` });
+  const showTitles = () => {
+    h1.textContent = t(entry.title);
+    document.title = `${t(entry.title)} · Shading Lab`;
+    slides.textContent = `Slides: ${t(entry.slides)}`;
+    canvas.setAttribute('aria-label', t(entry.title));
+  };
 
   const main = el('main', { class: 'layout' }, root);
   const stage = el('figure', { class: 'stage' }, main);
+  // Named for assistive technology: the page's title (the scene the canvas shows). Focusable: the
+  // arrow keys and +/- move the camera as a drag and the wheel do.
   const canvas = /** @type {HTMLCanvasElement} */ (
-    el('canvas', { 'data-testid': 'canvas', role: 'img' }, stage)
+    el('canvas', { 'data-testid': 'canvas', role: 'img', tabindex: '0' }, stage)
   );
-  // Named for assistive technology: the page's title (the scene the canvas shows).
-  onLang(() => canvas.setAttribute('aria-label', t(entry.title)));
+  onLang(showTitles);
   const statusEl = el('p', { class: 'status', role: 'status', 'aria-live': 'polite' }, stage);
   const aside = el('aside', { class: 'side' }, main);
   const guiHost = el('div', { class: 'gui-host' }, aside);
@@ -212,26 +218,28 @@ async function main() {
   const share = decodeShareLink(location.hash, (f) => f in sources || f in chunks);
   if (share.present && !share.ok) status(/** @type {{ message: Msg }} */ (share).message, 'error');
   presetEdits(share.present && share.ok ? share.edits : storedEdits(store, entry.id));
+  /** Whether the edits shown came from a share link (not stored until edited further). */
+  let sharedEdits = share.present && share.ok;
   // A view link (camera and panel settings) applies once, to the first mount.
   const viewLink = decodeView(location.hash);
   if (viewLink.present && !viewLink.ok)
     status(/** @type {{ message: Msg }} */ (viewLink).message, 'error');
   const linkedView = viewLink.present && viewLink.ok ? viewLink.view : null;
 
-  /** @type {{ open: () => void, refresh: () => void }|null} */
+  /** @type {{ open: () => void, refresh: () => void, destroy: () => void }|null} */
   let editor = null;
   const editButton = el('button', { type: 'button', class: 'edit', 'data-testid': 'edit' }, header);
   bindText(editButton, { pt: 'Editar shaders', en: 'Edit shaders' });
   editButton.addEventListener('click', async () => {
     if (!editor) {
       const { createEditor } = await import('./editor.js');
-      editor = createEditor({
+      editor ??= createEditor({
         gl,
         page: entry.id,
         store,
         invalidate,
         parent: main,
-        shared: share.present && share.ok,
+        shared: sharedEdits,
       });
       lab.editor = editor;
     }
@@ -353,9 +361,10 @@ async function main() {
   /** Build the control panel and text column afresh and mount the page (again after a context loss). */
   /** @type {AbortController|null} removes the listeners of the previous mount */
   let mounted = null;
-  const mountPage = async () => {
+  /** @param {{ fresh?: boolean }} [opts] fresh: another page, nothing of the last one kept */
+  const mountPage = async ({ fresh = false } = {}) => {
     const fromLink = mounted ? null : linkedView;
-    const saved = mounted ? panelSettings() : (fromLink?.panel ?? null);
+    const saved = fresh ? null : mounted ? panelSettings() : (fromLink?.panel ?? null);
     mounted?.abort();
     mounted = new AbortController();
     gui.children.slice().forEach((c) => c.destroy());
@@ -433,13 +442,21 @@ async function main() {
     }
     if (fromLink) orbit.set(fromLink.camera);
     lab.view = view;
+    lab.page = entry.id;
     editor?.refresh();
     invalidate();
   };
 
+  /** Set while the context is dropped on purpose to move to another page (switchTo). */
+  let switching = false;
   onContextLoss(canvas, {
     lost() {
       lost = true;
+      if (switching) {
+        // Restoring is allowed once the event has been handled (default prevented), not inside it.
+        setTimeout(() => loseExt?.restoreContext(), 0);
+        return;
+      }
       lab.contextLost = true;
       status(
         {
@@ -451,6 +468,17 @@ async function main() {
     },
     async restored() {
       forgetContext(gl);
+      if (switching) {
+        try {
+          await mountPage({ fresh: true });
+        } catch (e) {
+          status(`${/** @type {Error} */ (e).message}`, 'error');
+        }
+        switching = false;
+        lost = false;
+        invalidate();
+        return;
+      }
       try {
         await mountPage();
         lost = false;
@@ -467,6 +495,69 @@ async function main() {
       }
     },
   });
+
+  // Another page in place, keeping the frame (and full screen, which a navigation would end): the
+  // context is dropped and restored, so every GL object of the last page goes with it, and the
+  // new page mounts as after a context loss, with its own settings and its stored edits.
+  const loseExt = gl.getExtension('WEBGL_lose_context');
+  /** @param {NonNullable<typeof entry>} next @param {boolean} push */
+  const switchTo = (next, push) => {
+    if (lost || switching || next === entry || !next.load) return;
+    const query = new URLSearchParams({ p: next.id });
+    if (forced === 'pt' || forced === 'en') query.set('lang', forced);
+    if (!loseExt) {
+      location.assign(`?${query}`); // no in-place switch here: an ordinary navigation
+      return;
+    }
+    if (push) history.pushState(null, '', `?${query}`);
+    entry = next;
+    params = query;
+    paramMessages.length = 0;
+    status(null);
+    showTitles();
+    editor?.destroy();
+    editor = null;
+    lab.editor = null;
+    presetEdits(storedEdits(store, next.id));
+    sharedEdits = false;
+    orbit.reset();
+    switching = true;
+    loseExt.loseContext();
+  };
+  /** The ready page `step` places from this one in lecture order (none past either end). */
+  const neighbour = (/** @type {number} */ step) => {
+    const list = readyPages();
+    return list[list.findIndex((p) => p.id === entry.id) + step] ?? null;
+  };
+  if (!capture) {
+    // A presentation clicker sends PageDown/PageUp (some send the arrows): in full screen they
+    // move through the lecture; elsewhere they scroll as usual.
+    const NEXT = ['PageDown', 'ArrowRight', 'ArrowDown'];
+    const PREVIOUS = ['PageUp', 'ArrowLeft', 'ArrowUp'];
+    document.addEventListener(
+      'keydown',
+      (e) => {
+        if (!document.fullscreenElement || e.ctrlKey || e.metaKey || e.altKey) return;
+        const step = NEXT.includes(e.key) ? 1 : PREVIOUS.includes(e.key) ? -1 : 0;
+        const target = /** @type {HTMLElement|null} */ (e.target);
+        if (!step || target?.closest('input, textarea, select, [contenteditable], .cm-editor'))
+          return;
+        e.preventDefault();
+        e.stopPropagation();
+        const next = neighbour(step);
+        if (next) switchTo(next, true);
+      },
+      { capture: true },
+    );
+    window.addEventListener('popstate', () => {
+      const next = findPage(new URLSearchParams(location.search).get('p'));
+      if (next) switchTo(next, false);
+    });
+  }
+  lab.switchTo = (/** @type {string} */ id) => {
+    const next = findPage(id);
+    if (next) switchTo(next, true);
+  };
 
   // Test hooks first: the first frame can come as soon as the page is mounted.
   lab.orbit = orbit;

@@ -213,8 +213,10 @@ export function applyEdits(gl, edits) {
   return { ok, diagnostics: dedupe(diagnostics), recompiled: compiled.length };
 }
 
-/** Set edited texts before any program is compiled (stored edits, a share link). */
+/** Set the edited texts (stored edits, a share link) before any program is compiled, replacing
+ * those of the page shown before. */
 export function presetEdits(/** @type {Record<string, string>} */ edits) {
+  overrides.clear();
   for (const [k, v] of Object.entries(edits)) if (typeof v === 'string') overrides.set(k, v);
 }
 

@@ -34,12 +34,22 @@ function listing(parent, ctx, title, file, log) {
   ctx.bindText(el('h3', {}, box), title);
   const name = el('code', {}, box);
   name.textContent = `shaders/${file}`;
-  const pre = el('pre', { class: 'listing' }, box);
+  // Listings scroll: focusable, so a keyboard can scroll them too.
+  const pre = el('pre', { class: 'listing', tabindex: '0', 'aria-label': `shaders/${file}` }, box);
   pre.textContent = numbered(
     file.startsWith('chunks/') ? chunks[file.slice(7, -5)] : shaderSource(file),
   );
   if (log !== undefined) {
-    const p = el('pre', { class: 'listing log', 'data-testid': `log-${file}` }, box);
+    const p = el(
+      'pre',
+      {
+        class: 'listing log',
+        'data-testid': `log-${file}`,
+        tabindex: '0',
+        'aria-label': `log: ${file}`,
+      },
+      box,
+    );
     p.textContent = log;
   }
   return box;

@@ -50,7 +50,7 @@ export default {
     const tables = el('div', { class: 'listings' }, text);
     const vbox = el('div', {}, tables);
     el('h3', {}, vbox).textContent = `verts[${mesh.positions.length / 3}][3]`;
-    const vpre = el('pre', { class: 'listing', 'data-testid': 'verts' }, vbox);
+    const vpre = el('pre', { class: 'listing', 'data-testid': 'verts', tabindex: '0' }, vbox);
     vpre.textContent = Array.from(
       { length: mesh.positions.length / 3 },
       (_, i) =>
@@ -58,7 +58,7 @@ export default {
     ).join('\n');
     const tbox = el('div', {}, tables);
     el('h3', {}, tbox).textContent = `tInd[${mesh.indices.length / 3}][3]`;
-    const tpre = el('pre', { class: 'listing', 'data-testid': 'tInd' }, tbox);
+    const tpre = el('pre', { class: 'listing', 'data-testid': 'tInd', tabindex: '0' }, tbox);
     tpre.textContent = Array.from(
       { length: mesh.indices.length / 3 },
       (_, i) => `tInd[${i}]  ${[...mesh.indices.subarray(i * 3, i * 3 + 3)].join(', ')}`,

@@ -51,9 +51,11 @@ export default {
       Object.entries(EXAMPLES).map(([k, f]) => [k, requireProgram(gl, 'playground/quad.vert', f)]),
     );
     const quad = uploadFullScreenQuad(gl);
+    const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
     const clock = {
       time: ctx.capture ? CAPTURE_TIME : 0,
-      playing: !ctx.capture,
+      // A student who asked the system for reduced motion gets a still picture until "play".
+      playing: !ctx.capture && !reducedMotion,
       last: 0,
       frame: 0,
       delta: 0,
@@ -130,6 +132,12 @@ export default {
       pt: 'Abra “Editar shaders” e escreva no estilo do The Book of Shaders (u_resolution, u_time, u_mouse) ou do Shadertoy (mainImage, iResolution, iTime, iMouse).',
       en: 'Open "Edit shaders" and write in The Book of Shaders style (u_resolution, u_time, u_mouse) or Shadertoy style (mainImage, iResolution, iTime, iMouse).',
     });
+    if (reducedMotion) {
+      ctx.bindText(el('p', { 'data-testid': 'reduced-motion' }, ctx.text), {
+        pt: 'Parado: o seu sistema pede menos movimento. Aperte ▶ tocar para animar.',
+        en: 'Paused: your system asks for reduced motion. Press ▶ play to animate.',
+      });
+    }
     return {
       params,
       clock,

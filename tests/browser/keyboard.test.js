@@ -1,0 +1,206 @@
+/**
+ * Keyboard and presentation: every control is reached by Tab and shows a visible focus; the
+ * canvas turns with the arrow keys; in full screen a presentation clicker's keys (PageDown/PageUp,
+ * the arrows) move through the lecture in place, still in full screen; a student who asks for
+ * reduced motion gets a still playground.
+ */
+import { describe, it, expect } from 'vitest';
+import { animationFrames, openPage } from '../support/pages.js';
+import { readyPages } from '../../src/pages/index.js';
+
+describe('keyboard', () => {
+  it('Tab reaches every control, and each shows a visible focus', async () => {
+    const { page, errors } = await openPage('page.html?p=blinn-phong&lang=en', {
+      width: 1280,
+      height: 800,
+    });
+    try {
+      // Every visible control, numbered.
+      const total = await page.evaluate(() => {
+        const all = [
+          ...document.querySelectorAll(
+            'a[href], button, input, select, textarea, [tabindex="0"], .lil-title',
+          ),
+        ].filter((e) => {
+          const h = /** @type {HTMLElement} */ (e);
+          // tabindex -1 is out of the Tab order on purpose (lil-gui's colour swatch: its hex
+          // field beside it is the keyboard's way to the same colour).
+          return (
+            h.tabIndex >= 0 &&
+            !h.closest('[hidden]') &&
+            h.getClientRects().length > 0 &&
+            !h.matches(':disabled')
+          );
+        });
+        all.forEach((e, i) => e.setAttribute('data-kb', String(i)));
+        return all.length;
+      });
+      expect(total).toBeGreaterThan(10);
+      /** @type {Map<string, string>} control -> what its focus looks like */
+      const seen = new Map();
+      for (let i = 0; i < total + 5 && seen.size < total; i++) {
+        await page.keyboard.press('Tab');
+        const f = await page.evaluate(() => {
+          const e = /** @type {HTMLElement|null} */ (document.activeElement);
+          if (!e?.dataset.kb) return null;
+          // A transparent input (lil-gui's colour and option inputs) shows focus on its display.
+          const shown =
+            getComputedStyle(e).opacity === '0'
+              ? e.parentElement?.querySelector('.lil-display')
+              : e;
+          const cs = getComputedStyle(/** @type {Element} */ (shown));
+          const visible = cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) >= 2;
+          return { kb: e.dataset.kb, what: `${e.tagName} ${e.textContent?.slice(0, 20)}`, visible };
+        });
+        if (f) seen.set(f.kb, f.visible ? 'visible' : `no visible focus: ${f.what}`);
+      }
+      const missing = await page.evaluate(
+        (got) =>
+          [...document.querySelectorAll('[data-kb]')]
+            .filter((e) => !got.includes(/** @type {HTMLElement} */ (e).dataset.kb ?? ''))
+            .map((e) => `${e.tagName} ${e.className} ${e.textContent?.slice(0, 30)}`),
+        [...seen.keys()],
+      );
+      expect(missing).toEqual([]);
+      expect([...seen.values()].filter((v) => v !== 'visible')).toEqual([]);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('the focused canvas turns with the arrow keys, zooms with + and -, resets with 0', async () => {
+    const { page, errors } = await openPage('page.html?p=teapot&lang=en');
+    try {
+      await page.focus('canvas');
+      const state = () => page.evaluate(() => ({ ...window.__lab.orbit.state }));
+      const start = await state();
+      const frames = await page.evaluate(() => window.__lab.frames);
+      await page.keyboard.press('ArrowRight');
+      await page.keyboard.press('+');
+      await page.waitForFunction((n) => window.__lab.frames > n, {}, frames);
+      const moved = await state();
+      // As a drag to the right: the scene turns right (the orbit yaw goes down).
+      expect(moved.yaw).toBeCloseTo(start.yaw - Math.PI / 15, 9);
+      expect(moved.distance).toBeLessThan(start.distance);
+      await page.keyboard.press('0');
+      expect(await state()).toEqual(start);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
+
+describe('presenting', () => {
+  const order = readyPages().map((p) => p.id);
+
+  it('in full screen, PageDown/PageUp and the arrows move through the lecture in place', async () => {
+    const { page, errors } = await openPage(`page.html?p=${order[0]}&lang=en`);
+    try {
+      const where = () =>
+        page.evaluate(() => ({
+          page: window.__lab.page,
+          full: document.fullscreenElement?.className ?? null,
+          url: new URLSearchParams(location.search).get('p'),
+          title: document.querySelector('h1')?.textContent,
+          error: window.__lab.error,
+          status: document.querySelector('.status')?.textContent ?? '',
+        }));
+      /** Press `key` and wait for page `id` to draw its first frame. */
+      const press = async (
+        /** @type {import('puppeteer-core').KeyInput} */ key,
+        /** @type {string} */ id,
+      ) => {
+        const frames = await page.evaluate(() => window.__lab.frames);
+        await page.keyboard.press(key);
+        await page.waitForFunction(
+          (want, n) => window.__lab.page === want && window.__lab.frames > n,
+          {},
+          id,
+          frames,
+        );
+        return where();
+      };
+      await page.keyboard.press('f');
+      await page.waitForFunction(() => document.fullscreenElement);
+      // At the first page, "previous" stays.
+      await page.keyboard.press('PageUp');
+      await animationFrames(page, 5);
+      expect((await where()).page).toBe(order[0]);
+      const second = await press('PageDown', order[1]);
+      const title = readyPages()[1].title.en;
+      expect(second).toEqual({
+        page: order[1],
+        full: 'stage',
+        url: order[1],
+        title,
+        error: null,
+        status: '',
+      });
+      expect((await press('ArrowRight', order[2])).full).toBe('stage');
+      expect((await press('ArrowLeft', order[1])).page).toBe(order[1]);
+      expect((await press('PageUp', order[0])).full).toBe('stage');
+      // The browser's back button goes back through the pages shown.
+      const frames = await page.evaluate(() => window.__lab.frames);
+      await page.evaluate(() => history.back());
+      await page.waitForFunction(
+        (want, n) => window.__lab.page === want && window.__lab.frames > n,
+        {},
+        order[1],
+        frames,
+      );
+      // Out of full screen the keys scroll as usual: no page change.
+      await page.keyboard.press('f');
+      await page.waitForFunction(() => !document.fullscreenElement);
+      await page.keyboard.press('PageDown');
+      await animationFrames(page, 5);
+      expect((await where()).page).toBe(order[1]);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('every page can be reached in place, and each draws with no error', async () => {
+    const { page, errors } = await openPage(`page.html?p=${order[0]}&lang=en`);
+    try {
+      for (const id of order.slice(1)) {
+        const frames = await page.evaluate(() => window.__lab.frames);
+        await page.evaluate((p) => window.__lab.switchTo(p), id);
+        await page.waitForFunction(
+          (want, n) => window.__lab.page === want && window.__lab.frames > n,
+          {},
+          id,
+          frames,
+        );
+        expect([id, await page.evaluate(() => window.__lab.error)]).toEqual([id, null]);
+      }
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
+
+describe('reduced motion', () => {
+  it('the playground starts paused, and says so', async () => {
+    const { page, errors } = await openPage('page.html?p=playground&lang=en', { waitReady: false });
+    try {
+      await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
+      await page.reload();
+      await page.waitForFunction('window.__lab && window.__lab.ready');
+      await animationFrames(page, 5);
+      const frames = await page.evaluate(() => window.__lab.frames);
+      await animationFrames(page, 20);
+      expect(await page.evaluate(() => window.__lab.frames)).toBe(frames);
+      expect(await page.evaluate(() => window.__lab.view.clock.time)).toBe(0);
+      expect(await page.$eval('[data-testid=reduced-motion]', (e) => e.textContent)).toMatch(
+        /reduced motion/,
+      );
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
