@@ -51,9 +51,23 @@ const glslType = (/** @type {number} */ type) =>
 
 /**
  * @param {{ gl: WebGL2RenderingContext, page: string, store: Storage|undefined,
- *   invalidate: () => void, parent: HTMLElement, shared: boolean }} opts
+ *   invalidate: () => void, parent: HTMLElement, shared: boolean,
+ *   held?: Record<string, string>|null, applied?: () => void, lesson?: () => string|null }} opts
+ *   held: the student's texts the page did not run (their first frame never finished): shown,
+ *   not compiled until edited; applied: called after an edit compiled and replaced a program;
+ *   lesson: the file to open first (the page's lesson), else the first entry shader
  */
-export function createEditor({ gl, page, store, invalidate, parent, shared }) {
+export function createEditor({
+  gl,
+  page,
+  store,
+  invalidate,
+  parent,
+  shared,
+  held,
+  applied,
+  lesson,
+}) {
   const root = el('section', { class: 'wide editor', 'data-testid': 'editor' }, parent);
   root.hidden = true;
   const bar = el('div', { class: 'editor-bar' }, root);
@@ -75,6 +89,12 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
     el('input', { type: 'text', readonly: '', class: 'share', 'data-testid': 'share-url' }, bar)
   );
   shareOut.hidden = true;
+  const shareNote = el('span', { class: 'share-note warn', 'data-testid': 'share-note' }, bar);
+  shareNote.hidden = true;
+  bindText(shareNote, {
+    pt: 'Este link leva o texto como está no editor, que não compila: quem abrir verá os erros.',
+    en: 'This link carries the text as it is in the editor, which does not compile: whoever opens it sees the errors.',
+  });
   const body = el('div', { class: 'editor-body' }, root);
   const host = el('div', { class: 'code' }, body);
   const side = el('div', { class: 'pipeline', 'data-testid': 'pipeline' }, body);
@@ -83,6 +103,16 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
     { class: 'messages', 'data-testid': 'messages', role: 'status', 'aria-live': 'polite' },
     root,
   );
+  // What the frame watch and the loop probe say (page.js), kept above the compile messages.
+  const notice = el('p', { class: 'notice', 'data-testid': 'gpu-notice', role: 'status' }, root);
+  notice.hidden = true;
+  if (held) {
+    const note = el('li', { class: 'warn', 'data-testid': 'held' }, messages);
+    bindText(note, {
+      pt: 'Seu texto não está rodando: o primeiro quadro com ele não terminou. Corrija-o (cada mudança compila de novo).',
+      en: 'Your text is not running: the first frame with it never finished. Fix it (each change compiles again).',
+    });
+  }
   if (shared) {
     const note = el('li', { class: 'warn' }, messages);
     bindText(note, {
@@ -98,6 +128,8 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
   let timer = null;
   /** @type {{ ok: boolean, diagnostics: import('../gl/preprocess.js').Diagnostic[] }|null} */
   let lastResult = null;
+  /** Compiles so far (tests wait for the debounce's end with it). */
+  let compiles = 0;
 
   const extensions = [
     basicSetup,
@@ -113,7 +145,8 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
   ];
   const stateFor = (/** @type {string} */ f) => {
     let s = states.get(f);
-    if (!s) states.set(f, (s = EditorState.create({ doc: currentText(f), extensions })));
+    if (!s)
+      states.set(f, (s = EditorState.create({ doc: held?.[f] ?? currentText(f), extensions })));
     return s;
   };
   const view = new EditorView({ parent: host, state: EditorState.create({ doc: '' }) });
@@ -134,7 +167,8 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
       const o = /** @type {HTMLOptionElement} */ (el('option', { value: f }, select));
       o.textContent = f.includes('.') ? `shaders/${f}` : `<${f}> (chunk)`;
     }
-    if (!files.includes(file)) showFile(files[0] ?? '');
+    const first = lesson?.();
+    if (!files.includes(file)) showFile(first && files.includes(first) ? first : (files[0] ?? ''));
     else select.value = file;
   }
 
@@ -146,8 +180,10 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
     const text = view.state.doc.toString();
     const r = applyEdits(gl, { [file]: text });
     lastResult = r;
+    compiles++;
     if (r.ok) {
       storeEdit(store, page, file, text === originalText(file) ? null : text);
+      if (r.recompiled) applied?.();
       invalidate();
     }
     showDiagnostics(r.diagnostics, r.ok);
@@ -230,7 +266,13 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
       });
       for (const u of free) {
         const type = glslType(u.type);
-        const holder = { value: h.userValues.get(u.name) ?? defaultFor(type) };
+        const [lo, hi, step] = rangeFor(u.name, type);
+        const start = defaultFor(type);
+        const holder = {
+          value:
+            h.userValues.get(u.name) ??
+            (typeof start === 'number' ? Math.min(hi, Math.max(lo, start)) : start),
+        };
         const set = () => {
           setUserUniform(gl, h, u.name, holder.value);
           invalidate();
@@ -248,11 +290,29 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
           gui.add(pair, 'y', -10, 10, 0.01).name(`${u.name}.y`).onChange(setPair);
           continue;
         }
-        if (type === 'float') c = gui.add(holder, 'value', -10, 10, 0.01);
-        else if (type === 'int') c = gui.add(holder, 'value', -10, 10, 1);
+        if (type === 'float') c = gui.add(holder, 'value', lo, hi, step);
+        else if (type === 'int') c = gui.add(holder, 'value', lo, hi, 1);
         else if (type === 'bool') c = gui.add(holder, 'value');
-        else if (type === 'vec3' || type === 'vec4') c = gui.addColor(holder, 'value');
-        else continue;
+        else if ((type === 'vec3' || type === 'vec4') && COLOUR_NAME.test(u.name)) {
+          c = gui.addColor(holder, 'value');
+        } else if (type === 'vec3' || type === 'vec4') {
+          // Not a colour by its name: one slider a component.
+          const n = type === 'vec3' ? 3 : 4;
+          const v = Array.isArray(holder.value) ? holder.value.slice(0, n) : Array(n).fill(0);
+          const parts = Object.fromEntries(
+            ['x', 'y', 'z', 'w'].slice(0, n).map((k, i) => [k, v[i] ?? 0]),
+          );
+          for (const k of Object.keys(parts)) {
+            gui
+              .add(parts, k, lo, hi, step)
+              .name(`${u.name}.${k}`)
+              .onChange(() => {
+                holder.value = Object.values(parts);
+                set();
+              });
+          }
+          continue;
+        } else continue;
         c.name(u.name).onChange(set);
       }
     }
@@ -289,7 +349,18 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
     flush();
   });
   buttons.share.addEventListener('click', () => {
-    const url = `${location.origin}${location.pathname}${location.search}#${encodeShareLink(currentEdits())}`;
+    // What is in the editor now, compiled or not (a student asking for help shares the broken
+    // text), over the page's other edits; the line under the link says when it does not compile.
+    const r = flush();
+    const edits = { ...currentEdits() };
+    const texts = new Map([...states].map(([f, st]) => [f, st.doc.toString()]));
+    if (file) texts.set(file, view.state.doc.toString());
+    for (const [f, text] of texts) {
+      if (text === originalText(f)) delete edits[f];
+      else edits[f] = text;
+    }
+    const url = `${location.origin}${location.pathname}${location.search}#${encodeShareLink(edits)}`;
+    shareNote.hidden = !!r?.ok;
     shareOut.hidden = false;
     shareOut.value = url;
     shareOut.select();
@@ -301,6 +372,12 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
       root.hidden = false;
       fillFiles();
       root.scrollIntoView({ block: 'nearest' });
+    },
+    /** Show (or, with null, clear) what the page found about the running shaders. */
+    notice(/** @type {import('./i18n.js').Msg|string|null} */ m, level = 'info') {
+      notice.hidden = !m;
+      notice.className = `notice ${level}`;
+      notice.textContent = m ? t(m) : '';
     },
     /** Gone with its page (full screen moved to another page in place). */
     destroy() {
@@ -329,11 +406,30 @@ export function createEditor({ gl, page, store, invalidate, parent, shared }) {
     get completion() {
       return completionStatus(view.state);
     },
+    get compiles() {
+      return compiles;
+    },
     get lastResult() {
       return lastResult;
     },
     showFile,
   };
+}
+
+/** A vec3/vec4 uniform whose name says it is a colour gets a colour picker. */
+const COLOUR_NAME = /colou?r|ambient|diffuse|specular|emissi|albedo|tint|light/i;
+
+/**
+ * Slider range for a free uniform, from its name: times in seconds, exponents, resolutions in
+ * pixels, else -10..10.
+ * @param {string} name @param {string} type @returns {[number, number, number]}
+ */
+function rangeFor(name, type) {
+  if (/time/i.test(name)) return [0, 60, 0.01];
+  if (/shin|exponent|power/i.test(name)) return [1, 512, 1];
+  if (/resolution|size/i.test(name)) return [0, 4096, 1];
+  if (/count|steps|iterations/i.test(name) || type === 'int') return [0, 64, 1];
+  return [-10, 10, 0.01];
 }
 
 function defaultFor(/** @type {string} */ type) {

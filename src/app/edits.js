@@ -38,6 +38,32 @@ export function storeEdit(store, page, file, text) {
   }
 }
 
+/**
+ * An edit whose first frame has not been seen to finish: set when an edit is applied, cleared
+ * when a fence says its first frame finished. Still set on the next load means the tab froze (or
+ * was closed) while that frame ran, so the page must not run the edit again by itself.
+ */
+const unverifiedKey = (/** @type {string} */ page) => `shading-lab:unverified:${page}`;
+
+/** @param {Storage|undefined} store @param {string} page */
+export function isUnverified(store, page) {
+  try {
+    return store?.getItem(unverifiedKey(page)) === '1';
+  } catch {
+    return false;
+  }
+}
+
+/** @param {Storage|undefined} store @param {string} page @param {boolean} on */
+export function markUnverified(store, page, on) {
+  try {
+    if (on) store?.setItem(unverifiedKey(page), '1');
+    else store?.removeItem(unverifiedKey(page));
+  } catch {
+    /* blocked storage: nothing to remember, nothing to hold back next time */
+  }
+}
+
 const toBase64Url = (/** @type {Uint8Array} */ bytes) => {
   let s = '';
   for (let i = 0; i < bytes.length; i++) s += String.fromCharCode(bytes[i]);
@@ -62,18 +88,20 @@ export function packJson(value) {
  * packJson's inverse, bounded: data longer than maxChars, or inflating past maxBytes, is refused.
  * @param {string} data
  * @param {{ maxChars: number, maxBytes: number }} limits
- * @returns {{ ok: true, value: unknown } | { ok: false, reason: 'long'|'damaged'|'json' }}
+ * @returns {{ ok: true, value: unknown } |
+ *   { ok: false, reason: 'long'|'damaged'|'json'|'large', bytes?: number }}
  */
 export function unpackJson(data, { maxChars, maxBytes }) {
   if (data.length > maxChars) return { ok: false, reason: 'long' };
-  let text;
+  let raw;
   try {
-    const raw = inflateSync(fromBase64Url(data), { out: undefined });
-    if (raw.length > maxBytes) throw new Error('too large');
-    text = strFromU8(raw);
+    raw = inflateSync(fromBase64Url(data), { out: undefined });
   } catch {
     return { ok: false, reason: 'damaged' };
   }
+  // It decodes: too large is not damaged.
+  if (raw.length > maxBytes) return { ok: false, reason: 'large', bytes: raw.length };
+  const text = strFromU8(raw);
   try {
     return { ok: true, value: JSON.parse(text) };
   } catch {
@@ -111,6 +139,12 @@ export function decodeShareLink(hash, known) {
     return refusal(
       `The share link is too long (${data.length} characters, at most ${MAX_LINK_CHARS}); nothing was changed.`,
       `O link compartilhado é longo demais (${data.length} caracteres, no máximo ${MAX_LINK_CHARS}); nada foi alterado.`,
+    );
+  }
+  if (unpacked.ok === false && unpacked.reason === 'large') {
+    return refusal(
+      `The share link's shaders are too large (${unpacked.bytes} bytes decoded, at most ${MAX_DECODED_BYTES}); nothing was changed.`,
+      `Os shaders do link compartilhado são grandes demais (${unpacked.bytes} bytes decodificados, no máximo ${MAX_DECODED_BYTES}); nada foi alterado.`,
     );
   }
   if (unpacked.ok === false && unpacked.reason === 'damaged') {

@@ -15,8 +15,23 @@ import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, setLang, lang, t, bindText, onLang } from './i18n.js';
 import { findPage, readyPages } from '../pages/index.js';
 import { el } from './dom.js';
-import { presetEdits, takeFallbackMessage, forgetContext, currentEdits } from './programs.js';
-import { decodeShareLink, encodeShareLink, storedEdits } from './edits.js';
+import {
+  presetEdits,
+  takeFallbackMessage,
+  forgetContext,
+  currentEdits,
+  guardedLoops,
+  startLoopProbe,
+} from './programs.js';
+import {
+  decodeShareLink,
+  encodeShareLink,
+  storedEdits,
+  isUnverified,
+  markUnverified,
+} from './edits.js';
+import { watchFrame } from '../gl/frameWatch.js';
+import { LOOP_CAP } from '../gl/loopGuard.js';
 import { decodeView, encodeView } from './viewLink.js';
 import { sources, chunks } from '../gl/shaderLib.js';
 
@@ -39,7 +54,8 @@ import { sources, chunks } from '../gl/shaderLib.js';
  * @property {typeof bindText} bindText
  * @property {(name: string, fallback: number, min: number, max: number) => number} number
  *   a numeric URL parameter, or `fallback` with a message when it is not a number in [min, max]
- * @typedef {{ draw: () => void, params?: object, dispose?: () => void }} PageView
+ * @typedef {{ draw: () => void, params?: object, dispose?: () => void,
+ *   lessonFile?: () => string }} PageView  lessonFile: the file the editor opens on
  * @typedef {{ mount: (ctx: PageContext) => Promise<PageView>|PageView }} PageModule
  */
 
@@ -109,11 +125,16 @@ async function main() {
 
   // Two channels: the host's messages (context loss, share links, saved edits) stay until replaced;
   // the page's own (out-of-range parameters) may be set every frame without erasing them.
-  /** @type {Record<'host'|'page', { msg: Msg|string|null, level: string }>} */
-  const channels = { host: { msg: null, level: 'info' }, page: { msg: null, level: 'info' } };
+  // A third, 'gpu': what the frame watch and the loop probe found about the student's shaders.
+  /** @type {Record<'host'|'page'|'gpu', { msg: Msg|string|null, level: string }>} */
+  const channels = {
+    host: { msg: null, level: 'info' },
+    page: { msg: null, level: 'info' },
+    gpu: { msg: null, level: 'info' },
+  };
   let shown = '';
   const showStatus = () => {
-    const parts = [channels.host, channels.page].filter((c) => c.msg);
+    const parts = [channels.host, channels.gpu, channels.page].filter((c) => c.msg);
     const textNow = parts.map((c) => t(/** @type {Msg|string} */ (c.msg))).join('\n');
     const level = parts.some((c) => c.level === 'error')
       ? 'error'
@@ -136,6 +157,13 @@ async function main() {
     channels.host.msg = msg;
     channels.host.level = level;
     showStatus();
+  };
+  /** The GPU channel (frame watch, loop probe). @type {PageContext['status']} */
+  const gpuStatus = (msg, level = 'info') => {
+    channels.gpu.msg = msg;
+    channels.gpu.level = level;
+    showStatus();
+    editor?.notice(msg, level);
   };
   /** The page's channel. @type {PageContext['status']} */
   const pageStatus = (msg, level = 'info') => {
@@ -178,6 +206,8 @@ async function main() {
   size();
 
   const orbit = createOrbit();
+  /** The next frame is the first with an edited program: watch it (watchEditedFrame). */
+  let watchNext = false;
 
   /** @type {PageView|null} */
   let view = null;
@@ -196,6 +226,10 @@ async function main() {
         }
         lab.frames++;
         lab.ready = true;
+        if (watchNext) {
+          watchNext = false;
+          watchEditedFrame();
+        }
       },
     },
   );
@@ -217,7 +251,12 @@ async function main() {
   })();
   const share = decodeShareLink(location.hash, (f) => f in sources || f in chunks);
   if (share.present && !share.ok) status(/** @type {{ message: Msg }} */ (share).message, 'error');
-  presetEdits(share.present && share.ok ? share.edits : storedEdits(store, entry.id));
+  const incoming = share.present && share.ok ? share.edits : storedEdits(store, entry.id);
+  // An edit whose first frame never finished (the tab froze, or was closed, while it ran) is not
+  // run again by itself: the page opens with its own shaders and the editor on the student's text.
+  /** @type {Record<string, string>|null} */
+  let heldBack = Object.keys(incoming).length && isUnverified(store, entry.id) ? incoming : null;
+  presetEdits(heldBack ? {} : incoming);
   /** Whether the edits shown came from a share link (not stored until edited further). */
   let sharedEdits = share.present && share.ok;
   // A view link (camera and panel settings) applies once, to the first mount.
@@ -226,7 +265,10 @@ async function main() {
     status(/** @type {{ message: Msg }} */ (viewLink).message, 'error');
   const linkedView = viewLink.present && viewLink.ok ? viewLink.view : null;
 
-  /** @type {{ open: () => void, refresh: () => void, destroy: () => void }|null} */
+  /**
+   * @type {{ open: () => void, refresh: () => void, destroy: () => void,
+   *   notice: (m: Msg|string|null, level?: string) => void }|null}
+   */
   let editor = null;
   const editButton = el('button', { type: 'button', class: 'edit', 'data-testid': 'edit' }, header);
   bindText(editButton, { pt: 'Editar shaders', en: 'Edit shaders' });
@@ -240,11 +282,81 @@ async function main() {
         invalidate,
         parent: main,
         shared: sharedEdits,
+        held: heldBack,
+        lesson: () => view?.lessonFile?.() ?? null,
+        applied() {
+          // A new program draws next: trust it (and store it as safe) once that frame finished.
+          markUnverified(store, entry.id, true);
+          watchNext = true;
+        },
       });
+      heldBack = null;
       lab.editor = editor;
     }
     editor.open();
   });
+
+  /**
+   * The frame just submitted is the first with an edited program. A fence tells, without
+   * blocking, when it finished: then the edit is trusted (a later load runs it again) and a
+   * one-frame probe says whether one of the student's loops was stopped by the guard. A frame still
+   * running after LATE_MS says so where the student looks.
+   */
+  const LATE_MS = 2000;
+  /** @type {(() => void)|null} */
+  let stopWatch = null;
+  const watchEditedFrame = () => {
+    stopWatch?.();
+    const page = entry.id;
+    stopWatch = watchFrame(gl, {
+      lateMs: LATE_MS,
+      late: (ms) =>
+        gpuStatus(
+          {
+            pt: `O último quadro ainda não terminou após ${(ms / 1000).toFixed(0)} s: o shader editado faz trabalho demais (um laço muito longo?). Corrija o texto; se a aba travar, ao reabrir a página ela não roda esta edição sozinha.`,
+            en: `The last frame has not finished after ${(ms / 1000).toFixed(0)} s: the edited shader does too much work (a loop too long?). Fix the text; if the tab freezes, reopening the page will not run this edit by itself.`,
+          },
+          'error',
+        ),
+      done: () => {
+        stopWatch = null;
+        if (page !== entry.id || lost) return;
+        markUnverified(store, page, false);
+        lab.editsVerified = (lab.editsVerified ?? 0) + 1;
+        if (channels.gpu.msg) gpuStatus(null); // "not finished" is no longer true
+        if (!guardedLoops(gl)) {
+          gpuStatus(null);
+          return;
+        }
+        // The probe frame runs like any other: read it once a fence says it finished.
+        const probe = startLoopProbe(gl, () => view?.draw());
+        if (!probe) {
+          gpuStatus(null);
+          return;
+        }
+        stopWatch = watchFrame(gl, {
+          lateMs: Infinity,
+          late: () => {},
+          done: () => {
+            stopWatch = null;
+            if (page !== entry.id || lost) return probe.cancel();
+            const capped = probe.finish();
+            lab.cappedPixels = capped;
+            gpuStatus(
+              capped
+                ? {
+                    pt: `Um laço do seu shader parou após ${LOOP_CAP} iterações (em ${capped} pixels): o limite evita que um laço sem fim trave a página.`,
+                    en: `A loop in your shader stopped after ${LOOP_CAP} iterations (on ${capped} pixels): the cap keeps an endless loop from freezing the page.`,
+                  }
+                : null,
+              'warn',
+            );
+          },
+          cancelled: () => probe.cancel(),
+        });
+      },
+    });
+  };
 
   // Full screen, for the projector: the stage (the canvas and its labels) fills the screen, with
   // the control panel floating over it, folded until opened. The button or the F key (outside
@@ -424,10 +536,15 @@ async function main() {
     const fallback = takeFallbackMessage();
     if (fallback) {
       status(
-        {
-          pt: `Sua edição salva não compila; mostrando a versão da aula. Abra o editor:\n${fallback}`,
-          en: `Your saved edit does not compile; showing the lecture's version. Open the editor:\n${fallback}`,
-        },
+        sharedEdits
+          ? {
+              pt: `O shader do link compartilhado não compila; mostrando a versão da aula. O texto do link está no editor:\n${fallback}`,
+              en: `The shared link's shader does not compile; showing the lecture's version. The link's text is in the editor:\n${fallback}`,
+            }
+          : {
+              pt: `Sua edição salva não compila; mostrando a versão da aula. Abra o editor:\n${fallback}`,
+              en: `Your saved edit does not compile; showing the lecture's version. Open the editor:\n${fallback}`,
+            },
         'warn',
       );
     }
@@ -441,6 +558,10 @@ async function main() {
       );
     }
     if (fromLink) orbit.set(fromLink.camera);
+    if (Object.keys(currentEdits()).length) {
+      markUnverified(store, entry.id, true);
+      watchNext = true;
+    }
     lab.view = view;
     lab.page = entry.id;
     editor?.refresh();
@@ -518,7 +639,12 @@ async function main() {
     editor?.destroy();
     editor = null;
     lab.editor = null;
-    presetEdits(storedEdits(store, next.id));
+    stopWatch?.();
+    stopWatch = null;
+    gpuStatus(null);
+    const stored = storedEdits(store, next.id);
+    heldBack = Object.keys(stored).length && isUnverified(store, next.id) ? stored : null;
+    presetEdits(heldBack ? {} : stored);
     sharedEdits = false;
     orbit.reset();
     switching = true;
@@ -585,6 +711,16 @@ async function main() {
     status(`${/** @type {Error} */ (e).message}`, 'error');
     fail(`page ${entry.id} failed to mount: ${/** @type {Error} */ (e).stack || e}`);
     return;
+  }
+  if (heldBack && !capture) {
+    status(
+      {
+        pt: 'Suas edições não foram executadas: da última vez o primeiro quadro com elas não terminou (a aba travou?). A página mostra os shaders da aula; seu texto está no editor: corrija-o e ele volta a rodar.',
+        en: "Your edits were not run: last time their first frame never finished (the tab froze?). The page shows the lecture's shaders; your text is in the editor: fix it and it runs again.",
+      },
+      'warn',
+    );
+    editButton.click();
   }
 }
 

@@ -7,13 +7,16 @@
 import { assemble, shaderSource, chunks } from '../gl/shaderLib.js';
 import { createProgram } from '../gl/program.js';
 import { formatDiagnostic } from '../gl/preprocess.js';
+import { guardLoops, DECLARATION } from '../gl/loopGuard.js';
+import { createTarget } from '../gl/framebuffers.js';
 
 /**
  * @typedef {import('../gl/program.js').ProgramInfo} ProgramInfo
  * @typedef {import('../gl/preprocess.js').Diagnostic} Diagnostic
  * @typedef {{ info: ProgramInfo, vertexFile: string, fragmentFile: string,
  *   defines: Record<string, string|number|boolean>, files: Set<string>,
- *   userValues: Map<string, any> }} Handle
+ *   userValues: Map<string, any>, loops: number }} Handle
+ *   loops: how many of the student's loops the compiled program guards (loopGuard.js)
  */
 
 /**
@@ -39,44 +42,95 @@ function registry(gl) {
   return r;
 }
 
-/** Chunks with their edited text where there is one. */
-function effectiveChunks() {
-  if (![...overrides.keys()].some((k) => k in chunks)) return undefined;
-  const out = { ...chunks };
-  for (const [k, v] of overrides) if (k in chunks) out[k] = v;
-  return out;
+/** Guarded texts by the student's text (one file's text serves every variant built from it). */
+const guardCache = new Map();
+/**
+ * A student's file text with its loops guarded (loopGuard.js); parsed only when it has a loop
+ * keyword, and once per text.
+ * @param {string} text @returns {{ code: string, loops: number }}
+ */
+function guardText(text) {
+  let g = guardCache.get(text);
+  if (!g) {
+    g = /\b(for|while|do)\b/.test(text)
+      ? guardLoops(text, { declare: false })
+      : { code: text, loops: 0 };
+    if (guardCache.size >= 64) guardCache.delete(guardCache.keys().next().value);
+    guardCache.set(text, g);
+  }
+  return g;
+}
+
+/**
+ * The probe variant of an assembled, guarded shader: its main renamed and one appended that
+ * writes whether the cap was hit (loopGuard.js). The appended lines map to '<loop probe>'.
+ * @param {import('../gl/preprocess.js').AssembledSource} src @param {'vertex'|'fragment'} stage
+ */
+function probeVariant(src, stage) {
+  const g = guardLoops(src.code, { guardLine: () => false, probe: true, stage, declare: false });
+  const extra = g.code.split('\n').length - src.origins.length;
+  const origins = [...src.origins];
+  for (let i = 0; i < extra; i++) origins.push({ file: '<loop probe>', line: i + 1 });
+  return { ...src, code: g.code, origins };
 }
 
 /**
  * Compile one variant from the current texts (edited where edited). Never throws for bad GLSL.
+ * The loops of the student's edited texts are guarded (loopGuard.js), line for line, so that
+ * messages keep the student's numbering; the counter is declared in the prelude.
  * @param {WebGL2RenderingContext} gl @param {string} vertexFile @param {string} fragmentFile
  * @param {Record<string, string|number|boolean>} defines
  * @param {Map<string, string>} [texts] texts to use instead of the current overrides
+ * @param {{ probe?: boolean }} [opts] probe: the variant that reports a capped loop
  */
-function compileVariant(gl, vertexFile, fragmentFile, defines, texts = overrides) {
-  const ch =
-    texts === overrides
-      ? effectiveChunks()
-      : { ...chunks, ...Object.fromEntries([...texts].filter(([k]) => k in chunks)) };
+function compileVariant(
+  gl,
+  vertexFile,
+  fragmentFile,
+  defines,
+  texts = overrides,
+  { probe = false } = {},
+) {
+  const guarded = new Map([...texts].map(([f, t]) => [f, guardText(t)]));
+  const ch = [...guarded.keys()].some((k) => k in chunks)
+    ? {
+        ...chunks,
+        ...Object.fromEntries(
+          [...guarded].filter(([k]) => k in chunks).map(([k, g]) => [k, g.code]),
+        ),
+      }
+    : chunks;
   const fragmentText = texts.get(fragmentFile) ?? originalText(fragmentFile);
   const conv = conventions.find((c) => c.applies(fragmentFile))?.wrap(fragmentText) ?? {};
-  const vertex = assemble(vertexFile, {
+  const anyLoops = probe || [...guarded.values()].some((g) => g.loops > 0);
+  const withCounter = (/** @type {string|undefined} */ prelude) =>
+    anyLoops ? [prelude, DECLARATION].filter(Boolean).join('\n') : prelude;
+  let vertex = assemble(vertexFile, {
     defines,
-    text: texts.get(vertexFile),
+    text: guarded.get(vertexFile)?.code,
     chunks: ch,
-    prelude: conv.vertexPrelude,
+    prelude: withCounter(conv.vertexPrelude),
   });
-  const fragment = assemble(fragmentFile, {
+  let fragment = assemble(fragmentFile, {
     defines,
-    text: fragmentText,
+    text: guarded.get(fragmentFile)?.code ?? fragmentText,
     chunks: ch,
-    prelude: conv.fragmentPrelude,
+    prelude: withCounter(conv.fragmentPrelude),
     epilogue: conv.fragmentEpilogue,
   });
   const files = new Set(
-    [...vertex.origins, ...fragment.origins].map((o) => o.file).filter((f) => f !== '<defines>'),
+    [...vertex.origins, ...fragment.origins]
+      .map((o) => o.file)
+      .filter((f) => f !== '<defines>' && f !== '<prelude>' && f !== '<epilogue>'),
   );
-  return { result: createProgram(gl, { vertex, fragment, vertexFile, fragmentFile }), files };
+  let loops = 0;
+  for (const f of files) loops += guarded.get(f)?.loops ?? 0;
+  if (probe) {
+    vertex = probeVariant(vertex, 'vertex');
+    fragment = probeVariant(fragment, 'fragment');
+  }
+  const result = createProgram(gl, { vertex, fragment, vertexFile, fragmentFile });
+  return { result, files, loops };
 }
 
 const keyOf = (
@@ -121,10 +175,10 @@ export function requireProgram(gl, vertexFile, fragmentFile, { defines = {} } = 
   const key = keyOf(vertexFile, fragmentFile, defines);
   const existing = reg.get(key);
   if (existing) return existing.info;
-  let { result, files } = compileVariant(gl, vertexFile, fragmentFile, defines);
+  let { result, files, loops } = compileVariant(gl, vertexFile, fragmentFile, defines);
   if (!result.ok && overrides.size) {
     fallbackMessage = result.diagnostics.map(formatDiagnostic).join('\n');
-    ({ result, files } = compileVariant(gl, vertexFile, fragmentFile, defines, new Map()));
+    ({ result, files, loops } = compileVariant(gl, vertexFile, fragmentFile, defines, new Map()));
   }
   if (!result.ok)
     throw new Error(`shader failed: ${result.diagnostics.map(formatDiagnostic).join('\n')}`);
@@ -135,6 +189,7 @@ export function requireProgram(gl, vertexFile, fragmentFile, { defines = {} } = 
     defines,
     files,
     userValues: new Map(),
+    loops,
   };
   reg.set(key, handle);
   return handle.info;
@@ -145,13 +200,18 @@ export function liveHandles(gl) {
   return [...registry(gl).values()];
 }
 
-/** Files the page's live programs are built from, entry shaders first. @param {WebGL2RenderingContext} gl */
+/**
+ * Files the page's live programs are built from, entry shaders first; not the lines the app adds
+ * around them (`<prelude>`, `<epilogue>`, `<loop probe>`), which are not files a student edits.
+ * @param {WebGL2RenderingContext} gl
+ */
 export function editableFiles(gl) {
   const entries = new Set();
   const included = new Set();
   for (const h of registry(gl).values()) {
     for (const f of h.files)
-      (f === h.vertexFile || f === h.fragmentFile ? entries : included).add(f);
+      if (f.startsWith('<')) continue;
+      else (f === h.vertexFile || f === h.fragmentFile ? entries : included).add(f);
   }
   return [...entries, ...[...included].filter((f) => !entries.has(f))];
 }
@@ -192,9 +252,15 @@ export function applyEdits(gl, edits) {
   const diagnostics = [];
   const compiled = [];
   for (const h of touched) {
-    const { result, files } = compileVariant(gl, h.vertexFile, h.fragmentFile, h.defines, next);
+    const { result, files, loops } = compileVariant(
+      gl,
+      h.vertexFile,
+      h.fragmentFile,
+      h.defines,
+      next,
+    );
     diagnostics.push(...result.diagnostics);
-    compiled.push({ h, result, files });
+    compiled.push({ h, result, files, loops });
   }
   const ok = compiled.every((c) => c.result.ok);
   if (!ok) {
@@ -203,11 +269,16 @@ export function applyEdits(gl, edits) {
   }
   overrides.clear();
   for (const [k, v] of next) overrides.set(k, v);
-  for (const { h, result, files } of compiled) {
+  for (const { h, result, files, loops } of compiled) {
     if (!result.ok) continue;
+    // What the page drove in the old program it drives in the new one (the pipeline panel must
+    // not offer controls for them before the next frame has set them).
+    for (const [name, u] of result.info.uniforms)
+      if (h.info.uniforms.get(name)?.driven) u.driven = true;
     gl.deleteProgram(h.info.program);
     Object.assign(h.info, result.info);
     h.files = files;
+    h.loops = loops;
     reapplyUserValues(gl, h);
   }
   return { ok, diagnostics: dedupe(diagnostics), recompiled: compiled.length };
@@ -251,4 +322,71 @@ function dedupe(/** @type {Diagnostic[]} */ d) {
     seen.add(k);
     return true;
   });
+}
+
+/** How many of the student's loops the live programs guard. @param {WebGL2RenderingContext} gl */
+export function guardedLoops(gl) {
+  let n = 0;
+  for (const h of registry(gl).values()) n += h.loops;
+  return n;
+}
+
+/**
+ * Draw one frame with the probe variant of every program that guards a loop, into a target of the
+ * canvas's size; the page's programs are back in place as soon as the frame is submitted. The
+ * frame runs on the GPU like any other: `finish()`, called once it has finished (a fence says
+ * when), reads it back and counts the pixels whose fragment (or vertex) loops hit the cap. Costs
+ * one frame and one read-back: run it after a recompile, not every frame.
+ * @param {WebGL2RenderingContext} gl @param {() => void} draw the page's frame
+ * @returns {{ finish: () => number, cancel: () => void }|null} null: nothing to probe
+ */
+export function startLoopProbe(gl, draw) {
+  const swapped = [];
+  for (const h of registry(gl).values()) {
+    if (!h.loops) continue;
+    const { result } = compileVariant(gl, h.vertexFile, h.fragmentFile, h.defines, overrides, {
+      probe: true,
+    });
+    if (!result.ok) continue; // (a probe that does not compile: nothing to report from it)
+    swapped.push({ h, saved: { ...h.info }, probe: result.info });
+  }
+  if (!swapped.length) return null;
+  const w = gl.drawingBufferWidth;
+  const h = gl.drawingBufferHeight;
+  const target = createTarget(gl, w, h);
+  try {
+    for (const s of swapped) {
+      Object.assign(s.h.info, s.probe);
+      reapplyUserValues(gl, s.h);
+    }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target.fbo);
+    gl.clearColor(0, 0, 0, 0);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    draw();
+  } finally {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    for (const s of swapped) {
+      gl.deleteProgram(s.probe.program); // deleted once the frame no longer uses it
+      Object.assign(s.h.info, s.saved);
+    }
+  }
+  let open = true;
+  return {
+    finish() {
+      if (!open) return 0;
+      open = false;
+      const px = new Uint8Array(w * h * 4);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, target.fbo);
+      gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      target.dispose();
+      let capped = 0;
+      for (let i = 0; i < px.length; i += 4) if (px[i] > 127 || px[i + 1] > 127) capped++;
+      return capped;
+    },
+    cancel() {
+      if (open && !gl.isContextLost()) target.dispose();
+      open = false;
+    },
+  };
 }

@@ -42,6 +42,12 @@ export function decodeView(hash) {
   if (data === null) return { present: false };
   const unpacked = unpackJson(data, { maxChars: MAX_VIEW_CHARS, maxBytes: MAX_VIEW_BYTES });
   if (unpacked.ok === false) {
+    if (unpacked.reason === 'large') {
+      return refusal(
+        `The view link's settings are too large (${unpacked.bytes} bytes decoded, at most ${MAX_VIEW_BYTES}); the page opens with its own settings.`,
+        `Os ajustes do link da vista são grandes demais (${unpacked.bytes} bytes decodificados, no máximo ${MAX_VIEW_BYTES}); a página abre com os seus próprios ajustes.`,
+      );
+    }
     return unpacked.reason === 'long'
       ? refusal(
           `The view link is too long (${data.length} characters, at most ${MAX_VIEW_CHARS}); the page opens with its own settings.`,

@@ -141,6 +141,8 @@ export default {
     return {
       params,
       clock,
+      /** The editor opens on the current example's fragment shader: the lesson is there. */
+      lessonFile: () => EXAMPLES[/** @type {keyof typeof EXAMPLES} */ (params.example)],
       draw() {
         const now = performance.now();
         if (clock.playing) {

@@ -78,6 +78,8 @@ describe('the shader editor', () => {
     expect(r.ok).toBe(true);
     const edited = await captureCanvas(page);
     expect(same(edited, before)).toBe(false);
+    // Trusted once its first frame finished (a fence said so): only then does a load run it.
+    await page.waitForFunction(() => window.__lab.editsVerified > 0);
     await page.reload();
     await page.waitForFunction('window.__lab.ready');
     expect(same(await captureCanvas(page), edited)).toBe(true);

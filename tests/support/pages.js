@@ -25,11 +25,18 @@ export async function getContext() {
 
 /**
  * @param {string} path  e.g. 'page.html?p=blinn-phong&capture'
- * @param {{ width?: number, height?: number, waitReady?: boolean }} [opts]
+ * @param {{ width?: number, height?: number, waitReady?: boolean, reducedMotion?: boolean }} [opts]
+ *   reducedMotion: the system asks for reduced motion (the playground starts paused)
  */
-export async function openPage(path, { width = 1280, height = 900, waitReady = true } = {}) {
+export async function openPage(
+  path,
+  { width = 1280, height = 900, waitReady = true, reducedMotion = false } = {},
+) {
   const page = await (await getContext()).newPage();
   await page.setViewport({ width, height, deviceScaleFactor: 1 });
+  if (reducedMotion) {
+    await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
+  }
   /** @type {string[]} */
   const errors = [];
   page.on('console', (m) => {

@@ -1,0 +1,282 @@
+/**
+ * No shader can lock a student out, tried through the real editor (typing and pasting): every loop
+ * of the student's text is capped (and the cap reported), a frame that never finishes is reported
+ * without blocking the page, an edit whose first frame never finished is not run again on the next
+ * load, a broken shader can be shared, and the editor offers only real files.
+ */
+import { describe, it, expect, afterEach } from 'vitest';
+import puppeteer from 'puppeteer-core';
+import { inject } from 'vitest';
+import { openPage } from '../support/pages.js';
+import { captureCanvas, diffImages } from '../support/images.js';
+import { chromiumArgs, findChromium } from '../support/chromium.js';
+
+/** @type {import('puppeteer-core').Page[]} */
+const opened = [];
+afterEach(async () => {
+  const p = opened[0];
+  if (p && !p.isClosed()) await p.evaluate(() => localStorage.clear());
+  for (const q of opened.splice(0)) if (!q.isClosed()) await q.close();
+});
+/**
+ * A page as a student on a phone who asked for reduced motion sees it: the playground's canvas is
+ * small and still (it draws when something changes), which keeps capped loops cheap to test.
+ */
+async function open(/** @type {string} */ path) {
+  const r = await openPage(path, { width: 390, height: 844, reducedMotion: true });
+  opened.push(r.page);
+  return r;
+}
+
+/** Open the editor (the button a student clicks) and choose `file` in its list, if given. */
+async function openEditor(/** @type {import('puppeteer-core').Page} */ page, file = '') {
+  await page.click('[data-testid=edit]');
+  await page.waitForSelector('[data-testid=editor] .cm-content');
+  if (file) await page.select('[data-testid=file]', file);
+}
+
+/**
+ * Select all and paste `text` into the editor as a clipboard paste does, then wait for the
+ * debounced compile to have run.
+ */
+async function paste(
+  /** @type {import('puppeteer-core').Page} */ page,
+  /** @type {string} */ text,
+) {
+  const before = await page.evaluate(() => window.__lab.editor.compiles);
+  await page.click('.cm-content');
+  await page.keyboard.down('Control');
+  await page.keyboard.press('a');
+  await page.keyboard.up('Control');
+  await page.$eval(
+    '.cm-content',
+    (el, t) => {
+      const data = new DataTransfer();
+      data.setData('text/plain', t);
+      el.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true }));
+    },
+    text,
+  );
+  await page.waitForFunction((n) => window.__lab.editor.compiles > n, {}, before);
+}
+
+const BOOK_LOOP = `#ifdef GL_ES
+precision highp float;
+#endif
+uniform vec2 u_resolution;
+void main() {
+  float a = 0.0;
+  for (int i = 0; i < 100000000; i++) {
+    a += 0.0001;
+  }
+  gl_FragColor = vec4(fract(a), gl_FragCoord.xy / u_resolution, 1.0);
+}
+`;
+
+const SHADERTOY_WHILE = `void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+  float t = 0.0;
+  while (true) {
+    t += 1.0;
+    if (iTime > 1e9) break; // the exit never comes
+  }
+  fragColor = vec4(fragCoord / iResolution.xy, fract(t / 1000.0), 1.0);
+}
+`;
+
+describe('the loop guard', () => {
+  it('a for loop of 10^8 iterations in the Book of Shaders file finishes, capped, and says so', async () => {
+    const { page, errors } = await open('page.html?p=playground&lang=en&example=book');
+    await openEditor(page);
+    // The lesson's file opens first.
+    expect(
+      await page.$eval('[data-testid=file]', (s) => /** @type {HTMLSelectElement} */ (s).value),
+    ).toBe('playground/book.frag');
+    const verified = await page.evaluate(() => window.__lab.editsVerified ?? 0);
+    await paste(page, BOOK_LOOP);
+    expect(await page.evaluate(() => window.__lab.editor.lastResult.ok)).toBe(true);
+    await page.waitForFunction((n) => (window.__lab.editsVerified ?? 0) > n, {}, verified);
+    await page.waitForFunction(() => window.__lab.cappedPixels !== undefined);
+    // Every pixel of the canvas ran the loop to the cap.
+    expect(await page.evaluate(() => window.__lab.cappedPixels)).toBe(
+      await page.$eval(
+        'canvas',
+        (c) =>
+          /** @type {HTMLCanvasElement} */ (c).width * /** @type {HTMLCanvasElement} */ (c).height,
+      ),
+    );
+    expect(await page.$eval('[data-testid=gpu-notice]', (e) => e.textContent)).toMatch(
+      /A loop in your shader stopped after 1024 iterations/,
+    );
+    expect(await page.$eval('.stage .status', (e) => e.textContent)).toMatch(/stopped after 1024/);
+    // An error after the loop is reported at the student's own line (the guard adds no line).
+    await paste(page, BOOK_LOOP.replace('gl_FragColor = vec4(', 'gl_FragColor = Vec4('));
+    const line = BOOK_LOOP.split('\n').findIndex((l) => l.includes('gl_FragColor')) + 1;
+    expect(await page.$eval('[data-testid=messages]', (e) => e.textContent)).toContain(
+      `playground/book.frag:${line}: error`,
+    );
+    expect(errors).toEqual([]);
+  });
+
+  it('while (true) with a uniform exit in the Shadertoy file finishes, capped, and says so', async () => {
+    const { page, errors } = await open('page.html?p=playground&lang=en&example=shadertoy');
+    await openEditor(page);
+    expect(
+      await page.$eval('[data-testid=file]', (s) => /** @type {HTMLSelectElement} */ (s).value),
+    ).toBe('playground/shadertoy.frag');
+    await paste(page, SHADERTOY_WHILE);
+    expect(await page.evaluate(() => window.__lab.editor.lastResult.ok)).toBe(true);
+    await page.waitForFunction(() => window.__lab.cappedPixels > 0);
+    expect(await page.$eval('[data-testid=gpu-notice]', (e) => e.textContent)).toMatch(
+      /stopped after 1024 iterations/,
+    );
+    // A loop that ends by itself is not reported.
+    await paste(page, SHADERTOY_WHILE.replace('iTime > 1e9', 't > 10.0'));
+    await page.waitForFunction(() => window.__lab.cappedPixels === 0);
+    expect(await page.$eval('[data-testid=gpu-notice]', (e) => e.textContent)).toBe('');
+    expect(errors).toEqual([]);
+  });
+});
+
+describe('locked out no more', () => {
+  it('an edit whose first frame never finished is not run on the next load; its text is in the editor', async () => {
+    const base = 'page.html?p=playground&capture&example=book';
+    const { page } = await open(base);
+    const original = await captureCanvas(page);
+    // What a tab that froze on its first frame with an edit leaves behind.
+    await page.evaluate(
+      (text) => {
+        localStorage.setItem('shading-lab:edit:playground:playground/book.frag', text);
+        localStorage.setItem('shading-lab:unverified:playground', '1');
+      },
+      BOOK_LOOP.replace('a += 0.0001;', 'a += 0.0001; // mine'),
+    );
+    const again = await open(base.replace('&capture', '&capture&lang=en'));
+    // (capture mode shows no message; the same load without capture does)
+    expect(diffImages(await captureCanvas(again.page), original).diffPixels).toBe(0);
+    const plain = await open('page.html?p=playground&lang=en');
+    await plain.page.waitForSelector('[data-testid=held]');
+    expect(await plain.page.$eval('.stage .status', (e) => e.textContent)).toMatch(
+      /Your edits were not run: last time their first frame never finished/,
+    );
+    expect(await plain.page.evaluate(() => window.__lab.editor.text)).toContain('// mine');
+    // Fixing it (typing) compiles and runs it again; once its frame finished it is trusted.
+    await plain.page.click('.cm-content');
+    await plain.page.keyboard.press('End');
+    await plain.page.keyboard.type(' ');
+    await plain.page.waitForFunction(() => window.__lab.editsVerified > 0);
+    expect(
+      await plain.page.evaluate(() => localStorage.getItem('shading-lab:unverified:playground')),
+    ).toBeNull();
+    expect(again.errors).toEqual([]);
+    expect(plain.errors).toEqual([]);
+  });
+
+  it('a frame that does not finish is reported without blocking the page', async () => {
+    // Its own browser: the frame keeps that browser's GPU process busy for many seconds.
+    const browser = await puppeteer.launch({
+      executablePath: /** @type {string} */ (findChromium()),
+      args: chromiumArgs(),
+    });
+    try {
+      const page = await browser.newPage();
+      // A phone's width: a smaller canvas keeps the heavy frame to seconds, not a minute.
+      await page.setViewport({ width: 390, height: 844, deviceScaleFactor: 1 });
+      // Not capture mode: its per-frame getError would wait for the GPU (a real student's page
+      // makes no such call).
+      await page.goto(new URL('page.html?p=playground&lang=en', inject('baseUrl')).href);
+      await page.waitForFunction('window.__lab && window.__lab.ready');
+      await page.click('[data-testid=edit]');
+      await page.waitForSelector('[data-testid=editor] .cm-content');
+      // 1024 capped iterations a pixel, each of them heavy: far more than 2 s of work in one frame
+      // (the browser, and the work, end with the test).
+      const heavy = BOOK_LOOP.replace(
+        'a += 0.0001;',
+        'for (int j = 0; j < 64; j++) { a = fract(a + sin(a * 3.1 + float(j)) * cos(a * 1.7) + sin(a * 5.3) * cos(a * 7.1) + sin(a * 11.0) * cos(a * 13.0) + pow(abs(sin(a * 17.0)), 1.5) * exp(-a)); }',
+      );
+      await page.evaluate((t) => {
+        const e = window.__lab.editor;
+        e.setText(e.file, t);
+        e.flush();
+      }, heavy);
+      await page.waitForFunction(
+        () =>
+          document
+            .querySelector('[data-testid=gpu-notice]')
+            ?.textContent?.includes('has not finished'),
+        // Timer polling: animation frames stop while the GPU is busy, timers do not.
+        { timeout: 30_000, polling: 100 },
+      );
+      // Reported while the frame runs: the page answers (this evaluate returns) and says so;
+      // until the frame finishes the edit is not trusted (a freeze now, and the next load holds
+      // it back).
+      const seen = await page.evaluate(() => ({
+        status: document.querySelector('.stage .status')?.textContent,
+        unverified: localStorage.getItem('shading-lab:unverified:playground'),
+        verified: window.__lab.editsVerified ?? 0,
+      }));
+      expect(seen).toEqual({
+        status: expect.stringMatching(/The last frame has not finished after 2 s/),
+        unverified: '1',
+        verified: 0,
+      });
+    } finally {
+      await browser.close();
+    }
+  });
+});
+
+describe('the editor offers what a student can use', () => {
+  it('no <prelude>/<epilogue> entries; every file in the list opens with no error', async () => {
+    const { page, errors } = await open('page.html?p=playground&capture&example=shadertoy');
+    await openEditor(page);
+    const files = await page.$$eval('[data-testid=file] option', (os) =>
+      os.map((o) => /** @type {HTMLOptionElement} */ (o).value),
+    );
+    expect(files.filter((f) => f.startsWith('<'))).toEqual([]);
+    for (const f of files) {
+      await page.select('[data-testid=file]', f);
+      expect(await page.evaluate(() => window.__lab.editor.file)).toBe(f);
+    }
+    expect(errors).toEqual([]);
+  });
+
+  it('"Share link" carries the text in the editor, broken or not, and says when it does not compile', async () => {
+    const { page } = await open('page.html?p=blinn-phong&capture&preset=studio');
+    await openEditor(page, 'phong.frag');
+    const text = await page.evaluate(() => window.__lab.editor.text);
+    const broken = text.replace('void main', 'void mian');
+    await paste(page, broken);
+    expect(await page.evaluate(() => window.__lab.editor.lastResult.ok)).toBe(false);
+    await page.click('[data-testid=share]');
+    expect(await page.$eval('[data-testid=share-note]', (e) => !e.hidden)).toBe(true);
+    const url = await page.$eval(
+      '[data-testid=share-url]',
+      (e) => /** @type {HTMLInputElement} */ (e).value,
+    );
+    const other = await open(
+      url.replace(/^https?:\/\/[^/]+\//, '').replace('&capture', '&lang=en'),
+    );
+    expect(await other.page.$eval('.stage .status', (e) => e.textContent)).toMatch(
+      /The shared link's shader does not compile/,
+    );
+    await openEditor(other.page, 'phong.frag');
+    expect(await other.page.evaluate(() => window.__lab.editor.text)).toContain('void mian');
+    expect(other.errors).toEqual([]);
+  });
+
+  it('after a recompile the pipeline panel offers no control for what the page sets', async () => {
+    const { page, errors } = await open('page.html?p=blinn-phong&capture&preset=studio');
+    await openEditor(page, 'phong.frag');
+    const text = await page.evaluate(() => window.__lab.editor.text);
+    await paste(page, `${text}\n// a comment\n`);
+    expect(await page.evaluate(() => window.__lab.editor.lastResult.ok)).toBe(true);
+    const free = await page.$$eval('[data-testid=pipeline] .lil-name', (ns) =>
+      ns.map((n) => n.textContent),
+    );
+    expect(
+      free.filter((n) => /Product|shininess|Position|modelView|projection/.test(n ?? '')),
+    ).toEqual([]);
+    expect(errors).toEqual([]);
+  });
+});
