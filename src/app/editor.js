@@ -11,11 +11,12 @@ import { EditorView, basicSetup } from 'codemirror';
 import { EditorState } from '@codemirror/state';
 import { StreamLanguage } from '@codemirror/language';
 import { completeAnyWord, completionStatus } from '@codemirror/autocomplete';
+import { oneDark } from '@codemirror/theme-one-dark';
 import { glslEs } from './glsl.js';
 import { setDiagnostics, lintGutter } from '@codemirror/lint';
 import GUI from 'lil-gui';
 import { el } from './dom.js';
-import { bindText, t } from './i18n.js';
+import { bindText, onLang, t } from './i18n.js';
 import {
   applyEdits,
   currentEdits,
@@ -68,8 +69,57 @@ export function createEditor({
   applied,
   lesson,
 }) {
+  // Beside the picture on a wide screen (a split the student can drag, or move with the arrow
+  // keys), below a canvas that stays in view on a narrow one (style.css, .layout.editing).
+  const splitter = el(
+    'div',
+    {
+      class: 'splitter',
+      role: 'separator',
+      tabindex: '0',
+      'aria-orientation': 'vertical',
+      'aria-valuemin': '25',
+      'aria-valuemax': '75',
+      'aria-valuenow': '50',
+      'data-testid': 'splitter',
+    },
+    parent,
+  );
+  onLang(() =>
+    splitter.setAttribute(
+      'aria-label',
+      t({ pt: 'Divisão entre a imagem e o código', en: 'Split between picture and code' }),
+    ),
+  );
+  splitter.hidden = true;
   const root = el('section', { class: 'wide editor', 'data-testid': 'editor' }, parent);
   root.hidden = true;
+  /** The picture's share of the width, in percent. @param {number} pct */
+  const setSplit = (pct) => {
+    const v = Math.min(75, Math.max(25, Math.round(pct)));
+    parent.style.setProperty('--split', `${v}%`);
+    splitter.setAttribute('aria-valuenow', String(v));
+  };
+  splitter.addEventListener('pointerdown', (e) => {
+    splitter.setPointerCapture(e.pointerId);
+    const move = (/** @type {PointerEvent} */ m) => {
+      const r = parent.getBoundingClientRect();
+      setSplit(((m.clientX - r.left) / r.width) * 100);
+    };
+    const up = () => {
+      splitter.removeEventListener('pointermove', move);
+      splitter.removeEventListener('pointerup', up);
+    };
+    splitter.addEventListener('pointermove', move);
+    splitter.addEventListener('pointerup', up);
+  });
+  splitter.addEventListener('keydown', (e) => {
+    const now = Number(splitter.getAttribute('aria-valuenow'));
+    if (e.key === 'ArrowLeft') setSplit(now - 5);
+    else if (e.key === 'ArrowRight') setSplit(now + 5);
+    else return;
+    e.preventDefault();
+  });
   const bar = el('div', { class: 'editor-bar' }, root);
   const select = /** @type {HTMLSelectElement} */ (el('select', { 'data-testid': 'file' }, bar));
   const buttons = {
@@ -133,6 +183,8 @@ export function createEditor({
 
   const extensions = [
     basicSetup,
+    // Dark, like the site (and readable on a projector).
+    oneDark,
     StreamLanguage.define(glslEs),
     // The student's own names (uniforms, varyings, functions) next to the built-in ones.
     EditorState.languageData.of(() => [{ autocomplete: completeAnyWord }]),
@@ -370,6 +422,8 @@ export function createEditor({
   return {
     open() {
       root.hidden = false;
+      splitter.hidden = false;
+      parent.classList.add('editing');
       fillFiles();
       root.scrollIntoView({ block: 'nearest' });
     },
@@ -383,6 +437,9 @@ export function createEditor({
     destroy() {
       view.destroy();
       root.remove();
+      splitter.remove();
+      parent.classList.remove('editing');
+      parent.style.removeProperty('--split');
     },
     /** After the page was mounted again (context restored): files and pipeline afresh. */
     refresh() {
@@ -401,6 +458,11 @@ export function createEditor({
     },
     get text() {
       return view.state.doc.toString();
+    },
+    /** Whether the whole text is selected (tests check a select-all before they paste). */
+    get allSelected() {
+      const sel = view.state.selection.main;
+      return sel.from === 0 && sel.to === view.state.doc.length;
     },
     /** Whether a completion list is shown ('active'), being computed ('pending') or not (null). */
     get completion() {

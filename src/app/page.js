@@ -208,6 +208,8 @@ async function main() {
   const orbit = createOrbit();
   /** The next frame is the first with an edited program: watch it (watchEditedFrame). */
   let watchNext = false;
+  /** Save the next frame as PNG ("Save image"): read right after it is drawn. */
+  let saveNext = false;
 
   /** @type {PageView|null} */
   let view = null;
@@ -230,6 +232,10 @@ async function main() {
           watchNext = false;
           watchEditedFrame();
         }
+        if (saveNext) {
+          saveNext = false;
+          savePng();
+        }
       },
     },
   );
@@ -239,6 +245,9 @@ async function main() {
     new ResizeObserver(() => {
       size();
       invalidate();
+      // The stage's height: where it sticks above the code (a narrow screen), nothing scrolled
+      // into view or focused may hide under it (style.css, scroll-padding-top).
+      document.documentElement.style.setProperty('--stage-h', `${stage.offsetHeight}px`);
     }).observe(stage);
   }
   // Edits: a share link wins over stored edits (and is not stored until edited further).
@@ -408,6 +417,35 @@ async function main() {
       invalidate();
     });
   }
+
+  // "Save image (PNG)": the canvas as drawn, at its real size, named after the page.
+  const saveButton = el(
+    'button',
+    { type: 'button', class: 'save', 'data-testid': 'save-png' },
+    header,
+  );
+  bindText(saveButton, { pt: 'Salvar imagem (PNG)', en: 'Save image (PNG)' });
+  saveButton.addEventListener('click', () => {
+    saveNext = true;
+    invalidate();
+  });
+  // In the task that drew the frame: the drawing buffer is still there (no preserveDrawingBuffer).
+  const savePng = () =>
+    canvas.toBlob((blob) => {
+      if (!blob) {
+        status(
+          { pt: 'A imagem não pôde ser salva.', en: 'The image could not be saved.' },
+          'error',
+        );
+        return;
+      }
+      const a = /** @type {HTMLAnchorElement} */ (
+        el('a', { href: URL.createObjectURL(blob), download: `shading-lab-${entry.id}.png` })
+      );
+      a.click();
+      lab.savedPngBytes = blob.size;
+      setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+    }, 'image/png');
 
   // "Link to this view": the camera, the panel and any shader edits, in one URL to open later.
   const viewButton = el(

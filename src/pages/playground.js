@@ -10,6 +10,12 @@ import { drawMesh, uploadFullScreenQuad } from '../gl/buffers.js';
 import { setUniforms } from '../gl/program.js';
 import { requireProgram, registerConvention } from '../app/programs.js';
 import { el } from '../app/dom.js';
+import { createTexture, setTextureImage } from '../gl/textures.js';
+import { uvChecker } from '../shading/patterns.js';
+import { LOOP_CAP } from '../gl/loopGuard.js';
+
+/** The default texture's size (pixels): made by code, see uvChecker. */
+const TEXTURE_SIZE = 256;
 
 /** Shadertoy's conventions, for a text that defines mainImage. */
 export const SHADERTOY = {
@@ -27,6 +33,8 @@ export const SHADERTOY = {
         'uniform float iTimeDelta;',
         'uniform int iFrame;',
         'uniform vec4 iMouse;',
+        'uniform sampler2D iChannel0;',
+        'uniform vec3 iChannelResolution[4];',
         'out vec4 shadertoyFragColor;',
       ].join('\n'),
       fragmentEpilogue: 'void main() { mainImage(shadertoyFragColor, gl_FragCoord.xy); }',
@@ -69,7 +77,67 @@ export default {
       iTime: 0,
       iTimeDelta: 0,
       iFrame: 0,
+      // One texture on unit 0: glslCanvas's u_tex0 (with u_tex0Resolution), Shadertoy's iChannel0.
+      u_tex0: 0,
+      u_tex0Resolution: new Float32Array([TEXTURE_SIZE, TEXTURE_SIZE]),
+      iChannel0: 0,
+      iChannelResolution: new Float32Array([
+        TEXTURE_SIZE,
+        TEXTURE_SIZE,
+        1,
+        0,
+        0,
+        0,
+        0,
+        0,
+        0,
+        0,
+        0,
+        0,
+      ]),
     };
+    const texture = createTexture(gl, {
+      width: TEXTURE_SIZE,
+      height: TEXTURE_SIZE,
+      data: uvChecker(TEXTURE_SIZE),
+    });
+    const setTextureSize = () => {
+      values.u_tex0Resolution[0] = values.iChannelResolution[0] = texture.width;
+      values.u_tex0Resolution[1] = values.iChannelResolution[1] = texture.height;
+    };
+    // A student's own image as the texture (the default is made by code).
+    const picker = /** @type {HTMLInputElement} */ (
+      el(
+        'input',
+        { type: 'file', accept: 'image/*', hidden: '', 'data-testid': 'texture-file' },
+        ctx.text,
+      )
+    );
+    picker.addEventListener(
+      'change',
+      async () => {
+        const f = picker.files?.[0];
+        picker.value = '';
+        if (!f) return;
+        try {
+          const image = await createImageBitmap(f);
+          setTextureImage(gl, texture, image);
+          image.close();
+          setTextureSize();
+          ctx.status(null);
+          ctx.invalidate();
+        } catch {
+          ctx.status(
+            {
+              pt: `Não foi possível ler "${f.name}" como imagem; a textura continua a mesma.`,
+              en: `"${f.name}" could not be read as an image; the texture is unchanged.`,
+            },
+            'error',
+          );
+        }
+      },
+      { signal: ctx.signal },
+    );
     const mouse = { x: 0.5, y: 0.5, down: false, clickX: 0, clickY: 0 };
     if (!ctx.capture) {
       const on = { signal: ctx.signal };
@@ -128,9 +196,21 @@ export default {
     ctx.label(ctx.gui.add(actions, 'pause'), { pt: '⏸ pausar', en: '⏸ pause' });
     ctx.label(ctx.gui.add(actions, 'step'), { pt: '⏭ um quadro', en: '⏭ step' });
     ctx.label(ctx.gui.add(actions, 'restart'), { pt: '⏮ reiniciar', en: '⏮ restart' });
+    ctx.label(ctx.gui.add({ texture: () => picker.click() }, 'texture'), {
+      pt: 'textura: carregar imagem…',
+      en: 'texture: upload image…',
+    });
     ctx.bindText(el('p', {}, ctx.text), {
       pt: 'Abra “Editar shaders” e escreva no estilo do The Book of Shaders (u_resolution, u_time, u_mouse) ou do Shadertoy (mainImage, iResolution, iTime, iMouse).',
       en: 'Open "Edit shaders" and write in The Book of Shaders style (u_resolution, u_time, u_mouse) or Shadertoy style (mainImage, iResolution, iTime, iMouse).',
+    });
+    ctx.bindText(el('p', {}, ctx.text), {
+      pt: 'Uma textura: declare uniform sampler2D u_tex0 (The Book of Shaders) ou use iChannel0 (Shadertoy). A padrão é um xadrez sobre um gradiente de uv; “textura: carregar imagem…” usa uma imagem sua.',
+      en: 'One texture: declare uniform sampler2D u_tex0 (The Book of Shaders) or use iChannel0 (Shadertoy). The default is a checkerboard over a uv gradient; “texture: upload image…” uses an image of yours.',
+    });
+    ctx.bindText(el('p', {}, ctx.text), {
+      pt: `Todo laço do seu shader para após ${LOOP_CAP} iterações por pixel (somando todos os laços): um laço sem fim não trava a página, e a página avisa quando o limite foi atingido.`,
+      en: `Every loop of your shader stops after ${LOOP_CAP} iterations a pixel (all loops together): an endless loop cannot freeze the page, and the page says when the cap was reached.`,
     });
     if (reducedMotion) {
       ctx.bindText(el('p', { 'data-testid': 'reduced-motion' }, ctx.text), {
@@ -167,6 +247,8 @@ export default {
         values.iTimeDelta = clock.delta;
         values.iFrame = clock.frame;
         const p = programs[params.example];
+        gl.activeTexture(gl.TEXTURE0);
+        gl.bindTexture(gl.TEXTURE_2D, texture.texture);
         gl.useProgram(p.program);
         setUniforms(p, values);
         drawMesh(gl, quad);

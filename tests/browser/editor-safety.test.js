@@ -35,6 +35,12 @@ async function openEditor(/** @type {import('puppeteer-core').Page} */ page, fil
   if (file) await page.select('[data-testid=file]', file);
 }
 
+/** Click on the code's first line as a student does, and wait until the editor has the focus. */
+async function focusEditor(/** @type {import('puppeteer-core').Page} */ page) {
+  await page.click('.cm-content .cm-line');
+  await page.waitForSelector('.cm-editor.cm-focused');
+}
+
 /**
  * Select all and paste `text` into the editor as a clipboard paste does, then wait for the
  * debounced compile to have run.
@@ -44,10 +50,11 @@ async function paste(
   /** @type {string} */ text,
 ) {
   const before = await page.evaluate(() => window.__lab.editor.compiles);
-  await page.click('.cm-content');
+  await focusEditor(page);
   await page.keyboard.down('Control');
   await page.keyboard.press('a');
   await page.keyboard.up('Control');
+  await page.waitForFunction(() => window.__lab.editor.allSelected);
   await page.$eval(
     '.cm-content',
     (el, t) => {
@@ -161,9 +168,12 @@ describe('locked out no more', () => {
     );
     expect(await plain.page.evaluate(() => window.__lab.editor.text)).toContain('// mine');
     // Fixing it (typing) compiles and runs it again; once its frame finished it is trusted.
-    await plain.page.click('.cm-content');
+    const compiles = await plain.page.evaluate(() => window.__lab.editor.compiles);
+    await focusEditor(plain.page);
     await plain.page.keyboard.press('End');
     await plain.page.keyboard.type(' ');
+    await plain.page.waitForFunction((n) => window.__lab.editor.compiles > n, {}, compiles);
+    expect(await plain.page.evaluate(() => window.__lab.editor.lastResult.ok)).toBe(true);
     await plain.page.waitForFunction(() => window.__lab.editsVerified > 0);
     expect(
       await plain.page.evaluate(() => localStorage.getItem('shading-lab:unverified:playground')),
@@ -242,21 +252,21 @@ describe('the editor offers what a student can use', () => {
   });
 
   it('"Share link" carries the text in the editor, broken or not, and says when it does not compile', async () => {
-    const { page } = await open('page.html?p=blinn-phong&capture&preset=studio');
+    const { page } = await open('page.html?p=blinn-phong&lang=en&preset=studio');
     await openEditor(page, 'phong.frag');
     const text = await page.evaluate(() => window.__lab.editor.text);
     const broken = text.replace('void main', 'void mian');
     await paste(page, broken);
     expect(await page.evaluate(() => window.__lab.editor.lastResult.ok)).toBe(false);
     await page.click('[data-testid=share]');
-    expect(await page.$eval('[data-testid=share-note]', (e) => !e.hidden)).toBe(true);
+    expect(
+      await page.$eval('[data-testid=share-note]', (e) => !(/** @type {HTMLElement} */ (e).hidden)),
+    ).toBe(true);
     const url = await page.$eval(
       '[data-testid=share-url]',
       (e) => /** @type {HTMLInputElement} */ (e).value,
     );
-    const other = await open(
-      url.replace(/^https?:\/\/[^/]+\//, '').replace('&capture', '&lang=en'),
-    );
+    const other = await open(url.replace(/^https?:\/\/[^/]+\//, ''));
     expect(await other.page.$eval('.stage .status', (e) => e.textContent)).toMatch(
       /The shared link's shader does not compile/,
     );
@@ -266,7 +276,7 @@ describe('the editor offers what a student can use', () => {
   });
 
   it('after a recompile the pipeline panel offers no control for what the page sets', async () => {
-    const { page, errors } = await open('page.html?p=blinn-phong&capture&preset=studio');
+    const { page, errors } = await open('page.html?p=blinn-phong&lang=en&preset=studio');
     await openEditor(page, 'phong.frag');
     const text = await page.evaluate(() => window.__lab.editor.text);
     await paste(page, `${text}\n// a comment\n`);
