@@ -30,7 +30,7 @@ import {
   isUnverified,
   markUnverified,
 } from './edits.js';
-import { watchFrame } from '../gl/frameWatch.js';
+import { createGpuWatch } from './gpuWatch.js';
 import { LOOP_CAP } from '../gl/loopGuard.js';
 import { decodeView, encodeView } from './viewLink.js';
 import { sources, chunks } from '../gl/shaderLib.js';
@@ -214,24 +214,34 @@ async function main() {
   /** @type {PageView|null} */
   let view = null;
   let lost = false;
+  /** Set when the loop skipped a frame because a watched one was still on the GPU. */
+  let skipped = false;
   const loop = createRenderLoop(
     () => {
-      if (view && !lost) view.draw();
+      if (!view || lost) return;
+      if (gpu.busy) {
+        skipped = true;
+        gpu.defer();
+        return;
+      }
+      view.draw();
     },
     {
       after() {
-        // A frame before the page is mounted (a resize) draws nothing and does not count.
-        if (!view || lost) return;
+        // A frame before the page is mounted (a resize), or skipped for a busy GPU, draws
+        // nothing and does not count.
+        if (!view || lost || skipped) {
+          skipped = false;
+          return;
+        }
         if (capture) {
           const errs = glErrors(gl);
           if (errs.length) fail(`WebGL error after frame ${lab.frames}: ${errs.join(', ')}`);
         }
         lab.frames++;
         lab.ready = true;
-        if (watchNext) {
-          watchNext = false;
-          watchEditedFrame();
-        }
+        gpu.after(watchNext);
+        watchNext = false;
         if (saveNext) {
           saveNext = false;
           savePng();
@@ -306,66 +316,56 @@ async function main() {
   });
 
   /**
-   * The frame just submitted is the first with an edited program. A fence tells, without
-   * blocking, when it finished: then the edit is trusted (a later load runs it again) and a
-   * one-frame probe says whether one of the student's loops was stopped by the guard. A frame still
-   * running after LATE_MS says so where the student looks.
+   * The first frame with an edited program is watched (gpuWatch.js): a fence tells, without
+   * blocking, when it finished; then the edit is trusted (a later load runs it again) and a
+   * one-frame probe says whether one of the student's loops was stopped by the guard. A frame
+   * still running after LATE_MS says so where the student looks.
    */
-  const LATE_MS = 2000;
-  /** @type {(() => void)|null} */
-  let stopWatch = null;
-  const watchEditedFrame = () => {
-    stopWatch?.();
-    const page = entry.id;
-    stopWatch = watchFrame(gl, {
-      lateMs: LATE_MS,
-      late: (ms) =>
-        gpuStatus(
-          {
-            pt: `O último quadro ainda não terminou após ${(ms / 1000).toFixed(0)} s: o shader editado faz trabalho demais (um laço muito longo?). Corrija o texto; se a aba travar, ao reabrir a página ela não roda esta edição sozinha.`,
-            en: `The last frame has not finished after ${(ms / 1000).toFixed(0)} s: the edited shader does too much work (a loop too long?). Fix the text; if the tab freezes, reopening the page will not run this edit by itself.`,
-          },
-          'error',
-        ),
-      done: () => {
-        stopWatch = null;
-        if (page !== entry.id || lost) return;
-        markUnverified(store, page, false);
-        lab.editsVerified = (lab.editsVerified ?? 0) + 1;
-        if (channels.gpu.msg) gpuStatus(null); // "not finished" is no longer true
-        if (!guardedLoops(gl)) {
-          gpuStatus(null);
-          return;
-        }
-        // The probe frame runs like any other: read it once a fence says it finished.
-        const probe = startLoopProbe(gl, () => view?.draw());
-        if (!probe) {
-          gpuStatus(null);
-          return;
-        }
-        stopWatch = watchFrame(gl, {
-          lateMs: Infinity,
-          late: () => {},
-          done: () => {
-            stopWatch = null;
-            if (page !== entry.id || lost) return probe.cancel();
-            const capped = probe.finish();
-            lab.cappedPixels = capped;
-            gpuStatus(
-              capped
-                ? {
-                    pt: `Um laço do seu shader parou após ${LOOP_CAP} iterações (em ${capped} pixels): o limite evita que um laço sem fim trave a página.`,
-                    en: `A loop in your shader stopped after ${LOOP_CAP} iterations (on ${capped} pixels): the cap keeps an endless loop from freezing the page.`,
-                  }
-                : null,
-              'warn',
-            );
-          },
-          cancelled: () => probe.cancel(),
-        });
-      },
-    });
-  };
+  // `?lateMs=` sets it (50 ms to 60 s): a test can then see a merely slow frame reported.
+  const lateParam = Number(params.get('lateMs'));
+  const LATE_MS =
+    Number.isFinite(lateParam) && lateParam >= 50 ? Math.min(60_000, lateParam) : 2000;
+  const gpu = createGpuWatch(gl, {
+    lateMs: LATE_MS,
+    slowMs: 200,
+    invalidate: () => invalidate(),
+    late: (ms) =>
+      gpuStatus(
+        {
+          pt: `O último quadro ainda não terminou após ${(ms / 1000).toFixed(0)} s: o shader editado faz trabalho demais (um laço muito longo?). Corrija o texto; se a aba travar, ao reabrir a página ela não roda esta edição sozinha.`,
+          en: `The last frame has not finished after ${(ms / 1000).toFixed(0)} s: the edited shader does too much work (a loop too long?). Fix the text; if the tab freezes, reopening the page will not run this edit by itself.`,
+        },
+        'error',
+      ),
+    edited: () => {
+      if (lost) return;
+      const page = entry.id;
+      markUnverified(store, page, false);
+      lab.editsVerified = (lab.editsVerified ?? 0) + 1;
+      if (channels.gpu.msg) gpuStatus(null); // "not finished" is no longer true
+      if (!guardedLoops(gl)) return;
+      // The probe frame runs like any other: read it once its fence says it finished.
+      const probe = startLoopProbe(gl, () => view?.draw());
+      if (!probe) return;
+      gpu.watch(
+        () => {
+          if (page !== entry.id || lost) return probe.cancel();
+          const capped = probe.finish();
+          lab.cappedPixels = capped;
+          gpuStatus(
+            capped
+              ? {
+                  pt: `Um laço do seu shader parou após ${LOOP_CAP} iterações (em ${capped} pixels): o limite evita que um laço sem fim trave a página.`,
+                  en: `A loop in your shader stopped after ${LOOP_CAP} iterations (on ${capped} pixels): the cap keeps an endless loop from freezing the page.`,
+                }
+              : null,
+            'warn',
+          );
+        },
+        () => probe.cancel(),
+      );
+    },
+  });
 
   // Full screen, for the projector: the stage (the canvas and its labels) fills the screen, with
   // the control panel floating over it, folded until opened. The button or the F key (outside
@@ -611,6 +611,7 @@ async function main() {
   onContextLoss(canvas, {
     lost() {
       lost = true;
+      gpu.cancel(); // its fence went with the context
       if (switching) {
         // Restoring is allowed once the event has been handled (default prevented), not inside it.
         setTimeout(() => loseExt?.restoreContext(), 0);
@@ -677,8 +678,7 @@ async function main() {
     editor?.destroy();
     editor = null;
     lab.editor = null;
-    stopWatch?.();
-    stopWatch = null;
+    gpu.cancel();
     gpuStatus(null);
     const stored = storedEdits(store, next.id);
     heldBack = Object.keys(stored).length && isUnverified(store, next.id) ? stored : null;

@@ -1,0 +1,74 @@
+/**
+ * One frame at a time on a GPU that is slow: a page that animates would otherwise queue frame
+ * after frame behind a heavy shader, and Chromium then blocks the page's main thread until the GPU
+ * catches up (the page freezes, and no message can show). A watched frame is one a fence follows
+ * (src/gl/frameWatch.js); while it runs, the loop draws nothing and draws the frame it was asked
+ * for when it finished. Frames are watched when they are the first with an edited program, and
+ * every frame while the last watched one took longer than `slowMs`: a fast GPU costs nothing.
+ */
+import { watchFrame } from '../gl/frameWatch.js';
+
+/**
+ * @param {WebGL2RenderingContext} gl
+ * @param {{ lateMs: number, slowMs: number, invalidate: () => void,
+ *   late: (ms: number) => void, edited: (ms: number) => void }} opts
+ *   late: the first frame with an edited program is still running after lateMs; edited: it finished
+ */
+export function createGpuWatch(gl, { lateMs, slowMs, invalidate, late, edited }) {
+  /** @type {(() => void)|null} */
+  let stop = null;
+  let wanted = false;
+  let slow = false;
+  /**
+   * @param {{ lateMs?: number, late?: (ms: number) => void, done?: (ms: number) => void,
+   *   cancelled?: () => void }} o
+   */
+  const start = (o) => {
+    stop = watchFrame(gl, {
+      lateMs: o.lateMs ?? Infinity,
+      late: o.late ?? (() => {}),
+      done(ms) {
+        stop = null;
+        slow = ms > slowMs;
+        o.done?.(ms);
+        if (wanted && !stop) {
+          wanted = false;
+          invalidate();
+        }
+      },
+      cancelled() {
+        stop = null;
+        o.cancelled?.();
+      },
+    });
+  };
+  return {
+    /** A watched frame is still on the GPU: do not draw another. */
+    get busy() {
+      return stop !== null;
+    },
+    /** A frame was asked for while one runs: it is drawn when that one finished. */
+    defer() {
+      wanted = true;
+    },
+    /** After a frame was submitted. @param {boolean} firstEdited the first with an edited program */
+    after(firstEdited) {
+      if (firstEdited) start({ lateMs, late, done: edited });
+      else if (slow) start({});
+    },
+    /**
+     * Watch a frame drawn outside the loop (the loop probe).
+     * @param {() => void} done @param {() => void} cancelled
+     */
+    watch(done, cancelled) {
+      start({ done, cancelled });
+    },
+    /** Forget the frame in flight (another page, a lost context). */
+    cancel() {
+      stop?.();
+      stop = null;
+      wanted = false;
+      slow = false;
+    },
+  };
+}
