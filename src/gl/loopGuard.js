@@ -22,11 +22,22 @@
 import { parse } from '@shaderfrog/glsl-parser/index.js';
 
 /** Loop iterations per shader invocation (all guarded loops together) before every loop stops. */
-export const LOOP_CAP = 1024;
+// 1000, not 1024: a counter past the cap must fit a mediump int, whose guaranteed range is
+// (-2^10, 2^10), where a phone has no highp in fragment shaders.
+export const LOOP_CAP = 1000;
 export const COUNTER = '_lab_loops';
 const GUARD = `if (++${COUNTER} > ${LOOP_CAP}) break; `;
-/** The counter's declaration, at global scope before any guarded loop. */
-export const DECLARATION = `int ${COUNTER} = 0;`;
+/**
+ * The counter's declaration, at global scope before any guarded loop: highp where the fragment
+ * stage has it (ES 3.00 always), else the default int precision (mediump), which holds LOOP_CAP.
+ */
+export const DECLARATION = [
+  '#ifdef GL_FRAGMENT_PRECISION_HIGH',
+  `highp int ${COUNTER} = 0;`,
+  '#else',
+  `int ${COUNTER} = 0;`,
+  '#endif',
+].join('\n');
 
 /**
  * @typedef {{ type: string, location?: { start: { offset: number, line: number },
@@ -150,7 +161,7 @@ export function guardLoops(
   if (!loops && !probe) return { code, loops, parsed: true, output, es3 };
   if (declare) {
     if (firstTop === null) return { code, loops: 0, parsed: false, output, es3 };
-    edits.push([firstTop, `${DECLARATION} `]);
+    edits.push([firstTop, `int ${COUNTER} = 0; `]); // (inline: one line, default precision)
   }
   if (probe) for (const m of mains) edits.push([m, '_lab_']);
   edits.sort((a, b) => b[0] - a[0]);
