@@ -206,7 +206,7 @@ async function main() {
   size();
 
   const orbit = createOrbit();
-  /** The next frame is the first with an edited program: watch it (watchEditedFrame). */
+  /** The next frame is the first with an edited program: the GPU watch follows it (gpuWatch.js). */
   let watchNext = false;
   /** Save the next frame as PNG ("Save image"): read right after it is drawn. */
   let saveNext = false;
