@@ -403,7 +403,8 @@ export function createEditor({
   buttons.share.addEventListener('click', () => {
     // What is in the editor now, compiled or not (a student asking for help shares the broken
     // text), over the page's other edits; the line under the link says when it does not compile.
-    const r = flush();
+    // The last compile's result, or a compile of what was typed since (the debounce's end).
+    const r = timer ? flush() : lastResult;
     const edits = { ...currentEdits() };
     const texts = new Map([...states].map(([f, st]) => [f, st.doc.toString()]));
     if (file) texts.set(file, view.state.doc.toString());
@@ -412,7 +413,7 @@ export function createEditor({
       else edits[f] = text;
     }
     const url = `${location.origin}${location.pathname}${location.search}#${encodeShareLink(edits)}`;
-    shareNote.hidden = !!r?.ok;
+    shareNote.hidden = r ? r.ok : true; // nothing compiled yet: the text is what runs
     shareOut.hidden = false;
     shareOut.value = url;
     shareOut.select();
