@@ -14,7 +14,7 @@ const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.mi
  * Run axe on the page as it is; the serious and critical violations, one line each.
  * @param {import('puppeteer-core').Page} page
  */
-export async function seriousViolations(page) {
+async function seriousViolations(page) {
   if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(AXE);
   /** @type {{ id: string, impact: string, help: string, nodes: { target: string[] }[] }[]} */
   const violations = await page.evaluate(async () => {
