@@ -5,38 +5,27 @@
  * Everything per frame writes into arrays made once.
  */
 import { mat4 } from 'gl-matrix';
-import { drawMesh, uploadMesh } from '../gl/buffers.js';
-import { setUniforms } from '../gl/program.js';
-import { requireProgram } from './programs.js';
-import { setView } from './viewports.js';
+import { viewMatrices } from './viewports.js';
 import { createFrameUniforms, updateLight } from '../shading/frame.js';
 import { createSphere } from '../geometry/sphere.js';
+import { MAX_LIGHTS } from '../shading/features.js';
 
-export const MAX_LIGHTS = 4;
+export { MAX_LIGHTS };
 /** Above this many triangles a mesh counts as dense: FRAGMENT_POSITION (see lights-phong.vert). */
 export const DENSE_TRIANGLES = 100000;
-
-/**
- * The #defines of a lit program: exactly the lights in use, and only the features needed.
- * @param {{ lights: number, attenuated: boolean, doubleSided?: boolean, dense?: boolean }} f
- */
-export function litFeatures({ lights, attenuated, doubleSided = false, dense = false }) {
-  return {
-    NUM_LIGHTS: lights,
-    NO_ATTENUATION: !attenuated,
-    DOUBLE_SIDED: doubleSided,
-    FRAGMENT_POSITION: dense,
-  };
-}
 
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
 const UNLIT_COLOR = [0.7, 0.7, 0.7, 1];
+/** @type {import('../shading/features.js').Features} */
+const UNLIT = Object.freeze({ shading: 'unlit' });
+const CULLED = Object.freeze({});
+const UNCULLED = Object.freeze({ cull: false });
 /**
  * @param {import('./page.js').PageContext} ctx
  */
 export function createLitScene(ctx) {
-  const { gl } = ctx;
+  const { scene } = ctx;
   const u = createFrameUniforms(MAX_LIGHTS);
   const packed = {
     lightPosition: new Float32Array(4 * MAX_LIGHTS),
@@ -57,9 +46,13 @@ export function createLitScene(ctx) {
   };
   const inverseProjection = values.inverseProjectionMatrix;
   const viewport = values.viewport;
-  /** @type {Map<number, import('../gl/program.js').ProgramInfo>} variants, compiled once each */
-  const programs = new Map();
-  const program = (
+  /**
+   * The feature records of the variants drawn so far, one object per combination (the scene
+   * finds each one's program by identity): made once each, not per frame.
+   * @type {Map<number, import('../shading/features.js').Features>}
+   */
+  const featureRecords = new Map();
+  const features = (
     /** @type {'phong'|'gouraud'} */ mode,
     /** @type {number} */ n,
     doubleSided = false,
@@ -71,29 +64,31 @@ export function createLitScene(ctx) {
       4 * (attenuated ? 1 : 0) +
       8 * (dense ? 1 : 0) +
       16 * n;
-    let p = programs.get(key);
-    if (!p) {
-      p =
+    let f = featureRecords.get(key);
+    if (!f) {
+      f =
         mode === 'gouraud'
-          ? requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', {
-              defines: litFeatures({ lights: n, attenuated }),
-            })
-          : requireProgram(gl, 'lights-phong.vert', 'lights-phong.frag', {
-              defines: litFeatures({ lights: n, attenuated, doubleSided, dense }),
-            });
-      programs.set(key, p);
+          ? { shading: mode, lights: n, attenuated }
+          : { shading: mode, lights: n, attenuated, doubleSided, dense };
+      featureRecords.set(key, f);
     }
-    return p;
+    return f;
   };
-  const marker = uploadMesh(gl, createSphere({ radius: 0.06, segments: 12, rings: 6 }), {
-    attributes: ['positions'],
-  });
-  const unlit = requireProgram(gl, 'unlit.vert', 'unlit.frag');
+  const marker = createSphere({ radius: 0.06, segments: 12, rings: 6 });
   const markerModel = mat4.create();
   const markerValues = {
     modelViewMatrix: mat4.create(),
     projectionMatrix: u.projectionMatrix,
     color: new Float32Array(4),
+  };
+  /** The one item this helper draws, updated in place per draw. @type {import('./scene.js').Item} */
+  const item = {
+    mesh: marker,
+    features: UNLIT,
+    uniforms: values,
+    state: CULLED,
+    viewport: [0, 0, 1, 1],
+    label: 'mesh',
   };
   let count = 1;
   /** Whether any enabled point light attenuates (else the shader leaves attenuation out). */
@@ -129,16 +124,20 @@ export function createLitScene(ctx) {
       values.shininess = material.shininess;
     },
     /**
-     * @param {import('../gl/buffers.js').GpuMesh} mesh
+     * @param {import('../gl/buffers.js').Mesh} mesh
      * @param {import('./viewports.js').Rect} rect
      * @param {'phong'|'gouraud'} mode
-     * @param {{ model?: mat4, doubleSided?: boolean }} [opts]
+     * @param {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,
+     *   label?: string }} [opts]
      */
     draw(mesh, rect, mode, opts = NO_OPTIONS) {
-      setView(gl, u, rect, opts.model);
-      if (count === 0) return; // no light: nothing but the background
-      const dense = mode === 'phong' && mesh.count / 3 > DENSE_TRIANGLES;
-      const p = program(mode, count, !!opts.doubleSided, dense);
+      viewMatrices(u, rect, opts.model);
+      if (count === 0) {
+        scene.keep(mesh); // no light: nothing but the background, and the mesh stays uploaded
+        return;
+      }
+      const dense = mode === 'phong' && meshTriangles(mesh) > DENSE_TRIANGLES;
+      const doubleSided = !!opts.doubleSided;
       if (dense) {
         mat4.invert(inverseProjection, u.projectionMatrix);
         viewport[0] = rect[0];
@@ -146,28 +145,37 @@ export function createLitScene(ctx) {
         viewport[2] = rect[2];
         viewport[3] = rect[3];
       }
-      if (opts.doubleSided) gl.disable(gl.CULL_FACE);
-      else gl.enable(gl.CULL_FACE);
-      gl.useProgram(p.program);
-      setUniforms(p, values);
-      drawMesh(gl, mesh);
+      item.mesh = mesh;
+      // Per-vertex lighting cannot turn the normal per fragment: double-sided is the cull state
+      // alone there.
+      item.features = features(mode, count, mode === 'phong' && doubleSided, dense);
+      item.uniforms = values;
+      item.state = doubleSided ? UNCULLED : CULLED;
+      item.viewport = rect;
+      item.target = opts.target ?? null;
+      item.label = opts.label ?? 'mesh';
+      scene.draw(item);
     },
     /**
      * The mesh with no lighting and no varyings (one flat colour): the floor a shaded frame is
      * measured against (what rasterising the mesh costs before any shading).
-     * @param {import('../gl/buffers.js').GpuMesh} mesh
+     * @param {import('../gl/buffers.js').Mesh} mesh
      * @param {import('./viewports.js').Rect} rect
-     * @param {{ model?: mat4, doubleSided?: boolean }} [opts]
+     * @param {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,
+     *   label?: string }} [opts]
      */
     drawUnlit(mesh, rect, opts = NO_OPTIONS) {
-      setView(gl, u, rect, opts.model);
-      if (opts.doubleSided) gl.disable(gl.CULL_FACE);
-      else gl.enable(gl.CULL_FACE);
-      gl.useProgram(unlit.program);
+      viewMatrices(u, rect, opts.model);
       mat4.copy(markerValues.modelViewMatrix, u.modelViewMatrix);
       markerValues.color.set(UNLIT_COLOR);
-      setUniforms(unlit, markerValues);
-      drawMesh(gl, mesh);
+      item.mesh = mesh;
+      item.features = UNLIT;
+      item.uniforms = markerValues;
+      item.state = opts.doubleSided ? UNCULLED : CULLED;
+      item.viewport = rect;
+      item.target = opts.target ?? null;
+      item.label = opts.label ?? 'mesh';
+      scene.draw(item);
     },
     /**
      * Small spheres at the enabled point lights, in their diffuse colour.
@@ -175,16 +183,23 @@ export function createLitScene(ctx) {
      * @param {import('./viewports.js').Rect} rect
      */
     drawMarkers(lights, rect) {
-      gl.viewport(rect[0], rect[1], rect[2], rect[3]);
-      gl.useProgram(unlit.program);
+      item.mesh = marker;
+      item.features = UNLIT;
+      item.uniforms = markerValues;
+      item.viewport = rect;
+      item.state = CULLED; // closed spheres
+      item.target = null;
+      item.label = 'light markers';
       for (const l of lights) {
         if (!l.enabled || l.position[3] === 0) continue;
         mat4.fromTranslation(markerModel, /** @type {any} */ (l.position));
         mat4.multiply(markerValues.modelViewMatrix, u.view, markerModel);
         for (let k = 0; k < 3; k++) markerValues.color[k] = Math.min(1, 0.3 + l.diffuse[k]);
-        setUniforms(unlit, markerValues);
-        drawMesh(gl, marker);
+        scene.draw(item);
       }
     },
   };
 }
+
+/** @param {import('../gl/buffers.js').Mesh} m */
+const meshTriangles = (m) => (m.indices ? m.indices.length : m.positions.length / 3) / 3;

@@ -11,6 +11,7 @@ import GUI from 'lil-gui';
 import { createContext, glErrors, onContextLoss } from '../gl/context.js';
 import { createRenderLoop } from '../gl/loop.js';
 import { countNonFinitePixels } from '../gl/framebuffers.js';
+import { createScene } from './scene.js';
 import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, setLang, lang, t, bindText, onLang } from './i18n.js';
 import { findPage, readyPages } from '../pages/index.js';
@@ -39,6 +40,7 @@ import { sources, chunks } from '../gl/shaderLib.js';
  * @typedef {import('./i18n.js').Msg} Msg
  * @typedef {object} PageContext
  * @property {WebGL2RenderingContext} gl
+ * @property {import('./scene.js').Scene} scene  what the page draws goes through it (no GL calls in pages)
  * @property {HTMLCanvasElement} canvas
  * @property {GUI} gui
  * @property {HTMLElement} text   the text column, for the page's own prose and figures
@@ -213,6 +215,8 @@ async function main() {
 
   /** @type {PageView|null} */
   let view = null;
+  /** The mounted page's scene (one per mount: its GPU resources go with the page). */
+  let scene = createScene(gl);
   let lost = false;
   /** Set when the loop skipped a frame because a watched one was still on the GPU. */
   let skipped = false;
@@ -224,7 +228,9 @@ async function main() {
         gpu.defer();
         return;
       }
+      scene.begin();
       view.draw();
+      scene.end();
     },
     {
       after() {
@@ -345,7 +351,7 @@ async function main() {
       if (channels.gpu.msg) gpuStatus(null); // "not finished" is no longer true
       if (!guardedLoops(gl)) return;
       // The probe frame runs like any other: read it once its fence says it finished.
-      const probe = startLoopProbe(gl, () => view?.draw());
+      const probe = startLoopProbe(gl, (target) => scene.probe(target, () => view?.draw()));
       if (!probe) return;
       gpu.watch(
         () => {
@@ -520,9 +526,15 @@ async function main() {
     gui.children.slice().forEach((c) => c.destroy());
     text.replaceChildren();
     stage.querySelectorAll('.vlabel').forEach((e) => e.remove());
+    view?.dispose?.();
+    view = null;
+    if (lost) scene.abandon();
+    else scene.dispose();
+    scene = createScene(gl);
     /** @type {PageContext} */
     const ctx = {
       gl,
+      scene,
       canvas,
       gui,
       text,
@@ -741,7 +753,8 @@ async function main() {
       requestAnimationFrame(wait);
     });
   /** Test hook: draw the current frame into a float target; how many pixels are NaN or infinite. */
-  lab.nonFinitePixels = () => countNonFinitePixels(gl, () => view?.draw());
+  lab.nonFinitePixels = () =>
+    countNonFinitePixels(gl, (target) => scene.probe(target, () => view?.draw()));
 
   try {
     await mountPage();

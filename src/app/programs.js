@@ -154,6 +154,20 @@ export function getProgram(gl, vertexFile, fragmentFile, { defines = {} } = {}) 
   return compileVariant(gl, vertexFile, fragmentFile, defines, new Map()).result;
 }
 
+/**
+ * What the compiler says about a listing (the lecture's as printed): its messages, or
+ * "compiled without errors". The program, if any, is deleted at once.
+ * @param {WebGL2RenderingContext} gl @param {string} vertexFile @param {string} fragmentFile
+ */
+export function compileLog(gl, vertexFile, fragmentFile) {
+  const r = getProgram(gl, vertexFile, fragmentFile);
+  if (r.ok) {
+    gl.deleteProgram(r.info.program);
+    return 'compiled without errors';
+  }
+  return r.diagnostics.map(formatDiagnostic).join('\n');
+}
+
 /** Messages of the last program that fell back to the lecture's text (null when none). */
 let fallbackMessage = /** @type {string|null} */ (null);
 export const takeFallbackMessage = () => {
@@ -337,7 +351,8 @@ export function guardedLoops(gl) {
  * frame runs on the GPU like any other: `finish()`, called once it has finished (a fence says
  * when), reads it back and counts the pixels whose fragment (or vertex) loops hit the cap. Costs
  * one frame and one read-back: run it after a recompile, not every frame.
- * @param {WebGL2RenderingContext} gl @param {() => void} draw the page's frame
+ * @param {WebGL2RenderingContext} gl
+ * @param {(target: ReturnType<typeof createTarget>) => void} draw the page's frame, into `target`
  * @returns {{ finish: () => number, cancel: () => void }|null} null: nothing to probe
  */
 export function startLoopProbe(gl, draw) {
@@ -362,7 +377,7 @@ export function startLoopProbe(gl, draw) {
     gl.bindFramebuffer(gl.FRAMEBUFFER, target.fbo);
     gl.clearColor(0, 0, 0, 0);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    draw();
+    draw(target);
   } finally {
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     for (const s of swapped) {

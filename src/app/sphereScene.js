@@ -5,8 +5,6 @@
  * when params.segments changes; out-of-range inputs are clamped with a message.
  */
 import { createSphere } from '../geometry/sphere.js';
-import { uploadMesh, drawMesh } from '../gl/buffers.js';
-import { setUniforms } from '../gl/program.js';
 import {
   createFrameUniforms,
   updateMatrices,
@@ -25,44 +23,45 @@ import { viewports } from './viewports.js';
  * @param {() => void} [beforeDraw]  e.g. keep a panel in step
  */
 export function createSphereScene(ctx, params, programs, cols, rows, beforeDraw) {
-  const { gl } = ctx;
+  const { scene } = ctx;
   const u = createFrameUniforms(1);
   // One uniform record for the whole session: the arrays are updated in place every frame.
   const values = oneLightValues(u);
   const lights = [params.light];
   /** @type {import('./viewports.js').Rect[]} */
   const rects = [];
-  /** @type {import('../gl/buffers.js').GpuMesh|null} */
-  let mesh = null;
+  /** @type {import('../gl/buffers.js').Mesh} */
+  let mesh = { positions: new Float32Array(0) };
   let built = -1;
+  /** The one item, updated in place per view. @type {import('./scene.js').Item} */
+  const item = {
+    mesh,
+    program: programs[0],
+    uniforms: values,
+    viewport: [0, 0, 1, 1],
+    label: 'sphere',
+  };
   return {
     rects,
     draw() {
       if (Math.round(params.segments) !== built) {
-        mesh?.dispose();
         built = Math.round(params.segments);
-        mesh = uploadMesh(gl, createSphere({ segments: built, rings: Math.max(2, built >> 1) }), {
-          attributes: ['positions', 'normals'],
-        });
+        mesh = createSphere({ segments: built, rings: Math.max(2, built >> 1) });
       }
       ctx.status(clampModel(lights, params.material), 'warn');
       beforeDraw?.();
-      gl.enable(gl.DEPTH_TEST);
-      gl.enable(gl.CULL_FACE);
-      gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-      gl.clearColor(0.06, 0.07, 0.08, 1);
-      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      viewports(gl.drawingBufferWidth, gl.drawingBufferHeight, cols, rows, rects);
+      scene.clear();
+      viewports(scene.width, scene.height, cols, rows, rects);
       ctx.orbit.viewMatrix(u.view);
       updateLight(u, 0, params.light, params.material);
       values.shininess = params.material.shininess;
+      item.mesh = mesh;
       for (let i = 0; i < rects.length && i < programs.length; i++) {
         const r = rects[i];
-        gl.viewport(r[0], r[1], r[2], r[3]);
         updateMatrices(u, r[2] / r[3]);
-        gl.useProgram(programs[i].program);
-        setUniforms(programs[i], values);
-        drawMesh(gl, /** @type {import('../gl/buffers.js').GpuMesh} */ (mesh));
+        item.program = programs[i];
+        item.viewport = r;
+        scene.draw(item);
       }
     },
   };

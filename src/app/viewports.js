@@ -1,6 +1,6 @@
 /**
- * Split the drawing buffer into a grid of views (same camera, several shadings), set one up for
- * drawing, and label them.
+ * Split the drawing buffer into a grid of views (same camera, several shadings), their matrices,
+ * and their labels.
  */
 import { mat4 } from 'gl-matrix';
 import { updateMatrices } from '../shading/frame.js';
@@ -36,15 +36,14 @@ export function viewports(width, height, cols, rows, out = []) {
 }
 
 /**
- * Set up one view for drawing: the GL viewport to `rect`, the frame uniforms' model matrix to
- * `model` (identity without one), and the matrices that follow at the rect's aspect.
- * @param {WebGL2RenderingContext} gl
+ * The matrices of one view: the frame uniforms' model matrix to `model` (identity without one),
+ * and the matrices that follow at the rect's aspect. Pure: the viewport itself is the draw
+ * item's.
  * @param {ReturnType<typeof import('../shading/frame.js').createFrameUniforms>} u
  * @param {Rect} rect
  * @param {mat4} [model]
  */
-export function setView(gl, u, rect, model) {
-  gl.viewport(rect[0], rect[1], rect[2], rect[3]);
+export function viewMatrices(u, rect, model) {
   if (model) mat4.copy(u.model, model);
   else mat4.identity(u.model);
   updateMatrices(u, rect[2] / rect[3]);

@@ -9,10 +9,12 @@ import { ATTRIBUTE_LOCATIONS } from './program.js';
 
 /**
  * @typedef {{ positions: Float32Array, normals?: Float32Array, uvs?: Float32Array,
- *   tangents?: Float32Array, indices?: Uint16Array|Uint32Array }} Mesh
+ *   tangents?: Float32Array, indices?: Uint16Array|Uint32Array, primitive?: 'triangles'|'lines' }} Mesh
+ *   primitive: how the vertices (or indices) are read, triangles by default
  * @typedef {{ vao: WebGLVertexArrayObject, count: number, offset: number }} GpuPart  offset in bytes
  * @typedef {{ parts: GpuPart[], vao: WebGLVertexArrayObject, buffers: WebGLBuffer[], count: number,
- *   indexType: number|null, mode: number, dispose: () => void }} GpuMesh
+ *   indexType: number|null, mode: number, bytes: number, attributes: string[],
+ *   dispose: () => void }} GpuMesh  bytes: on the GPU (vertices and indices); attributes: uploaded
  */
 
 const LAYOUT = /** @type {const} */ ([
@@ -89,6 +91,9 @@ export function splitFor16Bit(indices, maxParts = 8) {
  */
 export function uploadMesh(gl, mesh, { attributes, mode } = {}) {
   const { data, stride, attribs, vertexCount } = interleave(mesh, attributes);
+  // The element-array binding belongs to the bound vertex array: with one bound, binding the
+  // index buffer below would attach it to that array (another mesh's). Leaves none bound.
+  gl.bindVertexArray(null);
   const vbo = /** @type {WebGLBuffer} */ (gl.createBuffer());
   gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
   gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
@@ -116,6 +121,7 @@ export function uploadMesh(gl, mesh, { attributes, mode } = {}) {
   /** @type {GpuPart[]} */
   const parts = [];
   let indexType = null;
+  let bytes = data.byteLength;
   if (!mesh.indices) {
     parts.push({ vao: vertexArray(0, null), count: vertexCount, offset: 0 });
   } else {
@@ -131,6 +137,7 @@ export function uploadMesh(gl, mesh, { attributes, mode } = {}) {
         for (let i = p.first; i < p.first + p.count; i++) idx[i] = src[i] - p.base;
       gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, ibo);
       gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, idx, gl.STATIC_DRAW);
+      bytes += idx.byteLength;
       indexType = gl.UNSIGNED_SHORT;
       for (const p of split)
         parts.push({ vao: vertexArray(p.base, ibo), count: p.count, offset: p.first * 2 });
@@ -138,6 +145,7 @@ export function uploadMesh(gl, mesh, { attributes, mode } = {}) {
       const idx = src instanceof Uint32Array ? src : Uint32Array.from(src);
       gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, ibo);
       gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, idx, gl.STATIC_DRAW);
+      bytes += idx.byteLength;
       indexType = gl.UNSIGNED_INT;
       parts.push({ vao: vertexArray(0, ibo), count: idx.length, offset: 0 });
     }
@@ -149,7 +157,9 @@ export function uploadMesh(gl, mesh, { attributes, mode } = {}) {
     buffers,
     count: parts.reduce((s, p) => s + p.count, 0),
     indexType,
-    mode: mode ?? gl.TRIANGLES,
+    mode: mode ?? (mesh.primitive === 'lines' ? gl.LINES : gl.TRIANGLES),
+    bytes,
+    attributes: attribs.map((a) => a.name),
     dispose() {
       for (const p of parts) gl.deleteVertexArray(p.vao);
       for (const b of buffers) gl.deleteBuffer(b);
@@ -170,16 +180,4 @@ export function drawMesh(gl, m) {
     else gl.drawArrays(m.mode, 0, p.count);
   }
   gl.bindVertexArray(null);
-}
-
-/**
- * Two triangles covering clip space, for full-screen passes (ray marching, image comparison,
- * the playground).
- * @param {WebGL2RenderingContext} gl
- */
-export function uploadFullScreenQuad(gl) {
-  return uploadMesh(gl, {
-    positions: new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0]),
-    indices: new Uint16Array([0, 1, 2, 0, 2, 3]),
-  });
 }

@@ -60,7 +60,7 @@ export function createTarget(gl, width, height, { float = false } = {}) {
  * non-finite channel (NaN or infinity): an 8-bit canvas would have turned them into black
  * speckles, indistinguishable from black.
  * @param {WebGL2RenderingContext} gl
- * @param {() => void} draw
+ * @param {(target: ReturnType<typeof createTarget>) => void} draw  the frame, into `target`
  */
 export function countNonFinitePixels(gl, draw) {
   const w = gl.drawingBufferWidth;
@@ -68,7 +68,8 @@ export function countNonFinitePixels(gl, draw) {
   const target = createFloatTarget(gl, w, h);
   try {
     gl.bindFramebuffer(gl.FRAMEBUFFER, target.fbo);
-    draw();
+    draw(target);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target.fbo);
     const px = new Float32Array(w * h * 4);
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, px);
     let bad = 0;

@@ -3,7 +3,6 @@
  * same camera. The sphere's normals are analytic (n = p). Slides "Modelo Blinn-Phong",
  * "Atenuação por distância", "Especificando fontes de luz / materiais", "Tonalização suave".
  */
-import { requireProgram } from '../app/programs.js';
 import { LECTURE, STUDIO, copyPreset } from '../shading/presets.js';
 import { addLightControls, addMaterialControls, assignInPlace } from '../app/controls.js';
 import { addViewportLabels } from '../app/viewports.js';
@@ -40,15 +39,14 @@ const TEXT = {
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
-    const { gl } = ctx;
     const presetName = ctx.params.get('preset') === 'studio' ? 'studio' : 'lecture';
     const params = {
       preset: presetName,
       ...copyPreset(PRESETS[presetName]),
       segments: 32,
     };
-    const gouraud = requireProgram(gl, 'gouraud.vert', 'gouraud.frag');
-    const phong = requireProgram(gl, 'phong.vert', 'phong.frag');
+    const gouraud = ctx.scene.programFiles('gouraud.vert', 'gouraud.frag');
+    const phong = ctx.scene.programFiles('phong.vert', 'phong.frag');
 
     const changed = () => ctx.invalidate();
     const gui = ctx.gui;

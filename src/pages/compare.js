@@ -9,22 +9,21 @@
 import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
 import { flatShaded } from '../geometry/normals.js';
-import { uploadMesh, drawMesh, uploadFullScreenQuad } from '../gl/buffers.js';
-import { setUniforms } from '../gl/program.js';
-import { createTarget } from '../gl/framebuffers.js';
-import { requireProgram } from '../app/programs.js';
+import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { createLitScene } from '../app/litScene.js';
+import { BACKGROUND } from '../app/scene.js';
 import { lightRig, material } from '../shading/materials.js';
 import { teapotModelMatrix } from './teapot.js';
 import { addViewportLabels, viewports } from '../app/viewports.js';
 import { el } from '../app/dom.js';
 
 const MEASURE_SIZE = 256;
+/** The background in 8-bit levels (what a read-back of an empty pixel gives). */
+const BG = BACKGROUND.map((c) => Math.round(c * 255));
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
-    const { gl } = ctx;
     const params = {
       level: Math.round(ctx.number('level', 3, 1, 32)),
       shininess: 80,
@@ -35,14 +34,27 @@ export default {
     params.surface.shininess = params.shininess;
     const scene = createLitScene(ctx);
     const model = teapotModelMatrix(mat4.create());
-    const diff = requireProgram(gl, 'fullscreen.vert', 'difference.frag');
-    const quad = uploadFullScreenQuad(gl);
-    /** @type {{ smooth: import('../gl/buffers.js').GpuMesh, flat: import('../gl/buffers.js').GpuMesh }|null} */
+    const { scene: frame } = ctx;
+    /** @type {{ smooth: import('../gl/buffers.js').Mesh, flat: import('../gl/buffers.js').Mesh|null }|null} */
     let meshes = null;
     let builtLevel = -1;
-    /** @type {ReturnType<typeof createTarget>[]} */
+    /** Gouraud and Phong of the fourth view, rendered into textures of the view's size. */
+    /** @type {import('../gl/renderer.js').Target[]} */
     let targets = [];
-    const diffValues = { imageA: 0, imageB: 1, scale: 1 };
+    const diffValues = { scale: 1 };
+    /** The two images the difference reads (the targets, set per frame). */
+    /** @type {Record<string, import('../gl/renderer.js').TextureLike>} */
+    const diffTextures = {};
+    /** @type {import('../app/scene.js').Item} */
+    const difference = {
+      mesh: FULL_SCREEN_QUAD,
+      program: frame.programFiles('fullscreen.vert', 'difference.frag'),
+      uniforms: diffValues,
+      state: { depth: false },
+      textures: diffTextures,
+      viewport: [0, 0, 1, 1],
+      label: 'full-screen quad',
+    };
     const results = el('table', { 'data-testid': 'measurements' }, ctx.text);
     const changed = () => ctx.invalidate();
 
@@ -73,13 +85,8 @@ export default {
 
     const build = () => {
       builtLevel = Math.round(params.level);
-      meshes?.smooth.dispose();
-      meshes?.flat.dispose();
       const t = createTeapot({ level: builtLevel });
-      meshes = {
-        smooth: uploadMesh(gl, t, { attributes: ['positions', 'normals'] }),
-        flat: uploadMesh(gl, flatShaded(t), { attributes: ['positions', 'normals'] }),
-      };
+      meshes = { smooth: t, flat: flatShaded(t) };
     };
 
     /** @type {import('../app/viewports.js').Rect[]} */
@@ -87,57 +94,56 @@ export default {
     /** @type {import('../app/viewports.js').Rect} */
     const local = [0, 0, 0, 0];
     const ensureTargets = (/** @type {number} */ w, /** @type {number} */ h) => {
-      if (targets[0]?.width === w && targets[0]?.height === h) return;
-      for (const t of targets) t.dispose();
-      targets = [createTarget(gl, w, h), createTarget(gl, w, h)];
+      targets = [frame.target('gouraud', w, h), frame.target('phong', w, h)];
     };
-    /** @param {'flat'|'gouraud'|'phong'} mode @param {import('../app/viewports.js').Rect} rect */
-    // Draw options made once (nothing is allocated per frame).
-    const singleSided = { model, doubleSided: false };
-    const doubleSided = { model, doubleSided: true };
     // Per-vertex lighting cannot tell the side a fragment shows, so Gouraud draws front faces
     // only; the per-fragment views light both sides (the inside shows through the lid and spout).
     // `sides` overrides that: the timings draw every view single-sided, the same work as Gouraud's.
+    /** The draw options, made once and updated per view (nothing is allocated per frame). */
+    const opts = {
+      model,
+      doubleSided: false,
+      /** @type {import('../gl/renderer.js').Target|null} */ target: null,
+      label: 'teapot',
+    };
     const drawView = (
       /** @type {'flat'|'gouraud'|'phong'} */ mode,
       /** @type {import('../app/viewports.js').Rect} */ rect,
       m = meshes,
-      sides = mode === 'gouraud' ? singleSided : doubleSided,
+      sides = mode !== 'gouraud',
+      /** @type {import('../gl/renderer.js').Target|null} */ target = null,
     ) => {
       if (!m) return;
+      opts.doubleSided = sides;
+      opts.target = target;
+      opts.label = mode === 'flat' ? 'teapot (face normals)' : 'teapot';
       scene.draw(
-        mode === 'flat' ? m.flat : m.smooth,
+        /** @type {import('../gl/buffers.js').Mesh} */ (mode === 'flat' ? m.flat : m.smooth),
         rect,
         mode === 'gouraud' ? 'gouraud' : 'phong',
-        sides,
+        opts,
       );
-    };
-    const clear = () => {
-      gl.clearColor(0.06, 0.07, 0.08, 1);
-      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     };
 
     function measure() {
       if (!meshes) build();
-      // The frame leaves depth testing off (for the difference quad): every measured frame needs it.
-      gl.enable(gl.DEPTH_TEST);
       const size = MEASURE_SIZE;
-      const target = createTarget(gl, size, size);
+      const target = frame.target('measure', size, size);
       const rect = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, size, size]);
       const one = new Uint8Array(4);
+      const onePixel = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, 1, 1]);
       const read = (/** @type {'flat'|'gouraud'|'phong'} */ mode, /** @type {any} */ m) => {
-        gl.bindFramebuffer(gl.FRAMEBUFFER, target.fbo);
-        gl.viewport(0, 0, size, size);
-        clear();
+        frame.clear(target);
         scene.begin(params.lights, params.surface);
-        drawView(mode, rect, m);
+        drawView(mode, rect, m, mode !== 'gouraud', target);
         const px = new Uint8Array(size * size * 4);
-        gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, px);
+        frame.read(target, rect, px);
         return px;
       };
+      const floorOptions = { model, doubleSided: false, target, label: 'teapot' };
       /** The mesh unlit (the floor): what every view costs before shading. */
       const drawFloor = () => {
-        if (meshes) scene.drawUnlit(meshes.smooth, rect, singleSided);
+        if (meshes) scene.drawUnlit(meshes.smooth, rect, floorOptions);
       };
       /**
        * Frame times, in rounds of one frame of each view then the floor (so that drift hits all
@@ -148,20 +154,18 @@ export default {
         const modes = /** @type {const} */ (['flat', 'gouraud', 'phong']);
         /** @type {Record<string, number[]>} */
         const t = { flat: [], gouraud: [], phong: [], floor: [] };
-        gl.bindFramebuffer(gl.FRAMEBUFFER, target.fbo);
-        const frame = (/** @type {() => void} */ draw) => {
+        const timed = (/** @type {() => void} */ draw) => {
           const t0 = performance.now();
-          gl.viewport(0, 0, size, size);
-          clear();
+          frame.clear(target);
           scene.begin(params.lights, params.surface);
           draw();
-          gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one); // forces completion
+          frame.read(target, onePixel, one); // forces completion
           return performance.now() - t0;
         };
         for (let r = 0; r < 10; r++) {
           for (const mode of modes)
-            t[mode].push(frame(() => drawView(mode, rect, meshes, singleSided)));
-          t.floor.push(frame(drawFloor));
+            t[mode].push(timed(() => drawView(mode, rect, meshes, false, target)));
+          t.floor.push(timed(drawFloor));
         }
         const median = (/** @type {number[]} */ x) =>
           [...x.slice(1)].sort((a, b) => a - b)[(x.length - 1) >> 1]; // round 0 warms up
@@ -175,12 +179,7 @@ export default {
         return out;
       };
       const t = createTeapot({ level: 32 });
-      const fine = {
-        smooth: uploadMesh(gl, t, { attributes: ['positions', 'normals'] }),
-        flat: null,
-      };
-      const ref = read('phong', fine);
-      fine.smooth.dispose();
+      const ref = read('phong', { smooth: t, flat: null });
       results.replaceChildren();
       const head = el('tr', {}, results);
       for (const h of [
@@ -203,7 +202,7 @@ export default {
         let n = 0;
         for (let i = 0; i < px.length; i += 4) {
           const bg = (/** @type {Uint8Array} */ p) =>
-            p[i] === 15 && p[i + 1] === 18 && p[i + 2] === 20;
+            p[i] === BG[0] && p[i + 1] === BG[1] && p[i + 2] === BG[2];
           if (bg(px) && bg(ref)) continue;
           const d =
             (Math.abs(px[i] - ref[i]) +
@@ -227,8 +226,7 @@ export default {
       el('td', {}, floorRow).textContent = `${times.floor.ms.toFixed(2)} ms`;
       for (let i = 0; i < 3; i++) el('td', {}, floorRow).textContent = '—';
       out.unlit = { ms: times.floor.ms, shading: 0, mean: NaN, max: NaN };
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      target.dispose();
+      frame.dropTarget('measure');
       const note = el('tr', {}, results);
       const td = el('td', { colspan: '5' }, note);
       const whole = (out.phong.ms / out.gouraud.ms).toFixed(2);
@@ -264,38 +262,26 @@ export default {
       measure,
       draw() {
         if (Math.round(params.level) !== builtLevel) build();
-        const fb = gl.getParameter(gl.FRAMEBUFFER_BINDING);
-        gl.enable(gl.DEPTH_TEST);
-        gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-        clear();
-        viewports(gl.drawingBufferWidth, gl.drawingBufferHeight, 2, 2, vps);
+        frame.clear();
+        viewports(frame.width, frame.height, 2, 2, vps);
         scene.begin(params.lights, params.surface);
         drawView('flat', vps[0]);
         drawView('gouraud', vps[1]);
         drawView('phong', vps[2]);
         // The difference view: Gouraud and Phong again, into textures of the view's size.
-        const [x, y, w, h] = vps[3];
+        const [, , w, h] = vps[3];
         ensureTargets(w, h);
         local[2] = w;
         local[3] = h;
         for (let i = 0; i < 2; i++) {
-          gl.bindFramebuffer(gl.FRAMEBUFFER, targets[i].fbo);
-          gl.viewport(0, 0, w, h);
-          clear();
-          drawView(i === 0 ? 'gouraud' : 'phong', local);
+          frame.clear(targets[i]);
+          drawView(i === 0 ? 'gouraud' : 'phong', local, meshes, i !== 0, targets[i]);
         }
-        gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-        gl.viewport(x, y, w, h);
-        gl.disable(gl.DEPTH_TEST);
-        gl.activeTexture(gl.TEXTURE0);
-        gl.bindTexture(gl.TEXTURE_2D, targets[0].texture);
-        gl.activeTexture(gl.TEXTURE1);
-        gl.bindTexture(gl.TEXTURE_2D, targets[1].texture);
-        gl.useProgram(diff.program);
+        diffTextures.imageA = targets[0];
+        diffTextures.imageB = targets[1];
         diffValues.scale = params.differenceScale;
-        setUniforms(diff, diffValues);
-        drawMesh(gl, quad);
-        gl.activeTexture(gl.TEXTURE0);
+        difference.viewport = vps[3];
+        frame.draw(difference);
         labels.place(vps);
       },
     };

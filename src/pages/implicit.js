@@ -15,9 +15,8 @@ import {
   gradientErrorByStep,
   DEFAULT_STEP,
 } from '../geometry/implicit.js';
-import { drawMesh, uploadFullScreenQuad } from '../gl/buffers.js';
-import { setUniforms } from '../gl/program.js';
-import { requireProgram } from '../app/programs.js';
+import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
+import { BACKGROUND } from '../app/scene.js';
 import { createMeshScene } from '../app/meshScene.js';
 import {
   createFrameUniforms,
@@ -60,16 +59,16 @@ const SURFACES = {
   },
 };
 
+const TESSELLATED = Object.freeze({ label: 'tessellated' });
+
 const STEPS = [1e-7, 1e-6, 1e-5, 1e-4, 1e-3, DEFAULT_STEP, 1e-2, 1e-1, 0.5];
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
-    const { gl } = ctx;
     const scene = createMeshScene(ctx);
     const start = ctx.params.get('surface');
     const params = { surface: start && start in SURFACES ? start : 'torus', tessellation: 24 };
-    const quad = uploadFullScreenQuad(gl);
     /** @type {Record<string, import('../gl/program.js').ProgramInfo>} */
     const marchers = {};
     const u = createFrameUniforms(1);
@@ -82,21 +81,30 @@ export default {
       viewMatrix: u.view,
       eyePosition: eye,
       shape: new Float32Array(3),
-      background: [0.06, 0.07, 0.08],
+      background: BACKGROUND,
     };
-    /** @type {import('../gl/buffers.js').GpuMesh|null} */
+    /** @type {import('../gl/buffers.js').Mesh|null} */
     let mesh = null;
+    /** The exact view: a full-screen pass that marches rays to the surface (no depth test). */
+    /** @type {import('../app/scene.js').Item} */
+    const exact = {
+      mesh: FULL_SCREEN_QUAD,
+      program: undefined,
+      uniforms: values,
+      state: { depth: false },
+      viewport: [0, 0, 1, 1],
+      label: 'full-screen quad',
+    };
     const table = el('table', { 'data-testid': 'cd-errors' }, ctx.text);
     const build = () => {
       const s = SURFACES[params.surface];
       values.shape.set(s.shape);
-      marchers[params.surface] ??= requireProgram(gl, 'fullscreen.vert', 'raymarch.frag', {
-        defines: { SURFACE: s.id },
+      marchers[params.surface] ??= ctx.scene.programFiles('fullscreen.vert', 'raymarch.frag', {
+        SURFACE: s.id,
       });
-      mesh?.dispose();
       const n = Math.round(params.tessellation);
       const m = tessellate(s.parametric(), { nu: 2 * n, nv: n });
-      mesh = scene.upload(m);
+      mesh = m;
       // Central differences against the analytic gradient, at the tessellation's vertices.
       const rows = gradientErrorByStep(s.implicit(), m.positions, STEPS);
       table.replaceChildren();
@@ -140,9 +148,8 @@ export default {
       params,
       draw() {
         scene.begin();
-        viewports(gl.drawingBufferWidth, gl.drawingBufferHeight, 2, 1, vps);
-        const [x, y, w, h] = vps[0];
-        gl.viewport(x, y, w, h);
+        viewports(ctx.scene.width, ctx.scene.height, 2, 1, vps);
+        const [, , w, h] = vps[0];
         ctx.orbit.viewMatrix(u.view);
         updateMatrices(u, w / h);
         updateLight(u, 0, scene.light, scene.material);
@@ -150,13 +157,10 @@ export default {
         mat4.invert(inv, vp);
         vec3.copy(eye, ctx.orbit.eye);
         values.shininess = scene.material.shininess;
-        const p = marchers[params.surface];
-        gl.disable(gl.DEPTH_TEST);
-        gl.useProgram(p.program);
-        setUniforms(p, values);
-        drawMesh(gl, quad);
-        gl.enable(gl.DEPTH_TEST);
-        scene.draw(/** @type {any} */ (mesh), vps[1]);
+        exact.program = marchers[params.surface];
+        exact.viewport = vps[0];
+        ctx.scene.draw(exact);
+        scene.draw(/** @type {any} */ (mesh), vps[1], TESSELLATED);
         labels.place(vps);
       },
     };

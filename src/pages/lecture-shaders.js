@@ -4,8 +4,6 @@
  * ones (right), and each correction explained. Slides "Shaders de tonalização por vértice / por
  * fragmento".
  */
-import { formatDiagnostic } from '../gl/preprocess.js';
-import { getProgram, requireProgram } from '../app/programs.js';
 import { shaderSource, chunks } from '../gl/shaderLib.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
 import { addLightControls, addMaterialControls } from '../app/controls.js';
@@ -58,27 +56,22 @@ function listing(parent, ctx, title, file, log) {
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
-    const { gl } = ctx;
+    const { scene: frame } = ctx;
     const params = { ...copyPreset(STUDIO), segments: 24 };
 
     // What the compiler says about the listings as printed (expected to fail: not a page error).
     /** @param {string} v @param {string} f */
     const printedLog = (v, f) => {
-      const r = getProgram(gl, v, f);
-      if (r.ok) {
-        gl.deleteProgram(r.info.program);
-        return 'compiled without errors';
-      }
-      return r.diagnostics.map(formatDiagnostic).join('\n');
+      return frame.compileLog(v, f);
     };
     const logGouraud = printedLog('lecture/printed-gouraud.vert', 'lecture/printed-gouraud.frag');
     const logPhong = printedLog('lecture/printed-phong.vert', 'lecture/printed-phong.frag');
 
     const programs = [
-      requireProgram(gl, 'lecture/mended-gouraud.vert', 'lecture/printed-gouraud.frag'),
-      requireProgram(gl, 'gouraud.vert', 'gouraud.frag'),
-      requireProgram(gl, 'lecture/mended-phong.vert', 'lecture/printed-phong.frag'),
-      requireProgram(gl, 'phong.vert', 'phong.frag'),
+      frame.programFiles('lecture/mended-gouraud.vert', 'lecture/printed-gouraud.frag'),
+      frame.programFiles('gouraud.vert', 'gouraud.frag'),
+      frame.programFiles('lecture/mended-phong.vert', 'lecture/printed-phong.frag'),
+      frame.programFiles('phong.vert', 'phong.frag'),
     ];
 
     const changed = () => ctx.invalidate();

@@ -12,7 +12,7 @@ import { vertexNormals, splitByCrease, angularError, flatShaded } from '../geome
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, torus } from '../geometry/surfaces.js';
 import { faceNormalSegments, normalSegments, normalLength } from '../geometry/normalLines.js';
-import { createMeshScene, NORMAL_COLOURS } from '../app/meshScene.js';
+import { createMeshScene, NORMAL_COLOURS, lines } from '../app/meshScene.js';
 import { addViewportLabels, viewports } from '../app/viewports.js';
 import { el } from '../app/dom.js';
 
@@ -74,6 +74,10 @@ function cube() {
   return { positions: m.positions, indices: Uint32Array.from(m.indices), analytic: null };
 }
 
+/** The two views' draw options (their names in the scene report). */
+const FLAT = Object.freeze({ label: 'flat' });
+const SMOOTH = Object.freeze({ label: 'averaged' });
+
 /** @type {Record<string, () => { positions: Float32Array, indices: Uint32Array, analytic: Float32Array|null }>} */
 const MODELS = {
   sphere: () => weldedSurface(ellipsoid(1, 1, 1), 10, 6),
@@ -94,30 +98,26 @@ export default {
       crease: ctx.number('crease', 180, 0, 180),
       vectors: ctx.number('vectors', 0, 0, 1) === 1,
     };
-    /** @type {import('../gl/buffers.js').GpuMesh[]} */
-    let gpu = [];
+    /** @type {import('../gl/buffers.js').Mesh[]} flat (left), averaged (right) */
+    let shown = [];
     /** The normals as segments: face normals (left), vertex normals (right); built when shown. */
-    /** @type {import('../gl/buffers.js').GpuMesh[]} */
-    let lines = [];
+    /** @type {import('../gl/buffers.js').Mesh[]} */
+    let normalLines = [];
     /** The model and its averaged mesh last built (what the segments show). */
     /** @type {{ m: { positions: Float32Array, indices: Uint32Array }, smooth: { positions: Float32Array, normals?: Float32Array } }|null} */
     let built = null;
     const buildLines = () => {
-      for (const g of lines) g.dispose();
-      lines = [];
+      normalLines = [];
       if (!params.vectors || !built) return;
       const { m, smooth } = built;
       const len = normalLength(m.positions);
-      lines = [
-        scene.uploadLines(faceNormalSegments(m.positions, m.indices, len)),
-        scene.uploadLines(
-          normalSegments(smooth.positions, /** @type {Float32Array} */ (smooth.normals), len),
-        ),
+      normalLines = [
+        lines(faceNormalSegments(m.positions, m.indices, len)),
+        lines(normalSegments(smooth.positions, /** @type {Float32Array} */ (smooth.normals), len)),
       ];
     };
     const table = el('table', { 'data-testid': 'errors' }, ctx.text);
     const build = () => {
-      for (const g of gpu) g.dispose();
       const m = MODELS[params.model]();
       // Left: flat (each triangle its own normal).
       const flat = flatShaded(m);
@@ -135,7 +135,7 @@ export default {
                 weighting: /** @type {any} */ (params.weighting),
               }),
             };
-      gpu = [scene.upload(flat), scene.upload(smooth)];
+      shown = [flat, smooth];
       built = { m, smooth };
       buildLines();
       // Angular error of each method against the analytic normals.
@@ -196,12 +196,12 @@ export default {
       params,
       draw() {
         scene.begin();
-        viewports(ctx.gl.drawingBufferWidth, ctx.gl.drawingBufferHeight, 2, 1, vps);
-        scene.draw(gpu[0], vps[0]);
-        scene.draw(gpu[1], vps[1]);
-        if (lines.length) {
-          scene.drawLines(lines[0], vps[0], NORMAL_COLOURS.face);
-          scene.drawLines(lines[1], vps[1], NORMAL_COLOURS.vertex);
+        viewports(ctx.scene.width, ctx.scene.height, 2, 1, vps);
+        scene.draw(shown[0], vps[0], FLAT);
+        scene.draw(shown[1], vps[1], SMOOTH);
+        if (normalLines.length) {
+          scene.drawLines(normalLines[0], vps[0], NORMAL_COLOURS.face);
+          scene.drawLines(normalLines[1], vps[1], NORMAL_COLOURS.vertex);
         }
         labels.place(vps);
       },

@@ -39,7 +39,7 @@ export default {
     const soup = octahedronSoup();
     const mesh = weld(soup);
     // Drawn flat: back to a triangle list, so each corner carries its own face's normal.
-    const gpu = scene.upload(flatShaded(mesh));
+    const flat = flatShaded(mesh);
     const params = { divisions: 256 };
 
     const text = ctx.text;
@@ -85,7 +85,7 @@ export default {
     return {
       params,
       draw() {
-        scene.drawFull(gpu);
+        scene.drawFull(flat);
       },
     };
   },

@@ -50,13 +50,12 @@ export default {
     let topo = { positions: new Float32Array(0), indices: new Uint16Array(0) };
     /** @type {Uint16Array|Uint32Array} */
     let current = new Uint16Array(0);
-    /** @type {import('../gl/buffers.js').GpuMesh|null} */
-    let gpu = null;
+    /** @type {import('../gl/buffers.js').Mesh|null} */
+    let shown = null;
     const report = el('div', { 'data-testid': 'report' }, ctx.text);
 
     const upload = () => {
-      gpu?.dispose();
-      gpu = scene.upload(flatShaded({ positions: topo.positions, indices: current }));
+      shown = flatShaded({ positions: topo.positions, indices: current });
       const r = checkOrientation(current);
       ctx.bindText(report, {
         pt: `Arestas internas: ${r.interiorEdges}; inconsistentes: ${r.inconsistentEdges}; de borda: ${r.boundaryEdges}; não-variedade: ${r.nonManifoldEdges}. ${r.consistent ? 'Orientação consistente.' : 'Orientação inconsistente.'}`,
@@ -128,7 +127,7 @@ export default {
     return {
       params,
       draw() {
-        scene.drawFull(/** @type {any} */ (gpu), TWO_TONE);
+        scene.drawFull(/** @type {any} */ (shown), TWO_TONE);
       },
     };
   },

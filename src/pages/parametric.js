@@ -14,7 +14,7 @@ import { angularError } from '../geometry/normals.js';
 import { orient } from '../geometry/orientation.js';
 import { glyphField } from '../geometry/glyphs.js';
 import { normalSegments, normalLength } from '../geometry/normalLines.js';
-import { createMeshScene, NORMAL_COLOURS } from '../app/meshScene.js';
+import { createMeshScene, NORMAL_COLOURS, lines } from '../app/meshScene.js';
 import { el } from '../app/dom.js';
 
 const SURFACES = ['ellipsoid', 'klein', 'supertoroid', 'glyphs'];
@@ -38,10 +38,10 @@ export default {
       normals: 'analytic',
       vectors: ctx.number('vectors', 0, 0, 1) === 1,
     };
-    /** @type {import('../gl/buffers.js').GpuMesh|null} */
-    let gpu = null;
-    /** @type {import('../gl/buffers.js').GpuMesh|null} the normals as segments, when shown */
-    let lines = null;
+    /** @type {import('../gl/buffers.js').Mesh|null} */
+    let shown = null;
+    /** @type {import('../gl/buffers.js').Mesh|null} the normals as segments, when shown */
+    let normalLines = null;
     const info = el('p', { 'data-testid': 'info' }, ctx.text);
     const build = () => {
       const n = Math.round(params.resolution);
@@ -93,11 +93,9 @@ export default {
         };
       }
       if (params.surface !== 'glyphs') fitToSphere(mesh.positions, 1.4);
-      gpu?.dispose();
-      gpu = scene.upload(mesh);
-      lines?.dispose();
-      lines = params.vectors
-        ? scene.uploadLines(
+      shown = mesh;
+      normalLines = params.vectors
+        ? lines(
             normalSegments(
               mesh.positions,
               /** @type {Float32Array} */ (mesh.normals),
@@ -132,8 +130,8 @@ export default {
     return {
       params,
       draw() {
-        scene.drawFull(/** @type {any} */ (gpu), params.surface === 'klein' ? DOUBLE : SINGLE);
-        if (lines) scene.drawLines(lines, scene.fullRect(), NORMAL_COLOURS.vertex);
+        scene.drawFull(/** @type {any} */ (shown), params.surface === 'klein' ? DOUBLE : SINGLE);
+        if (normalLines) scene.drawLines(normalLines, scene.fullRect(), NORMAL_COLOURS.vertex);
       },
     };
   },

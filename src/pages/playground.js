@@ -6,11 +6,9 @@
  * wrapper's lines do not count in the error line numbers. Play, pause, step and restart time; the
  * frame rate is shown.
  */
-import { drawMesh, uploadFullScreenQuad } from '../gl/buffers.js';
-import { setUniforms } from '../gl/program.js';
-import { requireProgram, registerConvention } from '../app/programs.js';
+import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
+import { registerConvention } from '../app/programs.js';
 import { el } from '../app/dom.js';
-import { createTexture, setTextureImage } from '../gl/textures.js';
 import { uvChecker } from '../shading/patterns.js';
 import { LOOP_CAP } from '../gl/loopGuard.js';
 
@@ -51,14 +49,13 @@ const CAPTURE_TIME = 1.25;
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
-    const { gl, canvas } = ctx;
+    const { scene, canvas } = ctx;
     registerConvention(SHADERTOY);
     const q = ctx.params.get('example');
     const params = { example: q === 'shadertoy' ? 'Shadertoy' : 'The Book of Shaders' };
     const programs = Object.fromEntries(
-      Object.entries(EXAMPLES).map(([k, f]) => [k, requireProgram(gl, 'playground/quad.vert', f)]),
+      Object.entries(EXAMPLES).map(([k, f]) => [k, scene.programFiles('playground/quad.vert', f)]),
     );
-    const quad = uploadFullScreenQuad(gl);
     const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
     const clock = {
       time: ctx.capture ? CAPTURE_TIME : 0,
@@ -77,10 +74,8 @@ export default {
       iTime: 0,
       iTimeDelta: 0,
       iFrame: 0,
-      // One texture on unit 0: glslCanvas's u_tex0 (with u_tex0Resolution), Shadertoy's iChannel0.
-      u_tex0: 0,
+      // One texture: glslCanvas's u_tex0 (with u_tex0Resolution), Shadertoy's iChannel0.
       u_tex0Resolution: new Float32Array([TEXTURE_SIZE, TEXTURE_SIZE]),
-      iChannel0: 0,
       iChannelResolution: new Float32Array([
         TEXTURE_SIZE,
         TEXTURE_SIZE,
@@ -96,11 +91,20 @@ export default {
         0,
       ]),
     };
-    const texture = createTexture(gl, {
-      width: TEXTURE_SIZE,
-      height: TEXTURE_SIZE,
-      data: uvChecker(TEXTURE_SIZE),
-    });
+    const texture = scene.texture(
+      { width: TEXTURE_SIZE, height: TEXTURE_SIZE, data: uvChecker(TEXTURE_SIZE) },
+      'uv checker (or your image)',
+    );
+    /** The one item: a full-screen quad, no depth test, no culling. @type {import('../app/scene.js').Item} */
+    const item = {
+      mesh: FULL_SCREEN_QUAD,
+      program: undefined,
+      uniforms: values,
+      state: { depth: false, cull: false },
+      textures: { u_tex0: texture, iChannel0: texture },
+      viewport: [0, 0, 1, 1],
+      label: 'full-screen quad',
+    };
     const setTextureSize = () => {
       values.u_tex0Resolution[0] = values.iChannelResolution[0] = texture.width;
       values.u_tex0Resolution[1] = values.iChannelResolution[1] = texture.height;
@@ -121,7 +125,7 @@ export default {
         if (!f) return;
         try {
           const image = await createImageBitmap(f);
-          setTextureImage(gl, texture, image);
+          scene.setTextureImage(texture, image);
           image.close();
           setTextureSize();
           ctx.status(null);
@@ -231,11 +235,10 @@ export default {
           clock.frame++;
           clock.last = now;
         }
-        const w = gl.drawingBufferWidth;
-        const h = gl.drawingBufferHeight;
-        gl.viewport(0, 0, w, h);
-        gl.disable(gl.DEPTH_TEST);
-        gl.disable(gl.CULL_FACE);
+        const w = scene.width;
+        const h = scene.height;
+        item.viewport[2] = w;
+        item.viewport[3] = h;
         values.u_resolution[0] = values.iResolution[0] = w;
         values.u_resolution[1] = values.iResolution[1] = h;
         values.iResolution[2] = 1;
@@ -246,12 +249,8 @@ export default {
         values.u_time = values.iTime = clock.time;
         values.iTimeDelta = clock.delta;
         values.iFrame = clock.frame;
-        const p = programs[params.example];
-        gl.activeTexture(gl.TEXTURE0);
-        gl.bindTexture(gl.TEXTURE_2D, texture.texture);
-        gl.useProgram(p.program);
-        setUniforms(p, values);
-        drawMesh(gl, quad);
+        item.program = programs[params.example];
+        scene.draw(item);
         fpsFrames++;
         if (now - fpsStart > 1000) {
           fpsEl.textContent = `${((fpsFrames * 1000) / (now - fpsStart)).toFixed(1)} fps, t = ${clock.time.toFixed(2)} s`;

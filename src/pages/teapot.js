@@ -5,7 +5,6 @@
  */
 import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
-import { uploadMesh } from '../gl/buffers.js';
 import { createLitScene } from '../app/litScene.js';
 import { MATERIALS, material, LIGHT_RIGS, lightRig } from '../shading/materials.js';
 import {
@@ -29,7 +28,6 @@ export function teapotModelMatrix(/** @type {mat4} */ out) {
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
-    const { gl } = ctx;
     const q = ctx.params;
     const mat = /** @type {import('../shading/materials.js').MaterialName} */ (
       q.get('material') ?? 'gold'
@@ -49,8 +47,8 @@ export default {
     };
     const scene = createLitScene(ctx);
     const model = teapotModelMatrix(mat4.create());
-    /** @type {import('../gl/buffers.js').GpuMesh|null} */
-    let gpu = null;
+    /** @type {import('../gl/buffers.js').Mesh|null} */
+    let teapot = null;
     let builtLevel = -1;
     let builtNormals = '';
     const count = el('p', { 'data-testid': 'triangles' }, ctx.text);
@@ -117,7 +115,7 @@ export default {
     );
     /** @type {import('../app/viewports.js').Rect} */
     const full = [0, 0, 0, 0];
-    const drawOptions = { model, doubleSided: true };
+    const drawOptions = { model, doubleSided: true, label: 'teapot' };
     return {
       params,
       /** Where light i's marker is on screen (for tests). */
@@ -126,27 +124,23 @@ export default {
         if (Math.round(params.level) !== builtLevel || params.normals !== builtNormals) {
           builtLevel = Math.round(params.level);
           builtNormals = params.normals;
-          gpu?.dispose();
           const t = createTeapot({
             level: builtLevel,
             normals: /** @type {any} */ (params.normals),
           });
-          gpu = uploadMesh(gl, t, { attributes: ['positions', 'normals'] });
+          teapot = t;
           ctx.bindText(count, {
             pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (nível ${Math.round(params.level)}).`,
             en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (level ${Math.round(params.level)}).`,
           });
         }
         ctx.status(clampModel(lights, params.surface), 'warn');
-        gl.enable(gl.DEPTH_TEST);
-        gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-        gl.clearColor(0.06, 0.07, 0.08, 1);
-        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-        full[2] = gl.drawingBufferWidth;
-        full[3] = gl.drawingBufferHeight;
+        ctx.scene.clear();
+        full[2] = ctx.scene.width;
+        full[3] = ctx.scene.height;
         scene.begin(lights, params.surface);
         scene.draw(
-          /** @type {any} */ (gpu),
+          /** @type {any} */ (teapot),
           full,
           /** @type {any} */ (params.shading),
           drawOptions,

@@ -7,14 +7,12 @@
 import * as THREE from 'three';
 import { mat4 } from 'gl-matrix';
 import { createContext } from '/src/gl/context.js';
-import { uploadMesh, drawMesh } from '/src/gl/buffers.js';
-import { setUniforms } from '/src/gl/program.js';
-import { requireProgram } from '/src/app/programs.js';
+import { createScene } from '/src/app/scene.js';
 import { createTeapot } from '/src/geometry/teapot.js';
 import { vertexShaderRuns } from '/src/geometry/vertexCache.js';
 import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
 import { material } from '/src/shading/materials.js';
-import { litFeatures, DENSE_TRIANGLES } from '/src/app/litScene.js';
+import { DENSE_TRIANGLES } from '/src/app/litScene.js';
 
 const SIZE = 512;
 /** @type {import('/src/shading/blinnPhong.js').Light} */
@@ -45,7 +43,8 @@ function modelMatrix() {
 function oursRenderer(/** @type {any} */ teapot, forceDense = /** @type {boolean|null} */ (null)) {
   const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('ours'));
   const gl = createContext(canvas, { preserveDrawingBuffer: true });
-  const mesh = uploadMesh(gl, teapot, { attributes: ['positions', 'normals'] });
+  // The site's own path: one scene, items with features, the renderer's state record.
+  const scene = createScene(gl);
   const u = createFrameUniforms(1);
   mat4.lookAt(u.view, EYE, [0, 0, 0], [0, 1, 0]);
   mat4.copy(u.model, modelMatrix());
@@ -65,32 +64,33 @@ function oursRenderer(/** @type {any} */ teapot, forceDense = /** @type {boolean
     specularProduct: t.specularProduct,
     attenuation: t.attenuation,
     shininess: MAT.shininess,
+    color: [0.8, 0.6, 0.2, 1],
   };
   // The features the teapot page builds for this light and mesh (litScene's rule).
   const dense = forceDense ?? teapot.indices.length / 3 > DENSE_TRIANGLES;
-  const programs = {
-    phong: requireProgram(gl, 'lights-phong.vert', 'lights-phong.frag', {
-      defines: litFeatures({ lights: 1, attenuated: false, dense }),
-    }),
-    gouraud: requireProgram(gl, 'lights-gouraud.vert', 'gouraud.frag', {
-      defines: litFeatures({ lights: 1, attenuated: false }),
-    }),
+  /** @type {Record<string, import('/src/shading/features.js').Features>} */
+  const features = {
+    phong: { shading: 'phong', lights: 1, attenuated: false, dense },
+    gouraud: { shading: 'gouraud', lights: 1, attenuated: false },
     // The same mesh with no lighting and no varyings: what every frame costs before shading.
-    floor: requireProgram(gl, 'unlit.vert', 'unlit.frag'),
+    floor: { shading: 'unlit' },
   };
-  values.color = [0.8, 0.6, 0.2, 1];
+  /** @type {import('/src/app/scene.js').Item} */
+  const item = {
+    mesh: teapot,
+    features: features.phong,
+    uniforms: values,
+    viewport: [0, 0, SIZE, SIZE],
+  };
   const one = new Uint8Array(4);
-  gl.enable(gl.DEPTH_TEST);
-  gl.enable(gl.CULL_FACE);
+  const pixel = /** @type {[number, number, number, number]} */ ([0, 0, 1, 1]);
   return (/** @type {'phong'|'gouraud'|'floor'} */ mode) => {
-    gl.viewport(0, 0, SIZE, SIZE);
-    gl.clearColor(0.06, 0.07, 0.08, 1);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    const p = programs[mode];
-    gl.useProgram(p.program);
-    setUniforms(p, values);
-    drawMesh(gl, mesh);
-    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
+    scene.begin();
+    scene.clear();
+    item.features = features[mode];
+    scene.draw(item);
+    scene.read(null, pixel, one);
+    scene.end();
   };
 }
 

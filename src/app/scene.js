@@ -1,0 +1,273 @@
+/**
+ * A page's scene: draw items as plain data, drawn by the one renderer (gl/renderer.js).
+ *
+ * An item is `{ mesh, features | program, uniforms, state?, textures?, target?, viewport }`:
+ * - `mesh` is a CPU mesh (geometry/ typed arrays). It is uploaded the first time it is drawn,
+ *   with only the attributes its programs read (derived from the linked program), and freed at
+ *   the end of the first frame that no longer draws it: a page that rebuilds its geometry just
+ *   draws the new mesh.
+ * - `features` name one of the app's own shader variants through the feature table
+ *   (shading/features.js); `program` is any other linked program (the lecture's listings, the
+ *   playground, full-screen passes). Programs compile once per session (app/programs.js).
+ * - `state`, `textures`, `target`, `viewport` as the renderer takes them.
+ * Items are made once and updated in place: drawing allocates nothing.
+ */
+import { createRenderer, BACKGROUND } from '../gl/renderer.js';
+import { programFor, meshAttributes } from '../shading/features.js';
+import { requireProgram, compileLog } from './programs.js';
+
+/**
+ * @typedef {import('../gl/buffers.js').Mesh} Mesh
+ * @typedef {import('../gl/buffers.js').GpuMesh} GpuMesh
+ * @typedef {import('../gl/program.js').ProgramInfo} ProgramInfo
+ * @typedef {import('../shading/features.js').Features} Features
+ * @typedef {import('../gl/renderer.js').DrawState} DrawState
+ * @typedef {import('../gl/renderer.js').Target} Target
+ * @typedef {import('../gl/renderer.js').Rect} Rect
+ * @typedef {{ mesh: Mesh, features?: Features, program?: ProgramInfo, uniforms: Record<string, any>,
+ *   state?: DrawState, textures?: Record<string, import('../gl/renderer.js').TextureLike>|null,
+ *   target?: Target|null, viewport: Rect, label?: string }} Item
+ */
+
+export { BACKGROUND };
+
+/**
+ * @param {WebGL2RenderingContext} gl
+ */
+export function createScene(gl) {
+  const renderer = createRenderer(gl);
+  /** Uploaded meshes by their CPU mesh: the GPU copy and the last frame that drew it. */
+  /** @type {Map<Mesh, { gpu: GpuMesh, used: number, label: string, vertices: number,
+   *   checked: Map<ProgramInfo, Map<string, any>> }>} */
+  const meshes = new Map();
+  /** Programs by features object (items keep theirs, so the lookup is by identity). */
+  /** @type {WeakMap<Features, { info: ProgramInfo, spec: ReturnType<typeof programFor> }>} */
+  const byFeatures = new WeakMap();
+  /** Programs drawn in the current and last frame, with how they were made (the report). */
+  /** @type {Map<ProgramInfo, { files: string, defines: Record<string, any>|null, frame: number }>} */
+  const programs = new Map();
+  /** Named render targets (their size follows what the page asks for). @type {Map<string, Target>} */
+  const targets = new Map();
+  /** Whether each named target is a float one. @type {WeakMap<Target, boolean>} */
+  const floats = new WeakMap();
+  let frame = 0;
+  let sweeping = true;
+
+  /** @param {Features} f */
+  function programOf(f) {
+    let p = byFeatures.get(f);
+    if (!p) {
+      const spec = programFor(f);
+      const info = requireProgram(gl, spec.vertex, spec.fragment, { defines: spec.defines });
+      p = { info, spec };
+      byFeatures.set(f, p);
+    }
+    return p;
+  }
+
+  /**
+   * The GPU copy of `mesh` with the attributes `info` reads (uploaded again, with the union, when
+   * a program reads one the copy lacks). Checked once per program (and again after a recompile,
+   * which replaces its attribute table).
+   * @param {Mesh} mesh @param {ProgramInfo} info @param {string} label
+   */
+  function gpuOf(mesh, info, label) {
+    let m = meshes.get(mesh);
+    if (m && m.checked.get(info) === info.attributes) {
+      m.used = frame;
+      return m.gpu;
+    }
+    if (!m) {
+      const gpu = renderer.uploadMesh(mesh, meshAttributes(info.attributes.keys()), label);
+      m = { gpu, used: frame, label, vertices: mesh.positions.length / 3, checked: new Map() };
+      meshes.set(mesh, m);
+    } else {
+      m.used = frame;
+      const have = m.gpu.attributes;
+      const want = meshAttributes([...info.attributes.keys(), ...have.map(glslName)]).filter(
+        (a) => mesh[/** @type {'normals'} */ (a)],
+      );
+      if (want.some((a) => !have.includes(a))) {
+        renderer.release(m.gpu);
+        m.gpu = renderer.uploadMesh(mesh, want, label);
+      }
+    }
+    m.checked.set(info, info.attributes);
+    return m.gpu;
+  }
+
+  return {
+    renderer,
+    get width() {
+      return renderer.width;
+    },
+    get height() {
+      return renderer.height;
+    },
+    /**
+     * A program from shader files that the feature table does not describe (the lecture's
+     * listings, full-screen passes, the playground): compiled once per session.
+     * @param {string} vertex @param {string} fragment @param {Record<string, string|number|boolean>} [defines]
+     */
+    programFiles(vertex, fragment, defines = {}) {
+      return requireProgram(gl, vertex, fragment, { defines });
+    },
+    /**
+     * What the compiler says about a listing that need not compile (the lecture's as printed).
+     * @param {string} vertex @param {string} fragment
+     */
+    compileLog(vertex, fragment) {
+      return compileLog(gl, vertex, fragment);
+    },
+    /**
+     * A texture from RGBA8 pixels, freed with the scene. @param {{ width: number, height: number,
+     * data: Uint8Array }} pixels @param {string} [label]
+     */
+    texture(pixels, label) {
+      return renderer.createTexture(pixels, label);
+    },
+    /**
+     * Put an image into a texture of this scene. @param {ReturnType<typeof renderer.createTexture>} tex
+     * @param {ImageBitmap|HTMLImageElement|HTMLCanvasElement} image
+     */
+    setTextureImage(tex, image) {
+      renderer.setTextureImage(tex, image);
+    },
+    /** The program an item's features compile to (once per session). @param {Features} f */
+    program(f) {
+      return programOf(f).info;
+    },
+    /** @param {Item} item */
+    draw(item) {
+      let info = item.program;
+      let defines = null;
+      if (!info) {
+        const p = programOf(/** @type {Features} */ (item.features));
+        info = p.info;
+        defines = p.spec.defines;
+      }
+      const label = item.label ?? 'mesh';
+      const gpu = gpuOf(item.mesh, info, label);
+      const seen = programs.get(info);
+      if (seen) seen.frame = frame;
+      else programs.set(info, { files: info.key, defines, frame });
+      renderer.draw(
+        info,
+        gpu,
+        item.uniforms,
+        item.viewport,
+        item.state,
+        item.textures,
+        item.target,
+      );
+    },
+    /** Keep a mesh that this frame does not draw (its GPU copy stays). @param {Mesh} mesh */
+    keep(mesh) {
+      const m = meshes.get(mesh);
+      if (m) m.used = frame;
+    },
+    /** @param {Target|null} [target] @param {ArrayLike<number>} [color] */
+    clear(target = null, color = BACKGROUND) {
+      renderer.clear(target, color);
+    },
+    /**
+     * The target named `name`, of this size and format (made again when they change).
+     * @param {string} name @param {number} width @param {number} height @param {{ float?: boolean }} [opts]
+     */
+    target(name, width, height, opts = {}) {
+      const t = targets.get(name);
+      if (t && t.width === width && t.height === height && floats.get(t) === !!opts.float) return t;
+      if (t) renderer.release(t);
+      const made = renderer.createTarget(width, height, opts, name);
+      floats.set(made, !!opts.float);
+      targets.set(name, made);
+      return made;
+    },
+    /** Free a named target. @param {string} name */
+    dropTarget(name) {
+      const t = targets.get(name);
+      if (t) renderer.release(t);
+      targets.delete(name);
+    },
+    /** @param {Target|null} target @param {Rect} rect @param {Uint8Array|Float32Array} out */
+    read(target, rect, out) {
+      return renderer.read(target, rect, out);
+    },
+    /** Start a frame (the page host calls it). */
+    begin() {
+      frame++;
+      renderer.beginFrame();
+    },
+    /** End a frame: free the meshes it did not draw. */
+    end() {
+      renderer.endFrame();
+      if (!sweeping) return;
+      for (const [mesh, m] of meshes) {
+        if (m.used >= frame) continue;
+        renderer.release(m.gpu);
+        meshes.delete(mesh);
+      }
+      for (const [info, p] of programs) if (p.frame < frame - 1) programs.delete(info);
+    },
+    /**
+     * Draw `fn` (the page's frame) into `target` in place of the canvas, without freeing what it
+     * does not draw (a probe of the page's frame, not a frame).
+     * @param {Target} target @param {() => void} fn
+     */
+    probe(target, fn) {
+      sweeping = false;
+      try {
+        renderer.forgetState();
+        renderer.redirect(target, fn);
+      } finally {
+        sweeping = true;
+        renderer.forgetState();
+      }
+    },
+    /** What this scene built, for the report. */
+    report() {
+      return {
+        programs: [...programs].map(([info, p]) => ({
+          key: info.key,
+          defines: p.defines,
+          attributes: [...info.attributes.keys()],
+        })),
+        meshes: [...meshes.values()].map((m) => ({
+          label: m.label,
+          attributes: m.gpu.attributes,
+          bytes: m.gpu.bytes,
+          vertices: m.vertices,
+          primitives: m.gpu.mode === gl.LINES ? m.gpu.count >> 1 : m.gpu.count / 3,
+          lines: m.gpu.mode === gl.LINES,
+        })),
+        resources: renderer.resources().filter((r) => r.kind !== 'mesh'),
+        frame: { ...renderer.lastFrame },
+      };
+    },
+    /** After a context loss: forget every GPU resource (they went with the context). */
+    abandon() {
+      renderer.abandon();
+      meshes.clear();
+      targets.clear();
+      programs.clear();
+    },
+    /** Free every GPU resource of the scene (unmount). */
+    dispose() {
+      renderer.dispose();
+      meshes.clear();
+      targets.clear();
+      programs.clear();
+    },
+  };
+}
+
+/** The shaders' attribute name of a mesh attribute. @param {string} mesh */
+const glslName = (mesh) =>
+  /** @type {Record<string, string>} */ ({
+    positions: 'vPosition',
+    normals: 'vNormal',
+    uvs: 'vTexCoord',
+    tangents: 'vTangent',
+  })[mesh] ?? mesh;
+
+/** @typedef {ReturnType<typeof createScene>} Scene */
