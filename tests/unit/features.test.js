@@ -1,0 +1,77 @@
+import { describe, it, expect } from 'vitest';
+import {
+  programFor,
+  programKey,
+  meshAttributes,
+  FEATURE_TABLE,
+  SHADINGS,
+} from '../../src/shading/features.js';
+
+describe('the feature table', () => {
+  it('one light compiles one light; only the features asked for are defined', () => {
+    const p = programFor({ shading: 'phong', lights: 1, attenuated: false });
+    expect(p.vertex).toBe('lights-phong.vert');
+    expect(p.defines).toEqual({
+      NUM_LIGHTS: 1,
+      NO_ATTENUATION: true,
+      DOUBLE_SIDED: false,
+      FRAGMENT_POSITION: false,
+    });
+    expect(p.key).toBe('lights-phong.vert|lights-phong.frag|NO_ATTENUATION,NUM_LIGHTS=1');
+    expect(programFor({ shading: 'phong', lights: 3, attenuated: true }).defines.NUM_LIGHTS).toBe(3);
+  });
+
+  it('per vertex has no per-fragment features; asking for one fails loudly', () => {
+    const g = programFor({ shading: 'gouraud', lights: 2, attenuated: true });
+    expect(g.defines).toEqual({ NUM_LIGHTS: 2, NO_ATTENUATION: false });
+    expect(() => programFor({ shading: 'gouraud', lights: 1, doubleSided: true })).toThrow(
+      /doubleSided.*gouraud/,
+    );
+    expect(() => programFor({ shading: 'surface', texture: true })).toThrow(/texture/);
+  });
+
+  it('light counts outside 1..4 and unknown shadings are refused', () => {
+    expect(() => programFor({ shading: 'phong', lights: 0 })).toThrow(/1\.\.4/);
+    expect(() => programFor({ shading: 'phong', lights: 5 })).toThrow(/1\.\.4/);
+    expect(() => programFor({ shading: 'phong', lights: 1.5 })).toThrow();
+    expect(() => programFor(/** @type {any} */ ({ shading: 'toon' }))).toThrow(/unknown shading/);
+  });
+
+  it('attributes: unlit reads positions only, lit ones normals too', () => {
+    expect(programFor({ shading: 'unlit' }).attributes).toEqual(['positions']);
+    expect(programFor({ shading: 'surface', twoTone: true }).attributes).toEqual([
+      'positions',
+      'normals',
+    ]);
+    // Every reserved feature that samples a map adds the attribute it needs.
+    const bump = FEATURE_TABLE.find((r) => r.key === 'bump');
+    expect(bump?.attributes).toEqual(['uvs', 'tangents']);
+  });
+
+  it('the cache key is the files and the sorted defines that are on', () => {
+    const a = programKey('a.vert', 'b.frag', { B: true, A: 2, C: false });
+    const b = programKey('a.vert', 'b.frag', { A: 2, C: false, B: true });
+    expect(a).toBe(b);
+    expect(a).toBe('a.vert|b.frag|A=2,B');
+    // Distinct feature sets never share a key.
+    const keys = new Set();
+    for (const shading of /** @type {const} */ (['phong', 'gouraud']))
+      for (let lights = 1; lights <= 4; lights++)
+        for (const attenuated of [false, true])
+          keys.add(programFor({ shading, lights, attenuated }).key);
+    expect(keys.size).toBe(16);
+  });
+
+  it("the mesh attributes of a program come from its active attributes (the compiler's list)", () => {
+    expect(meshAttributes(['vPosition'])).toEqual(['positions']);
+    expect(meshAttributes(['vNormal', 'vPosition'])).toEqual(['positions', 'normals']);
+    expect(meshAttributes(['vTangent', 'vTexCoord', 'vPosition'])).toEqual([
+      'positions',
+      'uvs',
+      'tangents',
+    ]);
+    // Positions always: a program that reads none still needs a vertex count.
+    expect(meshAttributes([])).toEqual(['positions']);
+    expect(Object.keys(SHADINGS)).toEqual(['phong', 'gouraud', 'surface', 'unlit']);
+  });
+});
