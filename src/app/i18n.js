@@ -54,21 +54,35 @@ export function t(m) {
   return typeof m === 'string' ? m : m[current];
 }
 
-/** Call `fn` now and on every language change. @param {(lang: Lang) => void} fn */
-export function onLang(fn) {
+/**
+ * Call `fn` now and on every language change, until `signal` aborts (a page's mount: what it
+ * binds goes with it).
+ * @param {(lang: Lang) => void} fn @param {AbortSignal} [signal]
+ */
+export function onLang(fn, signal) {
+  if (signal?.aborted) return () => false;
   listeners.add(fn);
+  signal?.addEventListener('abort', () => listeners.delete(fn), { once: true });
   fn(current);
   return () => listeners.delete(fn);
 }
 
+/** How many language subscriptions are live (the resource test counts them). */
+export const langListeners = () => listeners.size;
+
 /**
- * Keep an element's text (or inner HTML from trusted page text) in the current language.
- * @param {HTMLElement} el @param {Msg} m @param {{ html?: boolean }} [opts]
+ * Keep an element's text (or inner HTML from trusted page text) in the current language, until
+ * `signal` aborts. Binding an element again replaces its earlier binding.
+ * @param {HTMLElement} el @param {Msg} m @param {{ html?: boolean, signal?: AbortSignal }} [opts]
  */
-export function bindText(el, m, { html = false } = {}) {
-  onLang(() => {
+export function bindText(el, m, { html = false, signal } = {}) {
+  bound.get(el)?.();
+  const off = onLang(() => {
     if (html) el.innerHTML = t(m);
     else el.textContent = t(m);
-  });
+  }, signal);
+  bound.set(el, off);
   return el;
 }
+/** Each bound element's release (a rebinding drops the last one). @type {WeakMap<HTMLElement, () => boolean>} */
+const bound = new WeakMap();

@@ -12,6 +12,8 @@ import { createContext, glErrors, onContextLoss } from '../gl/context.js';
 import { createRenderLoop } from '../gl/loop.js';
 import { countNonFinitePixels } from '../gl/framebuffers.js';
 import { createScene } from './scene.js';
+import { createSceneReport } from './sceneReport.js';
+import { langListeners } from './i18n.js';
 import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, setLang, lang, t, bindText, onLang } from './i18n.js';
 import { findPage, readyPages } from '../pages/index.js';
@@ -123,6 +125,12 @@ async function main() {
   const guiHost = el('div', { class: 'gui-host' }, aside);
   const text = el('div', { class: 'text' }, aside);
   const gui = new GUI({ container: guiHost, title: 'Controls' });
+  const sceneReport = createSceneReport(aside, () => (view ? scene.report() : null), {
+    t,
+    bindText,
+    onLang,
+  });
+  aside.insertBefore(sceneReport.element, text);
   onLang(() => gui.title(t({ pt: 'Controles', en: 'Controls' })));
 
   // Two channels: the host's messages (context loss, share links, saved edits) stay until replaced;
@@ -246,6 +254,7 @@ async function main() {
         }
         lab.frames++;
         lab.ready = true;
+        sceneReport.update();
         gpu.after(watchNext);
         watchNext = false;
         if (saveNext) {
@@ -531,6 +540,7 @@ async function main() {
     if (lost) scene.abandon();
     else scene.dispose();
     scene = createScene(gl);
+    const signal = mounted.signal;
     /** @type {PageContext} */
     const ctx = {
       gl,
@@ -546,11 +556,11 @@ async function main() {
       invalidate,
       status: pageStatus,
       label(ctrl, m) {
-        onLang(() => (ctrl.name ? ctrl.name(t(m)) : ctrl.title(t(m))));
+        onLang(() => (ctrl.name ? ctrl.name(t(m)) : ctrl.title(t(m))), signal);
         return ctrl;
       },
       t,
-      bindText,
+      bindText: (e, m, o) => bindText(e, m, { ...o, signal }),
       number(name, fallback, min, max) {
         const raw = params.get(name);
         if (raw === null) return fallback;
@@ -752,6 +762,10 @@ async function main() {
       const wait = () => (lab.frames > before ? resolve(lab.frames) : requestAnimationFrame(wait));
       requestAnimationFrame(wait);
     });
+  /** Test hook: what the mounted scene built (the report's data). */
+  lab.sceneReport = () => scene.report();
+  /** Test hook: live language subscriptions (they must not grow with remounts). */
+  lab.langListeners = langListeners;
   /** Test hook: draw the current frame into a float target; how many pixels are NaN or infinite. */
   lab.nonFinitePixels = () =>
     countNonFinitePixels(gl, (target) => scene.probe(target, () => view?.draw()));

@@ -43,7 +43,7 @@ export function createScene(gl) {
   /** Programs by features object (items keep theirs, so the lookup is by identity). */
   /** @type {WeakMap<Features, { info: ProgramInfo, spec: ReturnType<typeof programFor> }>} */
   const byFeatures = new WeakMap();
-  /** Programs drawn in the current and last frame, with how they were made (the report). */
+  /** Programs drawn in the last frame (and since), with how they were made (the report). */
   /** @type {Map<ProgramInfo, { files: string, defines: Record<string, any>|null, frame: number }>} */
   const programs = new Map();
   /** Named render targets (their size follows what the page asks for). @type {Map<string, Target>} */
@@ -207,7 +207,7 @@ export function createScene(gl) {
         renderer.release(m.gpu);
         meshes.delete(mesh);
       }
-      for (const [info, p] of programs) if (p.frame < frame - 1) programs.delete(info);
+      for (const [info, p] of programs) if (p.frame < frame) programs.delete(info);
     },
     /**
      * Draw `fn` (the page's frame) into `target` in place of the canvas, without freeing what it
@@ -232,9 +232,14 @@ export function createScene(gl) {
           defines: p.defines,
           attributes: [...info.attributes.keys()],
         })),
-        meshes: [...meshes.values()].map((m) => ({
+        meshes: [...meshes].map(([mesh, m]) => ({
           label: m.label,
           attributes: m.gpu.attributes,
+          // What the programs that draw it read, of what the mesh has: the upload must be this.
+          needs: meshAttributes(
+            [...m.checked.keys()].flatMap((info) => [...info.attributes.keys()]),
+          ).filter((a) => mesh[/** @type {'normals'} */ (a)]),
+          programs: [...m.checked.keys()].map((info) => info.key),
           bytes: m.gpu.bytes,
           vertices: m.vertices,
           primitives: m.gpu.mode === gl.LINES ? m.gpu.count >> 1 : m.gpu.count / 3,

@@ -7,6 +7,7 @@
  */
 import puppeteer from 'puppeteer-core';
 import { inject } from 'vitest';
+import { installGlTrace } from './glTrace.js';
 
 /** @type {import('puppeteer-core').Browser|null} */
 let browser = null;
@@ -25,14 +26,17 @@ export async function getContext() {
 
 /**
  * @param {string} path  e.g. 'page.html?p=blinn-phong&capture'
- * @param {{ width?: number, height?: number, waitReady?: boolean, reducedMotion?: boolean }} [opts]
- *   reducedMotion: the system asks for reduced motion (the playground starts paused)
+ * @param {{ width?: number, height?: number, waitReady?: boolean, reducedMotion?: boolean,
+ *   trace?: boolean }} [opts]
+ *   reducedMotion: the system asks for reduced motion (the playground starts paused);
+ *   trace: WebGL calls witnessed from outside the site (glTrace.js), as window.__glTrace
  */
 export async function openPage(
   path,
-  { width = 1280, height = 900, waitReady = true, reducedMotion = false } = {},
+  { width = 1280, height = 900, waitReady = true, reducedMotion = false, trace = false } = {},
 ) {
   const page = await (await getContext()).newPage();
+  if (trace) await page.evaluateOnNewDocument(installGlTrace);
   await page.setViewport({ width, height, deviceScaleFactor: 1 });
   if (reducedMotion) {
     await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);

@@ -18,7 +18,9 @@ describe('the feature table', () => {
       FRAGMENT_POSITION: false,
     });
     expect(p.key).toBe('lights-phong.vert|lights-phong.frag|NO_ATTENUATION,NUM_LIGHTS=1');
-    expect(programFor({ shading: 'phong', lights: 3, attenuated: true }).defines.NUM_LIGHTS).toBe(3);
+    expect(programFor({ shading: 'phong', lights: 3, attenuated: true }).defines.NUM_LIGHTS).toBe(
+      3,
+    );
   });
 
   it('per vertex has no per-fragment features; asking for one fails loudly', () => {

@@ -1,0 +1,171 @@
+/**
+ * Scenes as data: what each page built, and that it is only what the page draws. The figures come
+ * from two sides: the scene's own report (the panel section "What this scene built") and a
+ * witness outside the site that wraps WebGL itself (support/glTrace.js).
+ */
+import { describe, it, expect } from 'vitest';
+import { openPage, setControl } from '../support/pages.js';
+import { readyPages } from '../../src/pages/index.js';
+import { meshAttributes } from '../../src/shading/features.js';
+
+const PAGES = readyPages().map((p) => p.id);
+
+/** Draw `n` frames with nothing changed; the witness's figures over the last one. */
+async function redraws(/** @type {import('puppeteer-core').Page} */ page, n = 2) {
+  return page.evaluate(async (count) => {
+    const lab = /** @type {any} */ (window).__lab;
+    const trace = /** @type {any} */ (window).__glTrace;
+    for (let i = 0; i < count - 1; i++) await lab.nextFrame();
+    trace.reset();
+    await lab.nextFrame();
+    return {
+      stateCalls: trace.stateCalls,
+      redundant: trace.redundant,
+      uniforms: trace.uniforms,
+      uniformRedundant: trace.uniformRedundant,
+      byName: trace.byName,
+      report: lab.sceneReport().frame,
+    };
+  }, n);
+}
+
+describe.concurrent('what each scene built, and nothing more', () => {
+  for (const id of PAGES) {
+    it(`${id}: meshes carry exactly the attributes their programs read; redraws repeat nothing`, async () => {
+      const { page, errors } = await openPage(`page.html?p=${id}&capture`, { trace: true });
+      try {
+        const report = await page.evaluate(() => window.__lab.sceneReport());
+        expect(report.programs.length).toBeGreaterThan(0);
+        expect(report.meshes.length).toBeGreaterThan(0);
+        for (const m of report.meshes) {
+          // The upload is what the programs drawing it read, of what the mesh has: no normals for
+          // an unlit mesh, no uvs or tangents that nothing samples.
+          expect(m.attributes, `${id} ${m.label}`).toEqual(m.needs);
+          expect(m.bytes).toBeGreaterThan(0);
+        }
+        // A redraw with nothing changed: no GL state call repeats what is already set, and no
+        // uniform is uploaded with the value its program already holds (every setter keeps its
+        // last value; a program drawn twice in a frame with other values, as the light markers
+        // are, uploads only what differs).
+        const r = await redraws(page);
+        expect(r.redundant, JSON.stringify(r.byName)).toBe(0);
+        expect(r.uniformRedundant).toBe(0);
+        if (!r.report.draws || report.programs.length === r.report.draws)
+          expect(r.uniforms).toBe(0);
+        // The renderer's own count of state changes is the witness's count of state calls.
+        expect(r.report.stateChanges).toBe(r.stateCalls);
+        expect(errors).toEqual([]);
+      } finally {
+        await page.close();
+      }
+    });
+  }
+
+  it('a page with one program and one target changes no state at all on a redraw', async () => {
+    for (const id of ['meshes', 'orientation', 'parametric']) {
+      const { page } = await openPage(`page.html?p=${id}&capture`, { trace: true });
+      try {
+        const r = await redraws(page);
+        expect(r.stateCalls, `${id}: ${JSON.stringify(r.byName)}`).toBe(0);
+      } finally {
+        await page.close();
+      }
+    }
+  });
+
+  it('an unlit mesh uploads no normals: the light markers; the lit teapot does', async () => {
+    const { page } = await openPage('page.html?p=teapot&capture', { trace: true });
+    try {
+      const r = await page.evaluate(() => window.__lab.sceneReport());
+      const markers = r.meshes.find((/** @type {any} */ m) => m.label === 'light markers');
+      const teapot = r.meshes.find((/** @type {any} */ m) => m.label === 'teapot');
+      expect(markers.attributes).toEqual(['positions']);
+      expect(teapot.attributes).toEqual(['positions', 'normals']);
+      expect(meshAttributes(['vPosition'])).toEqual(markers.attributes);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('n lights on compile exactly n lights, and no program is linked twice in a session', async () => {
+    const { page, errors } = await openPage('page.html?p=teapot&capture', { trace: true });
+    try {
+      const defines = [];
+      for (const on of [1, 2, 3, 4, 2, 1]) {
+        await page.evaluate(
+          (n) =>
+            window.__lab.update((/** @type {any} */ p) =>
+              p.lights.forEach(
+                (/** @type {any} */ l, /** @type {number} */ i) => (l.enabled = i < n),
+              ),
+            ),
+          on,
+        );
+        const r = await page.evaluate(() => window.__lab.sceneReport());
+        const lit = r.programs.filter((/** @type {any} */ p) => p.defines?.NUM_LIGHTS);
+        expect(lit.length, `${on} lights`).toBe(1);
+        defines.push(lit[0].defines.NUM_LIGHTS);
+      }
+      expect(defines).toEqual([1, 2, 3, 4, 2, 1]);
+      // Back and forth between shadings and levels: every variant is linked once.
+      await setControl(page, 'shading', 'gouraud');
+      await page.evaluate(() => window.__lab.nextFrame());
+      await setControl(page, 'shading', 'phong');
+      await setControl(page, 'tessellation level', 20);
+      await page.evaluate(() => window.__lab.nextFrame());
+      await setControl(page, 'shading', 'gouraud');
+      await setControl(page, 'tessellation level', 10);
+      await page.evaluate(() => window.__lab.nextFrame());
+      const links = await page.evaluate(() => [...window.__glTrace.links.values()]);
+      expect(links.length).toBeGreaterThanOrEqual(6);
+      expect(links.every((n) => n === 1)).toBe(true);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('rebuilding geometry frees what it replaced: GL objects return to where they started', async () => {
+    const { page, errors } = await openPage('page.html?p=teapot&capture', { trace: true });
+    try {
+      const start = await page.evaluate(() => window.__glTrace.live());
+      for (const level of [20, 4, 33, 10]) {
+        await setControl(page, 'tessellation level', level);
+        await page.evaluate(() => window.__lab.nextFrame());
+      }
+      await setControl(page, 'normals', 'averaged');
+      await page.evaluate(() => window.__lab.nextFrame());
+      await setControl(page, 'normals', 'patch');
+      await page.evaluate(() => window.__lab.nextFrame());
+      const end = await page.evaluate(() => window.__glTrace.live());
+      expect(end).toEqual(start);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('the report is on every page, folded, in both languages', async () => {
+    const { page, errors } = await openPage('page.html?p=compare&capture&lang=pt');
+    try {
+      const closed = await page.$eval('[data-testid=scene-report]', (d) => d.hasAttribute('open'));
+      expect(closed).toBe(false);
+      await page.click('[data-testid=scene-report] summary');
+      await page.evaluate(() => window.__lab.nextFrame());
+      const pt = await page.$eval('[data-testid=scene-report] pre', (p) => p.textContent);
+      expect(pt).toMatch(/^Programas \(\d+\)/);
+      expect(pt).toMatch(/difference\.frag/);
+      expect(pt).toMatch(/Alvos e texturas/);
+      expect(pt).toMatch(/gouraud \(target\)/);
+      expect(pt).toMatch(/Último quadro: \d+ chamadas de desenho, \d+ mudanças de estado/);
+      await page.click('[data-testid=lang]');
+      const en = await page.$eval('[data-testid=scene-report] pre', (p) => p.textContent);
+      expect(en).toMatch(/^Programs \(\d+\)/);
+      expect(en).toMatch(/teapot \(face normals\): \d+ vertices, \d+ triangles/);
+      expect(en).toMatch(/NUM_LIGHTS=\d/);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
