@@ -69,6 +69,15 @@ export function createEditor({
   applied,
   lesson,
 }) {
+  // Everything the editor binds to the language goes with it (destroy).
+  const life = new AbortController();
+  const bind = (
+    /** @type {HTMLElement} */ e,
+    /** @type {import('./i18n.js').Msg} */ m,
+    /** @type {{ html?: boolean }} */ o = {},
+  ) => bindText(e, m, { ...o, signal: life.signal });
+  const whenLang = (/** @type {(l: import('./i18n.js').Lang) => void} */ fn) =>
+    onLang(fn, life.signal);
   // Beside the picture on a wide screen (a split the student can drag, or move with the arrow
   // keys), below a canvas that stays in view on a narrow one (style.css, .layout.editing).
   const splitter = el(
@@ -85,7 +94,7 @@ export function createEditor({
     },
     parent,
   );
-  onLang(() =>
+  whenLang(() =>
     splitter.setAttribute(
       'aria-label',
       t({ pt: 'Divisão entre a imagem e o código', en: 'Split between picture and code' }),
@@ -128,10 +137,10 @@ export function createEditor({
     upload: el('button', { type: 'button' }, bar),
     share: el('button', { type: 'button', 'data-testid': 'share' }, bar),
   };
-  bindText(buttons.reset, { pt: 'Voltar à versão da aula', en: "Reset to the lecture's version" });
-  bindText(buttons.download, { pt: 'Baixar .glsl', en: 'Download .glsl' });
-  bindText(buttons.upload, { pt: 'Carregar .glsl', en: 'Upload .glsl' });
-  bindText(buttons.share, { pt: 'Link para compartilhar', en: 'Share link' });
+  bind(buttons.reset, { pt: 'Voltar à versão da aula', en: "Reset to the lecture's version" });
+  bind(buttons.download, { pt: 'Baixar .glsl', en: 'Download .glsl' });
+  bind(buttons.upload, { pt: 'Carregar .glsl', en: 'Upload .glsl' });
+  bind(buttons.share, { pt: 'Link para compartilhar', en: 'Share link' });
   const fileInput = /** @type {HTMLInputElement} */ (
     el('input', { type: 'file', accept: '.glsl,.vert,.frag,.txt', hidden: '' }, bar)
   );
@@ -141,7 +150,7 @@ export function createEditor({
   shareOut.hidden = true;
   const shareNote = el('span', { class: 'share-note warn', 'data-testid': 'share-note' }, bar);
   shareNote.hidden = true;
-  bindText(shareNote, {
+  bind(shareNote, {
     pt: 'Este link leva o texto como está no editor, que não compila: quem abrir verá os erros.',
     en: 'This link carries the text as it is in the editor, which does not compile: whoever opens it sees the errors.',
   });
@@ -158,14 +167,14 @@ export function createEditor({
   notice.hidden = true;
   if (held) {
     const note = el('li', { class: 'warn', 'data-testid': 'held' }, messages);
-    bindText(note, {
+    bind(note, {
       pt: 'Seu texto não está rodando: o primeiro quadro com ele não terminou. Corrija-o (cada mudança compila de novo).',
       en: 'Your text is not running: the first frame with it never finished. Fix it (each change compiles again).',
     });
   }
   if (shared) {
     const note = el('li', { class: 'warn' }, messages);
-    bindText(note, {
+    bind(note, {
       pt: 'Estes shaders vieram de um link compartilhado; suas edições salvas continuam guardadas até você editar.',
       en: 'These shaders came from a share link; your stored edits stay untouched until you edit.',
     });
@@ -260,7 +269,7 @@ export function createEditor({
     view.dispatch(setDiagnostics(view.state, inFile));
     messages.replaceChildren();
     const head = el('li', { class: ok ? 'ok' : 'error', 'data-testid': 'compile-state' }, messages);
-    bindText(
+    bind(
       head,
       ok
         ? { pt: 'Compilou: o desenho usa este texto.', en: 'Compiled: the drawing uses this text.' }
@@ -308,7 +317,7 @@ export function createEditor({
       const free = [...h.info.uniforms.values()].filter((u) => !u.driven && u.size === 1);
       if (!free.length) continue;
       const note = el('p', { class: 'hint' }, box);
-      bindText(note, {
+      bind(note, {
         pt: '* não definido pela página: controle abaixo.',
         en: '* not set by the page: control below.',
       });
@@ -436,6 +445,7 @@ export function createEditor({
     },
     /** Gone with its page (full screen moved to another page in place). */
     destroy() {
+      life.abort();
       view.destroy();
       root.remove();
       splitter.remove();

@@ -230,7 +230,8 @@ async function main() {
   let skipped = false;
   const loop = createRenderLoop(
     () => {
-      if (!view || lost) return;
+      // (The context can be gone before its "lost" event has come: a switch to another page.)
+      if (!view || lost || gl.isContextLost()) return;
       if (gpu.busy) {
         skipped = true;
         gpu.defer();
@@ -244,7 +245,7 @@ async function main() {
       after() {
         // A frame before the page is mounted (a resize), or skipped for a busy GPU, draws
         // nothing and does not count.
-        if (!view || lost || skipped) {
+        if (!view || lost || skipped || gl.isContextLost()) {
           skipped = false;
           return;
         }

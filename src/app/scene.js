@@ -175,6 +175,9 @@ export function createScene(gl) {
      * @param {string} name @param {number} width @param {number} height @param {{ float?: boolean }} [opts]
      */
     target(name, width, height, opts = {}) {
+      // A view squeezed to nothing (a layout in motion) still gets a complete framebuffer.
+      width = Math.max(1, width);
+      height = Math.max(1, height);
       const t = targets.get(name);
       if (t && t.width === width && t.height === height && floats.get(t) === !!opts.float) return t;
       if (t) renderer.release(t);

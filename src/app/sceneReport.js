@@ -99,7 +99,7 @@ export function createSceneReport(parent, read, i18n) {
     pt: 'O que esta cena construiu',
     en: 'What this scene built',
   });
-  const pre = el('pre', { class: 'listing', tabindex: '0' }, box);
+  const pre = el('pre', { class: 'listing' }, box);
   let shown = '';
   const update = () => {
     if (!box.open) return;

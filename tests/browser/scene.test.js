@@ -169,3 +169,60 @@ describe.concurrent('what each scene built, and nothing more', () => {
     }
   });
 });
+
+/** Listeners on window, document and the canvas, read through the DevTools protocol. */
+async function domListeners(/** @type {import('puppeteer-core').Page} */ page) {
+  const cdp = await page.createCDPSession();
+  try {
+    let total = 0;
+    for (const expr of ['window', 'document', 'document.querySelector("canvas")']) {
+      const { result } = await cdp.send('Runtime.evaluate', { expression: expr });
+      const { listeners } = await cdp.send('DOMDebugger.getEventListeners', {
+        objectId: /** @type {string} */ (result.objectId),
+      });
+      total += listeners.length;
+    }
+    return total;
+  } finally {
+    await cdp.detach();
+  }
+}
+
+describe('mount and unmount', () => {
+  it('visiting every page in place and back, editor open (context lost and restored each time), returns GL objects and listeners to where they started', async () => {
+    const first = PAGES[0];
+    const { page, errors } = await openPage(`page.html?p=${first}`, { trace: true });
+    try {
+      const count = async () => ({
+        gl: await page.evaluate(() => window.__glTrace.live()),
+        lang: await page.evaluate(() => window.__lab.langListeners()),
+        dom: await domListeners(page),
+      });
+      const visit = (/** @type {string} */ id) =>
+        page.evaluate(async (to) => {
+          const lab = /** @type {any} */ (window).__lab;
+          lab.switchTo(to);
+          // Mounted when the page shown is `to` and a frame has been drawn since.
+          while (lab.page !== to || lab.contextLost) await new Promise((r) => setTimeout(r, 20));
+          await lab.nextFrame();
+          // The editor open too: what it binds goes with its page.
+          /** @type {HTMLButtonElement} */ (document.querySelector('[data-testid=edit]')).click();
+          while (!lab.editor) await new Promise((r) => setTimeout(r, 20));
+        }, id);
+      await page.click('[data-testid=edit]');
+      await page.waitForFunction(() => window.__lab.editor, { polling: 100 });
+      const start = await count();
+      expect(start.gl.program).toBeGreaterThan(0);
+      for (const id of [...PAGES.slice(1), first]) await visit(id);
+      const once = await count();
+      // Twice round: what the first round leaves, the second must not add to.
+      for (const id of [...PAGES.slice(1), first]) await visit(id);
+      const twice = await count();
+      expect(once).toEqual(start);
+      expect(twice).toEqual(start);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});

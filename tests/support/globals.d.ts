@@ -6,6 +6,8 @@ declare global {
   interface Window {
     /** The page host's state for tests and capture (src/app/page.js). */
     __lab: any;
+    /** The WebGL witness (tests/support/glTrace.js), when a test installs it. */
+    __glTrace: any;
     /** tests/probe/*.js */
     renderTeapot: any;
     runProbe: any;

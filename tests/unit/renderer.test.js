@@ -63,7 +63,7 @@ const STATE_CALLS = new Set([
   'viewport',
   'clearColor',
 ]);
-const stateCalls = (/** @type {{ name: string }[]} */ c) =>
+const stateCalls = (/** @type {{ name: string, args: any[] }[]} */ c) =>
   c.filter((x) => STATE_CALLS.has(x.name));
 
 describe('the renderer', () => {
