@@ -13,6 +13,7 @@ import { createRenderLoop } from '../gl/loop.js';
 import { countNonFinitePixels } from '../gl/framebuffers.js';
 import { createScene } from './scene.js';
 import { createSceneReport } from './sceneReport.js';
+import { readParams, buildPanel } from './params.js';
 import { langListeners } from './i18n.js';
 import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, setLang, lang, t, bindText, onLang } from './i18n.js';
@@ -56,8 +57,12 @@ import { sources, chunks } from '../gl/shaderLib.js';
  * @property {(ctrl: any, m: Msg) => any} label  bilingual controller or folder name
  * @property {typeof t} t
  * @property {typeof bindText} bindText
- * @property {(name: string, fallback: number, min: number, max: number) => number} number
- *   a numeric URL parameter, or `fallback` with a message when it is not a number in [min, max]
+ * @property {(fn: (lang: 'pt'|'en') => void) => void} onLang  until the page unmounts
+ * @property {(specs: ReadonlyArray<import('./params.js').Param>,
+ *   on?: { rebuild?: () => void, changed?: () => void }, into?: Record<string, any>) =>
+ *   { values: Record<string, any>, panel: ReturnType<typeof buildPanel> }} declare
+ *   the page's parameters, described once (params.js): their values from the URL, checked, and
+ *   the panel; `into`: the object the values go into (the page's own state) instead of a new one
  * @typedef {{ draw: () => void, params?: object, dispose?: () => void,
  *   lessonFile?: () => string }} PageView  lessonFile: the file the editor opens on
  * @typedef {{ mount: (ctx: PageContext) => Promise<PageView>|PageView }} PageModule
@@ -562,25 +567,24 @@ async function main() {
       },
       t,
       bindText: (e, m, o) => bindText(e, m, { ...o, signal }),
-      number(name, fallback, min, max) {
-        const raw = params.get(name);
-        if (raw === null) return fallback;
-        const v = Number(raw);
-        if (Number.isFinite(v) && v >= min && v <= max) return v;
-        const shown = raw.slice(0, 20);
-        paramMessages.push({
-          pt: `Parâmetro ${name}=${shown} fora do intervalo [${min}, ${max}]; usando ${fallback}.`,
-          en: `Parameter ${name}=${shown} is outside [${min}, ${max}]; using ${fallback}.`,
-        });
-        status(
-          {
-            pt: paramMessages.map((m) => m.pt).join('\n'),
-            en: paramMessages.map((m) => m.en).join('\n'),
-          },
-          'warn',
-        );
-        return fallback;
+      onLang: (fn) => onLang(fn, signal),
+      declare(specs, on, into) {
+        const read = readParams(specs, params);
+        for (const m of read.messages) paramMessage(m);
+        const values = into ? Object.assign(into, read.values) : read.values;
+        return { values, panel: buildPanel(ctx, specs, values, on) };
       },
+    };
+    /** A URL parameter that was not used as given: said where the student looks. @param {Msg} m */
+    const paramMessage = (m) => {
+      paramMessages.push(m);
+      status(
+        {
+          pt: paramMessages.map((x) => x.pt).join('\n'),
+          en: paramMessages.map((x) => x.en).join('\n'),
+        },
+        'warn',
+      );
     };
     const camera = {
       reset() {

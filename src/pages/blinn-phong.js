@@ -39,36 +39,50 @@ const TEXT = {
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
-    const presetName = ctx.params.get('preset') === 'studio' ? 'studio' : 'lecture';
-    const params = {
-      preset: presetName,
-      ...copyPreset(PRESETS[presetName]),
-      segments: 32,
-    };
-    const gouraud = ctx.scene.programFiles('gouraud.vert', 'gouraud.frag');
-    const phong = ctx.scene.programFiles('phong.vert', 'phong.frag');
-
     const changed = () => ctx.invalidate();
-    const gui = ctx.gui;
-    ctx.label(
-      gui
-        .add(params, 'preset', { aula: 'lecture', studio: 'studio' })
-        .onChange((/** @type {'lecture'|'studio'} */ name) => {
+    const { values: chosen } = ctx.declare([
+      {
+        key: 'preset',
+        type: 'choice',
+        value: 'lecture',
+        options: [
+          { value: 'lecture', label: { pt: 'da aula', en: 'lecture' } },
+          { value: 'studio', label: { pt: 'estúdio', en: 'studio' } },
+        ],
+        label: { pt: 'predefinição', en: 'preset' },
+        change: (/** @type {'lecture'|'studio'} */ name) => {
           const p = copyPreset(PRESETS[name]);
           assignInPlace(params.light, p.light);
           assignInPlace(params.material, p.material);
           light.sync();
-          gui.controllersRecursive().forEach((/** @type {any} */ c) => c.updateDisplay());
-          changed();
-        }),
-      { pt: 'predefinição', en: 'preset' },
-    );
+          ctx.gui.controllersRecursive().forEach((/** @type {any} */ c) => c.updateDisplay());
+        },
+      },
+    ]);
+    const presetName = /** @type {'lecture'|'studio'} */ (chosen.preset);
+    const params = Object.assign(chosen, copyPreset(PRESETS[presetName]));
+    const gouraud = ctx.scene.programFiles('gouraud.vert', 'gouraud.frag');
+    const phong = ctx.scene.programFiles('phong.vert', 'phong.frag');
+
+    const gui = ctx.gui;
     const light = addLightControls(ctx, gui, params.light, { pt: 'Luz', en: 'Light' }, changed);
     addMaterialControls(ctx, gui, params.material, changed);
-    ctx.label(gui.add(params, 'segments', 4, 128, 1).onChange(changed), {
-      pt: 'divisões da esfera',
-      en: 'sphere divisions',
-    });
+    ctx.declare(
+      [
+        {
+          key: 'segments',
+          type: 'number',
+          value: 32,
+          min: 4,
+          max: 128,
+          integer: true,
+          url: false,
+          label: { pt: 'divisões da esfera', en: 'sphere divisions' },
+        },
+      ],
+      { changed },
+      params,
+    );
 
     const text = ctx.text;
     text.className = 'text';

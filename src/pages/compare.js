@@ -18,19 +18,64 @@ import { addViewportLabels, viewports } from '../app/viewports.js';
 import { el } from '../app/dom.js';
 
 const MEASURE_SIZE = 256;
+/** The table's names of the three shadings. */
+const MODE_NAMES = Object.freeze({
+  flat: { pt: 'plana (flat)', en: 'flat' },
+  gouraud: { pt: 'Gouraud', en: 'Gouraud' },
+  phong: { pt: 'Phong', en: 'Phong' },
+});
 /** The background in 8-bit levels (what a read-back of an empty pixel gives). */
 const BG = BACKGROUND.map((c) => Math.round(c * 255));
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
-    const params = {
-      level: Math.round(ctx.number('level', 3, 1, 32)),
-      shininess: 80,
-      differenceScale: 4,
+    const { values } = ctx.declare(
+      [
+        {
+          key: 'level',
+          type: 'number',
+          value: 3,
+          min: 1,
+          max: 32,
+          integer: true,
+          rebuild: true,
+          label: { pt: 'nível de tesselação', en: 'tessellation level' },
+        },
+        {
+          key: 'shininess',
+          type: 'number',
+          value: 80,
+          min: 1,
+          max: 500,
+          step: 1,
+          url: false,
+          label: { pt: 'brilho (β)', en: 'shininess (β)' },
+          change: (v) => (params.surface.shininess = v),
+        },
+        {
+          key: 'differenceScale',
+          type: 'number',
+          value: 4,
+          min: 1,
+          max: 20,
+          step: 0.5,
+          url: false,
+          label: { pt: 'escala da diferença', en: 'difference scale' },
+        },
+        {
+          key: 'measure',
+          type: 'action',
+          run: () => measure(),
+          label: { pt: 'medir tempo e erro', en: 'measure time and error' },
+        },
+      ],
+      { rebuild: () => build() },
+    );
+    const params = Object.assign(values, {
       lights: lightRig('studio'),
       surface: material('chrome'),
-    };
+    });
     params.surface.shininess = params.shininess;
     const scene = createLitScene(ctx);
     const model = teapotModelMatrix(mat4.create());
@@ -56,38 +101,19 @@ export default {
       label: 'full-screen quad',
     };
     const results = el('table', { 'data-testid': 'measurements' }, ctx.text);
-    const changed = () => ctx.invalidate();
 
-    ctx.label(ctx.gui.add(params, 'level', 1, 32, 1).onChange(changed), {
-      pt: 'nível de tesselação',
-      en: 'tessellation level',
-    });
-    ctx.label(
-      ctx.gui.add(params, 'shininess', 1, 500, 1).onChange((/** @type {number} */ v) => {
-        params.surface.shininess = v;
-        changed();
-      }),
-      { pt: 'brilho (β)', en: 'shininess (β)' },
-    );
-    ctx.label(ctx.gui.add(params, 'differenceScale', 1, 20, 0.5).onChange(changed), {
-      pt: 'escala da diferença',
-      en: 'difference scale',
-    });
-    const actions = { measure: () => measure() };
-    ctx.label(ctx.gui.add(actions, 'measure'), {
-      pt: 'medir tempo e erro',
-      en: 'measure time and error',
-    });
     ctx.bindText(el('p', {}, ctx.text), {
       pt: 'Com poucos polígonos e curvatura alta, Gouraud interpola cores e perde ou deforma o brilho especular; Phong interpola normais e avalia o modelo em cada fragmento. A quarta vista é |Gouraud − Phong|. A tabela mede o custo de cada um e o erro contra Phong num bule bem refinado.',
       en: "With few polygons and high curvature, Gouraud interpolates colours and loses or distorts the highlight; Phong interpolates normals and evaluates the model at every fragment. The fourth view is |Gouraud − Phong|. The table measures each one's cost and its error against Phong on a finely tessellated teapot.",
     });
 
     const build = () => {
-      builtLevel = Math.round(params.level);
+      builtLevel = params.level;
       const t = createTeapot({ level: builtLevel });
       meshes = { smooth: t, flat: flatShaded(t) };
+      ctx.invalidate();
     };
+    build();
 
     /** @type {import('../app/viewports.js').Rect[]} */
     const vps = [];
@@ -215,7 +241,7 @@ export default {
         }
         out[mode] = { ms, shading, mean: n ? sum / n : 0, max };
         const tr = el('tr', { 'data-mode': mode }, results);
-        el('td', {}, tr).textContent = mode;
+        ctx.bindText(el('td', {}, tr), MODE_NAMES[mode]);
         el('td', {}, tr).textContent = `${ms.toFixed(2)} ms`;
         el('td', {}, tr).textContent = `${shading.toFixed(2)} ms`;
         el('td', {}, tr).textContent = out[mode].mean.toFixed(2);
@@ -261,7 +287,6 @@ export default {
       params,
       measure,
       draw() {
-        if (Math.round(params.level) !== builtLevel) build();
         frame.clear();
         viewports(frame.width, frame.height, 2, 2, vps);
         scene.begin(params.lights, params.surface);

@@ -67,8 +67,35 @@ const STEPS = [1e-7, 1e-6, 1e-5, 1e-4, 1e-3, DEFAULT_STEP, 1e-2, 1e-1, 0.5];
 export default {
   mount(ctx) {
     const scene = createMeshScene(ctx);
-    const start = ctx.params.get('surface');
-    const params = { surface: start && start in SURFACES ? start : 'torus', tessellation: 24 };
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'surface',
+          type: 'choice',
+          value: 'torus',
+          rebuild: true,
+          options: [
+            { value: 'sphere', label: { pt: 'esfera', en: 'sphere' } },
+            { value: 'ellipsoid', label: { pt: 'elipsóide', en: 'ellipsoid' } },
+            { value: 'torus', label: { pt: 'toro', en: 'torus' } },
+            { value: 'superquadric', label: { pt: 'superquádrica', en: 'superquadric' } },
+          ],
+          label: { pt: 'superfície', en: 'surface' },
+        },
+        {
+          key: 'tessellation',
+          type: 'number',
+          value: 24,
+          min: 4,
+          max: 64,
+          integer: true,
+          url: false,
+          rebuild: true,
+          label: { pt: 'tesselação', en: 'tessellation' },
+        },
+      ],
+      { rebuild: () => build() },
+    );
     /** @type {Record<string, import('../gl/program.js').ProgramInfo>} */
     const marchers = {};
     const u = createFrameUniforms(1);
@@ -125,14 +152,6 @@ export default {
       }
       ctx.invalidate();
     };
-    ctx.label(ctx.gui.add(params, 'surface', Object.keys(SURFACES)).onChange(build), {
-      pt: 'superfície',
-      en: 'surface',
-    });
-    ctx.label(ctx.gui.add(params, 'tessellation', 4, 64, 1).onChange(build), {
-      pt: 'tesselação',
-      en: 'tessellation',
-    });
     ctx.bindText(el('p', {}, ctx.text), {
       pt: 'A normal de f(x, y, z) = 0 é o gradiente de f. Com diferenças centrais sobre coordenadas float32, um passo pequeno demais amplifica o ruído de arredondamento e um grande demais introduz viés; o melhor fica perto de ∛ε ≈ 2⁻⁸.',
       en: 'The normal of f(x, y, z) = 0 is the gradient of f. With central differences on float32 coordinates, too small a step amplifies rounding noise and too large a step adds bias; the best is near ∛ε ≈ 2⁻⁸.',

@@ -77,10 +77,22 @@ export default {
     const changed = () => ctx.invalidate();
     const light = addLightControls(ctx, ctx.gui, params.light, { pt: 'Luz', en: 'Light' }, changed);
     addMaterialControls(ctx, ctx.gui, params.material, changed);
-    ctx.label(ctx.gui.add(params, 'segments', 4, 96, 1).onChange(changed), {
-      pt: 'divisões da esfera',
-      en: 'sphere divisions',
-    });
+    ctx.declare(
+      [
+        {
+          key: 'segments',
+          type: 'number',
+          value: 24,
+          min: 4,
+          max: 96,
+          integer: true,
+          url: false,
+          label: { pt: 'divisões da esfera', en: 'sphere divisions' },
+        },
+      ],
+      { changed },
+      params,
+    );
 
     // Text column: the corrections, each in one or two sentences.
     const text = ctx.text;

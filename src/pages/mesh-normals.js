@@ -86,18 +86,60 @@ const MODELS = {
 };
 
 const METHODS = /** @type {const} */ (['unweighted', 'area', 'angle']);
+/** The weightings' names in both languages. */
+const METHOD_LABELS = Object.freeze({
+  unweighted: { pt: 'sem peso', en: 'unweighted' },
+  area: { pt: 'por área', en: 'by area' },
+  angle: { pt: 'por ângulo', en: 'by angle' },
+});
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
     const scene = createMeshScene(ctx);
-    const model = ctx.params.get('model');
-    const params = {
-      model: model && model in MODELS ? model : 'sphere',
-      weighting: 'unweighted',
-      crease: ctx.number('crease', 180, 0, 180),
-      vectors: ctx.number('vectors', 0, 0, 1) === 1,
-    };
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'model',
+          type: 'choice',
+          value: 'sphere',
+          rebuild: true,
+          options: [
+            { value: 'sphere', label: { pt: 'esfera', en: 'sphere' } },
+            { value: 'torus', label: { pt: 'toro', en: 'torus' } },
+            { value: 'cube', label: { pt: 'cubo', en: 'cube' } },
+          ],
+          label: { pt: 'modelo', en: 'model' },
+        },
+        {
+          key: 'weighting',
+          type: 'choice',
+          value: 'unweighted',
+          url: false,
+          rebuild: true,
+          options: METHODS.map((value) => ({ value, label: METHOD_LABELS[value] })),
+          label: { pt: 'ponderação', en: 'weighting' },
+        },
+        {
+          key: 'crease',
+          type: 'number',
+          value: 180,
+          min: 0,
+          max: 180,
+          step: 1,
+          rebuild: true,
+          label: { pt: 'ângulo de quina (°)', en: 'crease angle (°)' },
+        },
+        {
+          key: 'vectors',
+          type: 'boolean',
+          value: false,
+          label: { pt: 'mostrar as normais', en: 'show the normals' },
+          change: () => buildLines(),
+        },
+      ],
+      { rebuild: () => build() },
+    );
     /** @type {import('../gl/buffers.js').Mesh[]} flat (left), averaged (right) */
     let shown = [];
     /** The normals as segments: face normals (left), vertex normals (right); built when shown. */
@@ -149,9 +191,12 @@ export default {
         ctx.bindText(el('th', {}, head), h);
       for (const w of METHODS) {
         const tr = el('tr', {}, table);
-        el('td', {}, tr).textContent = w;
+        ctx.bindText(el('td', {}, tr), METHOD_LABELS[w]);
         if (!m.analytic) {
-          el('td', { colspan: '2' }, tr).textContent = 'n/a';
+          ctx.bindText(el('td', { colspan: '2' }, tr), {
+            pt: 'sem normal analítica',
+            en: 'no analytic normal',
+          });
           continue;
         }
         const e = angularError(vertexNormals(m.positions, m.indices, { weighting: w }), m.analytic);
@@ -160,27 +205,6 @@ export default {
       }
       ctx.invalidate();
     };
-    ctx.label(
-      ctx.gui
-        .add(params, 'model', { sphere: 'sphere', torus: 'torus', cube: 'cube' })
-        .onChange(build),
-      { pt: 'modelo', en: 'model' },
-    );
-    ctx.label(ctx.gui.add(params, 'weighting', METHODS).onChange(build), {
-      pt: 'ponderação',
-      en: 'weighting',
-    });
-    ctx.label(ctx.gui.add(params, 'crease', 0, 180, 1).onChange(build), {
-      pt: 'ângulo de quina (°)',
-      en: 'crease angle (°)',
-    });
-    ctx.label(
-      ctx.gui.add(params, 'vectors').onChange(() => {
-        buildLines();
-        ctx.invalidate();
-      }),
-      { pt: 'mostrar as normais', en: 'show the normals' },
-    );
     ctx.bindText(el('p', {}, ctx.text), {
       pt: 'Gouraud propôs a média das normais das faces em volta de cada vértice. A tabela mede, contra a normal analítica, o erro angular de cada média. No cubo, um ângulo de quina abaixo de 90° separa os vértices das arestas vivas.',
       en: "Gouraud proposed averaging the normals of the faces around each vertex. The table measures each average's angular error against the analytic normal. On the cube, a crease angle below 90° splits the vertices of the sharp edges.",

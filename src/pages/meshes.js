@@ -31,6 +31,7 @@ function octahedronSoup() {
 }
 
 const fmt = (/** @type {number} */ n) => n.toLocaleString('en-US');
+const fmtPt = (/** @type {number} */ n) => n.toLocaleString('pt-BR');
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
@@ -40,7 +41,20 @@ export default {
     const mesh = weld(soup);
     // Drawn flat: back to a triangle list, so each corner carries its own face's normal.
     const flat = flatShaded(mesh);
-    const params = { divisions: 256 };
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'divisions',
+          type: 'choice',
+          value: 256,
+          url: false,
+          options: [16, 64, 256, 512].map((n) => ({ value: n, label: { pt: `${n}`, en: `${n}` } })),
+          label: { pt: 'esfera grande: divisões', en: 'large sphere: divisions' },
+          change: () => updateBytes(),
+        },
+      ],
+      { changed: () => {} },
+    );
 
     const text = ctx.text;
     ctx.bindText(el('p', {}, text), {
@@ -66,22 +80,18 @@ export default {
 
     const bytes = el('p', { 'data-testid': 'bytes' }, text);
     const updateBytes = () => {
-      const n = Math.round(params.divisions);
+      const n = Number(params.divisions);
       const big = tessellate(ellipsoid(), { nu: n, nv: n / 2, normals: false });
       // Weld the grid's seam and pole copies, as a real indexed mesh would.
       const welded = weldIndexed(big.positions, big.indices, 1e-6);
       const nt = welded.indices.length / 3;
       const b = layoutBytes(nt, welded.positions.length / 3);
       ctx.bindText(bytes, {
-        pt: `Esfera ${n}×${n / 2}: ${fmt(nt)} triângulos, ${fmt(welded.positions.length / 3)} vértices. Lista de triângulos: ${fmt(b.triangleList)} bytes; indexada: ${fmt(b.indexed)} bytes (índices de ${b.indexBytes * 8} bits), ${(b.triangleList / b.indexed).toFixed(2)}× menor.`,
+        pt: `Esfera ${n}×${n / 2}: ${fmtPt(nt)} triângulos, ${fmtPt(welded.positions.length / 3)} vértices. Lista de triângulos: ${fmtPt(b.triangleList)} bytes; indexada: ${fmtPt(b.indexed)} bytes (índices de ${b.indexBytes * 8} bits), ${(b.triangleList / b.indexed).toFixed(2).replace('.', ',')}× menor.`,
         en: `Sphere ${n}×${n / 2}: ${fmt(nt)} triangles, ${fmt(welded.positions.length / 3)} vertices. Triangle list: ${fmt(b.triangleList)} bytes; indexed: ${fmt(b.indexed)} bytes (${b.indexBytes * 8}-bit indices), ${(b.triangleList / b.indexed).toFixed(2)}× smaller.`,
       });
     };
     updateBytes();
-    ctx.label(ctx.gui.add(params, 'divisions', [16, 64, 256, 512]).onChange(updateBytes), {
-      pt: 'esfera grande: divisões',
-      en: 'large sphere: divisions',
-    });
     return {
       params,
       draw() {

@@ -41,11 +41,47 @@ const TWO_TONE = Object.freeze({ twoTone: true });
 export default {
   mount(ctx) {
     const scene = createMeshScene(ctx);
-    const model = ctx.params.get('model');
-    const params = {
-      model: model && model in MODELS ? model : 'sphere',
-      flipped: 0.15,
-    };
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'model',
+          type: 'choice',
+          value: 'sphere',
+          rebuild: true,
+          options: [
+            { value: 'sphere', label: { pt: 'esfera', en: 'sphere' } },
+            { value: 'torus', label: { pt: 'toro', en: 'torus' } },
+            { value: 'mobius', label: { pt: 'Möbius', en: 'Möbius' } },
+            { value: 'klein', label: { pt: 'Klein', en: 'Klein' } },
+          ],
+          label: { pt: 'modelo', en: 'model' },
+        },
+        {
+          key: 'flipped',
+          type: 'number',
+          value: 0.15,
+          min: 0,
+          max: 0.5,
+          step: 0.01,
+          url: false,
+          rebuild: true,
+          label: { pt: 'fração virada', en: 'share flipped' },
+        },
+        {
+          key: 'repair',
+          type: 'action',
+          run: () => repair(),
+          label: { pt: 'reparar orientação', en: 'repair orientation' },
+        },
+        {
+          key: 'scramble',
+          type: 'action',
+          run: () => reScramble(),
+          label: { pt: 'virar outros', en: 'flip others' },
+        },
+      ],
+      { rebuild: () => build() },
+    );
     /** @type {{ positions: Float32Array, indices: Uint16Array|Uint32Array }} */
     let topo = { positions: new Float32Array(0), indices: new Uint16Array(0) };
     /** @type {Uint16Array|Uint32Array} */
@@ -96,26 +132,8 @@ export default {
         upload();
       },
     };
-    ctx.label(
-      ctx.gui
-        .add(params, 'model', {
-          sphere: 'sphere',
-          torus: 'torus',
-          Möbius: 'mobius',
-          Klein: 'klein',
-        })
-        .onChange(build),
-      { pt: 'modelo', en: 'model' },
-    );
-    ctx.label(ctx.gui.add(params, 'flipped', 0, 0.5, 0.01).onChange(build), {
-      pt: 'fração virada',
-      en: 'share flipped',
-    });
-    ctx.label(ctx.gui.add(actions, 'repair'), {
-      pt: 'reparar orientação',
-      en: 'repair orientation',
-    });
-    ctx.label(ctx.gui.add(actions, 'scramble'), { pt: 'virar outros', en: 'flip others' });
+    const repair = () => actions.repair();
+    const reScramble = () => actions.scramble();
 
     ctx.bindText(el('p', {}, ctx.text), {
       pt: 'Regra: você está do lado de fora quando vê os vértices em ordem anti-horária; vizinhos devem concordar (cada aresta interna percorrida em sentidos opostos). Laranja: frente; azul: verso. A normal externa de um triângulo anti-horário é (p1 − p0) × (p2 − p0); a fórmula do slide, (p2 − p0) × (p1 − p0), dá a interna.',

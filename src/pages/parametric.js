@@ -17,8 +17,6 @@ import { normalSegments, normalLength } from '../geometry/normalLines.js';
 import { createMeshScene, NORMAL_COLOURS, lines } from '../app/meshScene.js';
 import { el } from '../app/dom.js';
 
-const SURFACES = ['ellipsoid', 'klein', 'supertoroid', 'glyphs'];
-
 const DOUBLE = Object.freeze({ doubleSided: true });
 const SINGLE = Object.freeze({});
 
@@ -26,18 +24,94 @@ const SINGLE = Object.freeze({});
 export default {
   mount(ctx) {
     const scene = createMeshScene(ctx);
-    const start = ctx.params.get('surface');
-    const params = {
-      surface: start && SURFACES.includes(start) ? start : 'ellipsoid',
-      a: 1.5,
-      b: 1,
-      c: 0.6,
-      e1: ctx.number('e1', 0.3, 0.05, 10),
-      e2: ctx.number('e2', 3, 0.05, 10),
-      resolution: ctx.number('resolution', 48, 4, 128),
-      normals: 'analytic',
-      vectors: ctx.number('vectors', 0, 0, 1) === 1,
-    };
+    const ELLIPSOID = { pt: 'elipsóide', en: 'ellipsoid' };
+    const SUPERTOROID = { pt: 'supertoróide', en: 'supertoroid' };
+    const isEllipsoid = (/** @type {any} */ v) => v.surface === 'ellipsoid';
+    const isSupertoroid = (/** @type {any} */ v) => v.surface === 'supertoroid';
+    /** @type {import('../app/params.js').NumberParam[]} */
+    const axes = ['a', 'b', 'c'].map((key, i) => ({
+      key,
+      type: 'number',
+      value: [1.5, 1, 0.6][i],
+      min: 0.1,
+      max: 3,
+      step: 0.05,
+      rebuild: true,
+      folder: ELLIPSOID,
+      applies: isEllipsoid,
+      label: { pt: `semieixo ${key}`, en: `semi-axis ${key}` },
+    }));
+    /** @type {import('../app/params.js').NumberParam[]} */
+    const exponents = ['e1', 'e2'].map((key, i) => ({
+      key,
+      type: 'number',
+      value: [0.3, 3][i],
+      min: 0.05,
+      max: 10,
+      step: 0.05,
+      rebuild: true,
+      folder: SUPERTOROID,
+      applies: isSupertoroid,
+      label: { pt: `expoente ε${i + 1}`, en: `exponent ε${i + 1}` },
+    }));
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'surface',
+          type: 'choice',
+          value: 'ellipsoid',
+          rebuild: true,
+          options: [
+            { value: 'ellipsoid', label: ELLIPSOID },
+            { value: 'klein', label: { pt: 'garrafa de Klein', en: 'Klein bottle' } },
+            { value: 'supertoroid', label: SUPERTOROID },
+            {
+              value: 'glyphs',
+              label: { pt: 'glifos (campo tensorial)', en: 'glyphs (tensor field)' },
+            },
+          ],
+          label: { pt: 'superfície', en: 'surface' },
+        },
+        {
+          key: 'resolution',
+          type: 'number',
+          value: 48,
+          min: 4,
+          max: 128,
+          integer: true,
+          rebuild: true,
+          applies: (v) => v.surface !== 'glyphs',
+          label: { pt: 'resolução', en: 'resolution' },
+        },
+        {
+          key: 'normals',
+          type: 'choice',
+          value: 'analytic',
+          url: false,
+          rebuild: true,
+          // The Klein bottle is the slide's code (differences only); the glyphs are analytic.
+          applies: (v) => isEllipsoid(v) || isSupertoroid(v),
+          options: [
+            { value: 'analytic', label: { pt: 'analíticas', en: 'analytic' } },
+            {
+              value: 'central differences',
+              label: { pt: 'diferenças centrais', en: 'central differences' },
+            },
+          ],
+          label: { pt: 'normais', en: 'normals' },
+        },
+        ...axes,
+        ...exponents,
+        {
+          key: 'vectors',
+          type: 'boolean',
+          value: false,
+          rebuild: true,
+          label: { pt: 'mostrar as normais', en: 'show the normals' },
+        },
+      ],
+      { rebuild: () => build() },
+    );
     /** @type {import('../gl/buffers.js').Mesh|null} */
     let shown = null;
     /** @type {import('../gl/buffers.js').Mesh|null} the normals as segments, when shown */
@@ -106,26 +180,6 @@ export default {
       ctx.bindText(info, msg);
       ctx.invalidate();
     };
-    ctx.label(ctx.gui.add(params, 'surface', SURFACES).onChange(build), {
-      pt: 'superfície',
-      en: 'surface',
-    });
-    ctx.label(ctx.gui.add(params, 'resolution', 4, 128, 1).onChange(build), {
-      pt: 'resolução',
-      en: 'resolution',
-    });
-    ctx.label(ctx.gui.add(params, 'normals', ['analytic', 'central differences']).onChange(build), {
-      pt: 'normais',
-      en: 'normals',
-    });
-    const ell = ctx.label(ctx.gui.addFolder(''), { pt: 'elipsóide', en: 'ellipsoid' });
-    for (const k of ['a', 'b', 'c']) ell.add(params, k, 0.1, 3, 0.05).onChange(build);
-    const st = ctx.label(ctx.gui.addFolder(''), { pt: 'supertoróide', en: 'supertoroid' });
-    for (const k of ['e1', 'e2']) st.add(params, k, 0.05, 10, 0.05).onChange(build);
-    ctx.label(ctx.gui.add(params, 'vectors').onChange(build), {
-      pt: 'mostrar as normais',
-      en: 'show the normals',
-    });
     build();
     return {
       params,

@@ -40,9 +40,10 @@ export const SHADERTOY = {
   },
 };
 
+/** The examples' fragment shaders, by the `example` parameter's values. */
 const EXAMPLES = {
-  'The Book of Shaders': 'playground/book.frag',
-  Shadertoy: 'playground/shadertoy.frag',
+  book: 'playground/book.frag',
+  shadertoy: 'playground/shadertoy.frag',
 };
 const CAPTURE_TIME = 1.25;
 
@@ -51,8 +52,7 @@ export default {
   mount(ctx) {
     const { scene, canvas } = ctx;
     registerConvention(SHADERTOY);
-    const q = ctx.params.get('example');
-    const params = { example: q === 'shadertoy' ? 'Shadertoy' : 'The Book of Shaders' };
+
     const programs = Object.fromEntries(
       Object.entries(EXAMPLES).map(([k, f]) => [k, scene.programFiles('playground/quad.vert', f)]),
     );
@@ -192,18 +192,43 @@ export default {
         ctx.invalidate();
       },
     };
-    ctx.label(
-      ctx.gui.add(params, 'example', Object.keys(EXAMPLES)).onChange(() => ctx.invalidate()),
-      { pt: 'exemplo', en: 'example' },
-    );
-    ctx.label(ctx.gui.add(actions, 'play'), { pt: '▶ tocar', en: '▶ play' });
-    ctx.label(ctx.gui.add(actions, 'pause'), { pt: '⏸ pausar', en: '⏸ pause' });
-    ctx.label(ctx.gui.add(actions, 'step'), { pt: '⏭ um quadro', en: '⏭ step' });
-    ctx.label(ctx.gui.add(actions, 'restart'), { pt: '⏮ reiniciar', en: '⏮ restart' });
-    ctx.label(ctx.gui.add({ texture: () => picker.click() }, 'texture'), {
-      pt: 'textura: carregar imagem…',
-      en: 'texture: upload image…',
-    });
+    const { values: params } = ctx.declare([
+      {
+        key: 'example',
+        type: 'choice',
+        value: 'book',
+        options: [
+          { value: 'book', label: { pt: 'The Book of Shaders', en: 'The Book of Shaders' } },
+          { value: 'shadertoy', label: { pt: 'Shadertoy', en: 'Shadertoy' } },
+        ],
+        label: { pt: 'exemplo', en: 'example' },
+      },
+      { key: 'play', type: 'action', run: actions.play, label: { pt: '▶ tocar', en: '▶ play' } },
+      {
+        key: 'pause',
+        type: 'action',
+        run: actions.pause,
+        label: { pt: '⏸ pausar', en: '⏸ pause' },
+      },
+      {
+        key: 'step',
+        type: 'action',
+        run: actions.step,
+        label: { pt: '⏭ um quadro', en: '⏭ step' },
+      },
+      {
+        key: 'restart',
+        type: 'action',
+        run: actions.restart,
+        label: { pt: '⏮ reiniciar', en: '⏮ restart' },
+      },
+      {
+        key: 'texture',
+        type: 'action',
+        run: () => picker.click(),
+        label: { pt: 'textura: carregar imagem…', en: 'texture: upload image…' },
+      },
+    ]);
     ctx.bindText(el('p', {}, ctx.text), {
       pt: 'Abra “Editar shaders” e escreva no estilo do The Book of Shaders (u_resolution, u_time, u_mouse) ou do Shadertoy (mainImage, iResolution, iTime, iMouse).',
       en: 'Open "Edit shaders" and write in The Book of Shaders style (u_resolution, u_time, u_mouse) or Shadertoy style (mainImage, iResolution, iTime, iMouse).',

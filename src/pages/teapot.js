@@ -6,7 +6,7 @@
 import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
 import { createLitScene } from '../app/litScene.js';
-import { MATERIALS, material, LIGHT_RIGS, lightRig } from '../shading/materials.js';
+import { material, lightRig, MATERIAL_LABELS, RIG_LABELS } from '../shading/materials.js';
 import {
   addLightControls,
   addMaterialControls,
@@ -28,69 +28,98 @@ export function teapotModelMatrix(/** @type {mat4} */ out) {
 /** @type {import('../app/page.js').PageModule} */
 export default {
   mount(ctx) {
-    const q = ctx.params;
-    const mat = /** @type {import('../shading/materials.js').MaterialName} */ (
-      q.get('material') ?? 'gold'
-    );
-    const rig = /** @type {import('../shading/materials.js').RigName} */ (
-      q.get('lights') ?? 'studio'
-    );
-    const params = {
-      level: Math.round(ctx.number('level', 10, 1, 64)),
-      normals: q.get('normals') === 'averaged' ? 'averaged' : 'patch',
-      shading: q.get('shading') === 'gouraud' ? 'gouraud' : 'phong',
-      material: mat in MATERIALS ? mat : 'gold',
-      rig: rig in LIGHT_RIGS ? rig : 'studio',
-      markers: true,
-      lights: lightRig(rig in LIGHT_RIGS ? rig : 'studio'),
-      surface: material(mat in MATERIALS ? mat : 'gold'),
-    };
     const scene = createLitScene(ctx);
     const model = teapotModelMatrix(mat4.create());
     /** @type {import('../gl/buffers.js').Mesh|null} */
     let teapot = null;
-    let builtLevel = -1;
-    let builtNormals = '';
     const count = el('p', { 'data-testid': 'triangles' }, ctx.text);
-    const changed = () => ctx.invalidate();
     const sync = () => {
       ctx.gui.controllersRecursive().forEach((/** @type {any} */ c) => c.updateDisplay());
       lightUis.forEach((l) => l.sync());
-      changed();
+      ctx.invalidate();
     };
-
-    ctx.label(ctx.gui.add(params, 'level', 1, 64, 1).onChange(changed), {
-      pt: 'nível de tesselação',
-      en: 'tessellation level',
-    });
-    ctx.label(ctx.gui.add(params, 'normals', ['patch', 'averaged']).onChange(changed), {
-      pt: 'normais',
-      en: 'normals',
-    });
-    ctx.label(ctx.gui.add(params, 'shading', ['phong', 'gouraud']).onChange(changed), {
-      pt: 'tonalização',
-      en: 'shading',
-    });
-    ctx.label(
-      ctx.gui
-        .add(params, 'material', Object.keys(MATERIALS))
-        .onChange((/** @type {any} */ name) => {
-          assignInPlace(params.surface, material(name));
-          sync();
-        }),
-      { pt: 'material', en: 'material' },
+    const { values } = ctx.declare(
+      [
+        {
+          key: 'level',
+          type: 'number',
+          value: 10,
+          min: 1,
+          max: 64,
+          integer: true,
+          rebuild: true,
+          label: { pt: 'nível de tesselação', en: 'tessellation level' },
+        },
+        {
+          key: 'normals',
+          type: 'choice',
+          value: 'patch',
+          rebuild: true,
+          options: [
+            {
+              value: 'patch',
+              label: { pt: 'dos retalhos (dP/du × dP/dv)', en: 'patch (dP/du × dP/dv)' },
+            },
+            { value: 'averaged', label: { pt: 'médias (Gouraud)', en: 'averaged (Gouraud)' } },
+          ],
+          label: { pt: 'normais', en: 'normals' },
+        },
+        {
+          key: 'shading',
+          type: 'choice',
+          value: 'phong',
+          options: [
+            { value: 'phong', label: { pt: 'Phong (por fragmento)', en: 'Phong (per fragment)' } },
+            {
+              value: 'gouraud',
+              label: { pt: 'Gouraud (por vértice)', en: 'Gouraud (per vertex)' },
+            },
+          ],
+          label: { pt: 'tonalização', en: 'shading' },
+        },
+        {
+          key: 'material',
+          type: 'choice',
+          value: 'gold',
+          options: Object.entries(MATERIAL_LABELS).map(([value, label]) => ({ value, label })),
+          label: { pt: 'material', en: 'material' },
+          change: (name) => {
+            assignInPlace(params.surface, material(name));
+            sync();
+          },
+        },
+        {
+          key: 'rig',
+          url: 'lights',
+          type: 'choice',
+          value: 'studio',
+          options: Object.entries(RIG_LABELS).map(([value, label]) => ({ value, label })),
+          label: { pt: 'luzes', en: 'lights' },
+          change: (name) => {
+            lightRig(name).forEach((l, i) => assignInPlace(params.lights[i], l));
+            sync();
+          },
+        },
+        {
+          key: 'markers',
+          type: 'boolean',
+          value: true,
+          url: false,
+          label: { pt: 'marcadores das luzes', en: 'light markers' },
+        },
+      ],
+      {
+        rebuild: () => {
+          build();
+          ctx.invalidate();
+        },
+      },
     );
-    ctx.label(
-      ctx.gui.add(params, 'rig', Object.keys(LIGHT_RIGS)).onChange((/** @type {any} */ name) => {
-        lightRig(name).forEach((l, i) => assignInPlace(params.lights[i], l));
-        sync();
-      }),
-      { pt: 'luzes', en: 'lights' },
-    );
-    ctx.label(ctx.gui.add(params, 'markers').onChange(changed), {
-      pt: 'marcadores das luzes',
-      en: 'light markers',
+    const params = Object.assign(values, {
+      lights: lightRig(/** @type {any} */ (values.rig)),
+      surface: material(/** @type {any} */ (values.material)),
     });
+    const changed = () => ctx.invalidate();
     const lightUis = params.lights.map((l, i) =>
       addLightControls(ctx, ctx.gui, l, { pt: `Luz ${i + 1}`, en: `Light ${i + 1}` }, changed),
     );
@@ -113,6 +142,15 @@ export default {
       },
       () => params.markers,
     );
+    function build() {
+      const t = createTeapot({ level: params.level, normals: /** @type {any} */ (params.normals) });
+      teapot = t;
+      ctx.bindText(count, {
+        pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (nível ${params.level}).`,
+        en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (level ${params.level}).`,
+      });
+    }
+    build();
     /** @type {import('../app/viewports.js').Rect} */
     const full = [0, 0, 0, 0];
     const drawOptions = { model, doubleSided: true, label: 'teapot' };
@@ -121,19 +159,6 @@ export default {
       /** Where light i's marker is on screen (for tests). */
       lightOnScreen: dragging.project,
       draw() {
-        if (Math.round(params.level) !== builtLevel || params.normals !== builtNormals) {
-          builtLevel = Math.round(params.level);
-          builtNormals = params.normals;
-          const t = createTeapot({
-            level: builtLevel,
-            normals: /** @type {any} */ (params.normals),
-          });
-          teapot = t;
-          ctx.bindText(count, {
-            pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (nível ${Math.round(params.level)}).`,
-            en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (level ${Math.round(params.level)}).`,
-          });
-        }
         ctx.status(clampModel(lights, params.surface), 'warn');
         ctx.scene.clear();
         full[2] = ctx.scene.width;

@@ -136,3 +136,20 @@ export function lightRig(name) {
     lights.push({ enabled: i < rig.length, ...(rig[i] ?? JSON.parse(JSON.stringify(spare))) });
   return lights;
 }
+
+/** What the panel calls each material, in both languages. */
+export const MATERIAL_LABELS = Object.freeze({
+  lecture: { pt: 'da aula', en: 'lecture' },
+  gold: { pt: 'ouro', en: 'gold' },
+  chrome: { pt: 'cromo', en: 'chrome' },
+  'red plastic': { pt: 'plástico vermelho', en: 'red plastic' },
+  jade: { pt: 'jade', en: 'jade' },
+  brass: { pt: 'latão', en: 'brass' },
+});
+
+/** What the panel calls each light rig, in both languages. */
+export const RIG_LABELS = Object.freeze({
+  lecture: { pt: 'da aula', en: 'lecture' },
+  studio: { pt: 'estúdio', en: 'studio' },
+  'four colours': { pt: 'quatro cores', en: 'four colours' },
+});

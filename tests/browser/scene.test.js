@@ -108,12 +108,12 @@ describe.concurrent('what each scene built, and nothing more', () => {
       }
       expect(defines).toEqual([1, 2, 3, 4, 2, 1]);
       // Back and forth between shadings and levels: every variant is linked once.
-      await setControl(page, 'shading', 'gouraud');
+      await setControl(page, 'shading', 'Gouraud (per vertex)');
       await page.evaluate(() => window.__lab.nextFrame());
-      await setControl(page, 'shading', 'phong');
+      await setControl(page, 'shading', 'Phong (per fragment)');
       await setControl(page, 'tessellation level', 20);
       await page.evaluate(() => window.__lab.nextFrame());
-      await setControl(page, 'shading', 'gouraud');
+      await setControl(page, 'shading', 'Gouraud (per vertex)');
       await setControl(page, 'tessellation level', 10);
       await page.evaluate(() => window.__lab.nextFrame());
       const links = await page.evaluate(() => [...window.__glTrace.links.values()]);
@@ -133,9 +133,9 @@ describe.concurrent('what each scene built, and nothing more', () => {
         await setControl(page, 'tessellation level', level);
         await page.evaluate(() => window.__lab.nextFrame());
       }
-      await setControl(page, 'normals', 'averaged');
+      await setControl(page, 'normals', 'averaged (Gouraud)');
       await page.evaluate(() => window.__lab.nextFrame());
-      await setControl(page, 'normals', 'patch');
+      await setControl(page, 'normals', 'patch (dP/du × dP/dv)');
       await page.evaluate(() => window.__lab.nextFrame());
       const end = await page.evaluate(() => window.__glTrace.live());
       expect(end).toEqual(start);

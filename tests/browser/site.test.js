@@ -236,15 +236,16 @@ describe('without WebGL 2', () => {
 });
 
 describe('parameters out of range', () => {
-  it('a bad URL parameter gets a message and a sane value, not NaN', async () => {
+  it('a bad URL parameter gets a message and a sane value, not NaN: not a number takes the default, out of range is clamped', async () => {
     const { page, errors } = await openPage(
       'page.html?p=parametric&capture&surface=supertoroid&e1=abc&e2=1e9',
     );
     try {
-      expect(await page.$eval('.stage .status', (e) => e.textContent)).toMatch(
-        /e1=abc is outside \[0.05, 10\]/,
-      );
-      expect(await page.evaluate(() => window.__lab.view.params.e2)).toBe(3);
+      const status = await page.$eval('.stage .status', (e) => e.textContent);
+      expect(status).toMatch(/e1=abc is outside \[0.05, 10\]; using 0.3\./);
+      expect(status).toMatch(/e2=1e9 is outside \[0.05, 10\]; using 10\./);
+      expect(await page.evaluate(() => window.__lab.view.params.e1)).toBe(0.3);
+      expect(await page.evaluate(() => window.__lab.view.params.e2)).toBe(10);
       expect(await page.evaluate(() => window.__lab.nonFinitePixels())).toBe(0);
       expect(errors).toEqual([]);
     } finally {

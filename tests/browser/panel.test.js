@@ -1,0 +1,95 @@
+/**
+ * Declared controls in the panel: controls that do not apply to the current choice are hidden,
+ * and every label and dropdown option is in the page's language.
+ */
+import { describe, it, expect } from 'vitest';
+import { openPage, setControl } from '../support/pages.js';
+
+/** The panel's visible controller labels, and the options of each visible dropdown. */
+async function panel(/** @type {import('puppeteer-core').Page} */ page) {
+  return page.evaluate(() => {
+    const shown = (/** @type {Element} */ e) =>
+      /** @type {HTMLElement} */ (e).offsetParent !== null;
+    const rows = [...document.querySelectorAll('.lil-gui .lil-controller')].filter(shown);
+    return {
+      names: rows.map((r) => r.querySelector('.lil-name')?.textContent ?? ''),
+      folders: [...document.querySelectorAll('.lil-gui .lil-gui > .lil-title')]
+        .filter(shown)
+        .map((t) => t.textContent),
+      options: Object.fromEntries(
+        rows
+          .filter((r) => r.querySelector('select'))
+          .map((r) => [
+            r.querySelector('.lil-name')?.textContent ?? '',
+            [...(r.querySelector('select')?.options ?? [])].map((o) => o.textContent),
+          ]),
+      ),
+    };
+  });
+}
+
+describe('declared controls', () => {
+  it('the parametric page shows only the controls of the chosen surface', async () => {
+    const { page, errors } = await openPage('page.html?p=parametric&capture');
+    try {
+      let p = await panel(page);
+      expect(p.folders).toContain('ellipsoid');
+      expect(p.folders).not.toContain('supertoroid');
+      expect(p.names).toContain('normals');
+      await setControl(page, 'surface', 'supertoroid');
+      await page.evaluate(() => window.__lab.nextFrame());
+      p = await panel(page);
+      expect(p.folders).toContain('supertoroid');
+      expect(p.folders).not.toContain('ellipsoid');
+      await setControl(page, 'surface', 'Klein bottle');
+      await page.evaluate(() => window.__lab.nextFrame());
+      p = await panel(page);
+      expect(p.folders).not.toContain('supertoroid');
+      expect(p.folders).not.toContain('ellipsoid');
+      expect(p.names).not.toContain('normals'); // the slide's code: differences only
+      expect(p.names).toContain('resolution');
+      await setControl(page, 'surface', 'glyphs (tensor field)');
+      await page.evaluate(() => window.__lab.nextFrame());
+      expect((await panel(page)).names).not.toContain('resolution');
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('in Portuguese every dropdown option is in Portuguese, and switching language rewrites them', async () => {
+    const { page, errors } = await openPage('page.html?p=teapot&capture&lang=pt');
+    try {
+      let p = await panel(page);
+      expect(p.options['tonalização']).toEqual(['Phong (por fragmento)', 'Gouraud (por vértice)']);
+      expect(p.options.material).toContain('ouro');
+      expect(p.options.luzes).toEqual(['da aula', 'estúdio', 'quatro cores']);
+      await setControl(page, 'tonalização', 'Gouraud (por vértice)');
+      await page.evaluate(() => window.__lab.nextFrame());
+      expect(await page.evaluate(() => window.__lab.view.params.shading)).toBe('gouraud');
+      await page.click('[data-testid=lang]');
+      p = await panel(page);
+      expect(p.options.shading).toEqual(['Phong (per fragment)', 'Gouraud (per vertex)']);
+      // The choice survives the switch: the display shows the chosen option in the new language.
+      const shown = await page.evaluate(
+        () =>
+          [...document.querySelectorAll('.lil-controller')]
+            .find((c) => c.querySelector('.lil-name')?.textContent === 'shading')
+            ?.querySelector('.lil-display')?.textContent,
+      );
+      expect(shown).toBe('Gouraud (per vertex)');
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('the Blinn-Phong presets are named as the text names them, in both languages', async () => {
+    const { page } = await openPage('page.html?p=blinn-phong&capture&lang=pt');
+    try {
+      expect((await panel(page)).options['predefinição']).toEqual(['da aula', 'estúdio']);
+    } finally {
+      await page.close();
+    }
+  });
+});
