@@ -2,7 +2,7 @@
  * The course index: the lecture's sections in its order, each linking to its page, or marked
  * "coming" when it is not built yet (no dead links).
  */
-import { pages } from '../pages/index.js';
+import { pages } from '../course.js';
 import { initLang, setLang, lang, bindText, onLang } from './i18n.js';
 import { el } from './dom.js';
 

@@ -10,33 +10,23 @@
 import GUI from 'lil-gui';
 import { createContext, glErrors, onContextLoss } from '../gl/context.js';
 import { createRenderLoop } from '../gl/loop.js';
-import { countNonFinitePixels } from '../gl/framebuffers.js';
 import { createScene } from './scene.js';
 import { createSceneReport } from './sceneReport.js';
+import { createStatusLine } from './statusLine.js';
+import { createPanelState } from './panelState.js';
+import { createSizing, addFullScreen, CAPTURE_SIZE } from './fullScreen.js';
+import { addLinks } from './links.js';
+import { createEditWatch } from './editWatch.js';
+import { bindPresenting } from './presenting.js';
+import { installTestHooks } from './testHooks.js';
 import { readParams, buildPanel } from './params.js';
-import { langListeners } from './i18n.js';
 import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, setLang, lang, t, bindText, onLang } from './i18n.js';
-import { findPage, readyPages } from '../pages/index.js';
+import { findPage } from '../course.js';
 import { el } from './dom.js';
-import {
-  presetEdits,
-  takeFallbackMessage,
-  forgetContext,
-  currentEdits,
-  guardedLoops,
-  startLoopProbe,
-} from './programs.js';
-import {
-  decodeShareLink,
-  encodeShareLink,
-  storedEdits,
-  isUnverified,
-  markUnverified,
-} from './edits.js';
-import { createGpuWatch } from './gpuWatch.js';
-import { LOOP_CAP } from '../gl/loopGuard.js';
-import { decodeView, encodeView } from './viewLink.js';
+import { presetEdits, takeFallbackMessage, forgetContext, currentEdits } from './programs.js';
+import { decodeShareLink, storedEdits, isUnverified, markUnverified } from './edits.js';
+import { decodeView } from './viewLink.js';
 import { sources, chunks } from '../gl/shaderLib.js';
 
 /**
@@ -68,7 +58,7 @@ import { sources, chunks } from '../gl/shaderLib.js';
  * @typedef {{ mount: (ctx: PageContext) => Promise<PageView>|PageView }} PageModule
  */
 
-export const CAPTURE_SIZE = { width: 800, height: 450 };
+export { CAPTURE_SIZE };
 
 /** The page's state for tests and capture (window.__lab). @type {any} */
 const lab = { ready: false, frames: 0, error: null, view: null };
@@ -138,55 +128,16 @@ async function main() {
   aside.insertBefore(sceneReport.element, text);
   onLang(() => gui.title(t({ pt: 'Controles', en: 'Controls' })));
 
-  // Two channels: the host's messages (context loss, share links, saved edits) stay until replaced;
-  // the page's own (out-of-range parameters) may be set every frame without erasing them.
-  // A third, 'gpu': what the frame watch and the loop probe found about the student's shaders.
-  /** @type {Record<'host'|'page'|'gpu', { msg: Msg|string|null, level: string }>} */
-  const channels = {
-    host: { msg: null, level: 'info' },
-    page: { msg: null, level: 'info' },
-    gpu: { msg: null, level: 'info' },
-  };
-  let shown = '';
-  const showStatus = () => {
-    const parts = [channels.host, channels.gpu, channels.page].filter((c) => c.msg);
-    const textNow = parts.map((c) => t(/** @type {Msg|string} */ (c.msg))).join('\n');
-    const level = parts.some((c) => c.level === 'error')
-      ? 'error'
-      : parts.some((c) => c.level === 'warn')
-        ? 'warn'
-        : 'info';
-    const key = `${level}|${textNow}`;
-    if (key === shown) return; // called every frame: touch the DOM only on a change
-    shown = key;
-    statusEl.textContent = textNow;
-    statusEl.className = `status ${level}`;
-    statusEl.hidden = !textNow;
-  };
-  onLang(() => {
-    shown = '';
-    showStatus();
+  const statusLine = createStatusLine(statusEl, {
+    gpu: (msg, level) => editor?.notice(msg, level),
   });
+  const { channels } = statusLine;
   /** The host's channel. @type {PageContext['status']} */
-  const status = (msg, level = 'info') => {
-    channels.host.msg = msg;
-    channels.host.level = level;
-    showStatus();
-  };
+  const status = statusLine.host;
   /** The GPU channel (frame watch, loop probe). @type {PageContext['status']} */
-  const gpuStatus = (msg, level = 'info') => {
-    channels.gpu.msg = msg;
-    channels.gpu.level = level;
-    showStatus();
-    editor?.notice(msg, level);
-  };
+  const gpuStatus = statusLine.gpu;
   /** The page's channel. @type {PageContext['status']} */
-  const pageStatus = (msg, level = 'info') => {
-    if (channels.page.msg === msg && channels.page.level === level) return;
-    channels.page.msg = msg;
-    channels.page.level = level;
-    showStatus();
-  };
+  const pageStatus = statusLine.page;
 
   let gl;
   try {
@@ -197,34 +148,12 @@ async function main() {
     return;
   }
 
-  const isFull = () => document.fullscreenElement === stage;
-  const size = () => {
-    if (capture) {
-      canvas.style.width = `${CAPTURE_SIZE.width}px`;
-      canvas.style.height = `${CAPTURE_SIZE.height}px`;
-      canvas.width = CAPTURE_SIZE.width;
-      canvas.height = CAPTURE_SIZE.height;
-      return;
-    }
-    const dpr = Math.min(2, window.devicePixelRatio || 1);
-    const aspect = CAPTURE_SIZE.width / CAPTURE_SIZE.height;
-    // Full screen: the largest canvas of the page's shape that fits the screen (letterboxed).
-    const w = isFull()
-      ? Math.floor(Math.min(stage.clientWidth, stage.clientHeight * aspect))
-      : Math.max(320, stage.clientWidth);
-    const h = Math.round(w / aspect);
-    canvas.style.width = `${w}px`;
-    canvas.style.height = `${h}px`;
-    canvas.width = Math.round(w * dpr);
-    canvas.height = Math.round(h * dpr);
-  };
+  const { isFull, size } = createSizing({ canvas, stage, capture });
   size();
 
   const orbit = createOrbit();
   /** The next frame is the first with an edited program: the GPU watch follows it (gpuWatch.js). */
   let watchNext = false;
-  /** Save the next frame as PNG ("Save image"): read right after it is drawn. */
-  let saveNext = false;
 
   /** @type {PageView|null} */
   let view = null;
@@ -263,10 +192,7 @@ async function main() {
         sceneReport.update();
         gpu.after(watchNext);
         watchNext = false;
-        if (saveNext) {
-          saveNext = false;
-          savePng();
-        }
+        links.afterFrame();
       },
     },
   );
@@ -336,198 +262,54 @@ async function main() {
     editor.open();
   });
 
-  /**
-   * The first frame with an edited program is watched (gpuWatch.js): a fence tells, without
-   * blocking, when it finished; then the edit is trusted (a later load runs it again) and a
-   * one-frame probe says whether one of the student's loops was stopped by the guard. A frame
-   * still running after LATE_MS says so where the student looks.
-   */
-  // `?lateMs=` sets it (50 ms to 60 s): a test can then see a merely slow frame reported.
+  // `?lateMs=` sets when a frame counts as late (50 ms to 60 s): a test can then see a merely
+  // slow frame reported (editWatch.js).
   const lateParam = Number(params.get('lateMs'));
-  const LATE_MS =
-    Number.isFinite(lateParam) && lateParam >= 50 ? Math.min(60_000, lateParam) : 2000;
-  const gpu = createGpuWatch(gl, {
-    lateMs: LATE_MS,
-    slowMs: 200,
+  const gpu = createEditWatch({
+    gl,
+    store,
+    lateMs: Number.isFinite(lateParam) && lateParam >= 50 ? Math.min(60_000, lateParam) : 2000,
+    page: () => entry.id,
+    lost: () => lost,
     invalidate: () => invalidate(),
-    late: (ms) =>
-      gpuStatus(
-        {
-          pt: `O último quadro ainda não terminou após ${(ms / 1000).toFixed(0)} s: o shader editado faz trabalho demais (um laço muito longo?). Corrija o texto; se a aba travar, ao reabrir a página ela não roda esta edição sozinha.`,
-          en: `The last frame has not finished after ${(ms / 1000).toFixed(0)} s: the edited shader does too much work (a loop too long?). Fix the text; if the tab freezes, reopening the page will not run this edit by itself.`,
-        },
-        'error',
-      ),
-    edited: () => {
-      if (lost) return;
-      const page = entry.id;
-      markUnverified(store, page, false);
-      lab.editsVerified = (lab.editsVerified ?? 0) + 1;
-      if (channels.gpu.msg) gpuStatus(null); // "not finished" is no longer true
-      if (!guardedLoops(gl)) return;
-      // The probe frame runs like any other: read it once its fence says it finished.
-      const probe = startLoopProbe(gl, (target) => scene.probe(target, () => view?.draw()));
-      if (!probe) return;
-      gpu.watch(
-        () => {
-          if (page !== entry.id || lost) return probe.cancel();
-          const capped = probe.finish();
-          lab.cappedPixels = capped;
-          gpuStatus(
-            capped
-              ? {
-                  pt: `Um laço do seu shader parou após ${LOOP_CAP} iterações (em ${capped} pixels): o limite evita que um laço sem fim trave a página.`,
-                  en: `A loop in your shader stopped after ${LOOP_CAP} iterations (on ${capped} pixels): the cap keeps an endless loop from freezing the page.`,
-                }
-              : null,
-            'warn',
-          );
-        },
-        () => probe.cancel(),
-      );
-    },
+    status: gpuStatus,
+    showing: () => !!channels.gpu.msg,
+    probeFrame: (target) => scene.probe(target, () => view?.draw()),
+    lab,
   });
 
-  // Full screen, for the projector: the stage (the canvas and its labels) fills the screen, with
-  // the control panel floating over it, folded until opened. The button or the F key (outside
-  // text fields) toggles it; Esc leaves it too.
   if (!capture && document.fullscreenEnabled) {
-    const fullButton = el(
-      'button',
-      { type: 'button', class: 'full', 'data-testid': 'fullscreen' },
+    addFullScreen({
       header,
-    );
-    const showFull = () =>
-      (fullButton.textContent = t(
-        isFull()
-          ? { pt: 'Sair da tela cheia', en: 'Exit full screen' }
-          : { pt: 'Tela cheia (F)', en: 'Full screen (F)' },
-      ));
-    onLang(showFull);
-    const toggleFull = () => {
-      const done = isFull() ? document.exitFullscreen() : stage.requestFullscreen();
-      done.catch((/** @type {Error} */ e) =>
-        status(
-          { pt: `Tela cheia recusada: ${e.message}`, en: `Full screen refused: ${e.message}` },
-          'warn',
-        ),
-      );
-    };
-    fullButton.addEventListener('click', toggleFull);
-    document.addEventListener('keydown', (e) => {
-      const target = /** @type {HTMLElement|null} */ (e.target);
-      if (e.key !== 'f' && e.key !== 'F') return;
-      if (e.ctrlKey || e.metaKey || e.altKey) return;
-      if (target?.closest('input, textarea, select, [contenteditable], .cm-editor')) return;
-      e.preventDefault();
-      toggleFull();
-    });
-    let panelWasOpen = true;
-    document.addEventListener('fullscreenchange', () => {
-      const full = isFull();
-      if (full && guiHost.parentElement !== stage) {
-        panelWasOpen = !gui._closed;
-        stage.appendChild(guiHost);
-        gui.close();
-      } else if (!full && guiHost.parentElement === stage) {
-        aside.prepend(guiHost);
-        gui.open(panelWasOpen);
-      }
-      showFull();
-      size();
-      invalidate();
+      stage,
+      aside,
+      guiHost,
+      gui,
+      isFull,
+      status,
+      resized: () => {
+        size();
+        invalidate();
+      },
     });
   }
 
-  // "Save image (PNG)": the canvas as drawn, at its real size, named after the page.
-  const saveButton = el(
-    'button',
-    { type: 'button', class: 'save', 'data-testid': 'save-png' },
+  const links = addLinks({
     header,
-  );
-  bindText(saveButton, { pt: 'Salvar imagem (PNG)', en: 'Save image (PNG)' });
-  saveButton.addEventListener('click', () => {
-    saveNext = true;
-    invalidate();
-  });
-  // In the task that drew the frame: the drawing buffer is still there (no preserveDrawingBuffer).
-  const savePng = () =>
-    canvas.toBlob((blob) => {
-      if (!blob) {
-        status(
-          { pt: 'A imagem não pôde ser salva.', en: 'The image could not be saved.' },
-          'error',
-        );
-        return;
-      }
-      const a = /** @type {HTMLAnchorElement} */ (
-        el('a', { href: URL.createObjectURL(blob), download: `shading-lab-${entry.id}.png` })
-      );
-      a.click();
-      lab.savedPngBytes = blob.size;
-      setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
-    }, 'image/png');
-
-  // "Link to this view": the camera, the panel and any shader edits, in one URL to open later.
-  const viewButton = el(
-    'button',
-    { type: 'button', class: 'view-link', 'data-testid': 'view-link' },
-    header,
-  );
-  bindText(viewButton, { pt: 'Link para esta vista', en: 'Link to this view' });
-  const viewOut = /** @type {HTMLInputElement} */ (
-    el(
-      'input',
-      { type: 'text', readonly: '', class: 'view-url', 'data-testid': 'view-url' },
-      header,
-    )
-  );
-  viewOut.hidden = true;
-  viewButton.addEventListener('click', () => {
-    const edits = currentEdits();
-    const parts = [encodeView({ camera: orbit.state, panel: panelSettings() })];
-    if (Object.keys(edits).length) parts.push(encodeShareLink(edits));
-    const url = `${location.origin}${location.pathname}${location.search}#${parts.join('&')}`;
-    viewOut.hidden = false;
-    viewOut.value = url;
-    viewOut.select();
-    navigator.clipboard?.writeText(url).catch(() => {});
+    canvas,
+    page: () => entry.id,
+    view: () => ({ camera: orbit.state, panel: panelSettings() }),
+    askFrame: invalidate,
+    status,
+    saved: (bytes) => (lab.savedPngBytes = bytes),
   });
 
   /** @type {Msg[]} messages about URL parameters out of range */
   const paramMessages = [];
 
-  /**
-   * The panel's settings, controller by controller in build order (lil-gui's own save format:
-   * numbers as they are, colours as hex), to put back after a remount.
-   */
-  /** The controllers that hold a setting (not buttons), in build order. */
-  const settingControllers = () =>
-    gui.controllersRecursive().filter((c) => typeof c.save() !== 'function');
-  const panelSettings = () =>
-    settingControllers().map((c) => ({ property: c.property, value: c.save() }));
-  /**
-   * After a remount, give each controller that the student had changed its value back, through
-   * the controller (so the page rebuilds what depends on it). A panel of another shape (the page
-   * built different controllers) is left as mounted.
-   * @param {{ property: string, value: unknown }[]} saved
-   * @returns {boolean} false when the panel is of another shape (nothing was changed)
-   */
-  const restorePanel = (saved) => {
-    const now = settingControllers();
-    if (now.length !== saved.length) return false;
-    now.forEach((c, i) => {
-      const s = saved[i];
-      if (s.property !== c.property) return;
-      if (JSON.stringify(c.save()) === JSON.stringify(s.value)) return;
-      try {
-        c.load(s.value);
-      } catch {
-        // A controller an earlier one's change rebuilt away: the page's own value stands.
-      }
-    });
-    return true;
-  };
+  const panelState = createPanelState(gui);
+  const panelSettings = panelState.save;
+  const restorePanel = panelState.restore;
 
   /** Build the control panel and text column afresh and mount the page (again after a context loss). */
   /** @type {AbortController|null} removes the listeners of the previous mount */
@@ -715,65 +497,14 @@ async function main() {
     switching = true;
     loseExt.loseContext();
   };
-  /** The ready page `step` places from this one in lecture order (none past either end). */
-  const neighbour = (/** @type {number} */ step) => {
-    const list = readyPages();
-    return list[list.findIndex((p) => p.id === entry.id) + step] ?? null;
-  };
-  if (!capture) {
-    // A presentation clicker sends PageDown/PageUp (some send the arrows): in full screen they
-    // move through the lecture; elsewhere they scroll as usual.
-    const NEXT = ['PageDown', 'ArrowRight', 'ArrowDown'];
-    const PREVIOUS = ['PageUp', 'ArrowLeft', 'ArrowUp'];
-    document.addEventListener(
-      'keydown',
-      (e) => {
-        if (!document.fullscreenElement || e.ctrlKey || e.metaKey || e.altKey) return;
-        const step = NEXT.includes(e.key) ? 1 : PREVIOUS.includes(e.key) ? -1 : 0;
-        const target = /** @type {HTMLElement|null} */ (e.target);
-        if (!step || target?.closest('input, textarea, select, [contenteditable], .cm-editor'))
-          return;
-        e.preventDefault();
-        e.stopPropagation();
-        const next = neighbour(step);
-        if (next) switchTo(next, true);
-      },
-      { capture: true },
-    );
-    window.addEventListener('popstate', () => {
-      const next = findPage(new URLSearchParams(location.search).get('p'));
-      if (next) switchTo(next, false);
-    });
-  }
+  if (!capture) bindPresenting({ current: () => entry.id, switchTo });
   lab.switchTo = (/** @type {string} */ id) => {
     const next = findPage(id);
     if (next) switchTo(next, true);
   };
 
   // Test hooks first: the first frame can come as soon as the page is mounted.
-  lab.orbit = orbit;
-  /** Test hook: change page parameters and resolve after the next frame. */
-  lab.update = (/** @type {(p: any) => void} */ fn) =>
-    new Promise((resolve) => {
-      fn(view?.params);
-      gui.controllersRecursive().forEach((c) => c.updateDisplay());
-      lab.nextFrame().then(resolve);
-    });
-  /** Test hook: resolves after the next frame is drawn. */
-  lab.nextFrame = () =>
-    new Promise((resolve) => {
-      const before = lab.frames;
-      invalidate();
-      const wait = () => (lab.frames > before ? resolve(lab.frames) : requestAnimationFrame(wait));
-      requestAnimationFrame(wait);
-    });
-  /** Test hook: what the mounted scene built (the report's data). */
-  lab.sceneReport = () => scene.report();
-  /** Test hook: live language subscriptions (they must not grow with remounts). */
-  lab.langListeners = langListeners;
-  /** Test hook: draw the current frame into a float target; how many pixels are NaN or infinite. */
-  lab.nonFinitePixels = () =>
-    countNonFinitePixels(gl, (target) => scene.probe(target, () => view?.draw()));
+  installTestHooks(lab, { gl, gui, orbit, invalidate, view: () => view, scene: () => scene });
 
   try {
     await mountPage();

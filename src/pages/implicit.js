@@ -26,6 +26,7 @@ import {
 } from '../shading/frame.js';
 import { addViewportLabels, viewports } from '../app/viewports.js';
 import { el } from '../app/dom.js';
+import { modelOptions } from '../app/names.js';
 
 const AXES = [1.2, 0.8, 0.6];
 const TORUS = [1, 0.4];
@@ -74,12 +75,7 @@ export default {
           type: 'choice',
           value: 'torus',
           rebuild: true,
-          options: [
-            { value: 'sphere', label: { pt: 'esfera', en: 'sphere' } },
-            { value: 'ellipsoid', label: { pt: 'elipsóide', en: 'ellipsoid' } },
-            { value: 'torus', label: { pt: 'toro', en: 'torus' } },
-            { value: 'superquadric', label: { pt: 'superquádrica', en: 'superquadric' } },
-          ],
+          options: modelOptions(['sphere', 'ellipsoid', 'torus', 'superquadric']),
           label: { pt: 'superfície', en: 'surface' },
         },
         {

@@ -15,6 +15,7 @@ import { faceNormalSegments, normalSegments, normalLength } from '../geometry/no
 import { createMeshScene, NORMAL_COLOURS, lines } from '../app/meshScene.js';
 import { addViewportLabels, viewports } from '../app/viewports.js';
 import { el } from '../app/dom.js';
+import { modelOptions } from '../app/names.js';
 
 /**
  * A tessellated surface welded into one indexed mesh, with the analytic normal of each vertex.
@@ -104,11 +105,7 @@ export default {
           type: 'choice',
           value: 'sphere',
           rebuild: true,
-          options: [
-            { value: 'sphere', label: { pt: 'esfera', en: 'sphere' } },
-            { value: 'torus', label: { pt: 'toro', en: 'torus' } },
-            { value: 'cube', label: { pt: 'cubo', en: 'cube' } },
-          ],
+          options: modelOptions(['sphere', 'torus', 'cube']),
           label: { pt: 'modelo', en: 'model' },
         },
         {

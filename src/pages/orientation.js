@@ -11,6 +11,7 @@ import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, torus, mobiusStrip, kleinBottle } from '../geometry/surfaces.js';
 import { createMeshScene } from '../app/meshScene.js';
 import { el } from '../app/dom.js';
+import { modelOptions } from '../app/names.js';
 
 /** @type {Record<string, () => import('../geometry/parametric.js').ParametricSurface>} */
 const MODELS = {
@@ -48,12 +49,7 @@ export default {
           type: 'choice',
           value: 'sphere',
           rebuild: true,
-          options: [
-            { value: 'sphere', label: { pt: 'esfera', en: 'sphere' } },
-            { value: 'torus', label: { pt: 'toro', en: 'torus' } },
-            { value: 'mobius', label: { pt: 'Möbius', en: 'Möbius' } },
-            { value: 'klein', label: { pt: 'Klein', en: 'Klein' } },
-          ],
+          options: modelOptions(['sphere', 'torus', 'mobius', 'klein']),
           label: { pt: 'modelo', en: 'model' },
         },
         {

@@ -16,6 +16,7 @@ import { glyphField } from '../geometry/glyphs.js';
 import { normalSegments, normalLength } from '../geometry/normalLines.js';
 import { createMeshScene, NORMAL_COLOURS, lines } from '../app/meshScene.js';
 import { el } from '../app/dom.js';
+import { modelOptions, NAMES } from '../app/names.js';
 
 const DOUBLE = Object.freeze({ doubleSided: true });
 const SINGLE = Object.freeze({});
@@ -24,8 +25,8 @@ const SINGLE = Object.freeze({});
 export default {
   mount(ctx) {
     const scene = createMeshScene(ctx);
-    const ELLIPSOID = { pt: 'elipsóide', en: 'ellipsoid' };
-    const SUPERTOROID = { pt: 'supertoróide', en: 'supertoroid' };
+    const ELLIPSOID = NAMES.ellipsoid;
+    const SUPERTOROID = NAMES.supertoroid;
     const isEllipsoid = (/** @type {any} */ v) => v.surface === 'ellipsoid';
     const isSupertoroid = (/** @type {any} */ v) => v.surface === 'supertoroid';
     /** @type {import('../app/params.js').NumberParam[]} */
@@ -61,15 +62,7 @@ export default {
           type: 'choice',
           value: 'ellipsoid',
           rebuild: true,
-          options: [
-            { value: 'ellipsoid', label: ELLIPSOID },
-            { value: 'klein', label: { pt: 'garrafa de Klein', en: 'Klein bottle' } },
-            { value: 'supertoroid', label: SUPERTOROID },
-            {
-              value: 'glyphs',
-              label: { pt: 'glifos (campo tensorial)', en: 'glyphs (tensor field)' },
-            },
-          ],
+          options: modelOptions(['ellipsoid', 'klein', 'supertoroid', 'glyphs']),
           label: { pt: 'superfície', en: 'surface' },
         },
         {

@@ -6,7 +6,7 @@
  */
 import { describe, it, expect } from 'vitest';
 import { animationFrames, openPage } from '../support/pages.js';
-import { readyPages } from '../../src/pages/index.js';
+import { readyPages } from '../../src/course.js';
 
 describe('keyboard', () => {
   it('Tab reaches every control, and each shows a visible focus', async () => {

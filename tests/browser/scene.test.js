@@ -5,7 +5,7 @@
  */
 import { describe, it, expect } from 'vitest';
 import { openPage, setControl } from '../support/pages.js';
-import { readyPages } from '../../src/pages/index.js';
+import { readyPages } from '../../src/course.js';
 import { meshAttributes } from '../../src/shading/features.js';
 
 const PAGES = readyPages().map((p) => p.id);

@@ -6,7 +6,7 @@
 import { describe, it, expect } from 'vitest';
 import { animationFrames, openPage, setControl } from '../support/pages.js';
 import { captureCanvas, diffImages } from '../support/images.js';
-import { pages, readyPages } from '../../src/pages/index.js';
+import { pages, readyPages } from '../../src/course.js';
 import { decodeView } from '../../src/app/viewLink.js';
 
 describe('the course index', () => {

@@ -1,5 +1,5 @@
 /** Every screenshot the suite takes, from the site's own page list. */
-import { readyPages } from '../../src/pages/index.js';
+import { readyPages } from '../../src/course.js';
 
 export const captures = readyPages().flatMap((p) =>
   (p.captures ?? [{ name: 'default' }]).map((c) => ({

@@ -8,7 +8,7 @@
  * @typedef {{ pt: string, en: string }} Msg
  * @typedef {{ name: string, query?: string }} Capture  query: extra URL parameters for that state
  * @typedef {{ id: string, slides: Msg, title: Msg, summary: Msg,
- *   load?: () => Promise<{ default: import('../app/page.js').PageModule }>,
+ *   load?: () => Promise<{ default: import('./app/page.js').PageModule }>,
  *   captures?: Capture[] }} PageEntry
  */
 
@@ -22,7 +22,7 @@ export const pages = [
       pt: 'Lista de triângulos contra verts + tInd, e quanto cada um ocupa.',
       en: 'Triangle soup against verts + tInd, and the bytes each takes.',
     },
-    load: () => import('./meshes.js'),
+    load: () => import('./pages/meshes.js'),
     captures: [{ name: 'default' }],
   },
   {
@@ -36,7 +36,7 @@ export const pages = [
       pt: 'Frente e verso, reparo da orientação, e quando ela é impossível.',
       en: 'Front and back, repairing orientation, and when it cannot be done.',
     },
-    load: () => import('./orientation.js'),
+    load: () => import('./pages/orientation.js'),
     captures: [
       { name: 'flipped' },
       { name: 'repaired', query: 'repaired' },
@@ -54,7 +54,7 @@ export const pages = [
       pt: 'A normal como gradiente de f, analítico ou por diferenças.',
       en: 'The normal as the gradient of f, analytic or by differences.',
     },
-    load: () => import('./implicit.js'),
+    load: () => import('./pages/implicit.js'),
     captures: [{ name: 'torus' }, { name: 'superquadric', query: 'surface=superquadric' }],
   },
   {
@@ -68,7 +68,7 @@ export const pages = [
       pt: 'n = dP/du × dP/dv, nos polos, emendas e expoentes extremos.',
       en: 'n = dP/du × dP/dv, at poles, seams and extreme exponents.',
     },
-    load: () => import('./parametric.js'),
+    load: () => import('./pages/parametric.js'),
     captures: [
       { name: 'ellipsoid' },
       { name: 'klein', query: 'surface=klein' },
@@ -92,7 +92,7 @@ export const pages = [
       pt: 'Os dois pares de shaders da aula, funcionando, com luz e material editáveis.',
       en: "The lecture's two shader pairs, working, with editable light and material.",
     },
-    load: () => import('./blinn-phong.js'),
+    load: () => import('./pages/blinn-phong.js'),
     captures: [{ name: 'lecture' }, { name: 'studio', query: 'preset=studio' }],
   },
   {
@@ -106,7 +106,7 @@ export const pages = [
       pt: 'Média das normais das faces, ponderada por área ou ângulo, e ângulo de quina.',
       en: 'Averaged face normals, area- or angle-weighted, and a crease angle.',
     },
-    load: () => import('./mesh-normals.js'),
+    load: () => import('./pages/mesh-normals.js'),
     captures: [
       { name: 'default' },
       { name: 'vectors', query: 'vectors=1' },
@@ -121,7 +121,7 @@ export const pages = [
       pt: 'Onde Gouraud perde o brilho especular, e quanto Phong custa.',
       en: 'Where Gouraud loses the highlight, and what Phong costs.',
     },
-    load: () => import('./compare.js'),
+    load: () => import('./pages/compare.js'),
     captures: [{ name: 'level-3' }, { name: 'level-8', query: 'level=8' }],
   },
   {
@@ -135,7 +135,7 @@ export const pages = [
       pt: 'As listagens impressas, o log real do compilador, e cada correção explicada.',
       en: "The printed listings, this browser's real compile log, and each correction explained.",
     },
-    load: () => import('./lecture-shaders.js'),
+    load: () => import('./pages/lecture-shaders.js'),
     captures: [{ name: 'default' }],
   },
   {
@@ -146,7 +146,7 @@ export const pages = [
       pt: 'Os 32 retalhos de Bézier de Newell, luzes e materiais.',
       en: "Newell's 32 Bézier patches, lights and materials.",
     },
-    load: () => import('./teapot.js'),
+    load: () => import('./pages/teapot.js'),
     captures: [
       { name: 'level-4', query: 'level=4' },
       { name: 'level-16', query: 'level=16' },
@@ -200,7 +200,7 @@ export const pages = [
       pt: 'Um shader em tela cheia, nos estilos The Book of Shaders e Shadertoy.',
       en: 'A full-screen shader, in The Book of Shaders and Shadertoy styles.',
     },
-    load: () => import('./playground.js'),
+    load: () => import('./pages/playground.js'),
     captures: [{ name: 'book-of-shaders' }, { name: 'shadertoy', query: 'example=shadertoy' }],
   },
 ];

@@ -1,0 +1,93 @@
+/**
+ * The canvas's size, and full screen for the projector: the stage (the canvas and its labels)
+ * fills the screen, with the control panel floating over it, folded until opened. The button or
+ * the F key (outside text fields) toggles it; Esc leaves it too.
+ *
+ * Capture mode: a fixed size at device pixel ratio 1. Otherwise the column's width (at most 2
+ * device pixels per CSS pixel), or in full screen the largest canvas of the page's shape that
+ * fits the screen (letterboxed).
+ */
+import { onLang, t } from './i18n.js';
+import { el } from './dom.js';
+
+export const CAPTURE_SIZE = { width: 800, height: 450 };
+
+/**
+ * @param {{ canvas: HTMLCanvasElement, stage: HTMLElement, capture: boolean }} parts
+ */
+export function createSizing({ canvas, stage, capture }) {
+  const isFull = () => document.fullscreenElement === stage;
+  const size = () => {
+    if (capture) {
+      canvas.style.width = `${CAPTURE_SIZE.width}px`;
+      canvas.style.height = `${CAPTURE_SIZE.height}px`;
+      canvas.width = CAPTURE_SIZE.width;
+      canvas.height = CAPTURE_SIZE.height;
+      return;
+    }
+    const dpr = Math.min(2, window.devicePixelRatio || 1);
+    const aspect = CAPTURE_SIZE.width / CAPTURE_SIZE.height;
+    const w = isFull()
+      ? Math.floor(Math.min(stage.clientWidth, stage.clientHeight * aspect))
+      : Math.max(320, stage.clientWidth);
+    const h = Math.round(w / aspect);
+    canvas.style.width = `${w}px`;
+    canvas.style.height = `${h}px`;
+    canvas.width = Math.round(w * dpr);
+    canvas.height = Math.round(h * dpr);
+  };
+  return { isFull, size };
+}
+
+/**
+ * The full-screen button and key.
+ * @param {{ header: HTMLElement, stage: HTMLElement, aside: HTMLElement, guiHost: HTMLElement,
+ *   gui: any, isFull: () => boolean, resized: () => void,
+ *   status: import('./statusLine.js').Channel }} parts  resized: after entering or leaving
+ */
+export function addFullScreen({ header, stage, aside, guiHost, gui, isFull, resized, status }) {
+  const fullButton = el(
+    'button',
+    { type: 'button', class: 'full', 'data-testid': 'fullscreen' },
+    header,
+  );
+  const showFull = () =>
+    (fullButton.textContent = t(
+      isFull()
+        ? { pt: 'Sair da tela cheia', en: 'Exit full screen' }
+        : { pt: 'Tela cheia (F)', en: 'Full screen (F)' },
+    ));
+  onLang(showFull);
+  const toggleFull = () => {
+    const done = isFull() ? document.exitFullscreen() : stage.requestFullscreen();
+    done.catch((/** @type {Error} */ e) =>
+      status(
+        { pt: `Tela cheia recusada: ${e.message}`, en: `Full screen refused: ${e.message}` },
+        'warn',
+      ),
+    );
+  };
+  fullButton.addEventListener('click', toggleFull);
+  document.addEventListener('keydown', (e) => {
+    const target = /** @type {HTMLElement|null} */ (e.target);
+    if (e.key !== 'f' && e.key !== 'F') return;
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    if (target?.closest('input, textarea, select, [contenteditable], .cm-editor')) return;
+    e.preventDefault();
+    toggleFull();
+  });
+  let panelWasOpen = true;
+  document.addEventListener('fullscreenchange', () => {
+    const full = isFull();
+    if (full && guiHost.parentElement !== stage) {
+      panelWasOpen = !gui._closed;
+      stage.appendChild(guiHost);
+      gui.close();
+    } else if (!full && guiHost.parentElement === stage) {
+      aside.prepend(guiHost);
+      gui.open(panelWasOpen);
+    }
+    showFull();
+    resized();
+  });
+}

@@ -1,0 +1,38 @@
+/**
+ * What the page host puts on `window.__lab` for tests and capture, besides its state (ready,
+ * frames, error): hooks that act as a student would (change parameters, wait for a frame) and
+ * read-outs of what the page built.
+ */
+import { langListeners } from './i18n.js';
+import { countNonFinitePixels } from '../gl/framebuffers.js';
+
+/**
+ * @param {any} lab  window.__lab
+ * @param {{ gl: WebGL2RenderingContext, gui: any, orbit: any, invalidate: () => void,
+ *   view: () => import('./page.js').PageView|null, scene: () => import('./scene.js').Scene }} host
+ */
+export function installTestHooks(lab, { gl, gui, orbit, invalidate, view, scene }) {
+  lab.orbit = orbit;
+  /** Change page parameters and resolve after the next frame. */
+  lab.update = (/** @type {(p: any) => void} */ fn) =>
+    new Promise((resolve) => {
+      fn(view()?.params);
+      gui.controllersRecursive().forEach((/** @type {any} */ c) => c.updateDisplay());
+      lab.nextFrame().then(resolve);
+    });
+  /** Resolves after the next frame is drawn. */
+  lab.nextFrame = () =>
+    new Promise((resolve) => {
+      const before = lab.frames;
+      invalidate();
+      const wait = () => (lab.frames > before ? resolve(lab.frames) : requestAnimationFrame(wait));
+      requestAnimationFrame(wait);
+    });
+  /** What the mounted scene built (the report's data). */
+  lab.sceneReport = () => scene().report();
+  /** Live language subscriptions (they must not grow with remounts). */
+  lab.langListeners = langListeners;
+  /** Draw the current frame into a float target; how many pixels are NaN or infinite. */
+  lab.nonFinitePixels = () =>
+    countNonFinitePixels(gl, (target) => scene().probe(target, () => view()?.draw()));
+}
