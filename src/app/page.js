@@ -7,7 +7,6 @@
  * given, fixed camera, preserveDrawingBuffer; after each frame `window.__lab` says so
  * (`ready`, `frames`), GL errors are logged as console errors and any failure sets `__lab.error`.
  */
-import GUI from 'lil-gui';
 import { createContext, glErrors, onContextLoss } from '../gl/context.js';
 import { createRenderLoop } from '../gl/loop.js';
 import { createScene } from './scene.js';
@@ -16,12 +15,13 @@ import { createStatusLine } from './statusLine.js';
 import { createPanelState } from './panelState.js';
 import { createSizing, addFullScreen, CAPTURE_SIZE } from './fullScreen.js';
 import { addLinks } from './links.js';
+import { createHeader, createPageFrame } from './pageFrame.js';
 import { createEditWatch } from './editWatch.js';
 import { bindPresenting } from './presenting.js';
 import { installTestHooks } from './testHooks.js';
 import { readParams, buildPanel } from './params.js';
 import { createOrbit, bindOrbit } from './orbit.js';
-import { initLang, setLang, lang, t, bindText, onLang } from './i18n.js';
+import { initLang, t, bindText, onLang } from './i18n.js';
 import { findPage } from '../course.js';
 import { el } from './dom.js';
 import { presetEdits, takeFallbackMessage, forgetContext, currentEdits } from './programs.js';
@@ -35,7 +35,7 @@ import { sources, chunks } from '../gl/shaderLib.js';
  * @property {WebGL2RenderingContext} gl
  * @property {import('./scene.js').Scene} scene  what the page draws goes through it (no GL calls in pages)
  * @property {HTMLCanvasElement} canvas
- * @property {GUI} gui
+ * @property {import('lil-gui').default} gui
  * @property {HTMLElement} text   the text column, for the page's own prose and figures
  * @property {HTMLElement} stage  the element around the canvas, for overlays (labels)
  * @property {URLSearchParams} params
@@ -78,13 +78,7 @@ async function main() {
 
   const found = findPage(params.get('p'));
   const root = /** @type {HTMLElement} */ (document.getElementById('app'));
-  const header = el('header', { class: 'bar' }, root);
-  const home = el('a', { href: './', class: 'home' }, header);
-  bindText(home, { pt: '← Sumário', en: '← Contents' });
-  const h1 = el('h1', {}, header);
-  const switcher = el('button', { type: 'button', class: 'lang', 'data-testid': 'lang' }, header);
-  onLang((l) => (switcher.textContent = l === 'pt' ? 'English' : 'Português'));
-  switcher.addEventListener('click', () => setLang(lang() === 'pt' ? 'en' : 'pt'));
+  const { header, h1 } = createHeader(root);
 
   if (!found || !found.load) {
     const p = el('p', { class: 'status error' }, root);
@@ -99,34 +93,17 @@ async function main() {
   }
   /** The page shown; full screen moves to another in place (switchTo). */
   let entry = found;
-  const slides = el('p', { class: 'slides' }, root);
-  const showTitles = () => {
-    h1.textContent = t(entry.title);
-    document.title = `${t(entry.title)} · Shading Lab`;
-    slides.textContent = `Slides: ${t(entry.slides)}`;
-    canvas.setAttribute('aria-label', t(entry.title));
-  };
-
-  const main = el('main', { class: 'layout' }, root);
-  const stage = el('figure', { class: 'stage' }, main);
-  // Named for assistive technology: the page's title (the scene the canvas shows). Focusable: the
-  // arrow keys and +/- move the camera as a drag and the wheel do.
-  const canvas = /** @type {HTMLCanvasElement} */ (
-    el('canvas', { 'data-testid': 'canvas', role: 'img', tabindex: '0' }, stage)
+  const { main, stage, canvas, statusEl, aside, guiHost, text, gui, showTitles } = createPageFrame(
+    root,
+    h1,
+    () => entry,
   );
-  onLang(showTitles);
-  const statusEl = el('p', { class: 'status', role: 'status', 'aria-live': 'polite' }, stage);
-  const aside = el('aside', { class: 'side' }, main);
-  const guiHost = el('div', { class: 'gui-host' }, aside);
-  const text = el('div', { class: 'text' }, aside);
-  const gui = new GUI({ container: guiHost, title: 'Controls' });
   const sceneReport = createSceneReport(aside, () => (view ? scene.report() : null), {
     t,
     bindText,
     onLang,
   });
   aside.insertBefore(sceneReport.element, text);
-  onLang(() => gui.title(t({ pt: 'Controles', en: 'Controls' })));
 
   const statusLine = createStatusLine(statusEl, {
     gpu: (msg, level) => editor?.notice(msg, level),

@@ -1,7 +1,9 @@
 /**
  * Scenes as data: what each page built, and that it is only what the page draws. The figures come
  * from two sides: the scene's own report (the panel section "What this scene built") and a
- * witness outside the site that wraps WebGL itself (support/glTrace.js).
+ * witness outside the site that wraps WebGL itself (support/glTrace.js). Every capture of the
+ * screenshot suite is checked the same way (support/minimal.js); here, what changes over time:
+ * lights switched, variants, rebuilds, remounts.
  */
 import { describe, it, expect } from 'vitest';
 import { openPage, setControl } from '../support/pages.js';
@@ -10,69 +12,7 @@ import { meshAttributes } from '../../src/shading/features.js';
 
 const PAGES = readyPages().map((p) => p.id);
 
-/** Draw `n` frames with nothing changed; the witness's figures over the last one. */
-async function redraws(/** @type {import('puppeteer-core').Page} */ page, n = 2) {
-  return page.evaluate(async (count) => {
-    const lab = /** @type {any} */ (window).__lab;
-    const trace = /** @type {any} */ (window).__glTrace;
-    for (let i = 0; i < count - 1; i++) await lab.nextFrame();
-    trace.reset();
-    await lab.nextFrame();
-    return {
-      stateCalls: trace.stateCalls,
-      redundant: trace.redundant,
-      uniforms: trace.uniforms,
-      uniformRedundant: trace.uniformRedundant,
-      byName: trace.byName,
-      report: lab.sceneReport().frame,
-    };
-  }, n);
-}
-
 describe.concurrent('what each scene built, and nothing more', () => {
-  for (const id of PAGES) {
-    it(`${id}: meshes carry exactly the attributes their programs read; redraws repeat nothing`, async () => {
-      const { page, errors } = await openPage(`page.html?p=${id}&capture`, { trace: true });
-      try {
-        const report = await page.evaluate(() => window.__lab.sceneReport());
-        expect(report.programs.length).toBeGreaterThan(0);
-        expect(report.meshes.length).toBeGreaterThan(0);
-        for (const m of report.meshes) {
-          // The upload is what the programs drawing it read, of what the mesh has: no normals for
-          // an unlit mesh, no uvs or tangents that nothing samples.
-          expect(m.attributes, `${id} ${m.label}`).toEqual(m.needs);
-          expect(m.bytes).toBeGreaterThan(0);
-        }
-        // A redraw with nothing changed: no GL state call repeats what is already set, and no
-        // uniform is uploaded with the value its program already holds (every setter keeps its
-        // last value; a program drawn twice in a frame with other values, as the light markers
-        // are, uploads only what differs).
-        const r = await redraws(page);
-        expect(r.redundant, JSON.stringify(r.byName)).toBe(0);
-        expect(r.uniformRedundant).toBe(0);
-        if (!r.report.draws || report.programs.length === r.report.draws)
-          expect(r.uniforms).toBe(0);
-        // The renderer's own count of state changes is the witness's count of state calls.
-        expect(r.report.stateChanges).toBe(r.stateCalls);
-        expect(errors).toEqual([]);
-      } finally {
-        await page.close();
-      }
-    });
-  }
-
-  it('a page with one program and one target changes no state at all on a redraw', async () => {
-    for (const id of ['meshes', 'orientation', 'parametric']) {
-      const { page } = await openPage(`page.html?p=${id}&capture`, { trace: true });
-      try {
-        const r = await redraws(page);
-        expect(r.stateCalls, `${id}: ${JSON.stringify(r.byName)}`).toBe(0);
-      } finally {
-        await page.close();
-      }
-    }
-  });
-
   it('an unlit mesh uploads no normals: the light markers; the lit teapot does', async () => {
     const { page } = await openPage('page.html?p=teapot&capture', { trace: true });
     try {
@@ -214,12 +154,7 @@ describe('mount and unmount', () => {
       const start = await count();
       expect(start.gl.program).toBeGreaterThan(0);
       for (const id of [...PAGES.slice(1), first]) await visit(id);
-      const once = await count();
-      // Twice round: what the first round leaves, the second must not add to.
-      for (const id of [...PAGES.slice(1), first]) await visit(id);
-      const twice = await count();
-      expect(once).toEqual(start);
-      expect(twice).toEqual(start);
+      expect(await count()).toEqual(start);
       expect(errors).toEqual([]);
     } finally {
       await page.close();

@@ -1,11 +1,13 @@
 /**
  * Every page, in capture mode, against its reference PNG. Any console error, page error, WebGL
- * error or shader failure fails the page's test.
+ * error or shader failure fails the page's test. Each capture is also checked for building only
+ * what it draws (support/minimal.js), with WebGL witnessed from outside the site.
  */
 import { describe, it, expect } from 'vitest';
 import { openPage } from '../support/pages.js';
 import { captureCanvas, matchReference } from '../support/images.js';
 import { captures } from './captures.js';
+import { expectMinimal } from '../support/minimal.js';
 
 // Captures run concurrently (up to maxConcurrency, the CPU count): each page is independent.
 describe.concurrent('screenshots of every page', () => {
@@ -15,7 +17,7 @@ describe.concurrent('screenshots of every page', () => {
 
   for (const c of captures) {
     it(c.name, async () => {
-      const { page, errors } = await openPage(c.path);
+      const { page, errors } = await openPage(c.path, { trace: true });
       try {
         const state = await page.evaluate(() => ({
           error: window.__lab.error,
@@ -29,6 +31,7 @@ describe.concurrent('screenshots of every page', () => {
         expect(errors).toEqual([]);
         const r = matchReference(img, c.name);
         expect(r.ok, r.message).toBe(true);
+        await expectMinimal(page, c.name);
       } finally {
         await page.close();
       }
