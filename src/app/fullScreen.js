@@ -6,6 +6,10 @@
  * Capture mode: a fixed size at device pixel ratio 1. Otherwise the column's width (at most 2
  * device pixels per CSS pixel), or in full screen the largest canvas of the page's shape that
  * fits the screen (letterboxed).
+ *
+ * `?scale=` (0.1 to 1) renders at that fraction of those pixels, shown at the same size: a slow
+ * laptop keeps a fluid picture, and tests that read no pixels (the page's text, focus, links)
+ * do not pay for a full-size frame. It changes no layout.
  */
 import { onLang, t } from './i18n.js';
 import { el } from './dom.js';
@@ -13,16 +17,17 @@ import { el } from './dom.js';
 export const CAPTURE_SIZE = { width: 800, height: 450 };
 
 /**
- * @param {{ canvas: HTMLCanvasElement, stage: HTMLElement, capture: boolean }} parts
+ * @param {{ canvas: HTMLCanvasElement, stage: HTMLElement, capture: boolean, scale?: number }} parts
+ *   scale: the render scale (1: every device pixel)
  */
-export function createSizing({ canvas, stage, capture }) {
+export function createSizing({ canvas, stage, capture, scale = 1 }) {
   const isFull = () => document.fullscreenElement === stage;
   const size = () => {
     if (capture) {
       canvas.style.width = `${CAPTURE_SIZE.width}px`;
       canvas.style.height = `${CAPTURE_SIZE.height}px`;
-      canvas.width = CAPTURE_SIZE.width;
-      canvas.height = CAPTURE_SIZE.height;
+      canvas.width = Math.round(CAPTURE_SIZE.width * scale);
+      canvas.height = Math.round(CAPTURE_SIZE.height * scale);
       return;
     }
     const dpr = Math.min(2, window.devicePixelRatio || 1);
@@ -33,8 +38,8 @@ export function createSizing({ canvas, stage, capture }) {
     const h = Math.round(w / aspect);
     canvas.style.width = `${w}px`;
     canvas.style.height = `${h}px`;
-    canvas.width = Math.round(w * dpr);
-    canvas.height = Math.round(h * dpr);
+    canvas.width = Math.max(1, Math.round(w * dpr * scale));
+    canvas.height = Math.max(1, Math.round(h * dpr * scale));
   };
   return { isFull, size };
 }

@@ -125,7 +125,21 @@ async function main() {
     return;
   }
 
-  const { isFull, size } = createSizing({ canvas, stage, capture });
+  // The render scale (fullScreen.js): clamped to [0.1, 1], with a message when it had to be.
+  const scaleRaw = params.get('scale');
+  const scaleAsked = scaleRaw === null ? 1 : Number(scaleRaw);
+  const scale = Number.isFinite(scaleAsked) ? Math.min(1, Math.max(0.1, scaleAsked)) : 1;
+  if (scale !== scaleAsked) {
+    const shown = String(scaleRaw).slice(0, 20);
+    status(
+      {
+        pt: `Parâmetro scale=${shown} fora do intervalo [0.1, 1]; usando ${scale}.`,
+        en: `Parameter scale=${shown} is outside [0.1, 1]; using ${scale}.`,
+      },
+      'warn',
+    );
+  }
+  const { isFull, size } = createSizing({ canvas, stage, capture, scale });
   size();
 
   const orbit = createOrbit();

@@ -44,7 +44,8 @@ describe.concurrent('accessibility (axe-core): no serious or critical violation'
   for (const path of PAGES) {
     it(path, async () => {
       const sep = path.includes('?') ? '&' : '?';
-      const { page, errors } = await openPage(`${path}${sep}lang=pt`, {
+      // At a quarter of the pixels: axe reads the page, not the picture.
+      const { page, errors } = await openPage(`${path}${sep}lang=pt&scale=0.25`, {
         width: 1280,
         height: 800,
         waitReady: path !== 'index.html',

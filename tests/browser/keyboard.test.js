@@ -10,7 +10,7 @@ import { readyPages } from '../../src/course.js';
 
 describe('keyboard', () => {
   it('Tab reaches every control, and each shows a visible focus', async () => {
-    const { page, errors } = await openPage('page.html?p=blinn-phong&lang=en', {
+    const { page, errors } = await openPage('page.html?p=blinn-phong&lang=en&scale=0.25', {
       width: 1280,
       height: 800,
     });
@@ -70,7 +70,7 @@ describe('keyboard', () => {
   });
 
   it('the focused canvas turns with the arrow keys, zooms with + and -, resets with 0', async () => {
-    const { page, errors } = await openPage('page.html?p=teapot&lang=en');
+    const { page, errors } = await openPage('page.html?p=teapot&lang=en&scale=0.25');
     try {
       await page.focus('canvas');
       const state = () => page.evaluate(() => ({ ...window.__lab.orbit.state }));
@@ -96,7 +96,7 @@ describe('presenting', () => {
   const order = readyPages().map((p) => p.id);
 
   it('in full screen, PageDown/PageUp and the arrows move through the lecture in place', async () => {
-    const { page, errors } = await openPage(`page.html?p=${order[0]}&lang=en`);
+    const { page, errors } = await openPage(`page.html?p=${order[0]}&lang=en&scale=0.25`);
     try {
       const where = () =>
         page.evaluate(() => ({
@@ -163,7 +163,7 @@ describe('presenting', () => {
   });
 
   it('every page can be reached in place, and each draws with no error', async () => {
-    const { page, errors } = await openPage(`page.html?p=${order[0]}&lang=en`);
+    const { page, errors } = await openPage(`page.html?p=${order[0]}&lang=en&scale=0.25`);
     try {
       for (const id of order.slice(1)) {
         const frames = await page.evaluate(() => window.__lab.frames);
@@ -185,7 +185,9 @@ describe('presenting', () => {
 
 describe('reduced motion', () => {
   it('the playground starts paused, and says so', async () => {
-    const { page, errors } = await openPage('page.html?p=playground&lang=en', { waitReady: false });
+    const { page, errors } = await openPage('page.html?p=playground&lang=en&scale=0.25', {
+      waitReady: false,
+    });
     try {
       await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
       await page.reload();

@@ -30,7 +30,7 @@ async function panel(/** @type {import('puppeteer-core').Page} */ page) {
 
 describe('declared controls', () => {
   it('the parametric page shows only the controls of the chosen surface', async () => {
-    const { page, errors } = await openPage('page.html?p=parametric&capture');
+    const { page, errors } = await openPage('page.html?p=parametric&capture&scale=0.25');
     try {
       let p = await panel(page);
       expect(p.folders).toContain('ellipsoid');
@@ -58,7 +58,7 @@ describe('declared controls', () => {
   });
 
   it('in Portuguese every dropdown option is in Portuguese, and switching language rewrites them', async () => {
-    const { page, errors } = await openPage('page.html?p=teapot&capture&lang=pt');
+    const { page, errors } = await openPage('page.html?p=teapot&capture&lang=pt&scale=0.25');
     try {
       let p = await panel(page);
       expect(p.options['tonalização']).toEqual(['Phong (por fragmento)', 'Gouraud (por vértice)']);
@@ -85,7 +85,7 @@ describe('declared controls', () => {
   });
 
   it('the Blinn-Phong presets are named as the text names them, in both languages', async () => {
-    const { page } = await openPage('page.html?p=blinn-phong&capture&lang=pt');
+    const { page } = await openPage('page.html?p=blinn-phong&capture&lang=pt&scale=0.25');
     try {
       expect((await panel(page)).options['predefinição']).toEqual(['da aula', 'estúdio']);
     } finally {

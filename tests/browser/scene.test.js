@@ -14,7 +14,7 @@ const PAGES = readyPages().map((p) => p.id);
 
 describe.concurrent('what each scene built, and nothing more', () => {
   it('an unlit mesh uploads no normals: the light markers; the lit teapot does', async () => {
-    const { page } = await openPage('page.html?p=teapot&capture', { trace: true });
+    const { page } = await openPage('page.html?p=teapot&capture&scale=0.25', { trace: true });
     try {
       const r = await page.evaluate(() => window.__lab.sceneReport());
       const markers = r.meshes.find((/** @type {any} */ m) => m.label === 'light markers');
@@ -28,7 +28,9 @@ describe.concurrent('what each scene built, and nothing more', () => {
   });
 
   it('n lights on compile exactly n lights, and no program is linked twice in a session', async () => {
-    const { page, errors } = await openPage('page.html?p=teapot&capture', { trace: true });
+    const { page, errors } = await openPage('page.html?p=teapot&capture&scale=0.25', {
+      trace: true,
+    });
     try {
       const defines = [];
       for (const on of [1, 2, 3, 4, 2, 1]) {
@@ -66,7 +68,9 @@ describe.concurrent('what each scene built, and nothing more', () => {
   });
 
   it('rebuilding geometry frees what it replaced: GL objects return to where they started', async () => {
-    const { page, errors } = await openPage('page.html?p=teapot&capture', { trace: true });
+    const { page, errors } = await openPage('page.html?p=teapot&capture&scale=0.25', {
+      trace: true,
+    });
     try {
       const start = await page.evaluate(() => window.__glTrace.live());
       for (const level of [20, 4, 33, 10]) {
@@ -86,7 +90,7 @@ describe.concurrent('what each scene built, and nothing more', () => {
   });
 
   it('the report is on every page, folded, in both languages', async () => {
-    const { page, errors } = await openPage('page.html?p=compare&capture&lang=pt');
+    const { page, errors } = await openPage('page.html?p=compare&capture&lang=pt&scale=0.25');
     try {
       const closed = await page.$eval('[data-testid=scene-report]', (d) => d.hasAttribute('open'));
       expect(closed).toBe(false);
@@ -131,7 +135,7 @@ async function domListeners(/** @type {import('puppeteer-core').Page} */ page) {
 describe('mount and unmount', () => {
   it('visiting every page in place and back, editor open (context lost and restored each time), returns GL objects and listeners to where they started', async () => {
     const first = PAGES[0];
-    const { page, errors } = await openPage(`page.html?p=${first}`, { trace: true });
+    const { page, errors } = await openPage(`page.html?p=${first}&scale=0.25`, { trace: true });
     try {
       const count = async () => ({
         gl: await page.evaluate(() => window.__glTrace.live()),

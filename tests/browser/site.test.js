@@ -254,6 +254,27 @@ describe('parameters out of range', () => {
   });
 });
 
+describe('render scale', () => {
+  it('scale= renders a fraction of the pixels at the same size; out of range is clamped, with a message', async () => {
+    const a = await openPage('page.html?p=meshes&capture&scale=0.25');
+    const b = await openPage('page.html?p=meshes&capture&scale=7');
+    try {
+      const size = (/** @type {import('puppeteer-core').Page} */ p) =>
+        p.$eval('canvas', (c) => [c.width, c.height, c.getBoundingClientRect().width]);
+      expect(await size(a.page)).toEqual([200, 113, 800]);
+      expect(await a.page.$eval('.stage .status', (e) => e.textContent)).toBe('');
+      expect(await size(b.page)).toEqual([800, 450, 800]);
+      expect(await b.page.$eval('.stage .status', (e) => e.textContent)).toMatch(
+        /scale=7 is outside \[0.1, 1\]; using 1\./,
+      );
+      expect([...a.errors, ...b.errors]).toEqual([]);
+    } finally {
+      await a.page.close();
+      await b.page.close();
+    }
+  });
+});
+
 describe('presets', () => {
   it('choosing "studio" in the panel gives the same frame as opening the page with it', async () => {
     // One page at a time: a tab in the background gets no animation frames.
@@ -307,7 +328,8 @@ describe('view links', () => {
     () => {
       for (const entry of readyPages()) {
         it(entry.id, async () => {
-          const a = await openPage(`page.html?p=${entry.id}&capture`);
+          // At a quarter of the pixels: the link and the status line are what is checked.
+          const a = await openPage(`page.html?p=${entry.id}&capture&scale=0.25`);
           await a.page.click('[data-testid=view-link]');
           const url = await a.page.$eval(
             '[data-testid=view-url]',
