@@ -1,85 +1,127 @@
 /**
- * Control-panel builders shared by the pages: an RGBA term (colour + alpha), a light, a material.
- * Values live in the page's params (plain arrays); the panel edits them in place.
+ * Parameter descriptions shared by the pages (params.js): an RGBA term (colour + alpha), a light,
+ * a material. Values live in the page's params (plain arrays); the panel edits them in place.
  */
 
 /**
- * @param {import('./page.js').PageContext} ctx
- * @param {any} folder lil-gui folder
- * @param {import('../shading/blinnPhong.js').RGBA} rgba
- * @param {import('./i18n.js').Msg} name
- * @param {() => void} changed
+ * @typedef {import('./params.js').Param} Param
+ * @typedef {import('./params.js').Folder} Folder
+ * @typedef {import('./i18n.js').Msg} Msg
  */
-export function addRgba(ctx, folder, rgba, name, changed) {
-  // lil-gui edits a colour held in a property; the array itself is written in place.
-  ctx.label(folder.addColor({ rgba }, 'rgba').onChange(changed), name);
-  ctx.label(folder.add(rgba, '3', 0, 1, 0.01).onChange(changed), {
-    pt: `${name.pt} α`,
-    en: `${name.en} α`,
-  });
-}
 
 /**
- * @param {import('./page.js').PageContext} ctx
- * @param {any} gui
- * @param {import('../shading/blinnPhong.js').Light} light
- * @param {import('./i18n.js').Msg} title
- * @param {() => void} changed
+ * An RGBA term: its colour and its alpha, edited in place.
+ * @param {import('../shading/blinnPhong.js').RGBA} rgba @param {Msg} name
+ * @param {Folder[]} folder
+ * @returns {Param[]}
  */
-export function addLightControls(ctx, gui, light, title, changed) {
-  const f = ctx.label(gui.addFolder(''), title);
-  if ('enabled' in light)
-    ctx.label(f.add(light, 'enabled').onChange(changed), { pt: 'ligada', en: 'on' });
-  const pos = light.position;
-  for (const [i, axis] of ['x', 'y', 'z'].entries()) {
-    ctx.label(f.add(pos, String(i), -10, 10, 0.05).onChange(changed), { pt: axis, en: axis });
-  }
-  const w = { directional: pos[3] === 0 };
-  ctx.label(
-    f.add(w, 'directional').onChange((/** @type {boolean} */ v) => {
-      pos[3] = v ? 0 : 1;
-      changed();
-    }),
-    { pt: 'direcional (w = 0)', en: 'directional (w = 0)' },
-  );
-  addRgba(ctx, f, light.ambient, { pt: 'ambiente', en: 'ambient' }, changed);
-  addRgba(ctx, f, light.diffuse, { pt: 'difusa', en: 'diffuse' }, changed);
-  addRgba(ctx, f, light.specular, { pt: 'especular', en: 'specular' }, changed);
-  const att = ctx.label(f.addFolder(''), {
-    pt: 'atenuação 1/(a + b d + c d²)',
-    en: 'attenuation 1/(a + b d + c d²)',
-  });
-  for (const [i, k] of ['a', 'b', 'c'].entries()) {
-    ctx.label(att.add(light.attenuation, String(i), 0, 2, 0.01).onChange(changed), {
-      pt: k,
-      en: k,
-    });
-  }
-  return {
-    folder: f,
-    /** Keep the checkbox in step when params change from outside. */
-    sync() {
-      w.directional = pos[3] === 0;
+function rgbaParams(rgba, name, folder) {
+  return [
+    // (Named 'rgba' in the panel's settings, as view links have always carried it.)
+    { key: 'rgba', type: 'color', rgba, label: name, folder },
+    {
+      key: '3',
+      type: 'number',
+      value: rgba[3],
+      object: rgba,
+      min: 0,
+      max: 1,
+      step: 0.01,
+      label: { pt: `${name.pt} α`, en: `${name.en} α` },
+      folder,
     },
-  };
+  ];
 }
 
 /**
- * @param {import('./page.js').PageContext} ctx
- * @param {any} gui
- * @param {import('../shading/blinnPhong.js').Material} m
- * @param {() => void} changed
+ * A light's parameters (on, position, directional, its three terms, attenuation), edited in the
+ * light's own arrays, in a folder of its own.
+ * @param {import('../shading/blinnPhong.js').Light & { enabled?: boolean }} light
+ * @param {Folder} title
+ * @returns {{ params: Param[], sync: () => void }} sync: after the light changed from outside
  */
-export function addMaterialControls(ctx, gui, m, changed) {
-  const f = ctx.label(gui.addFolder(''), { pt: 'Material', en: 'Material' });
-  addRgba(ctx, f, m.ambient, { pt: 'ambiente', en: 'ambient' }, changed);
-  addRgba(ctx, f, m.diffuse, { pt: 'difuso', en: 'diffuse' }, changed);
-  addRgba(ctx, f, m.specular, { pt: 'especular', en: 'specular' }, changed);
-  ctx.label(f.add(m, 'shininess', 0, 2000, 1).onChange(changed), {
-    pt: 'brilho (β)',
-    en: 'shininess (β)',
-  });
-  return f;
+export function lightParams(light, title) {
+  const folder = [title];
+  const pos = light.position;
+  const w = { directional: pos[3] === 0 };
+  /** @type {Param[]} */
+  const params = [];
+  if ('enabled' in light)
+    params.push({
+      key: 'enabled',
+      type: 'boolean',
+      value: !!light.enabled,
+      object: light,
+      label: { pt: 'ligada', en: 'on' },
+      folder,
+    });
+  ['x', 'y', 'z'].forEach((axis, i) =>
+    params.push({
+      key: String(i),
+      type: 'number',
+      value: pos[i],
+      object: pos,
+      min: -10,
+      max: 10,
+      step: 0.05,
+      label: { pt: axis, en: axis },
+      folder,
+    }),
+  );
+  params.push(
+    {
+      key: 'directional',
+      type: 'boolean',
+      value: w.directional,
+      object: w,
+      label: { pt: 'direcional (w = 0)', en: 'directional (w = 0)' },
+      change: (v) => (pos[3] = v ? 0 : 1),
+      folder,
+    },
+    ...rgbaParams(light.ambient, { pt: 'ambiente', en: 'ambient' }, folder),
+    ...rgbaParams(light.diffuse, { pt: 'difusa', en: 'diffuse' }, folder),
+    ...rgbaParams(light.specular, { pt: 'especular', en: 'specular' }, folder),
+  );
+  const att = [title, { pt: 'atenuação 1/(a + b d + c d²)', en: 'attenuation 1/(a + b d + c d²)' }];
+  ['a', 'b', 'c'].forEach((k, i) =>
+    params.push({
+      key: String(i),
+      type: 'number',
+      value: light.attenuation[i],
+      object: light.attenuation,
+      min: 0,
+      max: 2,
+      step: 0.01,
+      label: { pt: k, en: k },
+      folder: att,
+    }),
+  );
+  return { params, sync: () => (w.directional = pos[3] === 0) };
+}
+
+/**
+ * A material's parameters (its three terms and the shininess), edited in place.
+ * @param {import('../shading/blinnPhong.js').Material} m @param {{ closed?: boolean }} [opts]
+ * @returns {Param[]}
+ */
+export function materialParams(m, { closed = false } = {}) {
+  const folder = [{ pt: 'Material', en: 'Material', closed }];
+  return [
+    ...rgbaParams(m.ambient, { pt: 'ambiente', en: 'ambient' }, folder),
+    ...rgbaParams(m.diffuse, { pt: 'difuso', en: 'diffuse' }, folder),
+    ...rgbaParams(m.specular, { pt: 'especular', en: 'specular' }, folder),
+    {
+      key: 'shininess',
+      type: 'number',
+      value: m.shininess,
+      object: m,
+      min: 0,
+      max: 2000,
+      step: 1,
+      label: { pt: 'brilho (β)', en: 'shininess (β)' },
+      folder,
+    },
+  ];
 }
 
 /**

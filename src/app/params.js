@@ -11,18 +11,24 @@
 /**
  * @typedef {import('./i18n.js').Msg} Msg
  * @typedef {{ value: string|number, label: Msg }} Option
- * @typedef {{ key: string, label: Msg, url?: string|false, rebuild?: boolean, folder?: Msg,
+ * @typedef {Msg & { closed?: boolean }} Folder  a panel folder's title (closed: folded at first)
+ * @typedef {{ key: string, label: Msg, url?: string|false, rebuild?: boolean,
+ *   folder?: Folder|Folder[], object?: Record<string, any>,
  *   applies?: (values: Record<string, any>) => boolean, change?: (value: any) => void }} Common
  *   url: the URL parameter's name (the key by default; false: not read from the URL);
  *   rebuild: a change rebuilds geometry (else the frame is only redrawn);
- *   folder: the panel folder it goes in; applies: shown only when it returns true;
+ *   folder: the panel folder it goes in (a path for a folder inside a folder);
+ *   object: where the value lives when it is not one of the page's values (a light's position,
+ *   a material's colour: edited in place; never read from the URL);
+ *   applies: shown only when it returns true;
  *   change: what else a change does (a preset copied into the page's state), before the redraw
  * @typedef {Common & { type: 'number', value: number, min: number, max: number, step?: number,
  *   integer?: boolean }} NumberParam
  * @typedef {Common & { type: 'choice', value: string|number, options: Option[] }} ChoiceParam
  * @typedef {Common & { type: 'boolean', value: boolean }} BooleanParam
+ * @typedef {Common & { type: 'color', rgba: ArrayLike<number> }} ColorParam  the rgb of an rgba array, in place
  * @typedef {Common & { type: 'action', run: () => void }} ActionParam
- * @typedef {NumberParam|ChoiceParam|BooleanParam|ActionParam} Param
+ * @typedef {NumberParam|ChoiceParam|BooleanParam|ColorParam|ActionParam} Param
  */
 
 /**
@@ -39,7 +45,7 @@ export function readParams(specs, query) {
   /** @type {Msg[]} */
   const messages = [];
   for (const s of specs) {
-    if (s.type === 'action') continue;
+    if (s.type === 'action' || s.type === 'color' || s.object) continue;
     values[s.key] = s.value;
     if (s.url === false) continue;
     const name = s.url ?? s.key;
@@ -97,24 +103,41 @@ function outside(name, shown, range, used) {
 export function buildPanel(ctx, specs, values, on = {}) {
   const changed = on.changed ?? (() => ctx.invalidate());
   const rebuild = on.rebuild ?? changed;
-  /** @type {Map<string, any>} folders by their English title */
+  /** @type {Map<string, any>} folders by their path of English titles */
   const folders = new Map();
+  /** The folder at `path` (made, titled and folded as asked, on first use). @param {Folder[]} path */
+  const folderAt = (path) => {
+    let parent = ctx.gui;
+    let key = '';
+    for (const f of path) {
+      key += `/${f.en}`;
+      if (!folders.has(key)) {
+        const made = ctx.label(parent.addFolder(f.en), f);
+        if (f.closed) made.close();
+        folders.set(key, made);
+      }
+      parent = folders.get(key);
+    }
+    return parent;
+  };
   /** @type {{ spec: Param, ctrl: any }[]} */
   const made = [];
   /** @type {Record<string, () => void>} */
   const actions = {};
   const refresh = () => {
     for (const { spec, ctrl } of made) ctrl.show(spec.applies ? spec.applies(values) : true);
-    for (const f of folders.values())
-      f.show(f.controllers.some((/** @type {any} */ c) => !c._hidden));
+    // Innermost first: a folder shows when something in it (a control, a folder) does.
+    for (const f of [...folders.values()].reverse())
+      f.show(
+        f.controllers.some((/** @type {any} */ c) => !c._hidden) ||
+          f.folders.some((/** @type {any} */ c) => !c._hidden),
+      );
   };
   for (const spec of specs) {
-    let parent = ctx.gui;
-    if (spec.folder) {
-      const f = spec.folder;
-      if (!folders.has(f.en)) folders.set(f.en, ctx.label(ctx.gui.addFolder(f.en), f));
-      parent = folders.get(f.en);
-    }
+    const parent = spec.folder
+      ? folderAt(Array.isArray(spec.folder) ? spec.folder : [spec.folder])
+      : ctx.gui;
+    const holder = spec.object ?? values;
     /** @type {any} */
     let ctrl;
     if (spec.type === 'action') {
@@ -122,18 +145,21 @@ export function buildPanel(ctx, specs, values, on = {}) {
       ctrl = parent.add(actions, spec.key);
     } else if (spec.type === 'number') {
       ctrl = parent.add(
-        values,
+        holder,
         spec.key,
         spec.min,
         spec.max,
         spec.step ?? (spec.integer ? 1 : undefined),
       );
     } else if (spec.type === 'choice') {
-      ctrl = parent.add(values, spec.key, optionsIn(spec.options, 'en'));
+      ctrl = parent.add(holder, spec.key, optionsIn(spec.options, 'en'));
       const opts = spec.options;
       ctx.onLang((lang) => ctrl.options(optionsIn(opts, lang)));
+    } else if (spec.type === 'color') {
+      // lil-gui edits a colour held in a property; the array itself is written in place.
+      ctrl = parent.addColor({ [spec.key]: spec.rgba }, spec.key);
     } else {
-      ctrl = parent.add(values, spec.key);
+      ctrl = parent.add(holder, spec.key);
     }
     ctx.label(ctrl, spec.label);
     if (spec.type !== 'action') {
@@ -157,9 +183,9 @@ export function buildPanel(ctx, specs, values, on = {}) {
     controller(key) {
       return made.find((m) => m.spec.key === key)?.ctrl;
     },
-    /** The folder titled `en` (English title). @param {string} en */
-    folder(en) {
-      return folders.get(en);
+    /** The folder at this path of English titles ('Light 2', 'Light 2/attenuation'). @param {string} path */
+    folder(path) {
+      return folders.get(`/${path}`);
     },
   };
 }

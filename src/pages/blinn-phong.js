@@ -4,7 +4,7 @@
  * "Atenuação por distância", "Especificando fontes de luz / materiais", "Tonalização suave".
  */
 import { LECTURE, STUDIO, copyPreset } from '../shading/presets.js';
-import { addLightControls, addMaterialControls, assignInPlace } from '../app/controls.js';
+import { lightParams, materialParams, assignInPlace } from '../app/controls.js';
 import { addViewportLabels } from '../app/viewports.js';
 import { createSphereScene } from '../app/sphereScene.js';
 
@@ -64,11 +64,11 @@ export default {
     const gouraud = ctx.scene.programFiles('gouraud.vert', 'gouraud.frag');
     const phong = ctx.scene.programFiles('phong.vert', 'phong.frag');
 
-    const gui = ctx.gui;
-    const light = addLightControls(ctx, gui, params.light, { pt: 'Luz', en: 'Light' }, changed);
-    addMaterialControls(ctx, gui, params.material, changed);
+    const light = lightParams(params.light, { pt: 'Luz', en: 'Light' });
     ctx.declare(
       [
+        ...light.params,
+        ...materialParams(params.material),
         {
           key: 'segments',
           type: 'number',

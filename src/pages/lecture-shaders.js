@@ -6,7 +6,7 @@
  */
 import { shaderSource, chunks } from '../gl/shaderLib.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
-import { addLightControls, addMaterialControls } from '../app/controls.js';
+import { lightParams, materialParams } from '../app/controls.js';
 import { addViewportLabels } from '../app/viewports.js';
 import { createSphereScene } from '../app/sphereScene.js';
 import { el } from '../app/dom.js';
@@ -75,10 +75,11 @@ export default {
     ];
 
     const changed = () => ctx.invalidate();
-    const light = addLightControls(ctx, ctx.gui, params.light, { pt: 'Luz', en: 'Light' }, changed);
-    addMaterialControls(ctx, ctx.gui, params.material, changed);
+    const light = lightParams(params.light, { pt: 'Luz', en: 'Light' });
     ctx.declare(
       [
+        ...light.params,
+        ...materialParams(params.material),
         {
           key: 'segments',
           type: 'number',

@@ -7,12 +7,7 @@ import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
 import { createLitScene } from '../app/litScene.js';
 import { material, lightRig, MATERIAL_LABELS, RIG_LABELS } from '../shading/materials.js';
-import {
-  addLightControls,
-  addMaterialControls,
-  clampModel,
-  assignInPlace,
-} from '../app/controls.js';
+import { lightParams, materialParams, clampModel, assignInPlace } from '../app/controls.js';
 import { el } from '../app/dom.js';
 import { bindLightDragging } from '../app/lightDrag.js';
 
@@ -34,8 +29,8 @@ export default {
     let teapot = null;
     const count = el('p', { 'data-testid': 'triangles' }, ctx.text);
     const sync = () => {
-      ctx.gui.controllersRecursive().forEach((/** @type {any} */ c) => c.updateDisplay());
       lightUis.forEach((l) => l.sync());
+      ctx.gui.controllersRecursive().forEach((/** @type {any} */ c) => c.updateDisplay());
       ctx.invalidate();
     };
     const { values } = ctx.declare(
@@ -120,11 +115,14 @@ export default {
       surface: material(/** @type {any} */ (values.material)),
     });
     const changed = () => ctx.invalidate();
+    // The lights and the material, in their own arrays (the rig and material chosen above).
     const lightUis = params.lights.map((l, i) =>
-      addLightControls(ctx, ctx.gui, l, { pt: `Luz ${i + 1}`, en: `Light ${i + 1}` }, changed),
+      lightParams(l, { pt: `Luz ${i + 1}`, en: `Light ${i + 1}`, closed: i > 0 }),
     );
-    lightUis.forEach((l, i) => i > 0 && l.folder.close());
-    addMaterialControls(ctx, ctx.gui, params.surface, changed).close();
+    ctx.declare([
+      ...lightUis.flatMap((l) => l.params),
+      ...materialParams(params.surface, { closed: true }),
+    ]);
 
     ctx.bindText(el('p', {}, ctx.text), {
       pt: 'Os 32 retalhos bicúbicos de Bézier de Newell, cada um dividido em nível × nível quadriláteros. A normal vem de dP/du × dP/dv; na tampa e no fundo uma aresta do retalho colapsa num ponto e o produto vetorial se anula: usamos a direção limite, sem NaN. O shader é compilado com NUM_LIGHTS igual ao número de luzes ligadas.',
