@@ -25,13 +25,14 @@ describe.concurrent('screenshots of every page', () => {
         }));
         expect(state.error).toBeNull();
         expect(state.frames).toBeGreaterThan(0);
+        // Only what the scene draws, and a redraw that repeats nothing (before the probe below).
+        await expectMinimal(page, c.name);
         // No NaN or infinity anywhere in the frame (read back from a float target).
         expect(await page.evaluate(() => window.__lab.nonFinitePixels())).toBe(0);
         const img = await captureCanvas(page);
         expect(errors).toEqual([]);
         const r = matchReference(img, c.name);
         expect(r.ok, r.message).toBe(true);
-        await expectMinimal(page, c.name);
       } finally {
         await page.close();
       }

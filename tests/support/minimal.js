@@ -15,8 +15,8 @@ export async function expectMinimal(page, name) {
   const r = await page.evaluate(async () => {
     const lab = /** @type {any} */ (window).__lab;
     const trace = /** @type {any} */ (window).__glTrace;
-    // One frame to settle (a probe before may have reset the state), then the one measured.
-    await lab.nextFrame();
+    // Call it right after the page's first frame (before any probe, which resets the state):
+    // the next frame is a redraw with nothing changed.
     trace.reset();
     await lab.nextFrame();
     return {
