@@ -11,7 +11,7 @@ import { createSphere } from '../geometry/sphere.js';
 import { MAX_LIGHTS } from '../shading/features.js';
 
 export { MAX_LIGHTS };
-/** Above this many triangles a mesh counts as dense: FRAGMENT_POSITION (see lights-phong.vert). */
+/** Above this many triangles a mesh counts as dense: FRAGMENT_POSITION (see lit.vert). */
 export const DENSE_TRIANGLES = 100000;
 
 /** The default draw options, shared (no allocation per call). */

@@ -16,20 +16,33 @@
  *   attributes: string[], key: string }} ProgramSpec
  */
 
-/** The entry shaders of each shading, and the attributes every variant of it reads. */
+/**
+ * The entry shaders of each shading, the defines that select it and the attributes every variant
+ * of it reads. The app's lit shadings are one pair, shaders/lit.vert and lit.frag, composed from
+ * chunks (chunks/lit_lights.glsl, chunks/blinn_phong.glsl); the lecture's listings stay as printed.
+ * @type {Readonly<Record<Shading, { vertex: string, fragment: string,
+ *   defines: Record<string, boolean>, attributes: string[] }>>}
+ */
 export const SHADINGS = Object.freeze({
   phong: {
-    vertex: 'lights-phong.vert',
-    fragment: 'lights-phong.frag',
+    vertex: 'lit.vert',
+    fragment: 'lit.frag',
+    defines: { LIGHTS: true },
     attributes: ['positions', 'normals'],
   },
   gouraud: {
-    vertex: 'lights-gouraud.vert',
-    fragment: 'gouraud.frag',
+    vertex: 'lit.vert',
+    fragment: 'lit.frag',
+    defines: { LIGHTS: true, PER_VERTEX: true },
     attributes: ['positions', 'normals'],
   },
-  surface: { vertex: 'phong.vert', fragment: 'surface.frag', attributes: ['positions', 'normals'] },
-  unlit: { vertex: 'unlit.vert', fragment: 'unlit.frag', attributes: ['positions'] },
+  surface: {
+    vertex: 'lit.vert',
+    fragment: 'lit.frag',
+    defines: {},
+    attributes: ['positions', 'normals'],
+  },
+  unlit: { vertex: 'unlit.vert', fragment: 'unlit.frag', defines: {}, attributes: ['positions'] },
 });
 
 export const MAX_LIGHTS = 4;
@@ -119,7 +132,7 @@ export function programFor(f) {
   const shading = SHADINGS[f.shading];
   if (!shading) throw new Error(`unknown shading "${f.shading}"`);
   /** @type {Record<string, number|boolean>} */
-  const defines = {};
+  const defines = { ...shading.defines };
   const attributes = [...shading.attributes];
   for (const row of FEATURE_TABLE) {
     const v = f[row.key];

@@ -10,14 +10,16 @@ import {
 describe('the feature table', () => {
   it('one light compiles one light; only the features asked for are defined', () => {
     const p = programFor({ shading: 'phong', lights: 1, attenuated: false });
-    expect(p.vertex).toBe('lights-phong.vert');
+    expect(p.vertex).toBe('lit.vert');
+    expect(p.fragment).toBe('lit.frag');
     expect(p.defines).toEqual({
+      LIGHTS: true,
       NUM_LIGHTS: 1,
       NO_ATTENUATION: true,
       DOUBLE_SIDED: false,
       FRAGMENT_POSITION: false,
     });
-    expect(p.key).toBe('lights-phong.vert|lights-phong.frag|NO_ATTENUATION,NUM_LIGHTS=1');
+    expect(p.key).toBe('lit.vert|lit.frag|LIGHTS,NO_ATTENUATION,NUM_LIGHTS=1');
     expect(programFor({ shading: 'phong', lights: 3, attenuated: true }).defines.NUM_LIGHTS).toBe(
       3,
     );
@@ -25,7 +27,16 @@ describe('the feature table', () => {
 
   it('per vertex has no per-fragment features; asking for one fails loudly', () => {
     const g = programFor({ shading: 'gouraud', lights: 2, attenuated: true });
-    expect(g.defines).toEqual({ NUM_LIGHTS: 2, NO_ATTENUATION: false });
+    expect(g.defines).toEqual({
+      LIGHTS: true,
+      PER_VERTEX: true,
+      NUM_LIGHTS: 2,
+      NO_ATTENUATION: false,
+    });
+    // The geometry pages' one-light variant is the same pair without LIGHTS.
+    expect(programFor({ shading: 'surface', twoTone: true }).key).toBe(
+      'lit.vert|lit.frag|TWO_TONE',
+    );
     expect(() => programFor({ shading: 'gouraud', lights: 1, doubleSided: true })).toThrow(
       /doubleSided.*gouraud/,
     );
