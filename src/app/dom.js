@@ -7,3 +7,15 @@ export function el(tag, attrs = {}, parent) {
   if (parent) parent.appendChild(e);
   return e;
 }
+
+/**
+ * Empty a table and give it a header row, each heading in the page's language.
+ * @param {{ bindText: (e: HTMLElement, m: import('./i18n.js').Msg) => void }} ctx
+ * @param {HTMLElement} table @param {import('./i18n.js').Msg[]} headings
+ */
+export function tableHead(ctx, table, headings) {
+  table.replaceChildren();
+  const head = el('tr', {}, table);
+  for (const h of headings) ctx.bindText(el('th', {}, head), h);
+  return head;
+}

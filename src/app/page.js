@@ -32,7 +32,6 @@ import { sources, chunks } from '../gl/shaderLib.js';
 /**
  * @typedef {import('./i18n.js').Msg} Msg
  * @typedef {object} PageContext
- * @property {WebGL2RenderingContext} gl
  * @property {import('./scene.js').Scene} scene  what the page draws goes through it (no GL calls in pages)
  * @property {HTMLCanvasElement} canvas
  * @property {import('lil-gui').default} gui
@@ -322,7 +321,6 @@ async function main() {
     const signal = mounted.signal;
     /** @type {PageContext} */
     const ctx = {
-      gl,
       scene,
       canvas,
       gui,

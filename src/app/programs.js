@@ -156,14 +156,14 @@ export function getProgram(gl, vertexFile, fragmentFile, { defines = {} } = {}) 
 
 /**
  * What the compiler says about a listing (the lecture's as printed): its messages, or
- * "compiled without errors". The program, if any, is deleted at once.
+ * '' when it compiled and linked without one. The program, if any, is deleted at once.
  * @param {WebGL2RenderingContext} gl @param {string} vertexFile @param {string} fragmentFile
  */
 export function compileLog(gl, vertexFile, fragmentFile) {
   const r = getProgram(gl, vertexFile, fragmentFile);
   if (r.ok) {
     gl.deleteProgram(r.info.program);
-    return 'compiled without errors';
+    return '';
   }
   return r.diagnostics.map(formatDiagnostic).join('\n');
 }

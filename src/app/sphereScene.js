@@ -12,7 +12,7 @@ import {
   oneLightValues,
 } from '../shading/frame.js';
 import { clampModel } from './controls.js';
-import { viewports } from './viewports.js';
+import { createViews } from './viewports.js';
 
 /**
  * @param {import('./page.js').PageContext} ctx
@@ -20,16 +20,16 @@ import { viewports } from './viewports.js';
  *   segments: number }} params
  * @param {import('../gl/program.js').ProgramInfo[]} programs  one per view, in reading order
  * @param {number} cols @param {number} rows
+ * @param {import('./i18n.js').Msg[]} names  the views' labels
  * @param {() => void} [beforeDraw]  e.g. keep a panel in step
  */
-export function createSphereScene(ctx, params, programs, cols, rows, beforeDraw) {
+export function createSphereScene(ctx, params, programs, cols, rows, names, beforeDraw) {
   const { scene } = ctx;
   const u = createFrameUniforms(1);
   // One uniform record for the whole session: the arrays are updated in place every frame.
   const values = oneLightValues(u);
   const lights = [params.light];
-  /** @type {import('./viewports.js').Rect[]} */
-  const rects = [];
+  const views = createViews(ctx, cols, rows, names);
   /** @type {import('../gl/buffers.js').Mesh} */
   let mesh = { positions: new Float32Array(0) };
   let built = -1;
@@ -42,7 +42,6 @@ export function createSphereScene(ctx, params, programs, cols, rows, beforeDraw)
     label: 'sphere',
   };
   return {
-    rects,
     draw() {
       if (Math.round(params.segments) !== built) {
         built = Math.round(params.segments);
@@ -51,7 +50,7 @@ export function createSphereScene(ctx, params, programs, cols, rows, beforeDraw)
       ctx.status(clampModel(lights, params.material), 'warn');
       beforeDraw?.();
       scene.clear();
-      viewports(scene.width, scene.height, cols, rows, rects);
+      const rects = views.layout();
       ctx.orbit.viewMatrix(u.view);
       updateLight(u, 0, params.light, params.material);
       values.shininess = params.material.shininess;
@@ -63,6 +62,7 @@ export function createSphereScene(ctx, params, programs, cols, rows, beforeDraw)
         item.viewport = r;
         scene.draw(item);
       }
+      views.place();
     },
   };
 }

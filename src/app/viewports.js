@@ -93,3 +93,25 @@ export function addViewportLabels(ctx, names) {
     },
   };
 }
+
+/**
+ * A grid of labelled views over the canvas: `layout()` (per frame) gives the views' rects for the
+ * canvas's current size, `place()` puts the labels on them. The rects are made once.
+ * @param {import('./page.js').PageContext} ctx
+ * @param {number} cols @param {number} rows
+ * @param {import('./i18n.js').Msg[]} names  one per view, in reading order
+ */
+export function createViews(ctx, cols, rows, names) {
+  const labels = addViewportLabels(ctx, names);
+  /** @type {Rect[]} */
+  const rects = [];
+  return {
+    rects,
+    layout() {
+      return viewports(ctx.scene.width, ctx.scene.height, cols, rows, rects);
+    },
+    place() {
+      labels.place(rects);
+    },
+  };
+}

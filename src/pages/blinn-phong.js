@@ -5,7 +5,6 @@
  */
 import { LECTURE, STUDIO, copyPreset } from '../shading/presets.js';
 import { lightParams, materialParams, assignInPlace } from '../app/controls.js';
-import { addViewportLabels } from '../app/viewports.js';
 import { createSphereScene } from '../app/sphereScene.js';
 
 const PRESETS = { lecture: LECTURE, studio: STUDIO };
@@ -87,17 +86,22 @@ export default {
     const text = ctx.text;
     text.className = 'text';
     ctx.bindText(text, TEXT, { html: true });
-    const labels = addViewportLabels(ctx, [
-      { pt: 'por vértice (Gouraud)', en: 'per vertex (Gouraud)' },
-      { pt: 'por fragmento (Phong)', en: 'per fragment (Phong)' },
-    ]);
-
-    const scene = createSphereScene(ctx, params, [gouraud, phong], 2, 1, () => light.sync());
+    const scene = createSphereScene(
+      ctx,
+      params,
+      [gouraud, phong],
+      2,
+      1,
+      [
+        { pt: 'por vértice (Gouraud)', en: 'per vertex (Gouraud)' },
+        { pt: 'por fragmento (Phong)', en: 'per fragment (Phong)' },
+      ],
+      () => light.sync(),
+    );
     return {
       params,
       draw() {
         scene.draw();
-        labels.place(scene.rects);
       },
     };
   },

@@ -3,7 +3,7 @@
  * camera, three shadings, and |Gouraud - Phong| scaled and colour-mapped, which shows where
  * Gouraud loses the highlight at coarse tessellation and high curvature. "Phong costs more" is
  * measured: the frame time of each (median of several frames, each forced to completion with a
- * one-pixel readPixels, since gl.finish() returns at once on SwiftShader) and its error against a
+ * one-pixel read-back, since finish() returns at once on SwiftShader) and its error against a
  * reference (Phong on a finely tessellated teapot).
  */
 import { mat4 } from 'gl-matrix';
@@ -14,8 +14,8 @@ import { createLitScene } from '../app/litScene.js';
 import { BACKGROUND } from '../app/scene.js';
 import { lightRig, material } from '../shading/materials.js';
 import { teapotModelMatrix } from './teapot.js';
-import { addViewportLabels, viewports } from '../app/viewports.js';
-import { el } from '../app/dom.js';
+import { createViews } from '../app/viewports.js';
+import { el, tableHead } from '../app/dom.js';
 
 const MEASURE_SIZE = 256;
 /** The table's names of the three shadings. */
@@ -115,8 +115,6 @@ export default {
     };
     build();
 
-    /** @type {import('../app/viewports.js').Rect[]} */
-    const vps = [];
     /** @type {import('../app/viewports.js').Rect} */
     const local = [0, 0, 0, 0];
     const ensureTargets = (/** @type {number} */ w, /** @type {number} */ h) => {
@@ -206,17 +204,13 @@ export default {
       };
       const t = createTeapot({ level: 32 });
       const ref = read('phong', { smooth: t, flat: null });
-      results.replaceChildren();
-      const head = el('tr', {}, results);
-      for (const h of [
+      tableHead(ctx, results, [
         { pt: 'vista', en: 'view' },
         { pt: 'tempo (mediana)', en: 'time (median)' },
         { pt: 'acima do sem luz', en: 'above unlit' },
         { pt: 'erro médio', en: 'mean error' },
         { pt: 'erro máximo', en: 'max error' },
-      ]) {
-        ctx.bindText(el('th', {}, head), h);
-      }
+      ]);
       /** @type {Record<string, { ms: number, shading: number, mean: number, max: number }>} */
       const out = {};
       const times = time();
@@ -276,7 +270,7 @@ export default {
     }
     const lab = /** @type {any} */ (window).__lab;
 
-    const labels = addViewportLabels(ctx, [
+    const views = createViews(ctx, 2, 2, [
       { pt: 'flat (normais das faces)', en: 'flat (face normals)' },
       { pt: 'Gouraud (por vértice)', en: 'Gouraud (per vertex)' },
       { pt: 'Phong (por fragmento)', en: 'Phong (per fragment)' },
@@ -288,7 +282,7 @@ export default {
       measure,
       draw() {
         frame.clear();
-        viewports(frame.width, frame.height, 2, 2, vps);
+        const vps = views.layout();
         scene.begin(params.lights, params.surface);
         drawView('flat', vps[0]);
         drawView('gouraud', vps[1]);
@@ -307,7 +301,7 @@ export default {
         diffValues.scale = params.differenceScale;
         difference.viewport = vps[3];
         frame.draw(difference);
-        labels.place(vps);
+        views.place();
       },
     };
   },

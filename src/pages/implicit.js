@@ -24,8 +24,8 @@ import {
   updateLight,
   oneLightValues,
 } from '../shading/frame.js';
-import { addViewportLabels, viewports } from '../app/viewports.js';
-import { el } from '../app/dom.js';
+import { createViews } from '../app/viewports.js';
+import { el, tableHead } from '../app/dom.js';
 import { modelOptions } from '../app/names.js';
 
 const AXES = [1.2, 0.8, 0.6];
@@ -130,15 +130,11 @@ export default {
       mesh = m;
       // Central differences against the analytic gradient, at the tessellation's vertices.
       const rows = gradientErrorByStep(s.implicit(), m.positions, STEPS);
-      table.replaceChildren();
-      const head = el('tr', {}, table);
-      for (const h of [
+      tableHead(ctx, table, [
         { pt: 'passo h', en: 'step h' },
         { pt: 'erro médio', en: 'mean error' },
         { pt: 'erro máximo', en: 'max error' },
-      ]) {
-        ctx.bindText(el('th', {}, head), h);
-      }
+      ]);
       for (const r of rows) {
         const tr = el('tr', r.h === DEFAULT_STEP ? { class: 'best' } : {}, table);
         el('td', {}, tr).textContent =
@@ -153,17 +149,15 @@ export default {
       en: 'The normal of f(x, y, z) = 0 is the gradient of f. With central differences on float32 coordinates, too small a step amplifies rounding noise and too large a step adds bias; the best is near ∛ε ≈ 2⁻⁸.',
     });
     build();
-    const labels = addViewportLabels(ctx, [
+    const views = createViews(ctx, 2, 1, [
       { pt: 'exata (ray marching)', en: 'exact (ray marching)' },
       { pt: 'tesselada', en: 'tessellated' },
     ]);
-    /** @type {import('../app/viewports.js').Rect[]} */
-    const vps = [];
     return {
       params,
       draw() {
         scene.begin();
-        viewports(ctx.scene.width, ctx.scene.height, 2, 1, vps);
+        const vps = views.layout();
         const [, , w, h] = vps[0];
         ctx.orbit.viewMatrix(u.view);
         updateMatrices(u, w / h);
@@ -176,7 +170,7 @@ export default {
         exact.viewport = vps[0];
         ctx.scene.draw(exact);
         scene.draw(/** @type {any} */ (mesh), vps[1], TESSELLATED);
-        labels.place(vps);
+        views.place();
       },
     };
   },

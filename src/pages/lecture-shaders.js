@@ -7,7 +7,6 @@
 import { shaderSource, chunks } from '../gl/shaderLib.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
 import { lightParams, materialParams } from '../app/controls.js';
-import { addViewportLabels } from '../app/viewports.js';
 import { createSphereScene } from '../app/sphereScene.js';
 import { el } from '../app/dom.js';
 import { CORRECTIONS } from './lecture-corrections.js';
@@ -48,7 +47,8 @@ function listing(parent, ctx, title, file, log) {
       },
       box,
     );
-    p.textContent = log;
+    if (log) p.textContent = log;
+    else ctx.bindText(p, { pt: 'compila sem erros', en: 'compiled without errors' });
   }
   return box;
 }
@@ -170,19 +170,21 @@ export default {
       'chunks/blinn_phong.glsl',
     );
 
-    const labels = addViewportLabels(ctx, [
-      { pt: 'impresso (compila)', en: 'printed (compiles)' },
-      { pt: 'corrigido', en: 'corrected' },
-      { pt: 'impresso (compila)', en: 'printed (compiles)' },
-      { pt: 'corrigido', en: 'corrected' },
-    ]);
-
-    const scene = createSphereScene(ctx, params, programs, 2, 2, () => light.sync());
+    const printed = { pt: 'impresso (compila)', en: 'printed (compiles)' };
+    const corrected = { pt: 'corrigido', en: 'corrected' };
+    const scene = createSphereScene(
+      ctx,
+      params,
+      programs,
+      2,
+      2,
+      [printed, corrected, printed, corrected],
+      () => light.sync(),
+    );
     return {
       params,
       draw() {
         scene.draw();
-        labels.place(scene.rects);
       },
     };
   },

@@ -13,8 +13,8 @@ import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, torus } from '../geometry/surfaces.js';
 import { faceNormalSegments, normalSegments, normalLength } from '../geometry/normalLines.js';
 import { createMeshScene, NORMAL_COLOURS, lines } from '../app/meshScene.js';
-import { addViewportLabels, viewports } from '../app/viewports.js';
-import { el } from '../app/dom.js';
+import { createViews } from '../app/viewports.js';
+import { el, tableHead } from '../app/dom.js';
 import { modelOptions } from '../app/names.js';
 
 /**
@@ -178,14 +178,11 @@ export default {
       built = { m, smooth };
       buildLines();
       // Angular error of each method against the analytic normals.
-      table.replaceChildren();
-      const head = el('tr', {}, table);
-      for (const h of [
+      tableHead(ctx, table, [
         { pt: 'método', en: 'method' },
         { pt: 'erro médio', en: 'mean error' },
         { pt: 'erro máximo', en: 'max error' },
-      ])
-        ctx.bindText(el('th', {}, head), h);
+      ]);
       for (const w of METHODS) {
         const tr = el('tr', {}, table);
         ctx.bindText(el('td', {}, tr), METHOD_LABELS[w]);
@@ -207,24 +204,22 @@ export default {
       en: "Gouraud proposed averaging the normals of the faces around each vertex. The table measures each average's angular error against the analytic normal. On the cube, a crease angle below 90° splits the vertices of the sharp edges.",
     });
     build();
-    const labels = addViewportLabels(ctx, [
+    const views = createViews(ctx, 2, 1, [
       { pt: 'normais das faces', en: 'face normals' },
       { pt: 'normais médias por vértice', en: 'averaged vertex normals' },
     ]);
-    /** @type {import('../app/viewports.js').Rect[]} */
-    const vps = [];
     return {
       params,
       draw() {
         scene.begin();
-        viewports(ctx.scene.width, ctx.scene.height, 2, 1, vps);
+        const vps = views.layout();
         scene.draw(shown[0], vps[0], FLAT);
         scene.draw(shown[1], vps[1], SMOOTH);
         if (normalLines.length) {
           scene.drawLines(normalLines[0], vps[0], NORMAL_COLOURS.face);
           scene.drawLines(normalLines[1], vps[1], NORMAL_COLOURS.vertex);
         }
-        labels.place(vps);
+        views.place();
       },
     };
   },
