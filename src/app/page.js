@@ -15,46 +15,25 @@ import { createStatusLine } from './statusLine.js';
 import { createPanelState } from './panelState.js';
 import { createSizing, addFullScreen, CAPTURE_SIZE } from './fullScreen.js';
 import { addLinks } from './links.js';
+import { createEditorSlot } from './editorSlot.js';
+import { createPageContext } from './pageContext.js';
+import { editStore, firstEdits, storedEditsOf } from './incomingEdits.js';
 import { createHeader, createPageFrame } from './pageFrame.js';
 import { createEditWatch } from './editWatch.js';
 import { bindPresenting } from './presenting.js';
 import { installTestHooks } from './testHooks.js';
-import { readParams, buildPanel } from './params.js';
 import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, t, bindText, onLang } from './i18n.js';
 import { findPage } from '../course.js';
 import { el } from './dom.js';
-import { presetEdits, takeFallbackMessage, forgetContext, currentEdits } from './programs.js';
-import { decodeShareLink, storedEdits, isUnverified, markUnverified } from './edits.js';
-import { decodeView } from './viewLink.js';
-import { sources, chunks } from '../gl/shaderLib.js';
+import { takeFallbackMessage, forgetContext, currentEdits } from './programs.js';
+import { markUnverified } from './edits.js';
 
 /**
  * @typedef {import('./i18n.js').Msg} Msg
- * @typedef {object} PageContext
- * @property {import('./scene.js').Scene} scene  what the page draws goes through it (no GL calls in pages)
- * @property {HTMLCanvasElement} canvas
- * @property {import('lil-gui').default} gui
- * @property {HTMLElement} text   the text column, for the page's own prose and figures
- * @property {HTMLElement} stage  the element around the canvas, for overlays (labels)
- * @property {URLSearchParams} params
- * @property {boolean} capture
- * @property {AbortSignal} signal  pass to addEventListener: the listeners go with a remount
- * @property {ReturnType<typeof createOrbit>} orbit
- * @property {() => void} invalidate
- * @property {(msg: Msg|string|null, level?: 'error'|'warn'|'info') => void} status
- * @property {(ctrl: any, m: Msg) => any} label  bilingual controller or folder name
- * @property {typeof t} t
- * @property {typeof bindText} bindText
- * @property {(fn: (lang: 'pt'|'en') => void) => void} onLang  until the page unmounts
- * @property {(specs: ReadonlyArray<import('./params.js').Param>,
- *   on?: { rebuild?: () => void, changed?: () => void }, into?: Record<string, any>) =>
- *   { values: Record<string, any>, panel: ReturnType<typeof buildPanel> }} declare
- *   the page's parameters, described once (params.js): their values from the URL, checked, and
- *   the panel; `into`: the object the values go into (the page's own state) instead of a new one
- * @typedef {{ draw: () => void, params?: object, dispose?: () => void,
- *   lessonFile?: () => string }} PageView  lessonFile: the file the editor opens on
- * @typedef {{ mount: (ctx: PageContext) => Promise<PageView>|PageView }} PageModule
+ * @typedef {import('./pageContext.js').PageContext} PageContext
+ * @typedef {import('./pageContext.js').PageView} PageView
+ * @typedef {import('./pageContext.js').PageModule} PageModule
  */
 
 export { CAPTURE_SIZE };
@@ -105,7 +84,7 @@ async function main() {
   aside.insertBefore(sceneReport.element, text);
 
   const statusLine = createStatusLine(statusEl, {
-    gpu: (msg, level) => editor?.notice(msg, level),
+    gpu: (msg, level) => editor.notice(msg, level),
   });
   const { channels } = statusLine;
   /** The host's channel. @type {PageContext['status']} */
@@ -197,59 +176,34 @@ async function main() {
       document.documentElement.style.setProperty('--stage-h', `${stage.offsetHeight}px`);
     }).observe(stage);
   }
-  // Edits: a share link wins over stored edits (and is not stored until edited further).
-  const store = (() => {
-    try {
-      return window.localStorage;
-    } catch {
-      return undefined;
-    }
-  })();
-  const share = decodeShareLink(location.hash, (f) => f in sources || f in chunks);
-  if (share.present && !share.ok) status(/** @type {{ message: Msg }} */ (share).message, 'error');
-  const incoming = share.present && share.ok ? share.edits : storedEdits(store, entry.id);
-  // An edit whose first frame never finished (the tab froze, or was closed, while it ran) is not
-  // run again by itself: the page opens with its own shaders and the editor on the student's text.
-  /** @type {Record<string, string>|null} */
-  let heldBack = Object.keys(incoming).length && isUnverified(store, entry.id) ? incoming : null;
-  presetEdits(heldBack ? {} : incoming);
+  // The edits the page opens with, and a view link (incomingEdits.js).
+  const store = editStore();
+  const first = firstEdits({ hash: location.hash, store, page: entry.id, status });
+  let heldBack = first.heldBack;
   /** Whether the edits shown came from a share link (not stored until edited further). */
-  let sharedEdits = share.present && share.ok;
-  // A view link (camera and panel settings) applies once, to the first mount.
-  const viewLink = decodeView(location.hash);
-  if (viewLink.present && !viewLink.ok)
-    status(/** @type {{ message: Msg }} */ (viewLink).message, 'error');
-  const linkedView = viewLink.present && viewLink.ok ? viewLink.view : null;
+  let sharedEdits = first.shared;
+  const linkedView = first.linkedView;
 
-  /**
-   * @type {{ open: () => void, refresh: () => void, destroy: () => void,
-   *   notice: (m: Msg|string|null, level?: string) => void }|null}
-   */
-  let editor = null;
-  const editButton = el('button', { type: 'button', class: 'edit', 'data-testid': 'edit' }, header);
-  bindText(editButton, { pt: 'Editar shaders', en: 'Edit shaders' });
-  editButton.addEventListener('click', async () => {
-    if (!editor) {
-      const { createEditor } = await import('./editor.js');
-      editor ??= createEditor({
-        gl,
-        page: entry.id,
-        store,
-        invalidate,
-        parent: main,
-        shared: sharedEdits,
-        held: heldBack,
-        lesson: () => view?.lessonFile?.() ?? null,
-        applied() {
-          // A new program draws next: trust it (and store it as safe) once that frame finished.
-          markUnverified(store, entry.id, true);
-          watchNext = true;
-        },
-      });
+  const editor = createEditorSlot({
+    gl,
+    header,
+    parent: main,
+    store,
+    invalidate,
+    page: () => entry.id,
+    shared: () => sharedEdits,
+    takeHeld: () => {
+      const held = heldBack;
       heldBack = null;
-      lab.editor = editor;
-    }
-    editor.open();
+      return held;
+    },
+    lesson: () => view?.lessonFile?.() ?? null,
+    applied() {
+      // A new program draws next: trust it (and store it as safe) once that frame finished.
+      markUnverified(store, entry.id, true);
+      watchNext = true;
+    },
+    opened: (e) => (lab.editor = e),
   });
 
   // `?lateMs=` sets when a frame counts as late (50 ms to 60 s): a test can then see a merely
@@ -318,55 +272,32 @@ async function main() {
     if (lost) scene.abandon();
     else scene.dispose();
     scene = createScene(gl);
-    const signal = mounted.signal;
-    /** @type {PageContext} */
-    const ctx = {
-      scene,
-      canvas,
-      gui,
-      text,
-      stage,
-      params,
-      capture,
-      signal: mounted.signal,
-      orbit,
-      invalidate,
-      status: pageStatus,
-      label(ctrl, m) {
-        onLang(() => (ctrl.name ? ctrl.name(t(m)) : ctrl.title(t(m))), signal);
-        return ctrl;
+    const ctx = createPageContext(
+      {
+        scene,
+        canvas,
+        gui,
+        text,
+        stage,
+        params,
+        capture,
+        signal: mounted.signal,
+        orbit,
+        invalidate,
+        status: pageStatus,
       },
-      t,
-      bindText: (e, m, o) => bindText(e, m, { ...o, signal }),
-      onLang: (fn) => onLang(fn, signal),
-      declare(specs, on, into) {
-        const read = readParams(specs, params);
-        for (const m of read.messages) paramMessage(m);
-        const values = into ? Object.assign(into, read.values) : read.values;
-        return { values, panel: buildPanel(ctx, specs, values, on) };
+      // A URL parameter that was not used as given: said where the student looks.
+      (m) => {
+        paramMessages.push(m);
+        status(
+          {
+            pt: paramMessages.map((x) => x.pt).join('\n'),
+            en: paramMessages.map((x) => x.en).join('\n'),
+          },
+          'warn',
+        );
       },
-    };
-    /** A URL parameter that was not used as given: said where the student looks. @param {Msg} m */
-    const paramMessage = (m) => {
-      paramMessages.push(m);
-      status(
-        {
-          pt: paramMessages.map((x) => x.pt).join('\n'),
-          en: paramMessages.map((x) => x.en).join('\n'),
-        },
-        'warn',
-      );
-    };
-    const camera = {
-      reset() {
-        orbit.reset();
-        invalidate();
-      },
-    };
-    ctx.label(gui.add(camera, 'reset'), {
-      pt: 'câmera: reiniciar (duplo clique)',
-      en: 'camera: reset (double click)',
-    });
+    );
     const mod = await /** @type {NonNullable<typeof entry.load>} */ (entry.load)();
     view = await mod.default.mount(ctx);
     const fallback = takeFallbackMessage();
@@ -400,7 +331,7 @@ async function main() {
     }
     lab.view = view;
     lab.page = entry.id;
-    editor?.refresh();
+    editor.refresh();
     invalidate();
   };
 
@@ -473,15 +404,10 @@ async function main() {
     paramMessages.length = 0;
     status(null);
     showTitles();
-    editor?.destroy();
-    editor = null;
-    lab.editor = null;
+    editor.destroy();
     gpu.cancel();
     gpuStatus(null);
-    const stored = storedEdits(store, next.id);
-    heldBack = Object.keys(stored).length && isUnverified(store, next.id) ? stored : null;
-    presetEdits(heldBack ? {} : stored);
-    sharedEdits = false;
+    ({ heldBack, shared: sharedEdits } = storedEditsOf(store, next.id));
     orbit.reset();
     switching = true;
     loseExt.loseContext();
@@ -510,7 +436,7 @@ async function main() {
       },
       'warn',
     );
-    editButton.click();
+    editor.button.click();
   }
 }
 

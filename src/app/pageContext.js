@@ -1,0 +1,73 @@
+/**
+ * What a page module gets to build its scene, its panel and its text (the page context), made
+ * afresh for every mount: whatever it binds to the language or to the DOM goes with the mount's
+ * signal. The panel starts with the camera's reset; the page's parameters come from its
+ * description (params.js), their URL messages go to the status line.
+ */
+import { t, bindText, onLang } from './i18n.js';
+import { readParams, buildPanel } from './params.js';
+
+/**
+ * @typedef {import('./i18n.js').Msg} Msg
+ * @typedef {object} PageContext
+ * @property {import('./scene.js').Scene} scene  what the page draws goes through it (no GL calls in pages)
+ * @property {HTMLCanvasElement} canvas
+ * @property {import('lil-gui').default} gui
+ * @property {HTMLElement} text   the text column, for the page's own prose and figures
+ * @property {HTMLElement} stage  the element around the canvas, for overlays (labels)
+ * @property {URLSearchParams} params
+ * @property {boolean} capture
+ * @property {AbortSignal} signal  pass to addEventListener: the listeners go with a remount
+ * @property {ReturnType<typeof import('./orbit.js').createOrbit>} orbit
+ * @property {() => void} invalidate
+ * @property {(msg: Msg|string|null, level?: 'error'|'warn'|'info') => void} status
+ * @property {(ctrl: any, m: Msg) => any} label  bilingual controller or folder name
+ * @property {typeof t} t
+ * @property {typeof bindText} bindText
+ * @property {(fn: (lang: 'pt'|'en') => void) => void} onLang  until the page unmounts
+ * @property {(specs: ReadonlyArray<import('./params.js').Param>,
+ *   on?: { rebuild?: () => void, changed?: () => void }, into?: Record<string, any>) =>
+ *   { values: Record<string, any>, panel: ReturnType<typeof buildPanel> }} declare
+ *   the page's parameters, described once (params.js): their values from the URL, checked, and
+ *   the panel; `into`: the object the values go into (the page's own state) instead of a new one
+ * @typedef {{ draw: () => void, params?: object, dispose?: () => void,
+ *   lessonFile?: () => string }} PageView  lessonFile: the file the editor opens on
+ * @typedef {{ mount: (ctx: PageContext) => Promise<PageView>|PageView }} PageModule
+ */
+
+/**
+ * @param {Omit<PageContext, 'label'|'t'|'bindText'|'onLang'|'declare'>} parts
+ * @param {(m: Msg) => void} paramMessage  a URL parameter not used as given
+ * @returns {PageContext}
+ */
+export function createPageContext(parts, paramMessage) {
+  const { signal, params, gui, orbit, invalidate } = parts;
+  /** @type {PageContext} */
+  const ctx = {
+    ...parts,
+    label(ctrl, m) {
+      onLang(() => (ctrl.name ? ctrl.name(t(m)) : ctrl.title(t(m))), signal);
+      return ctrl;
+    },
+    t,
+    bindText: (e, m, o) => bindText(e, m, { ...o, signal }),
+    onLang: (fn) => onLang(fn, signal),
+    declare(specs, on, into) {
+      const read = readParams(specs, params);
+      for (const m of read.messages) paramMessage(m);
+      const values = into ? Object.assign(into, read.values) : read.values;
+      return { values, panel: buildPanel(ctx, specs, values, on) };
+    },
+  };
+  const camera = {
+    reset() {
+      orbit.reset();
+      invalidate();
+    },
+  };
+  ctx.label(gui.add(camera, 'reset'), {
+    pt: 'câmera: reiniciar (duplo clique)',
+    en: 'camera: reset (double click)',
+  });
+  return ctx;
+}
