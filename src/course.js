@@ -55,7 +55,11 @@ export const pages = [
       en: 'The normal as the gradient of f, analytic or by differences.',
     },
     load: () => import('./pages/implicit.js'),
-    captures: [{ name: 'torus' }, { name: 'superquadric', query: 'surface=superquadric' }],
+    captures: [
+      { name: 'sphere' },
+      { name: 'torus', query: 'surface=torus' },
+      { name: 'superquadric', query: 'surface=superquadric' },
+    ],
   },
   {
     id: 'parametric',
@@ -194,7 +198,8 @@ export const pages = [
   },
   {
     id: 'playground',
-    slides: { pt: 'Exercício: shaders livres', en: 'Exercise: free shaders' },
+    // The lecture has no such slide: a lab beyond it, named as such.
+    slides: { pt: 'nenhum: um laboratório além da aula', en: 'none: a lab beyond the lecture' },
     title: { pt: 'Playground de fragment shaders', en: 'Fragment shader playground' },
     summary: {
       pt: 'Um shader em tela cheia, nos estilos The Book of Shaders e Shadertoy.',

@@ -272,6 +272,7 @@ async function main() {
     if (lost) scene.abandon();
     else scene.dispose();
     scene = createScene(gl);
+    const mod = await /** @type {NonNullable<typeof entry.load>} */ (entry.load)();
     const ctx = createPageContext(
       {
         scene,
@@ -285,6 +286,7 @@ async function main() {
         orbit,
         invalidate,
         status: pageStatus,
+        camera: mod.default.camera !== false,
       },
       // A URL parameter that was not used as given: said where the student looks.
       (m) => {
@@ -298,7 +300,6 @@ async function main() {
         );
       },
     );
-    const mod = await /** @type {NonNullable<typeof entry.load>} */ (entry.load)();
     view = await mod.default.mount(ctx);
     const fallback = takeFallbackMessage();
     if (fallback) {

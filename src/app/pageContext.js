@@ -32,19 +32,26 @@ import { readParams, buildPanel } from './params.js';
  *   the panel; `into`: the object the values go into (the page's own state) instead of a new one
  * @typedef {{ draw: () => void, params?: object, dispose?: () => void,
  *   lessonFile?: () => string }} PageView  lessonFile: the file the editor opens on
- * @typedef {{ mount: (ctx: PageContext) => Promise<PageView>|PageView }} PageModule
+ * @typedef {{ mount: (ctx: PageContext) => Promise<PageView>|PageView, camera?: boolean }} PageModule
+ *   camera: false for a page with no camera to move (a 2-D shader): no "camera: reset"
  */
 
 /**
- * @param {Omit<PageContext, 'label'|'t'|'bindText'|'onLang'|'declare'>} parts
+ * @param {Omit<PageContext, 'label'|'t'|'bindText'|'onLang'|'declare'> & { camera: boolean }} parts
+ *   camera: the panel starts with the camera's reset
  * @param {(m: Msg) => void} paramMessage  a URL parameter not used as given
  * @returns {PageContext}
  */
 export function createPageContext(parts, paramMessage) {
-  const { signal, params, gui, orbit, invalidate } = parts;
+  const { signal, params, gui, orbit, invalidate, camera: hasCamera, ...rest } = parts;
   /** @type {PageContext} */
   const ctx = {
-    ...parts,
+    ...rest,
+    signal,
+    params,
+    gui,
+    orbit,
+    invalidate,
     label(ctrl, m) {
       onLang(() => (ctrl.name ? ctrl.name(t(m)) : ctrl.title(t(m))), signal);
       return ctrl;
@@ -59,15 +66,17 @@ export function createPageContext(parts, paramMessage) {
       return { values, panel: buildPanel(ctx, specs, values, on) };
     },
   };
-  const camera = {
-    reset() {
-      orbit.reset();
-      invalidate();
-    },
-  };
-  ctx.label(gui.add(camera, 'reset'), {
-    pt: 'câmera: reiniciar (duplo clique)',
-    en: 'camera: reset (double click)',
-  });
+  if (hasCamera) {
+    const camera = {
+      reset() {
+        orbit.reset();
+        invalidate();
+      },
+    };
+    ctx.label(gui.add(camera, 'reset'), {
+      pt: 'câmera: reiniciar (duplo clique)',
+      en: 'camera: reset (double click)',
+    });
+  }
   return ctx;
 }

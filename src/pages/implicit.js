@@ -32,29 +32,47 @@ const AXES = [1.2, 0.8, 0.6];
 const TORUS = [1, 0.4];
 const SQ = [0.5, 0.5];
 
-/** @type {Record<string, { id: number, shape: number[], implicit: () => any, parametric: () => any }>} */
+/**
+ * The surfaces, with f and ∇f as the page shows them, and whether central differences have a
+ * bias on them (a third derivative that is not zero: not on a quadratic).
+ * @type {Record<string, { id: number, shape: number[], f: string, grad: string, biased: boolean,
+ *   implicit: () => any, parametric: () => any }>}
+ */
 const SURFACES = {
   sphere: {
     id: 0,
     shape: [1, 1, 1],
+    f: 'f = x² + y² + z² − 1',
+    grad: '∇f = (2x, 2y, 2z) = 2p',
+    biased: false,
     implicit: () => implicitSphere(),
     parametric: () => ellipsoid(1, 1, 1),
   },
   ellipsoid: {
     id: 1,
     shape: AXES,
+    f: `f = (x/${AXES[0]})² + (y/${AXES[1]})² + (z/${AXES[2]})² − 1`,
+    grad: `∇f = (2x/${AXES[0]}², 2y/${AXES[1]}², 2z/${AXES[2]}²)`,
+    biased: false,
     implicit: () => implicitEllipsoid(...AXES),
     parametric: () => ellipsoid(...AXES),
   },
   torus: {
     id: 2,
     shape: [...TORUS, 0],
+    f: `f = (q − ${TORUS[0]})² + z² − ${TORUS[1]}²,  q = √(x² + y²)`,
+    grad: `∇f = (2(q − ${TORUS[0]}) x/q, 2(q − ${TORUS[0]}) y/q, 2z)`,
+    biased: true,
     implicit: () => implicitTorus(...TORUS),
     parametric: () => torus(...TORUS),
   },
   superquadric: {
     id: 3,
     shape: [...SQ, 0],
+    // With ε1 = ε2 = 0.5: (|x|^(2/ε2) + |y|^(2/ε2))^(ε2/ε1) + |z|^(2/ε1) − 1 = x⁴ + y⁴ + z⁴ − 1.
+    f: 'f = x⁴ + y⁴ + z⁴ − 1  (ε1 = ε2 = 0.5)',
+    grad: '∇f = (4x³, 4y³, 4z³)',
+    biased: true,
     implicit: () => implicitSuperquadric(...SQ),
     parametric: () => superellipsoid({ e1: SQ[0], e2: SQ[1] }),
   },
@@ -73,7 +91,7 @@ export default {
         {
           key: 'surface',
           type: 'choice',
-          value: 'torus',
+          value: 'sphere',
           rebuild: true,
           options: modelOptions(['sphere', 'ellipsoid', 'torus', 'superquadric']),
           label: { pt: 'superfície', en: 'surface' },
@@ -118,6 +136,8 @@ export default {
       viewport: [0, 0, 1, 1],
       label: 'full-screen quad',
     };
+    const formula = el('p', { class: 'formula', 'data-testid': 'formula' }, ctx.text);
+    const verdict = el('p', { 'data-testid': 'cd-verdict' }, ctx.text);
     const table = el('table', { 'data-testid': 'cd-errors' }, ctx.text);
     const build = () => {
       const s = SURFACES[params.surface];
@@ -135,8 +155,23 @@ export default {
         { pt: 'erro médio', en: 'mean error' },
         { pt: 'erro máximo', en: 'max error' },
       ]);
+      formula.textContent = `${s.f};   ${s.grad}`;
+      // The step the table marks is the one measured best here, not the textbook's.
+      const best = rows.reduce((a, r) => (r.mean < a.mean ? r : a), rows[0]);
+      ctx.bindText(
+        verdict,
+        s.biased
+          ? {
+              pt: `Com viés: f‴ ≠ 0 nesta superfície, o erro cresce com h²; o melhor passo equilibra viés e arredondamento (aqui h = ${best.h.toExponential(0)}).`,
+              en: `Biased: f‴ ≠ 0 on this surface, so the error grows as h²; the best step balances bias and rounding (here h = ${best.h.toExponential(0)}).`,
+            }
+          : {
+              pt: `Sem viés: f é quadrática (f‴ = 0), e as diferenças centrais são exatas para qualquer h; só resta o arredondamento, que diminui quando h cresce (aqui o melhor é h = ${best.h.toExponential(0)}).`,
+              en: `No bias: f is quadratic (f‴ = 0), so central differences are exact for any h; only rounding is left, which falls as h grows (here the best is h = ${best.h.toExponential(0)}).`,
+            },
+      );
       for (const r of rows) {
-        const tr = el('tr', r.h === DEFAULT_STEP ? { class: 'best' } : {}, table);
+        const tr = el('tr', r === best ? { class: 'best' } : {}, table);
         el('td', {}, tr).textContent =
           r.h === DEFAULT_STEP ? `2^-8 ≈ ${r.h.toFixed(4)}` : r.h.toExponential(0);
         el('td', {}, tr).textContent = `${r.mean.toExponential(2)}°`;
@@ -145,8 +180,8 @@ export default {
       ctx.invalidate();
     };
     ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'A normal de f(x, y, z) = 0 é o gradiente de f. Com diferenças centrais sobre coordenadas float32, um passo pequeno demais amplifica o ruído de arredondamento e um grande demais introduz viés; o melhor fica perto de ∛ε ≈ 2⁻⁸.',
-      en: 'The normal of f(x, y, z) = 0 is the gradient of f. With central differences on float32 coordinates, too small a step amplifies rounding noise and too large a step adds bias; the best is near ∛ε ≈ 2⁻⁸.',
+      pt: 'A normal de f(x, y, z) = 0 é o gradiente de f (no slide, a esfera: n = ∇f = 2p). Diferenças centrais, (f(p + h eᵢ) − f(p − h eᵢ)) / 2h, sobre coordenadas float32 têm dois erros: o arredondamento, cerca de ε|f|/h, que cresce quando h diminui, e o viés h² f‴/6, que cresce com h. Numa quádrica (esfera, elipsóide) f‴ = 0: não há viés. No toro (uma raiz quadrada) e na superquádrica (quartas potências) há, e o melhor passo fica perto de ∛ε ≈ 2⁻⁸. A tabela marca o passo medido melhor.',
+      en: 'The normal of f(x, y, z) = 0 is the gradient of f (on the slide, the sphere: n = ∇f = 2p). Central differences, (f(p + h eᵢ) − f(p − h eᵢ)) / 2h, on float32 coordinates have two errors: rounding, about ε|f|/h, which grows as h shrinks, and the bias h² f‴/6, which grows with h. On a quadric (sphere, ellipsoid) f‴ = 0: there is no bias. On the torus (a square root) and the superquadric (fourth powers) there is, and the best step is near ∛ε ≈ 2⁻⁸. The table marks the step measured best.',
     });
     build();
     const views = createViews(ctx, 2, 1, [

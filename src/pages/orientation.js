@@ -85,6 +85,9 @@ export default {
     /** @type {import('../gl/buffers.js').Mesh|null} */
     let shown = null;
     const report = el('div', { 'data-testid': 'report' }, ctx.text);
+    const verdict = el('p', { 'data-testid': 'verdict' }, ctx.text);
+    /** The last repair's verdict goes when the triangles it spoke of do. */
+    const noVerdict = () => ctx.bindText(verdict, { pt: '', en: '' });
 
     const upload = () => {
       shown = flatShaded({ positions: topo.positions, indices: current });
@@ -96,6 +99,7 @@ export default {
       ctx.invalidate();
     };
     const build = () => {
+      noVerdict();
       const g = tessellate(MODELS[params.model](), { nu: 32, nv: 16, normals: false });
       fitToSphere(g.positions, 1.3);
       const w = weldIndexed(g.positions, g.indices, 1e-5);
@@ -103,7 +107,6 @@ export default {
       current = scramble(topo.indices, params.flipped);
       upload();
     };
-    const verdict = el('p', { 'data-testid': 'verdict' }, ctx.text);
     const actions = {
       repair() {
         const r = orient(current, topo.positions);
@@ -124,7 +127,7 @@ export default {
       },
       scramble() {
         current = scramble(topo.indices, params.flipped, Math.floor(Math.random() * 1e9) + 1);
-        verdict.textContent = '';
+        noVerdict();
         upload();
       },
     };

@@ -49,6 +49,8 @@ const CAPTURE_TIME = 1.25;
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
+  // A 2-D shader: no camera to reset.
+  camera: false,
   mount(ctx) {
     const { scene, canvas } = ctx;
     registerConvention(SHADERTOY);

@@ -60,7 +60,7 @@ export async function openPage(
 /**
  * Use a panel control as a student does: the lil-gui controller labelled `name` (inside `scope`)
  * gets `value` typed into its box or chosen in its list (input and change events), or, for
- * 'click', a click (a checkbox). Throws when there is no such control.
+ * 'click', a click (a checkbox, a button). Throws when there is no such control.
  * @param {import('puppeteer-core').Page} page
  * @param {string} name  the label, exactly as shown
  * @param {string|number} value  or 'click'
@@ -73,7 +73,7 @@ export async function setControl(page, name, value, scope = 'body') {
         (c) => c.querySelector('.lil-name')?.textContent === n,
       );
       const input = /** @type {HTMLInputElement|HTMLSelectElement|null|undefined} */ (
-        row?.querySelector('select, input')
+        row?.querySelector('select, input, button')
       );
       if (!input) throw new Error(`no control "${n}"`);
       if (v === 'click') {

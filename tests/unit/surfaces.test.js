@@ -247,3 +247,24 @@ describe('scale extremes', () => {
     }
   });
 });
+
+describe('central differences: bias only where the third derivative is not zero (the implicit page says so)', () => {
+  it('exact on quadrics at any step; biased on the torus and the superquadric at a large step', async () => {
+    const { implicitSuperquadric, gradientErrorByStep } =
+      await import('../../src/geometry/implicit.js');
+    // Points near each surface, away from the axes (where the torus's gradient has no direction).
+    const pts = [];
+    for (let i = 0; i < 64; i++) {
+      const t = (i / 64) * 2 * Math.PI;
+      pts.push(0.7 * Math.cos(t), 0.55 * Math.sin(t), 0.3 * Math.sin(3 * t));
+    }
+    const at = (/** @type {any} */ s, /** @type {number} */ h) =>
+      gradientErrorByStep(s, pts, [h])[0].mean;
+    expect(at(implicitSphere(), 0.5)).toBeLessThan(1e-3);
+    expect(at(implicitEllipsoid(), 0.5)).toBeLessThan(1e-3);
+    expect(at(implicitTorus(), 0.5)).toBeGreaterThan(0.5);
+    expect(at(implicitSuperquadric(), 0.5)).toBeGreaterThan(0.5);
+    // ... and on a quadric the error falls as the step grows (rounding only).
+    expect(at(implicitSphere(), 1e-6)).toBeGreaterThan(at(implicitSphere(), 1e-2));
+  });
+});

@@ -1,0 +1,70 @@
+/**
+ * What a lecturer meets first: the implicit-surfaces page opens on the slide's sphere with f and
+ * ∇f shown and says which surfaces central differences bias; a repair's verdict does not outlive
+ * the model it spoke of; a 2-D page offers no camera.
+ */
+import { describe, it, expect } from 'vitest';
+import { openPage, setControl } from '../support/pages.js';
+
+const text = (/** @type {import('puppeteer-core').Page} */ p, /** @type {string} */ id) =>
+  p.$eval(`[data-testid=${id}]`, (e) => e.textContent ?? '');
+
+describe.concurrent('first pictures', () => {
+  it('implicit surfaces: the sphere first, with f and ∇f; bias named where f‴ ≠ 0', async () => {
+    const { page, errors } = await openPage('page.html?p=implicit&capture&scale=0.25');
+    try {
+      expect(await page.evaluate(() => window.__lab.view.params.surface)).toBe('sphere');
+      expect(await text(page, 'formula')).toContain('∇f = (2x, 2y, 2z) = 2p');
+      expect(await text(page, 'cd-verdict')).toMatch(/^No bias: f is quadratic/);
+      // The row marked best is the measured minimum; on the sphere even h = 0.5 has no bias.
+      const rows = await page.$$eval('[data-testid=cd-errors] tr', (trs) =>
+        trs.slice(1).map((tr) => ({
+          best: tr.classList.contains('best'),
+          step: tr.children[0].textContent,
+          mean: parseFloat(tr.children[1].textContent ?? ''),
+          max: parseFloat(tr.children[2].textContent ?? ''),
+        })),
+      );
+      const min = Math.min(...rows.map((r) => r.mean));
+      expect(rows.filter((r) => r.best).map((r) => r.mean)).toEqual([min]);
+      expect(rows.find((r) => r.step === '5e-1')?.max).toBeLessThan(1e-3);
+      await setControl(page, 'surface', 'torus');
+      await page.evaluate(() => window.__lab.nextFrame());
+      expect(await text(page, 'formula')).toContain('q = √(x² + y²)');
+      expect(await text(page, 'cd-verdict')).toMatch(/^Biased: f‴ ≠ 0/);
+      await page.click('[data-testid=lang]');
+      expect(await text(page, 'cd-verdict')).toMatch(/^Com viés/);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('orientation: the verdict of a repair goes when the model changes (in both languages)', async () => {
+    const { page, errors } = await openPage('page.html?p=orientation&capture&scale=0.25');
+    try {
+      await setControl(page, 'repair orientation', 'click');
+      expect(await text(page, 'verdict')).toMatch(/^Repaired/);
+      await setControl(page, 'model', 'torus');
+      expect(await text(page, 'verdict')).toBe('');
+      await page.click('[data-testid=lang]');
+      expect(await text(page, 'verdict')).toBe('');
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('the 2-D playground has no "camera: reset"; the 3-D pages do', async () => {
+    const names = async (/** @type {string} */ id) => {
+      const { page } = await openPage(`page.html?p=${id}&capture&scale=0.25`);
+      try {
+        return await page.$$eval('.lil-controller .lil-name', (n) => n.map((x) => x.textContent));
+      } finally {
+        await page.close();
+      }
+    };
+    expect(await names('playground')).not.toContain('camera: reset (double click)');
+    expect(await names('teapot')).toContain('camera: reset (double click)');
+  });
+});
