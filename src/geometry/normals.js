@@ -48,7 +48,10 @@ export function triangleNormal(out, p0, p1, p2) {
 }
 
 /**
- * The slide's formula as printed: (p2 - p0) x (p1 - p0), normalised. Inward for CCW triangles.
+ * The slide's formula as printed: (p2 - p0) x (p1 - p0), normalised. Which way it points depends
+ * on what p0, p1, p2 name: the corners in stored (counter-clockwise) order, and it is the inward
+ * normal; the vertices verts[0], verts[1], verts[2] of the slide's tables, whose first triangle
+ * is stored tInd[0] = 0, 2, 1, and it is that triangle's outward normal.
  * @param {number[]|Float32Array|Float64Array} out
  * @param {ArrayLike<number>} p0 @param {ArrayLike<number>} p1 @param {ArrayLike<number>} p2
  */

@@ -40,8 +40,8 @@ export const CORRECTIONS = [
     en: '<code>precision mediump</code> is not enough for lighting (exponents, positions): we use <code>highp</code>. This browser computes mediump in fp32, so the error does not show here, but it does on phones.',
   },
   {
-    pt: 'A normal do triângulo do slide, <code>(p2 − p0) × (p1 − p0)</code>, aponta para dentro num triângulo anti-horário; a normal externa é <code>(p1 − p0) × (p2 − p0)</code>.',
-    en: "The slide's triangle normal <code>(p2 − p0) × (p1 − p0)</code> points inwards for a counter-clockwise triangle; the outward normal is <code>(p1 − p0) × (p2 − p0)</code>.",
+    pt: 'Não é um erro, mas depende da leitura. A normal do slide, <code>(p2 − p0) × (p1 − p0)</code>: se p0, p1, p2 são os vértices <code>verts[0..2]</code> das tabelas do slide, cujo primeiro triângulo é guardado <code>tInd[0] = 0, 2, 1</code> (anti-horário visto de fora), ela é a normal externa desse triângulo. Se p0, p1, p2 são os cantos na ordem guardada, ela aponta para dentro, e a externa é <code>(p1 − p0) × (p2 − p0)</code>. O código deste site usa a segunda leitura.',
+    en: "Not a slip, but it depends on the reading. The slide's normal <code>(p2 − p0) × (p1 − p0)</code>: if p0, p1, p2 are the vertices <code>verts[0..2]</code> of the slide's tables, whose first triangle is stored <code>tInd[0] = 0, 2, 1</code> (counter-clockwise from outside), it is that triangle's outward normal. If p0, p1, p2 are the corners in stored order, it points inwards, and the outward one is <code>(p1 − p0) × (p2 − p0)</code>. This site's code uses the second reading.",
   },
   {
     pt: 'Guardas contra NaN: vetores nulos, luz sobre a superfície, <code>l = −v</code>, <code>pow(0, 0)</code> e a = b = c = 0 têm resultados definidos (veja o trecho incluído).',

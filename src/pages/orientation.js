@@ -135,8 +135,8 @@ export default {
     const reScramble = () => actions.scramble();
 
     ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Regra: você está do lado de fora quando vê os vértices em ordem anti-horária; vizinhos devem concordar (cada aresta interna percorrida em sentidos opostos). Laranja: frente; azul: verso. A normal externa de um triângulo anti-horário é (p1 − p0) × (p2 − p0); a fórmula do slide, (p2 − p0) × (p1 − p0), dá a interna.',
-      en: "Rule: you are outside when you see the vertices counter-clockwise; neighbours must agree (each interior edge run in opposite directions). Orange: front; blue: back. The outward normal of a counter-clockwise triangle is (p1 − p0) × (p2 − p0); the slide's formula, (p2 − p0) × (p1 − p0), gives the inward one.",
+      pt: 'Regra: você está do lado de fora quando vê os vértices em ordem anti-horária; vizinhos devem concordar (cada aresta interna percorrida em sentidos opostos). Laranja: frente; azul: verso. Com os cantos na ordem guardada (p0, p1, p2, anti-horária), a normal externa é (p1 − p0) × (p2 − p0). A fórmula do slide, (p2 − p0) × (p1 − p0), dá a mesma normal externa quando p0, p1, p2 são verts[0..2] das tabelas do slide (o triângulo guardado é tInd[0] = 0, 2, 1), e a interna quando são os cantos na ordem guardada.',
+      en: "Rule: you are outside when you see the vertices counter-clockwise; neighbours must agree (each interior edge run in opposite directions). Orange: front; blue: back. With the corners in stored order (p0, p1, p2, counter-clockwise), the outward normal is (p1 − p0) × (p2 − p0). The slide's formula, (p2 − p0) × (p1 − p0), gives the same outward normal when p0, p1, p2 are verts[0..2] of the slide's tables (the stored triangle is tInd[0] = 0, 2, 1), and the inward one when they are the corners in stored order.",
     });
     build();
     if (ctx.params.has('repaired')) actions.repair();

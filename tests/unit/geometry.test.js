@@ -227,6 +227,31 @@ describe('triangle normals', () => {
     expect(lectureTriangleNormal([0, 0, 0], p0, p1, p2)[2]).toBe(-1);
   });
 
+  it("on the slide's own tables the slide's formula is the outward normal: p_k = verts[k], tInd[0] = 0, 2, 1", () => {
+    // The slide's two triangles tInd[0] = 0, 2, 1 and tInd[1] = 0, 3, 2, with positions that make
+    // both counter-clockwise seen from +z (the outside): a fan around verts[0].
+    const verts = [
+      [0, 0, 0],
+      [0, 1, 0],
+      [1, 0, 0],
+      [1, -1, 0],
+    ];
+    const tInd = [
+      [0, 2, 1],
+      [0, 3, 2],
+    ];
+    expect(checkOrientation(new Uint16Array(tInd.flat())).consistent).toBe(true);
+    const [p0, p1, p2] = verts;
+    // Reading 1, labels: p0, p1, p2 are verts[0..2], the slide's formula gives +z, outwards.
+    expect(lectureTriangleNormal([0, 0, 0], p0, p1, p2)).toEqual([0, 0, 1]);
+    // ... which is the outward normal of the stored, counter-clockwise order (0, 2, 1).
+    const stored = tInd[0].map((i) => verts[i]);
+    expect(triangleNormal([0, 0, 0], stored[0], stored[1], stored[2])).toEqual([0, 0, 1]);
+    // Reading 2, storage order: p0, p1, p2 are the stored corners (verts[0], verts[2], verts[1]):
+    // then the same formula gives the inward normal.
+    expect(lectureTriangleNormal([0, 0, 0], stored[0], stored[1], stored[2])).toEqual([0, 0, -1]);
+  });
+
   it('a zero-area triangle has a zero normal, at any scale', () => {
     expect(triangleNormal([9, 9, 9], [0, 0, 0], [1, 1, 1], [2, 2, 2])).toEqual([0, 0, 0]);
     expect(triangleNormal([9, 9, 9], [0, 0, 0], [0, 0, 0], [1, 0, 0])).toEqual([0, 0, 0]);
