@@ -1,6 +1,8 @@
 // Blinn-Phong for one light: slides "Modelo Blinn-Phong" and "Atenuação por distância".
 //   L = kd Id max(0, l.n) + ks Is max(0, n.h)^beta + ka Ia,   h = (l + v) / |l + v|
-//   attenuation = 1 / (a + b d + c d^2) on diffuse and specular (Angel's convention).
+//   attenuation = 1 / (a + b d + c d^2) on diffuse and specular (Angel's convention), or with
+//   ATTENUATE_AMBIENT on the ambient term too (classic OpenGL's fixed function: the slide leaves
+//   it open).
 // Same math and guards as src/shading/blinnPhong.js: zero vectors, light on the surface,
 // l = -v, shininess 0 (pow never sees a zero base), a = b = c = 0 (floored denominator).
 const float BP_EPS = 1e-6;
@@ -40,7 +42,11 @@ vec3 blinnPhongUnit(vec3 n, vec3 e, vec3 L, float w,
     attenuation = 1.0 / max(att.x + att.y * d + att.z * d * d, BP_MIN_DENOM);
   }
 #endif
+#ifdef ATTENUATE_AMBIENT
+  return attenuation * (ambientProduct.rgb + Kd * diffuseProduct.rgb + Ks * specularProduct.rgb);
+#else
   return ambientProduct.rgb + attenuation * (Kd * diffuseProduct.rgb + Ks * specularProduct.rgb);
+#endif
 }
 
 // The full model for one light from unnormalised N, L, E (as the lecture's shaders pass them).

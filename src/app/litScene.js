@@ -58,18 +58,21 @@ export function createLitScene(ctx) {
     doubleSided = false,
     dense = false,
   ) => {
+    // The ambient term's attenuation matters only where there is attenuation.
+    const ambientAttenuated = attenuated && ambientAttenuation;
     const key =
       (mode === 'gouraud' ? 1 : 0) +
       2 * (doubleSided ? 1 : 0) +
       4 * (attenuated ? 1 : 0) +
       8 * (dense ? 1 : 0) +
-      16 * n;
+      16 * (ambientAttenuated ? 1 : 0) +
+      32 * n;
     let f = featureRecords.get(key);
     if (!f) {
       f =
         mode === 'gouraud'
-          ? { shading: mode, lights: n, attenuated }
-          : { shading: mode, lights: n, attenuated, doubleSided, dense };
+          ? { shading: mode, lights: n, attenuated, ambientAttenuated }
+          : { shading: mode, lights: n, attenuated, ambientAttenuated, doubleSided, dense };
       featureRecords.set(key, f);
     }
     return f;
@@ -93,11 +96,17 @@ export function createLitScene(ctx) {
   let count = 1;
   /** Whether any enabled point light attenuates (else the shader leaves attenuation out). */
   let attenuated = false;
+  /** Whether attenuation applies to the ambient term too (classic OpenGL), set by the page. */
+  let ambientAttenuation = false;
 
   return {
     u,
     get count() {
       return count;
+    },
+    /** Attenuate the ambient term too (classic OpenGL) or not (the lecture's text, Angel). */
+    set ambientAttenuated(/** @type {boolean} */ v) {
+      ambientAttenuation = !!v;
     },
     /**
      * Per frame: camera, and the enabled lights' products packed into the uniform arrays.

@@ -102,6 +102,30 @@ export default {
           url: false,
           label: { pt: 'marcadores das luzes', en: 'light markers' },
         },
+        {
+          // The lecture's text attenuates diffuse and specular only (as Angel does); classic
+          // OpenGL attenuated each light's ambient term too. The slide leaves it open: both.
+          key: 'ambient',
+          type: 'choice',
+          value: 'kept',
+          options: [
+            {
+              value: 'kept',
+              label: {
+                pt: 'só difusa e especular (texto da aula)',
+                en: 'diffuse and specular only (lecture text)',
+              },
+            },
+            {
+              value: 'attenuated',
+              label: {
+                pt: 'também a ambiente (OpenGL clássico)',
+                en: 'ambient too (classic OpenGL)',
+              },
+            },
+          ],
+          label: { pt: 'atenuação por distância', en: 'distance attenuation' },
+        },
       ],
       {
         rebuild: () => {
@@ -125,8 +149,8 @@ export default {
     ]);
 
     ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Os 32 retalhos bicúbicos de Bézier de Newell, cada um dividido em nível × nível quadriláteros. A normal vem de dP/du × dP/dv; na tampa e no fundo uma aresta do retalho colapsa num ponto e o produto vetorial se anula: usamos a direção limite, sem NaN. O shader é compilado com NUM_LIGHTS igual ao número de luzes ligadas.',
-      en: "Newell's 32 bicubic Bézier patches, each divided into level × level quads. The normal comes from dP/du × dP/dv; at the lid and the bottom a patch edge collapses to a point and the cross product vanishes: the limit direction is used, no NaN. The shader is compiled with NUM_LIGHTS equal to the number of lights on.",
+      pt: 'Os 32 retalhos bicúbicos de Bézier de Newell, cada um dividido em nível × nível quadriláteros. A normal vem de dP/du × dP/dv; na tampa e no fundo uma aresta do retalho colapsa num ponto e o produto vetorial se anula: usamos a direção limite, sem NaN. O shader é compilado com NUM_LIGHTS igual ao número de luzes ligadas. O texto da aula atenua só a difusa e a especular (como Angel); o OpenGL clássico atenuava também a ambiente de cada luz: “atenuação por distância” oferece as duas, visíveis com uma luz pontual de b ou c diferente de 0 (pasta da luz, atenuação).',
+      en: "Newell's 32 bicubic Bézier patches, each divided into level × level quads. The normal comes from dP/du × dP/dv; at the lid and the bottom a patch edge collapses to a point and the cross product vanishes: the limit direction is used, no NaN. The shader is compiled with NUM_LIGHTS equal to the number of lights on. The lecture's text attenuates only diffuse and specular (as Angel does); classic OpenGL also attenuated each light's ambient term: “distance attenuation” offers both, seen with a point light whose b or c is not 0 (the light's folder, attenuation).",
     });
 
     const lights = params.lights;
@@ -161,6 +185,7 @@ export default {
         ctx.scene.clear();
         full[2] = ctx.scene.width;
         full[3] = ctx.scene.height;
+        scene.ambientAttenuated = params.ambient === 'attenuated';
         scene.begin(lights, params.surface);
         scene.draw(
           /** @type {any} */ (teapot),

@@ -123,7 +123,8 @@ const EYE_FALLBACK = [0, 0, 1];
 /**
  * One light's contribution, given the unnormalised vectors the shaders interpolate:
  * N (normal), L (surface to light: light.xyz - P for a point light, light.xyz for a directional one)
- * and E (surface to eye, -P). Adds ambient + attenuation * (diffuse + specular) into `out` (rgb).
+ * and E (surface to eye, -P). Adds ambient + attenuation * (diffuse + specular) into `out` (rgb),
+ * or with `ambientAttenuated` attenuation * (ambient + diffuse + specular) (classic OpenGL).
  * @param {Float64Array|number[]} out rgb accumulator
  * @param {ArrayLike<number>} N
  * @param {ArrayLike<number>} L
@@ -131,8 +132,9 @@ const EYE_FALLBACK = [0, 0, 1];
  * @param {number} w  the light's w: 1 point, 0 directional
  * @param {LightTerms} t
  * @param {number} shininess >= 0
+ * @param {boolean} [ambientAttenuated] the ambient term attenuated too (ATTENUATE_AMBIENT)
  */
-export function addLight(out, N, L, E, w, t, shininess) {
+export function addLight(out, N, L, E, w, t, shininess, ambientAttenuated = false) {
   safeNormalize(e, f(E[0]), f(E[1]), f(E[2]), EYE_FALLBACK);
   safeNormalize(n, f(N[0]), f(N[1]), f(N[2]), e);
   const dist = safeNormalize(l, f(L[0]), f(L[1]), f(L[2]), n);
@@ -146,8 +148,10 @@ export function addLight(out, N, L, E, w, t, shininess) {
     hl > EPSILON ? Math.min(Math.max((n[0] * hx + n[1] * hy + n[2] * hz) / hl, 0), 1) : 0;
   const ks = nDotL > 0 ? Math.pow(Math.max(nDotH, TINY), f(shininess)) : 0;
   const att = w === 0 ? 1 : attenuation(t.attenuation, dist > EPSILON ? dist : 0);
+  const ambient = ambientAttenuated ? att : 1;
   for (let i = 0; i < 3; i++) {
-    out[i] += t.ambientProduct[i] + att * (kd * t.diffuseProduct[i] + ks * t.specularProduct[i]);
+    out[i] +=
+      ambient * t.ambientProduct[i] + att * (kd * t.diffuseProduct[i] + ks * t.specularProduct[i]);
   }
   return out;
 }
@@ -160,8 +164,9 @@ export function addLight(out, N, L, E, w, t, shininess) {
  * @param {ArrayLike<number>} N normal (any length)
  * @param {LightTerms[]} lights
  * @param {number} shininess
+ * @param {{ ambientAttenuated?: boolean }} [opts]
  */
-export function blinnPhong(out, P, N, lights, shininess) {
+export function blinnPhong(out, P, N, lights, shininess, { ambientAttenuated = false } = {}) {
   out[0] = out[1] = out[2] = 0;
   for (const t of lights) {
     const p = t.position;
@@ -172,7 +177,7 @@ export function blinnPhong(out, P, N, lights, shininess) {
     Ev[0] = -P[0];
     Ev[1] = -P[1];
     Ev[2] = -P[2];
-    addLight(out, N, Lv, Ev, w, t, shininess);
+    addLight(out, N, Lv, Ev, w, t, shininess, ambientAttenuated);
   }
   out[3] = 1;
   return out;

@@ -11,7 +11,8 @@
  *   phong, gouraud: the lights-and-materials programs (1 to 4 lights), per fragment or per vertex;
  *   surface: the geometry pages' one-light per-fragment program; unlit: one flat colour
  * @typedef {{ shading: Shading, lights?: number, attenuated?: boolean, doubleSided?: boolean,
- *   dense?: boolean, twoTone?: boolean, texture?: boolean, environment?: boolean, bump?: boolean }} Features
+ *   dense?: boolean, twoTone?: boolean, ambientAttenuated?: boolean, texture?: boolean,
+ *   environment?: boolean, bump?: boolean }} Features
  * @typedef {{ vertex: string, fragment: string, defines: Record<string, number|boolean>,
  *   attributes: string[], key: string }} ProgramSpec
  */
@@ -71,6 +72,15 @@ export const FEATURE_TABLE = Object.freeze([
     meaning: {
       pt: 'sem atenuação por distância (nenhuma luz pontual a usa)',
       en: 'no distance attenuation (no point light uses it)',
+    },
+  },
+  {
+    key: 'ambientAttenuated',
+    define: 'ATTENUATE_AMBIENT',
+    shadings: ['phong', 'gouraud'],
+    meaning: {
+      pt: 'atenuação também no termo ambiente (OpenGL clássico)',
+      en: 'attenuation on the ambient term too (classic OpenGL)',
     },
   },
   {

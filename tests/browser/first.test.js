@@ -55,6 +55,40 @@ describe.concurrent('first pictures', () => {
     }
   });
 
+  it('teapot: distance attenuation of the ambient term too (classic OpenGL) is a named choice that compiles ATTENUATE_AMBIENT and changes the frame', async () => {
+    const { page, errors } = await openPage('page.html?p=teapot&capture&scale=0.25');
+    try {
+      // A point light that falls off: b = 0.5.
+      await page.evaluate(() =>
+        window.__lab.update((/** @type {any} */ p) => {
+          p.lights[0].attenuation[1] = 0.5;
+          p.surface.ambient[0] = p.surface.ambient[1] = p.surface.ambient[2] = 1;
+        }),
+      );
+      const frame = () =>
+        page.$eval('canvas', (c) => /** @type {HTMLCanvasElement} */ (c).toDataURL());
+      const defines = () =>
+        page.evaluate(() =>
+          window.__lab
+            .sceneReport()
+            .programs.map((/** @type {any} */ p) => p.defines)
+            .filter(Boolean),
+        );
+      const kept = await frame();
+      expect((await defines()).some((d) => d.ATTENUATE_AMBIENT)).toBe(false);
+      await setControl(page, 'distance attenuation', 'ambient too (classic OpenGL)');
+      await page.evaluate(() => window.__lab.nextFrame());
+      expect((await defines()).some((d) => d.ATTENUATE_AMBIENT)).toBe(true);
+      expect(await frame()).not.toBe(kept);
+      await setControl(page, 'distance attenuation', 'diffuse and specular only (lecture text)');
+      await page.evaluate(() => window.__lab.nextFrame());
+      expect(await frame()).toBe(kept);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
   it('the 2-D playground has no "camera: reset"; the 3-D pages do', async () => {
     const names = async (/** @type {string} */ id) => {
       const { page } = await openPage(`page.html?p=${id}&capture&scale=0.25`);

@@ -25,12 +25,25 @@ const BASE = {
   specularProduct: [0.35, 0.35, 0.45, 1],
 };
 
-/** @type {Record<string, { field: number[], shininess: number, light: any }>} */
+/** @type {Record<string, { field: number[], shininess: number, light: any, ambientAttenuated?: boolean }>} */
 const CASES = {
   'point light with attenuation': {
     field: [0.5, 0, 0, 0, 0.3, 0, 0, 0, 1],
     shininess: 30,
     light: { ...BASE, position: [0.4, 0.6, 0.5, 1], attenuation: [1, 0.3, 0.1] },
+  },
+  // Classic OpenGL's choice (ATTENUATE_AMBIENT): the ambient term attenuated too; a strong
+  // ambient and a fast fall-off, so that the difference is many 8-bit levels.
+  'point light, ambient attenuated too': {
+    field: [0.5, 0, 0, 0, 0.3, 0, 0, 0, 1],
+    shininess: 30,
+    ambientAttenuated: true,
+    light: {
+      ...BASE,
+      ambientProduct: [0.5, 0.4, 0.3, 1],
+      position: [0.4, 0.6, 0.5, 1],
+      attenuation: [0.5, 0.8, 0.3],
+    },
   },
   'directional light, shininess 200': {
     field: [0.8, 0.1, 0, -0.2, 0.7, 0, 0, 0, 1],
@@ -94,7 +107,16 @@ function reference(/** @type {any} */ spec, /** @type {number} */ x, /** @type {
   const p = t.position;
   const w = p[3] === 0 ? 0 : 1;
   const L = w ? [p[0] - P[0], p[1] - P[1], p[2] - P[2]] : [p[0], p[1], p[2]];
-  const c = addLight(new Float64Array(3), N, L, [-P[0], -P[1], -P[2]], w, t, spec.shininess);
+  const c = addLight(
+    new Float64Array(3),
+    N,
+    L,
+    [-P[0], -P[1], -P[2]],
+    w,
+    t,
+    spec.shininess,
+    !!spec.ambientAttenuated,
+  );
   return [...c].map((v) => Math.min(1, Math.max(0, v)) * 255);
 }
 

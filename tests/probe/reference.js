@@ -55,12 +55,14 @@ function gridMesh(field) {
 }
 
 /**
- * @param {{ shader: 'gouraud'|'phong', field: number[], shininess: number,
+ * @param {{ shader: 'gouraud'|'phong', field: number[], shininess: number, ambientAttenuated?: boolean,
  *   light: { position: number[], ambientProduct: number[], diffuseProduct: number[],
  *   specularProduct: number[], attenuation: number[] } }} spec
  */
 window.runProbe = (spec) => {
-  const info = requireProgram(gl, `${spec.shader}.vert`, `${spec.shader}.frag`);
+  const info = requireProgram(gl, `${spec.shader}.vert`, `${spec.shader}.frag`, {
+    defines: { ATTENUATE_AMBIENT: !!spec.ambientAttenuated },
+  });
   const mesh = uploadMesh(gl, gridMesh(spec.field), { attributes: ['positions', 'normals'] });
   gl.viewport(0, 0, SIZE, SIZE);
   gl.disable(gl.CULL_FACE);

@@ -145,3 +145,27 @@ describe('Blinn-Phong reference at the extremes: finite, documented results', ()
     }
   });
 });
+
+describe('ambient attenuation: both conventions', () => {
+  it("the lecture's text keeps the ambient term; classic OpenGL attenuates it with the rest", () => {
+    const t = createLightTerms();
+    t.ambientProduct.set([0.4, 0.4, 0.4, 1]);
+    t.diffuseProduct.set([0, 0, 0, 1]);
+    t.specularProduct.set([0, 0, 0, 1]);
+    t.position.set([0, 0, 0, 1]);
+    t.attenuation.set([1, 1, 0]); // 1/(1 + d), d = 3 here: 1/4
+    const kept = blinnPhong(new Float64Array(4), [0, 0, -3], [0, 0, 1], [t], 10);
+    const att = blinnPhong(new Float64Array(4), [0, 0, -3], [0, 0, 1], [t], 10, {
+      ambientAttenuated: true,
+    });
+    expect(kept[0]).toBeCloseTo(0.4, 6);
+    expect(att[0]).toBeCloseTo(0.1, 6);
+    // A directional light has no distance: nothing to attenuate either way.
+    t.position.set([0, 0, 1, 0]);
+    expect(
+      blinnPhong(new Float64Array(4), [0, 0, -3], [0, 0, 1], [t], 10, {
+        ambientAttenuated: true,
+      })[0],
+    ).toBeCloseTo(0.4, 6);
+  });
+});

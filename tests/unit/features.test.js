@@ -16,6 +16,7 @@ describe('the feature table', () => {
       LIGHTS: true,
       NUM_LIGHTS: 1,
       NO_ATTENUATION: true,
+      ATTENUATE_AMBIENT: false,
       DOUBLE_SIDED: false,
       FRAGMENT_POSITION: false,
     });
@@ -32,7 +33,12 @@ describe('the feature table', () => {
       PER_VERTEX: true,
       NUM_LIGHTS: 2,
       NO_ATTENUATION: false,
+      ATTENUATE_AMBIENT: false,
     });
+    expect(
+      programFor({ shading: 'gouraud', lights: 1, attenuated: true, ambientAttenuated: true })
+        .defines.ATTENUATE_AMBIENT,
+    ).toBe(true);
     // The geometry pages' one-light variant is the same pair without LIGHTS.
     expect(programFor({ shading: 'surface', twoTone: true }).key).toBe(
       'lit.vert|lit.frag|TWO_TONE',
