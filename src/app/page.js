@@ -15,6 +15,7 @@ import { createStatusLine } from './statusLine.js';
 import { createPanelState } from './panelState.js';
 import { createSizing, addFullScreen, CAPTURE_SIZE } from './fullScreen.js';
 import { addLinks } from './links.js';
+import { HOST } from './hostMessages.js';
 import { createEditorSlot } from './editorSlot.js';
 import { createPageContext } from './pageContext.js';
 import { editStore, firstEdits, storedEditsOf } from './incomingEdits.js';
@@ -60,12 +61,7 @@ async function main() {
 
   if (!found || !found.load) {
     const p = el('p', { class: 'status error' }, root);
-    bindText(
-      p,
-      found
-        ? { pt: 'Esta seção ainda não foi construída.', en: 'This section is not built yet.' }
-        : { pt: 'Página desconhecida.', en: 'Unknown page.' },
-    );
+    bindText(p, found ? HOST.notBuilt : HOST.unknownPage);
     if (capture) fail(`no page ${params.get('p')}`);
     return;
   }
@@ -107,16 +103,7 @@ async function main() {
   const scaleRaw = params.get('scale');
   const scaleAsked = scaleRaw === null ? 1 : Number(scaleRaw);
   const scale = Number.isFinite(scaleAsked) ? Math.min(1, Math.max(0.1, scaleAsked)) : 1;
-  if (scale !== scaleAsked) {
-    const shown = String(scaleRaw).slice(0, 20);
-    status(
-      {
-        pt: `Parâmetro scale=${shown} fora do intervalo [0.1, 1]; usando ${scale}.`,
-        en: `Parameter scale=${shown} is outside [0.1, 1]; using ${scale}.`,
-      },
-      'warn',
-    );
-  }
+  if (scale !== scaleAsked) status(HOST.scaleOutside(String(scaleRaw).slice(0, 20), scale), 'warn');
   const { isFull, size } = createSizing({ canvas, stage, capture, scale });
   size();
 
@@ -303,27 +290,10 @@ async function main() {
     view = await mod.default.mount(ctx);
     const fallback = takeFallbackMessage();
     if (fallback) {
-      status(
-        sharedEdits
-          ? {
-              pt: `O shader do link compartilhado não compila; mostrando a versão da aula. O texto do link está no editor:\n${fallback}`,
-              en: `The shared link's shader does not compile; showing the lecture's version. The link's text is in the editor:\n${fallback}`,
-            }
-          : {
-              pt: `Sua edição salva não compila; mostrando a versão da aula. Abra o editor:\n${fallback}`,
-              en: `Your saved edit does not compile; showing the lecture's version. Open the editor:\n${fallback}`,
-            },
-        'warn',
-      );
+      status(HOST.fallback(sharedEdits, fallback), 'warn');
     }
     if (saved && !restorePanel(saved) && fromLink) {
-      status(
-        {
-          pt: 'O link da vista é de outro painel (de outra versão da página?); a página abre com os seus próprios ajustes.',
-          en: "The view link's settings are for another panel (another version of the page?); the page opens with its own settings.",
-        },
-        'warn',
-      );
+      status(HOST.otherPanel, 'warn');
     }
     if (fromLink) orbit.set(fromLink.camera);
     if (Object.keys(currentEdits()).length) {
@@ -348,13 +318,7 @@ async function main() {
         return;
       }
       lab.contextLost = true;
-      status(
-        {
-          pt: 'O contexto WebGL foi perdido (um shader travou a GPU, ou o navegador a reiniciou). Seu texto está guardado; esperando o contexto voltar…',
-          en: 'The WebGL context was lost (a shader hung the GPU, or the browser reset it). Your text is kept; waiting for the context to come back…',
-        },
-        'error',
-      );
+      status(HOST.contextLost, 'error');
     },
     async restored() {
       forgetContext(gl);
@@ -373,13 +337,7 @@ async function main() {
         await mountPage();
         lost = false;
         lab.contextLost = false;
-        status(
-          {
-            pt: 'O contexto WebGL voltou; tudo foi recriado, com os seus ajustes.',
-            en: 'The WebGL context is back; everything was rebuilt, with your settings.',
-          },
-          'warn',
-        );
+        status(HOST.contextBack, 'warn');
       } catch (e) {
         fail(`page ${entry.id} failed to remount: ${/** @type {Error} */ (e).stack || e}`);
       }
@@ -430,13 +388,7 @@ async function main() {
     return;
   }
   if (heldBack && !capture) {
-    status(
-      {
-        pt: 'Suas edições não foram executadas: da última vez o primeiro quadro com elas não terminou (a aba travou?). A página mostra os shaders da aula; seu texto está no editor: corrija-o e ele volta a rodar.',
-        en: "Your edits were not run: last time their first frame never finished (the tab froze?). The page shows the lecture's shaders; your text is in the editor: fix it and it runs again.",
-      },
-      'warn',
-    );
+    status(HOST.heldBack, 'warn');
     editor.button.click();
   }
 }
