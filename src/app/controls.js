@@ -100,6 +100,35 @@ export function lightParams(light, title) {
 }
 
 /**
+ * The sphere pages' panel: one light, the material and the sphere's divisions (the lecture's
+ * sphere, shaded by the lecture's own shaders).
+ * @param {{ light: import('../shading/blinnPhong.js').Light,
+ *   material: import('../shading/blinnPhong.js').Material }} params
+ * @param {{ segments: number, maxSegments: number }} sphere  the default and the largest
+ * @returns {{ params: Param[], sync: () => void }}
+ */
+export function sphereLightParams(params, { segments, maxSegments }) {
+  const light = lightParams(params.light, { pt: 'Luz', en: 'Light' });
+  return {
+    params: [
+      ...light.params,
+      ...materialParams(params.material),
+      {
+        key: 'segments',
+        type: 'number',
+        value: segments,
+        min: 4,
+        max: maxSegments,
+        integer: true,
+        url: false,
+        label: { pt: 'divisões da esfera', en: 'sphere divisions' },
+      },
+    ],
+    sync: light.sync,
+  };
+}
+
+/**
  * A material's parameters (its three terms and the shininess), edited in place.
  * @param {import('../shading/blinnPhong.js').Material} m @param {{ closed?: boolean }} [opts]
  * @returns {Param[]}

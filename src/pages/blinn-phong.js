@@ -4,7 +4,7 @@
  * "Atenuação por distância", "Especificando fontes de luz / materiais", "Tonalização suave".
  */
 import { LECTURE, STUDIO, copyPreset } from '../shading/presets.js';
-import { lightParams, materialParams, assignInPlace } from '../app/controls.js';
+import { sphereLightParams, assignInPlace } from '../app/controls.js';
 import { createSphereScene } from '../app/sphereScene.js';
 
 const PRESETS = { lecture: LECTURE, studio: STUDIO };
@@ -63,25 +63,8 @@ export default {
     const gouraud = ctx.scene.programFiles('gouraud.vert', 'gouraud.frag');
     const phong = ctx.scene.programFiles('phong.vert', 'phong.frag');
 
-    const light = lightParams(params.light, { pt: 'Luz', en: 'Light' });
-    ctx.declare(
-      [
-        ...light.params,
-        ...materialParams(params.material),
-        {
-          key: 'segments',
-          type: 'number',
-          value: 32,
-          min: 4,
-          max: 128,
-          integer: true,
-          url: false,
-          label: { pt: 'divisões da esfera', en: 'sphere divisions' },
-        },
-      ],
-      { changed },
-      params,
-    );
+    const light = sphereLightParams(params, { segments: 32, maxSegments: 128 });
+    ctx.declare(light.params, { changed }, params);
 
     const text = ctx.text;
     text.className = 'text';

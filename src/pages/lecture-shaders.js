@@ -6,7 +6,7 @@
  */
 import { shaderSource, chunks } from '../gl/shaderLib.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
-import { lightParams, materialParams } from '../app/controls.js';
+import { sphereLightParams } from '../app/controls.js';
 import { createSphereScene } from '../app/sphereScene.js';
 import { el } from '../app/dom.js';
 import { CORRECTIONS } from './lecture-corrections.js';
@@ -75,25 +75,8 @@ export default {
     ];
 
     const changed = () => ctx.invalidate();
-    const light = lightParams(params.light, { pt: 'Luz', en: 'Light' });
-    ctx.declare(
-      [
-        ...light.params,
-        ...materialParams(params.material),
-        {
-          key: 'segments',
-          type: 'number',
-          value: 24,
-          min: 4,
-          max: 96,
-          integer: true,
-          url: false,
-          label: { pt: 'divisões da esfera', en: 'sphere divisions' },
-        },
-      ],
-      { changed },
-      params,
-    );
+    const light = sphereLightParams(params, { segments: 24, maxSegments: 96 });
+    ctx.declare(light.params, { changed }, params);
 
     // Text column: the corrections, each in one or two sentences.
     const text = ctx.text;
