@@ -97,7 +97,11 @@ export const pages = [
       en: "The lecture's two shader pairs, working, with editable light and material.",
     },
     load: () => import('./pages/blinn-phong.js'),
-    captures: [{ name: 'lecture' }, { name: 'studio', query: 'preset=studio' }],
+    captures: [
+      { name: 'studio' },
+      { name: 'lecture', query: 'preset=lecture' },
+      { name: 'lecture-clipped', query: 'preset=lecture&clipped=1' },
+    ],
   },
   {
     id: 'mesh-normals',

@@ -369,6 +369,9 @@ export function createRenderer(gl) {
      * @param {number} width @param {number} height @param {{ float?: boolean }} [opts] @param {string} [label]
      */
     createTarget(width, height, opts = {}, label = 'target') {
+      // A float colour buffer is renderable only with this extension (both CI renderers have it).
+      if (opts.float && !gl.getExtension('EXT_color_buffer_float'))
+        throw new Error('EXT_color_buffer_float is not available: no float render targets');
       const t = createTarget(gl, width, height, opts);
       rec.fb = null;
       if (rec.unit !== UNSET) rec.units[rec.unit] = null;

@@ -18,9 +18,12 @@ const TEXT = {
   <p>À esquerda, o modelo é calculado nos vértices e a cor é interpolada (<code>varying vec4 fColor</code>);
   à direita, a normal e os vetores <code>L</code>, <code>E</code> são interpolados e o modelo é calculado
   em cada fragmento. A esfera usa a normal analítica <code>n = p</code>.</p>
-  <p><b>Experimente:</b> com os valores do slide (predefinição “aula”) o termo ambiente sozinho satura o
-  vermelho: a esfera vira um disco. Escolha “estúdio”, reduza as divisões da esfera e veja o brilho
-  especular sumir à esquerda; leve β a 1000; ponha a luz na direção <code>w = 0</code>.</p>`,
+  <p><b>Experimente:</b> reduza as divisões da esfera e veja o brilho especular deformar e sumir à
+  esquerda; leve β a 1000; ponha a luz na direção <code>w = 0</code>. Os valores do slide (predefinição
+  “da aula”) saturam: o produto ambiente sozinho já é (1, 0, 0), então o vermelho está em 1 antes de
+  qualquer luz difusa ou especular e passa de 1 onde elas somam algo; a tela corta em 1, e a esfera
+  vira um disco vermelho chapado. “Mostrar canais saturados” listra onde
+  um canal passa de 1 (o quadro é desenhado sem corte num alvo float).</p>`,
   en: `<p>The Blinn-Phong model adds, for each light, the ambient, diffuse
   <code>k<sub>d</sub> I<sub>d</sub> max(0, l·n)</code> and specular
   <code>k<sub>s</sub> I<sub>s</sub> max(0, n·h)<sup>β</sup></code> terms, with
@@ -30,9 +33,12 @@ const TEXT = {
   (<code>varying vec4 fColor</code>). Right: the normal and the vectors <code>L</code>, <code>E</code>
   are interpolated and the model is evaluated at every fragment. The sphere uses the analytic normal
   <code>n = p</code>.</p>
-  <p><b>Try:</b> with the slide's values (preset "lecture") the ambient term alone saturates red: the
-  sphere turns into a disc. Pick "studio", lower the sphere's divisions and watch the highlight vanish
-  on the left; take β to 1000; make the light directional (<code>w = 0</code>).</p>`,
+  <p><b>Try:</b> lower the sphere's divisions and watch the highlight distort and vanish on the left;
+  take β to 1000; make the light directional (<code>w = 0</code>). The slide's values (preset
+  "lecture") saturate: the ambient product alone is already (1, 0, 0), so red is at 1 before any
+  diffuse or specular light and passes 1 wherever they add anything; the screen cuts at 1, and the
+  sphere becomes a flat red disc. "Show clipped channels" stripes
+  where a channel passes 1 (the frame is drawn unclamped into a float target).</p>`,
 };
 
 /** @type {import('../app/page.js').PageModule} */
@@ -43,7 +49,8 @@ export default {
       {
         key: 'preset',
         type: 'choice',
-        value: 'lecture',
+        // Open where per vertex and per fragment differ; the slide's values are one click away.
+        value: 'studio',
         options: [
           { value: 'lecture', label: { pt: 'da aula', en: 'lecture' } },
           { value: 'studio', label: { pt: 'estúdio', en: 'studio' } },
@@ -64,7 +71,19 @@ export default {
     const phong = ctx.scene.programFiles('phong.vert', 'phong.frag');
 
     const light = sphereLightParams(params, { segments: 32, maxSegments: 128 });
-    ctx.declare(light.params, { changed }, params);
+    ctx.declare(
+      [
+        ...light.params,
+        {
+          key: 'clipped',
+          type: 'boolean',
+          value: false,
+          label: { pt: 'mostrar canais saturados', en: 'show clipped channels' },
+        },
+      ],
+      { changed },
+      params,
+    );
 
     const text = ctx.text;
     text.className = 'text';
@@ -80,6 +99,7 @@ export default {
         { pt: 'por fragmento (Phong)', en: 'per fragment (Phong)' },
       ],
       () => light.sync(),
+      () => params.clipped,
     );
     return {
       params,

@@ -102,3 +102,38 @@ describe.concurrent('first pictures', () => {
     expect(await names('teapot')).toContain('camera: reset (double click)');
   });
 });
+
+describe("Blinn-Phong: where the slide's values clip", () => {
+  it('opens on the studio preset; "show clipped channels" stripes the saturated sphere of the slide\'s values, and only where a channel passes 1', async () => {
+    /** Share of the canvas in the overlay's magenta (the stripes' bright half). */
+    const magenta = async (/** @type {string} */ query) => {
+      const { page, errors } = await openPage(`page.html?p=blinn-phong&capture&${query}`);
+      try {
+        expect(errors).toEqual([]);
+        return await page.$eval('canvas', (c) => {
+          const cv = /** @type {HTMLCanvasElement} */ (c);
+          const copy = document.createElement('canvas');
+          copy.width = cv.width;
+          copy.height = cv.height;
+          const g = /** @type {CanvasRenderingContext2D} */ (copy.getContext('2d'));
+          g.drawImage(cv, 0, 0);
+          const d = g.getImageData(0, 0, cv.width, cv.height).data;
+          let n = 0;
+          for (let i = 0; i < d.length; i += 4)
+            if (d[i] > 200 && d[i + 1] < 40 && d[i + 2] > 200) n++;
+          return n / (d.length / 4);
+        });
+      } finally {
+        await page.close();
+      }
+    };
+    // The slide's values: red passes 1 over the whole sphere (two spheres, about 24% of the
+    // canvas; the stripes' magenta half of that).
+    const lecture = await magenta('preset=lecture&clipped=1');
+    expect(lecture).toBeGreaterThan(0.08);
+    // Studio: only the highlights pass 1; without the overlay, no magenta at all.
+    const studio = await magenta('clipped=1');
+    expect(studio).toBeLessThan(lecture / 4);
+    expect(await magenta('preset=lecture')).toBe(0);
+  });
+});

@@ -276,14 +276,15 @@ describe('render scale', () => {
 });
 
 describe('presets', () => {
-  it('choosing "studio" in the panel gives the same frame as opening the page with it', async () => {
+  it('choosing the slide\'s values ("lecture") in the panel gives the same frame as opening the page with them', async () => {
     // One page at a time: a tab in the background gets no animation frames.
     const a = await openPage('page.html?p=blinn-phong&capture');
-    await a.page.select('.lil-gui select', 'studio');
+    expect(await a.page.evaluate(() => window.__lab.view.params.preset)).toBe('studio');
+    await a.page.select('.lil-gui select', 'lecture');
     await a.page.evaluate(() => window.__lab.nextFrame());
     const ia = await captureCanvas(a.page);
     await a.page.close();
-    const b = await openPage('page.html?p=blinn-phong&capture&preset=studio');
+    const b = await openPage('page.html?p=blinn-phong&capture&preset=lecture');
     try {
       expect(diffImages(ia, await captureCanvas(b.page)).diffPixels).toBe(0);
     } finally {
