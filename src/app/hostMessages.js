@@ -12,6 +12,11 @@ export const HOST = Object.freeze({
     pt: `Parâmetro scale=${shown} fora do intervalo [0.1, 1]; usando ${used}.`,
     en: `Parameter scale=${shown} is outside [0.1, 1]; using ${used}.`,
   }),
+  /** @param {string} why @returns {Msg} */
+  frameFailed: (why) => ({
+    pt: `O quadro não pôde ser desenhado: ${why}`,
+    en: `The frame could not be drawn: ${why}`,
+  }),
   notBuilt: { pt: 'Esta seção ainda não foi construída.', en: 'This section is not built yet.' },
   unknownPage: { pt: 'Página desconhecida.', en: 'Unknown page.' },
   /**

@@ -128,7 +128,16 @@ async function main() {
         return;
       }
       scene.begin();
-      view.draw();
+      try {
+        view.draw();
+      } catch (e) {
+        // A frame that throws is said where the user looks (and fails a capture at once); it does
+        // not count as drawn, and nothing it did not draw is freed.
+        skipped = true;
+        status(HOST.frameFailed(String(/** @type {Error} */ (e).message ?? e)), 'error');
+        if (capture) fail(`page ${entry.id} frame failed: ${/** @type {Error} */ (e).stack || e}`);
+        return;
+      }
       scene.end();
     },
     {

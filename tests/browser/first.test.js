@@ -4,7 +4,7 @@
  * the model it spoke of; a 2-D page offers no camera.
  */
 import { describe, it, expect } from 'vitest';
-import { openPage, setControl } from '../support/pages.js';
+import { openPage, setControl, animationFrames } from '../support/pages.js';
 
 const text = (/** @type {import('puppeteer-core').Page} */ p, /** @type {string} */ id) =>
   p.$eval(`[data-testid=${id}]`, (e) => e.textContent ?? '');
@@ -135,5 +135,33 @@ describe("Blinn-Phong: where the slide's values clip", () => {
     const studio = await magenta('clipped=1');
     expect(studio).toBeLessThan(lecture / 4);
     expect(await magenta('preset=lecture')).toBe(0);
+  });
+});
+
+describe('a frame that throws', () => {
+  it('says so in the status line, keeps the last picture, does not count as drawn, and fails a capture', async () => {
+    const { page, errors } = await openPage('page.html?p=meshes&capture&scale=0.25');
+    try {
+      const picture = () =>
+        page.$eval('canvas', (c) => /** @type {HTMLCanvasElement} */ (c).toDataURL());
+      const before = await picture();
+      const frames = await page.evaluate(() => window.__lab.frames);
+      await page.evaluate(() => {
+        window.__lab.view.draw = () => {
+          throw new Error('boom');
+        };
+        window.__lab.nextFrame(); // asks for a frame (it never comes: not awaited)
+      });
+      await animationFrames(page, 10);
+      expect(await page.$eval('.stage .status', (e) => e.textContent)).toMatch(
+        /The frame could not be drawn: boom/,
+      );
+      expect(await page.evaluate(() => window.__lab.frames)).toBe(frames);
+      expect(await picture()).toBe(before);
+      expect(await page.evaluate(() => window.__lab.error)).toMatch(/meshes frame failed/);
+      expect(errors.join('\n')).toMatch(/frame failed: Error: boom/);
+    } finally {
+      await page.close();
+    }
   });
 });
