@@ -45,6 +45,18 @@ export function createSizing({ canvas, stage, capture, scale = 1 }) {
 }
 
 /**
+ * The render scale a `?scale=` asks for: clamped to [0.1, 1] (1 when absent or not a number),
+ * telling `outside` what was given and what is used when it had to be.
+ * @param {string|null} raw @param {(shown: string, used: number) => void} outside
+ */
+export function renderScale(raw, outside) {
+  const asked = raw === null ? 1 : Number(raw);
+  const scale = Number.isFinite(asked) ? Math.min(1, Math.max(0.1, asked)) : 1;
+  if (scale !== asked) outside(String(raw).slice(0, 20), scale);
+  return scale;
+}
+
+/**
  * The full-screen button and key.
  * @param {{ header: HTMLElement, stage: HTMLElement, aside: HTMLElement, guiHost: HTMLElement,
  *   gui: any, isFull: () => boolean, resized: () => void,

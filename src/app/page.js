@@ -13,7 +13,7 @@ import { createScene } from './scene.js';
 import { createSceneReport } from './sceneReport.js';
 import { createStatusLine } from './statusLine.js';
 import { createPanelState } from './panelState.js';
-import { createSizing, addFullScreen, CAPTURE_SIZE } from './fullScreen.js';
+import { createSizing, addFullScreen, renderScale, CAPTURE_SIZE } from './fullScreen.js';
 import { addLinks } from './links.js';
 import { HOST } from './hostMessages.js';
 import { createEditorSlot } from './editorSlot.js';
@@ -22,7 +22,7 @@ import { editStore, firstEdits, storedEditsOf } from './incomingEdits.js';
 import { createHeader, createPageFrame } from './pageFrame.js';
 import { createEditWatch } from './editWatch.js';
 import { bindPresenting } from './presenting.js';
-import { installTestHooks } from './testHooks.js';
+import { installTestHooks, lab, fail } from './testHooks.js';
 import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, t, bindText, onLang } from './i18n.js';
 import { findPage } from '../course.js';
@@ -38,15 +38,6 @@ import { markUnverified } from './edits.js';
  */
 
 export { CAPTURE_SIZE };
-
-/** The page's state for tests and capture (window.__lab). @type {any} */
-const lab = { ready: false, frames: 0, error: null, view: null };
-/** @type {any} */ (window).__lab = lab;
-
-function fail(/** @type {string} */ message) {
-  lab.error = message;
-  console.error(message);
-}
 
 async function main() {
   let params = new URLSearchParams(location.search);
@@ -99,11 +90,9 @@ async function main() {
     return;
   }
 
-  // The render scale (fullScreen.js): clamped to [0.1, 1], with a message when it had to be.
-  const scaleRaw = params.get('scale');
-  const scaleAsked = scaleRaw === null ? 1 : Number(scaleRaw);
-  const scale = Number.isFinite(scaleAsked) ? Math.min(1, Math.max(0.1, scaleAsked)) : 1;
-  if (scale !== scaleAsked) status(HOST.scaleOutside(String(scaleRaw).slice(0, 20), scale), 'warn');
+  const scale = renderScale(params.get('scale'), (shown, used) =>
+    status(HOST.scaleOutside(shown, used), 'warn'),
+  );
   const { isFull, size } = createSizing({ canvas, stage, capture, scale });
   size();
 

@@ -6,6 +6,16 @@
 import { langListeners } from './i18n.js';
 import { countNonFinitePixels } from '../gl/framebuffers.js';
 
+/** The page's state for tests and capture (window.__lab). @type {any} */
+export const lab = { ready: false, frames: 0, error: null, view: null };
+/** @type {any} */ (window).__lab = lab;
+
+/** A failure a capture must not pass: on `__lab.error` and as a console error. */
+export function fail(/** @type {string} */ message) {
+  lab.error = message;
+  console.error(message);
+}
+
 /**
  * @param {any} lab  window.__lab
  * @param {{ gl: WebGL2RenderingContext, gui: any, orbit: any, invalidate: () => void,
