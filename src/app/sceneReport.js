@@ -11,6 +11,38 @@ import { el } from './dom.js';
  * @typedef {import('./i18n.js').Msg} Msg
  */
 
+/**
+ * The names the scene's items and targets go by (scene.js labels), in both languages; a name not
+ * here is shown as it is.
+ * @type {Readonly<Record<string, Msg>>}
+ */
+const NAMES = Object.freeze({
+  mesh: { pt: 'malha', en: 'mesh' },
+  lines: { pt: 'segmentos', en: 'lines' },
+  teapot: { pt: 'bule', en: 'teapot' },
+  'teapot (face normals)': { pt: 'bule (normais das faces)', en: 'teapot (face normals)' },
+  'light markers': { pt: 'marcadores das luzes', en: 'light markers' },
+  sphere: { pt: 'esfera', en: 'sphere' },
+  'full-screen quad': { pt: 'quadrado da tela inteira', en: 'full-screen quad' },
+  flat: { pt: 'plana', en: 'flat' },
+  averaged: { pt: 'média', en: 'averaged' },
+  tessellated: { pt: 'tesselada', en: 'tessellated' },
+  gouraud: { pt: 'Gouraud', en: 'Gouraud' },
+  phong: { pt: 'Phong', en: 'Phong' },
+  measure: { pt: 'medição', en: 'measurement' },
+  unclamped: { pt: 'sem corte (float)', en: 'unclamped (float)' },
+  'uv checker (or your image)': {
+    pt: 'xadrez uv (ou a sua imagem)',
+    en: 'uv checker (or your image)',
+  },
+  target: { pt: 'alvo', en: 'target' },
+  texture: { pt: 'textura', en: 'texture' },
+});
+/** @param {string} name @param {(m: Msg) => string} t */
+const named = (name, t) => (NAMES[name] ? t(NAMES[name]) : name);
+/** @param {number} n @param {string} one @param {string} many */
+const count = (n, one, many) => `${n} ${n === 1 ? one : many}`;
+
 const KIB = 1024;
 /** @param {number} n */
 export const formatBytes = (n) =>
@@ -51,19 +83,20 @@ export function reportLines(r, t) {
       ? t({ pt: `${m.primitives} segmentos`, en: `${m.primitives} segments` })
       : t({ pt: `${m.primitives} triângulos`, en: `${m.primitives} triangles` });
     lines.push(
-      `  ${m.label}: ${t({ pt: `${m.vertices} vértices`, en: `${m.vertices} vertices` })}, ${prims}, ${formatBytes(m.bytes)}`,
+      `  ${named(m.label, t)}: ${t({ pt: `${m.vertices} vértices`, en: `${m.vertices} vertices` })}, ${prims}, ${formatBytes(m.bytes)}`,
     );
     lines.push(`    ${t({ pt: 'atributos', en: 'attributes' })}: ${m.attributes.join(', ')}`);
   }
   if (r.resources.length) {
     lines.push(t({ pt: 'Alvos e texturas', en: 'Targets and textures' }));
-    for (const x of r.resources) lines.push(`  ${x.label} (${x.kind}): ${formatBytes(x.bytes)}`);
+    for (const x of r.resources)
+      lines.push(`  ${named(x.label, t)} (${named(x.kind, t)}): ${formatBytes(x.bytes)}`);
   }
   const f = r.frame;
   lines.push(
     t({
-      pt: `Último quadro: ${f.draws} chamadas de desenho, ${f.stateChanges} mudanças de estado, ${f.clears} limpezas`,
-      en: `Last frame: ${f.draws} draw calls, ${f.stateChanges} state changes, ${f.clears} clears`,
+      pt: `Último quadro: ${count(f.draws, 'chamada de desenho', 'chamadas de desenho')}, ${count(f.stateChanges, 'mudança de estado', 'mudanças de estado')}, ${count(f.clears, 'limpeza', 'limpezas')}`,
+      en: `Last frame: ${count(f.draws, 'draw call', 'draw calls')}, ${count(f.stateChanges, 'state change', 'state changes')}, ${count(f.clears, 'clear', 'clears')}`,
     }),
   );
   return lines;

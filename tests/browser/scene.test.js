@@ -100,12 +100,16 @@ describe.concurrent('what each scene built, and nothing more', () => {
       expect(pt).toMatch(/^Programas \(\d+\)/);
       expect(pt).toMatch(/difference\.frag/);
       expect(pt).toMatch(/Alvos e texturas/);
-      expect(pt).toMatch(/gouraud \(target\)/);
-      expect(pt).toMatch(/Último quadro: \d+ chamadas de desenho, \d+ mudanças de estado/);
+      expect(pt).toMatch(/Gouraud \(alvo\)/);
+      expect(pt).toMatch(/bule \(normais das faces\): \d+ vértices/);
+      expect(pt).toMatch(
+        /Último quadro: \d+ chamadas de desenho, \d+ mudanças de estado, 3 limpezas/,
+      );
       await page.click('[data-testid=lang]');
       const en = await page.$eval('[data-testid=scene-report] pre', (p) => p.textContent);
       expect(en).toMatch(/^Programs \(\d+\)/);
       expect(en).toMatch(/teapot \(face normals\): \d+ vertices, \d+ triangles/);
+      expect(en).toMatch(/Gouraud \(target\)/);
       expect(en).toMatch(/NUM_LIGHTS=\d/);
       expect(errors).toEqual([]);
     } finally {
