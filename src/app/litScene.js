@@ -8,7 +8,8 @@ import { mat4 } from 'gl-matrix';
 import { viewMatrices } from './viewports.js';
 import { createFrameUniforms, updateLight } from '../shading/frame.js';
 import { createSphere } from '../geometry/sphere.js';
-import { MAX_LIGHTS } from '../shading/features.js';
+import { MAX_LIGHTS, UNLIT } from '../shading/features.js';
+import { DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
 
 export { MAX_LIGHTS };
 /** Above this many triangles a mesh counts as dense: FRAGMENT_POSITION (see lit.vert). */
@@ -17,10 +18,8 @@ export const DENSE_TRIANGLES = 100000;
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
 const UNLIT_COLOR = [0.7, 0.7, 0.7, 1];
-/** @type {import('../shading/features.js').Features} */
-const UNLIT = Object.freeze({ shading: 'unlit' });
-const CULLED = Object.freeze({});
-const UNCULLED = Object.freeze({ cull: false });
+const CULLED = DEFAULT_STATE;
+const UNCULLED = NO_CULL;
 /**
  * @param {import('./page.js').PageContext} ctx
  */

@@ -5,15 +5,15 @@
  * drawn in one flat colour ("unlit"), compiled only when a page draws lines.
  */
 import { viewMatrices } from './viewports.js';
+import { UNLIT } from '../shading/features.js';
+import { DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
 import { createFrameUniforms, updateLight, oneLightValues } from '../shading/frame.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
 
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
-/** @type {import('../shading/features.js').Features} */
-const UNLIT = Object.freeze({ shading: 'unlit' });
-const CULLED = Object.freeze({});
-const UNCULLED = Object.freeze({ cull: false });
+const CULLED = DEFAULT_STATE;
+const UNCULLED = NO_CULL;
 /**
  * Normals drawn as segments: face normals cyan, vertex normals yellow, both clear against the
  * orange surface.

@@ -12,7 +12,7 @@
  * - `state`, `textures`, `target`, `viewport` as the renderer takes them.
  * Items are made once and updated in place: drawing allocates nothing.
  */
-import { createRenderer, BACKGROUND } from '../gl/renderer.js';
+import { createRenderer, BACKGROUND, FULL_SCREEN } from '../gl/renderer.js';
 import { programFor, meshAttributes } from '../shading/features.js';
 import { requireProgram, compileLog } from './programs.js';
 
@@ -29,7 +29,7 @@ import { requireProgram, compileLog } from './programs.js';
  *   target?: Target|null, viewport: Rect, label?: string }} Item
  */
 
-export { BACKGROUND };
+export { BACKGROUND, FULL_SCREEN };
 
 /**
  * @param {WebGL2RenderingContext} gl
@@ -44,12 +44,10 @@ export function createScene(gl) {
   /** @type {WeakMap<Features, { info: ProgramInfo, spec: ReturnType<typeof programFor> }>} */
   const byFeatures = new WeakMap();
   /** Programs drawn in the last frame (and since), with how they were made (the report). */
-  /** @type {Map<ProgramInfo, { files: string, defines: Record<string, any>|null, frame: number }>} */
+  /** @type {Map<ProgramInfo, { defines: Record<string, any>|null, frame: number }>} */
   const programs = new Map();
   /** Named render targets (their size follows what the page asks for). @type {Map<string, Target>} */
   const targets = new Map();
-  /** Whether each named target is a float one. @type {WeakMap<Target, boolean>} */
-  const floats = new WeakMap();
   let frame = 0;
   let sweeping = true;
 
@@ -84,7 +82,9 @@ export function createScene(gl) {
     } else {
       m.used = frame;
       const have = m.gpu.attributes;
-      const want = meshAttributes([...info.attributes.keys(), ...have.map(glslName)]).filter(
+      // The union of what is uploaded and what this program reads, of what the mesh has
+      // (the interleaved layout fixes the order, buffers.js).
+      const want = [...new Set([...have, ...meshAttributes(info.attributes.keys())])].filter(
         (a) => mesh[/** @type {'normals'} */ (a)],
       );
       if (want.some((a) => !have.includes(a))) {
@@ -150,7 +150,7 @@ export function createScene(gl) {
       const gpu = gpuOf(item.mesh, info, label);
       const seen = programs.get(info);
       if (seen) seen.frame = frame;
-      else programs.set(info, { files: info.key, defines, frame });
+      else programs.set(info, { defines, frame });
       renderer.draw(
         info,
         gpu,
@@ -179,10 +179,9 @@ export function createScene(gl) {
       width = Math.max(1, width);
       height = Math.max(1, height);
       const t = targets.get(name);
-      if (t && t.width === width && t.height === height && floats.get(t) === !!opts.float) return t;
+      if (t && t.width === width && t.height === height && t.float === !!opts.float) return t;
       if (t) renderer.release(t);
       const made = renderer.createTarget(width, height, opts, name);
-      floats.set(made, !!opts.float);
       targets.set(name, made);
       return made;
     },
@@ -268,14 +267,5 @@ export function createScene(gl) {
     },
   };
 }
-
-/** The shaders' attribute name of a mesh attribute. @param {string} mesh */
-const glslName = (mesh) =>
-  /** @type {Record<string, string>} */ ({
-    positions: 'vPosition',
-    normals: 'vNormal',
-    uvs: 'vTexCoord',
-    tangents: 'vTangent',
-  })[mesh] ?? mesh;
 
 /** @typedef {ReturnType<typeof createScene>} Scene */

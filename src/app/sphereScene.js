@@ -9,6 +9,7 @@
  * clamps away). Off, they are drawn straight into the canvas.
  */
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
+import { FULL_SCREEN } from '../gl/renderer.js';
 import { createSphere } from '../geometry/sphere.js';
 import {
   createFrameUniforms,
@@ -64,7 +65,7 @@ export function createSphereScene(
     mesh: FULL_SCREEN_QUAD,
     program: undefined,
     uniforms: {},
-    state: { depth: false },
+    state: FULL_SCREEN,
     textures: clipTextures,
     viewport: [0, 0, 1, 1],
     label: 'full-screen quad',

@@ -47,6 +47,7 @@ export function createTarget(gl, width, height, { float = false } = {}) {
     texture,
     width,
     height,
+    float,
     dispose() {
       gl.deleteFramebuffer(fbo);
       gl.deleteTexture(texture);

@@ -9,7 +9,7 @@
  * that the record is not trusted where it may be wrong.
  */
 import { uploadMesh } from './buffers.js';
-import { createTarget } from './framebuffers.js';
+import { createTarget, createFloatTarget } from './framebuffers.js';
 import { createTexture, setTextureImage } from './textures.js';
 import { setUniforms } from './program.js';
 
@@ -29,8 +29,12 @@ import { setUniforms } from './program.js';
  * @typedef {[number, number, number, number]} Rect
  */
 
-/** The state an item has when it says nothing. */
+/** The state an item has when it says nothing: depth test on, back faces culled. */
 export const DEFAULT_STATE = Object.freeze({});
+/** Both faces drawn (double-sided or two-tone surfaces). */
+export const NO_CULL = Object.freeze({ cull: false });
+/** A full-screen pass over what is there: no depth test. */
+export const FULL_SCREEN = Object.freeze({ depth: false });
 /** The canvas's background (one place: pages, reference probes and image comparison use it). */
 export const BACKGROUND = Object.freeze([0.06, 0.07, 0.08, 1]);
 
@@ -194,6 +198,11 @@ export function createRenderer(gl) {
     gl.bindVertexArray(vao);
     rec.vao = vao;
     change();
+  }
+  /** A helper bound (then unbound) a texture on the active unit: that unit holds none now. */
+  function textureUnbound() {
+    if (rec.unit !== UNSET) rec.units[rec.unit] = null;
+    else rec.units.fill(UNSET);
   }
   /** @param {number} unit @param {WebGLTexture|null} tex */
   function bindTexture(unit, tex) {
@@ -369,13 +378,12 @@ export function createRenderer(gl) {
      * @param {number} width @param {number} height @param {{ float?: boolean }} [opts] @param {string} [label]
      */
     createTarget(width, height, opts = {}, label = 'target') {
-      // A float colour buffer is renderable only with this extension (both CI renderers have it).
-      if (opts.float && !gl.getExtension('EXT_color_buffer_float'))
-        throw new Error('EXT_color_buffer_float is not available: no float render targets');
-      const t = createTarget(gl, width, height, opts);
+      // A float target enables the extension that makes it renderable (framebuffers.js).
+      const t = opts.float
+        ? createFloatTarget(gl, width, height)
+        : createTarget(gl, width, height, opts);
       rec.fb = null;
-      if (rec.unit !== UNSET) rec.units[rec.unit] = null;
-      else rec.units.fill(UNSET);
+      textureUnbound();
       const bytes = width * height * ((opts.float ? 16 : 4) + 4);
       owned.set(t, { kind: 'target', bytes, label });
       return t;
@@ -386,8 +394,7 @@ export function createRenderer(gl) {
      */
     createTexture(pixels, label = 'texture') {
       const t = createTexture(gl, pixels);
-      if (rec.unit !== UNSET) rec.units[rec.unit] = null;
-      else rec.units.fill(UNSET);
+      textureUnbound();
       // Mipmapped: a third more than the base level.
       owned.set(t, {
         kind: 'texture',
@@ -403,8 +410,7 @@ export function createRenderer(gl) {
      */
     setTextureImage(tex, image) {
       setTextureImage(gl, tex, image);
-      if (rec.unit !== UNSET) rec.units[rec.unit] = null;
-      else rec.units.fill(UNSET);
+      textureUnbound();
       const o = owned.get(tex);
       if (o) o.bytes = Math.round(image.width * image.height * 4 * (4 / 3));
     },

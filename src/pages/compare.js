@@ -11,7 +11,7 @@ import { createTeapot } from '../geometry/teapot.js';
 import { flatShaded } from '../geometry/normals.js';
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { createLitScene } from '../app/litScene.js';
-import { BACKGROUND } from '../app/scene.js';
+import { BACKGROUND, FULL_SCREEN } from '../app/scene.js';
 import { lightRig, material } from '../shading/materials.js';
 import { teapotModelMatrix } from './teapot.js';
 import { createViews } from '../app/viewports.js';
@@ -95,7 +95,7 @@ export default {
       mesh: FULL_SCREEN_QUAD,
       program: frame.programFiles('fullscreen.vert', 'difference.frag'),
       uniforms: diffValues,
-      state: { depth: false },
+      state: FULL_SCREEN,
       textures: diffTextures,
       viewport: [0, 0, 1, 1],
       label: 'full-screen quad',

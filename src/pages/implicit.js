@@ -16,7 +16,7 @@ import {
   DEFAULT_STEP,
 } from '../geometry/implicit.js';
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
-import { BACKGROUND } from '../app/scene.js';
+import { BACKGROUND, FULL_SCREEN } from '../app/scene.js';
 import { createMeshScene } from '../app/meshScene.js';
 import {
   createFrameUniforms,
@@ -132,7 +132,7 @@ export default {
       mesh: FULL_SCREEN_QUAD,
       program: undefined,
       uniforms: values,
-      state: { depth: false },
+      state: FULL_SCREEN,
       viewport: [0, 0, 1, 1],
       label: 'full-screen quad',
     };

@@ -48,6 +48,9 @@ export const SHADINGS = Object.freeze({
 
 export const MAX_LIGHTS = 4;
 
+/** The one-colour shading's features, shared (there is one variant of it). @type {Features} */
+export const UNLIT = Object.freeze({ shading: 'unlit' });
+
 /**
  * One row per feature: the define it becomes, the shadings whose shaders implement it, the
  * attributes it adds, and what it means (the scene report shows this). `inverted`: the define is
