@@ -175,9 +175,14 @@ export const pages = [
       en: 'Colour, depth and stencil buffers',
     },
     summary: {
-      pt: 'Buffers de 8 bits e de float, e o que cada um guarda.',
-      en: '8-bit and float buffers, and what each one holds.',
+      pt: 'Os buffers deste navegador, a profundidade crua e linear, sua precisão medida, e o estêncil.',
+      en: "This browser's buffers, depth raw and linear, its precision measured, and the stencil.",
     },
+    load: () => import('./pages/buffers.js'),
+    captures: [
+      { name: 'default' },
+      { name: 'linear-16-outline', query: 'depth=d16&view=linear&stencil=outline&near=0.05' },
+    ],
   },
   {
     id: 'render-to-texture',

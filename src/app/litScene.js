@@ -15,6 +15,13 @@ export { MAX_LIGHTS };
 /** Above this many triangles a mesh counts as dense: FRAGMENT_POSITION (see lit.vert). */
 export const DENSE_TRIANGLES = 100000;
 
+/**
+ * @typedef {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,
+ *   label?: string, state?: import('../gl/renderer.js').DrawState, near?: number, far?: number,
+ *   color?: ArrayLike<number> }} DrawOptions
+ *   state: in place of the cull state doubleSided gives (a stencil pass); near, far: the
+ *   clipping planes; color: the unlit colour
+ */
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
 const UNLIT_COLOR = [0.7, 0.7, 0.7, 1];
@@ -135,11 +142,10 @@ export function createLitScene(ctx) {
      * @param {import('../gl/buffers.js').Mesh} mesh
      * @param {import('./viewports.js').Rect} rect
      * @param {'phong'|'gouraud'} mode
-     * @param {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,
-     *   label?: string }} [opts]
+     * @param {DrawOptions} [opts]
      */
     draw(mesh, rect, mode, opts = NO_OPTIONS) {
-      viewMatrices(u, rect, opts.model);
+      viewMatrices(u, rect, opts.model, opts.near, opts.far);
       if (count === 0) {
         scene.keep(mesh); // no light: nothing but the background, and the mesh stays uploaded
         return;
@@ -158,7 +164,7 @@ export function createLitScene(ctx) {
       // alone there.
       item.features = features(mode, count, mode === 'phong' && doubleSided, dense);
       item.uniforms = values;
-      item.state = doubleSided ? UNCULLED : CULLED;
+      item.state = opts.state ?? (doubleSided ? UNCULLED : CULLED);
       item.viewport = rect;
       item.target = opts.target ?? null;
       item.label = opts.label ?? 'mesh';
@@ -169,17 +175,16 @@ export function createLitScene(ctx) {
      * measured against (what rasterising the mesh costs before any shading).
      * @param {import('../gl/buffers.js').Mesh} mesh
      * @param {import('./viewports.js').Rect} rect
-     * @param {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,
-     *   label?: string }} [opts]
+     * @param {DrawOptions} [opts]
      */
     drawUnlit(mesh, rect, opts = NO_OPTIONS) {
-      viewMatrices(u, rect, opts.model);
+      viewMatrices(u, rect, opts.model, opts.near, opts.far);
       mat4.copy(markerValues.modelViewMatrix, u.modelViewMatrix);
-      markerValues.color.set(UNLIT_COLOR);
+      markerValues.color.set(opts.color ?? UNLIT_COLOR);
       item.mesh = mesh;
       item.features = UNLIT;
       item.uniforms = markerValues;
-      item.state = opts.doubleSided ? UNCULLED : CULLED;
+      item.state = opts.state ?? (opts.doubleSided ? UNCULLED : CULLED);
       item.viewport = rect;
       item.target = opts.target ?? null;
       item.label = opts.label ?? 'mesh';

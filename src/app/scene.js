@@ -15,6 +15,9 @@
 import { createRenderer, BACKGROUND, FULL_SCREEN } from '../gl/renderer.js';
 import { programFor, meshAttributes } from '../shading/features.js';
 import { requireProgram, compileLog } from './programs.js';
+import { colorFormatOf } from '../gl/framebuffers.js';
+import { canvasBuffers, formatSupport } from '../gl/caps.js';
+import { createDepthProbe } from '../gl/depthProbe.js';
 
 /**
  * @typedef {import('../gl/buffers.js').Mesh} Mesh
@@ -50,6 +53,21 @@ export function createScene(gl) {
   const targets = new Map();
   let frame = 0;
   let sweeping = true;
+  /** The z-fighting probe, made on first use. @type {ReturnType<typeof createDepthProbe>|null} */
+  let depthProbe = null;
+  /** What the format table found (it does not change within a context). @type {ReturnType<typeof formatSupport>|null} */
+  let formats = null;
+  /**
+   * Run an instrument of src/gl/ (it sets its own GL state): the renderer's record is not
+   * trusted after. @template T @param {() => T} fn @returns {T}
+   */
+  const instrument = (fn) => {
+    try {
+      return fn();
+    } finally {
+      renderer.forgetState();
+    }
+  };
 
   /** @param {Features} f */
   function programOf(f) {
@@ -172,15 +190,28 @@ export function createScene(gl) {
     },
     /**
      * The target named `name`, of this size and format (made again when they change).
-     * @param {string} name @param {number} width @param {number} height @param {{ float?: boolean }} [opts]
+     * @param {string} name @param {number} width @param {number} height
+     * @param {import('../gl/framebuffers.js').TargetOptions} [opts]
      */
     target(name, width, height, opts = {}) {
       // A view squeezed to nothing (a layout in motion) still gets a complete framebuffer.
       width = Math.max(1, width);
       height = Math.max(1, height);
       const t = targets.get(name);
-      if (t && t.width === width && t.height === height && t.float === !!opts.float) return t;
-      if (t) renderer.release(t);
+      if (
+        t &&
+        t.width === width &&
+        t.height === height &&
+        t.color === colorFormatOf(opts) &&
+        t.depth === (opts.depth ?? 'd24s8') &&
+        t.linear === !!opts.linear
+      )
+        return t;
+      if (t) {
+        renderer.release(t);
+        targets.delete(name);
+      }
+      // Throws (a format or size this browser lacks) with nothing left behind.
       const made = renderer.createTarget(width, height, opts, name);
       targets.set(name, made);
       return made;
@@ -226,6 +257,29 @@ export function createScene(gl) {
         renderer.forgetState();
       }
     },
+    /** The canvas's buffers as this context has them (gl/caps.js). */
+    canvasBuffers() {
+      return instrument(() => canvasBuffers(gl));
+    },
+    /** Which colour formats render, filter and blend here, each tried (gl/caps.js). */
+    formatSupport() {
+      formats ??= instrument(() => formatSupport(gl));
+      return formats;
+    },
+    /** Whether reversed Z can be measured here (EXT_clip_control). */
+    get reversedZ() {
+      return !!gl.getExtension('EXT_clip_control');
+    },
+    /**
+     * The smallest separation this browser's depth buffer resolves (gl/depthProbe.js).
+     * @param {Parameters<ReturnType<typeof createDepthProbe>['measure']>[0]} q
+     */
+    measureDepth(q) {
+      return instrument(() => {
+        depthProbe ??= createDepthProbe(gl);
+        return depthProbe.measure(q);
+      });
+    },
     /** What this scene built, for the report. */
     report() {
       return {
@@ -253,6 +307,8 @@ export function createScene(gl) {
     },
     /** After a context loss: forget every GPU resource (they went with the context). */
     abandon() {
+      depthProbe = null;
+      formats = null;
       renderer.abandon();
       meshes.clear();
       targets.clear();
@@ -260,6 +316,8 @@ export function createScene(gl) {
     },
     /** Free every GPU resource of the scene (unmount). */
     dispose() {
+      depthProbe?.dispose();
+      depthProbe = null;
       renderer.dispose();
       meshes.clear();
       targets.clear();

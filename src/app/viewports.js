@@ -42,11 +42,12 @@ export function viewports(width, height, cols, rows, out = []) {
  * @param {ReturnType<typeof import('../shading/frame.js').createFrameUniforms>} u
  * @param {Rect} rect
  * @param {mat4} [model]
+ * @param {number} [near] @param {number} [far]  the clipping planes (frame.js's by default)
  */
-export function viewMatrices(u, rect, model) {
+export function viewMatrices(u, rect, model, near, far) {
   if (model) mat4.copy(u.model, model);
   else mat4.identity(u.model);
-  updateMatrices(u, rect[2] / rect[3]);
+  updateMatrices(u, rect[2] / rect[3], undefined, near, far);
 }
 
 /**

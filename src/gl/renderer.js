@@ -9,7 +9,7 @@
  * that the record is not trusted where it may be wrong.
  */
 import { uploadMesh } from './buffers.js';
-import { createTarget, createFloatTarget } from './framebuffers.js';
+import { createTarget } from './framebuffers.js';
 import { createTexture, setTextureImage } from './textures.js';
 import { setUniforms } from './program.js';
 
@@ -139,7 +139,10 @@ export function createRenderer(gl) {
     if (rec.blend !== blend) {
       if (blend === null) gl.disable(gl.BLEND);
       else {
-        if (rec.blend === null || rec.blend === UNSET) gl.enable(gl.BLEND);
+        if (rec.blend === null || rec.blend === UNSET) {
+          gl.enable(gl.BLEND);
+          change();
+        }
         if (blend === 'alpha') gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
         else gl.blendFunc(gl.ONE, gl.ONE);
       }
@@ -162,9 +165,10 @@ export function createRenderer(gl) {
         const key = `${st.func},${st.ref},${st.mask ?? 0xff},${st.fail ?? 'keep'},${st.zfail ?? 'keep'},${st.pass ?? 'keep'}`;
         if (key !== rec.stencilKey) {
           gl.stencilFunc(COMPARE[st.func], st.ref, st.mask ?? 0xff);
-          gl.stencilOp(OPS[st.fail ?? 'keep'], OPS[st.zfail ?? 'keep'], OPS[st.pass ?? 'keep']);
-          rec.stencilKey = key;
           change();
+          gl.stencilOp(OPS[st.fail ?? 'keep'], OPS[st.zfail ?? 'keep'], OPS[st.pass ?? 'keep']);
+          change();
+          rec.stencilKey = key;
         }
       }
       rec.stencil = st;
@@ -374,18 +378,17 @@ export function createRenderer(gl) {
       return gpu;
     },
     /**
-     * A colour target with depth and stencil (framebuffers.js), owned here until released.
-     * @param {number} width @param {number} height @param {{ float?: boolean }} [opts] @param {string} [label]
+     * A colour target with a depth attachment (framebuffers.js: colour RGBA8, RGBA16F or RGBA32F;
+     * depth with stencil by default, or a sampleable depth texture), owned here until released.
+     * @param {number} width @param {number} height
+     * @param {import('./framebuffers.js').TargetOptions} [opts] @param {string} [label]
      */
     createTarget(width, height, opts = {}, label = 'target') {
       // A float target enables the extension that makes it renderable (framebuffers.js).
-      const t = opts.float
-        ? createFloatTarget(gl, width, height)
-        : createTarget(gl, width, height, opts);
+      const t = createTarget(gl, width, height, opts);
       rec.fb = null;
       textureUnbound();
-      const bytes = width * height * ((opts.float ? 16 : 4) + 4);
-      owned.set(t, { kind: 'target', bytes, label });
+      owned.set(t, { kind: 'target', bytes: t.bytes, label });
       return t;
     },
     /**

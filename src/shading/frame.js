@@ -23,14 +23,15 @@ export function createFrameUniforms(lights = 1) {
  * @param {ReturnType<typeof createFrameUniforms>} u
  * @param {number} aspect width / height
  * @param {number} [fovy] radians
+ * @param {number} [near] @param {number} [far]  the clipping planes (eye distances, 0 < near < far)
  */
-export function updateMatrices(u, aspect, fovy = Math.PI / 4) {
+export function updateMatrices(u, aspect, fovy = Math.PI / 4, near = 0.1, far = 100) {
   mat4.multiply(u.modelViewMatrix, u.view, u.model);
   // Normal matrix: inverse transpose of the model-view's upper 3x3 (zero when singular:
   // the safe normalisation in the shader then falls back to facing the eye).
   mat3.normalFromMat4(u.normalMatrix, u.modelViewMatrix) ??
     mat3.set(u.normalMatrix, 0, 0, 0, 0, 0, 0, 0, 0, 0);
-  mat4.perspective(u.projectionMatrix, fovy, aspect, 0.1, 100);
+  mat4.perspective(u.projectionMatrix, fovy, aspect, near, far);
   mat4.multiply(u.modelViewProjectionMatrix, u.projectionMatrix, u.modelViewMatrix);
   return u;
 }

@@ -1,0 +1,30 @@
+// A render target on screen (slides "Buffer", "Onde estão estes buffers?"): its colour, or its
+// depth as stored (raw window depth w in [0, 1]) or linearised back to the eye distance
+// d = n f / (f − w (f − n)) and shown between two distances (black at range.x, white at range.y).
+precision highp float;
+
+uniform sampler2D image;
+uniform int mode;         // 0: colour, 1: raw depth, 2: linearised depth
+uniform vec2 clipPlanes;  // near, far
+uniform vec2 range;       // linearised: the distances shown as black and white
+
+varying vec2 ndc;
+
+void main()
+{
+  vec4 c = texture2D(image, ndc * 0.5 + 0.5);
+  if (mode == 0) {
+    gl_FragColor = vec4(c.rgb, 1.0);
+    return;
+  }
+  float w = c.r;
+  if (mode == 1) {
+    gl_FragColor = vec4(vec3(w), 1.0);
+    return;
+  }
+  float n = clipPlanes.x;
+  float f = clipPlanes.y;
+  // w in [0, 1] and n < f: the denominator is at least n > 0.
+  float d = n * f / (f - w * (f - n));
+  gl_FragColor = vec4(vec3(clamp((d - range.x) / (range.y - range.x), 0.0, 1.0)), 1.0);
+}

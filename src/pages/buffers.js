@@ -1,0 +1,526 @@
+/**
+ * The frame buffer as n × m × k bits (slides "Buffer", "WebGL Frame Buffer", "Onde estão estes
+ * buffers?"): this browser's canvas buffers read from the context, the depth buffer shown raw and
+ * linearised with live near and far planes, its precision measured by a z-fighting probe against
+ * the textbook formula, and the stencil buffer used twice (a mask, an outline) with its contents
+ * shown.
+ *
+ * Four views of one teapot: colour and depth of a target with a sampleable depth texture (16,
+ * 24 or 32-bit float); the stencil's use, and what the stencil holds (one colour per value).
+ */
+import { mat4 } from 'gl-matrix';
+import { createTeapot } from '../geometry/teapot.js';
+import { createDisc, FULL_SCREEN_QUAD } from '../geometry/quad.js';
+import { createLitScene } from '../app/litScene.js';
+import { createViews } from '../app/viewports.js';
+import { material, lightRig } from '../shading/materials.js';
+import { depthResolution } from '../shading/depth.js';
+import { FULL_SCREEN } from '../gl/renderer.js';
+import { el, tableHead } from '../app/dom.js';
+import { teapotModelMatrix } from './teapot.js';
+
+/** @typedef {import('../gl/renderer.js').DrawState} DrawState */
+
+/** The probe's planes: near in {0.01, 0.1, 1}, far 100, at these eye distances. */
+export const PROBE_NEARS = [0.01, 0.1, 1];
+export const PROBE_FAR = 100;
+export const PROBE_DISTANCES = [2, 5, 10, 50];
+/** The formats probed: fixed point 16 and 24 bits, float 32, and float 32 reversed. */
+export const PROBE_FORMATS = /** @type {const} */ ([
+  { depth: 'd16', reversed: false, label: '16' },
+  { depth: 'd24', reversed: false, label: '24' },
+  { depth: 'd32f', reversed: false, label: '32F' },
+  { depth: 'd32f', reversed: true, label: '32F reversed' },
+]);
+
+const TEXT = {
+  pt: `<p>Um buffer é definido pela resolução espacial <i>n</i> × <i>m</i> e pela profundidade
+  <i>k</i> (bits por pixel). O canvas HTML5 tem buffers <i>front</i> e <i>back</i> de cor, um de
+  profundidade e, se pedido, um de estêncil: a tabela abaixo os lê deste navegador.</p>
+  <p>Vistas: a cor de um alvo; a profundidade do mesmo alvo, crua (<i>w</i> ∈ [0, 1], quase tudo
+  perto de 1: a projeção perspectiva gasta a precisão perto do plano <i>near</i>) ou linearizada de
+  volta à distância <i>d</i> = <i>n f</i> / (<i>f</i> − <i>w</i> (<i>f</i> − <i>n</i>)), preto a
+  distância − 2 e branco a distância + 2; o estêncil como máscara (só dentro do disco) ou contorno;
+  e o que o estêncil guarda (branco: 1).</p>
+  <p><b>Experimente:</b> leve <i>near</i> a 0,01 e veja a profundidade crua ficar branca; troque para
+  16 bits com <i>near</i> pequeno e <i>far</i> grande e gire o bule: as faces de trás atravessam as
+  da frente (z-fighting). A tabela mede, lendo pixels de volta, a menor separação δ que o buffer
+  resolve, ao lado da fórmula Δz ≈ z²(f − n)/(f n 2<sup>24</sup>).</p>`,
+  en: `<p>A buffer is defined by its spatial resolution <i>n</i> × <i>m</i> and its depth <i>k</i>
+  (bits per pixel). The HTML5 canvas has front and back colour buffers, a depth buffer and, when
+  asked for, a stencil buffer: the table below reads them from this browser.</p>
+  <p>Views: a target's colour; the same target's depth, raw (<i>w</i> ∈ [0, 1], almost all of it
+  near 1: the perspective projection spends its precision near the near plane) or linearised back
+  to the distance <i>d</i> = <i>n f</i> / (<i>f</i> − <i>w</i> (<i>f</i> − <i>n</i>)), black at
+  distance − 2 and white at distance + 2; the stencil as a mask (only inside the disc) or an
+  outline; and what the stencil holds (white: 1).</p>
+  <p><b>Try:</b> take near to 0.01 and watch the raw depth turn white; switch to 16 bits with a
+  small near and a large far and turn the teapot: back faces show through front ones
+  (z-fighting). The table measures, by reading pixels back, the smallest separation δ the buffer
+  resolves, beside the formula Δz ≈ z²(f − n)/(f n 2<sup>24</sup>).</p>`,
+};
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const { scene } = ctx;
+    const changed = () => ctx.invalidate();
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'near',
+          type: 'number',
+          value: 0.5,
+          min: 0.01,
+          max: 3,
+          step: 0.01,
+          label: { pt: 'plano near', en: 'near plane' },
+        },
+        {
+          key: 'far',
+          type: 'number',
+          value: 20,
+          min: 5,
+          max: 1000,
+          step: 1,
+          label: { pt: 'plano far', en: 'far plane' },
+        },
+        {
+          key: 'depth',
+          type: 'choice',
+          value: 'd24',
+          options: [
+            { value: 'd16', label: { pt: '16 bits', en: '16 bits' } },
+            { value: 'd24', label: { pt: '24 bits', en: '24 bits' } },
+            { value: 'd32f', label: { pt: 'float de 32 bits', en: '32-bit float' } },
+          ],
+          label: { pt: 'buffer de profundidade', en: 'depth buffer' },
+        },
+        {
+          key: 'view',
+          type: 'choice',
+          value: 'raw',
+          options: [
+            { value: 'raw', label: { pt: 'crua', en: 'raw' } },
+            { value: 'linear', label: { pt: 'linearizada', en: 'linearised' } },
+          ],
+          label: { pt: 'profundidade', en: 'depth shown' },
+        },
+        {
+          key: 'stencil',
+          type: 'choice',
+          value: 'mask',
+          options: [
+            { value: 'mask', label: { pt: 'máscara', en: 'mask' } },
+            { value: 'outline', label: { pt: 'contorno', en: 'outline' } },
+          ],
+          label: { pt: 'estêncil', en: 'stencil' },
+        },
+        {
+          key: 'measure',
+          type: 'action',
+          url: false,
+          run: () => measure(),
+          label: { pt: 'medir a precisão de novo', en: 'measure the precision again' },
+        },
+      ],
+      { changed },
+    );
+
+    ctx.text.className = 'text';
+    const intro = el('div', {}, ctx.text);
+    ctx.bindText(intro, TEXT, { html: true });
+    const factsTable = el('table', { 'data-testid': 'canvas-buffers' }, ctx.text);
+    const probeTitle = el('h3', {}, ctx.text);
+    ctx.bindText(probeTitle, {
+      pt: 'Precisão da profundidade, medida (far = 100)',
+      en: 'Depth precision, measured (far = 100)',
+    });
+    const plotBox = el('div', { class: 'plot', 'data-testid': 'depth-plot' }, ctx.text);
+    const probeCaption = el('p', {}, ctx.text);
+    ctx.bindText(probeCaption, {
+      pt: 'Cada célula medida: o degrau do buffer, estimado como o dobro do δ que metade dos alinhamentos resolve, e entre parênteses o δ que resolve em todos os pixels (o pior alinhamento, com o arredondamento da aritmética float32 dos vértices somado ao do buffer). Em unidades do olho, como z.',
+      en: "Each measured cell: the buffer's step, estimated as twice the δ that half the alignments resolve, and in brackets the δ that resolves at every pixel (the worst alignment, with the rounding of the vertices' float32 arithmetic on top of the buffer's). In eye units, as z.",
+    });
+    const probeTable = el('table', { 'data-testid': 'depth-probe', class: 'numbers' }, ctx.text);
+    const probeNote = el('p', {}, ctx.text);
+
+    const lit = createLitScene(ctx);
+    const lights = lightRig('studio');
+    const surface = material('gold');
+    const teapot = createTeapot({ level: 8 });
+    const model = teapotModelMatrix(mat4.create());
+    const outlineModel = mat4.scale(mat4.create(), model, [1.05, 1.05, 1.05]);
+    const disc = createDisc(0.55, 96);
+    const views = createViews(ctx, 2, 2, [
+      { pt: 'cor', en: 'colour' },
+      { pt: 'profundidade', en: 'depth' },
+      { pt: 'estêncil em uso', en: 'stencil in use' },
+      { pt: 'conteúdo do estêncil', en: 'stencil contents' },
+    ]);
+
+    /** @type {import('../app/viewports.js').Rect} */
+    const whole = [0, 0, 1, 1];
+    const show = {
+      image: /** @type {import('../gl/renderer.js').TextureLike} */ (
+        /** @type {unknown} */ ({ texture: null })
+      ),
+    };
+    const showValues = {
+      mode: 0,
+      clipPlanes: new Float32Array(2),
+      range: new Float32Array(2),
+    };
+    /** @type {import('../app/scene.js').Item} */
+    const showItem = {
+      mesh: FULL_SCREEN_QUAD,
+      program: scene.programFiles('fullscreen.vert', 'buffers/show.frag'),
+      uniforms: showValues,
+      state: FULL_SCREEN,
+      textures: show,
+      viewport: [0, 0, 1, 1],
+      label: 'full-screen quad',
+    };
+    const identity = mat4.create();
+    const discValues = {
+      modelViewMatrix: mat4.create(),
+      projectionMatrix: identity,
+      color: new Float32Array([1, 1, 1, 1]),
+    };
+    /** @type {import('../app/scene.js').Item} */
+    const maskItem = {
+      mesh: disc,
+      features: { shading: 'unlit' },
+      uniforms: discValues,
+      state: {},
+      viewport: whole,
+      label: 'stencil disc',
+    };
+    // The stencil passes (made once: the renderer compares them by value).
+    /** @type {DrawState} */
+    const WRITE_ONE = {
+      depth: false,
+      cull: false,
+      colorWrite: false,
+      stencil: { func: 'always', ref: 1, pass: 'replace' },
+    };
+    /** @type {DrawState} */
+    const WHERE_ONE = { cull: false, stencil: { func: 'equal', ref: 1 } };
+    /** @type {DrawState} */
+    const TEAPOT_WRITES_ONE = {
+      cull: false,
+      stencil: { func: 'always', ref: 1, pass: 'replace' },
+    };
+    /** @type {DrawState} */
+    const TEAPOT_MARKS_ONE = {
+      cull: false,
+      colorWrite: false,
+      stencil: { func: 'always', ref: 1, pass: 'replace' },
+    };
+    /** @type {DrawState} */
+    const OUTSIDE_ONE = {
+      depth: false,
+      cull: false,
+      stencil: { func: 'notequal', ref: 1 },
+    };
+    /** @type {DrawState} */
+    const SHOW_ONE = {
+      depth: false,
+      cull: false,
+      stencil: { func: 'equal', ref: 1 },
+    };
+    const OUTLINE = new Float32Array([1, 0.45, 0.1, 1]);
+    const BLACK = [0, 0, 0, 1];
+
+    /** Draw the full-screen quad in the stencil's colour where the stencil is 1. */
+    const showStencilOne = (/** @type {import('../gl/renderer.js').Target} */ t) => {
+      maskItem.mesh = FULL_SCREEN_QUAD;
+      maskItem.state = SHOW_ONE;
+      maskItem.target = t;
+      discValues.color[0] = discValues.color[1] = discValues.color[2] = 1;
+      mat4.identity(discValues.modelViewMatrix);
+      scene.draw(maskItem);
+    };
+    /** The disc, round in a view of this aspect, into the stencil only. */
+    const writeDisc = (/** @type {import('../gl/renderer.js').Target} */ t) => {
+      mat4.fromScaling(discValues.modelViewMatrix, [t.height / t.width, 1, 1]);
+      maskItem.mesh = disc;
+      maskItem.state = WRITE_ONE;
+      maskItem.target = t;
+      scene.draw(maskItem);
+    };
+
+    let factsFor = '';
+    function showFacts() {
+      const dpr = window.devicePixelRatio || 1;
+      const key = `${scene.width}x${scene.height}@${dpr}`;
+      if (key === factsFor) return;
+      factsFor = key;
+      // Read from the context only when the size changed (it is an instrument: the renderer's
+      // record is forgotten after it).
+      const b = scene.canvasBuffers();
+      const kb = (/** @type {number} */ n) => `${(n / 1024).toFixed(0)} KiB`;
+      tableHead(ctx, factsTable, [
+        { pt: 'buffer do canvas', en: 'canvas buffer' },
+        { pt: 'lido deste navegador', en: 'read from this browser' },
+      ]);
+      /** @type {[import('../app/i18n.js').Msg, string][]} */
+      const rows = [
+        [
+          { pt: 'n × m (pixels do buffer)', en: 'n × m (buffer pixels)' },
+          `${b.width} × ${b.height} = ${ctx.canvas.clientWidth} × ${ctx.canvas.clientHeight} CSS px × ${dpr} (devicePixelRatio)`,
+        ],
+        [
+          { pt: 'cor: bits por canal (R G B A)', en: 'colour: bits per channel (R G B A)' },
+          `${b.bits.red} ${b.bits.green} ${b.bits.blue} ${b.bits.alpha}`,
+        ],
+        [
+          {
+            pt: 'cor: bytes de um buffer (front e back: dois)',
+            en: 'colour: bytes of one buffer (front and back: two)',
+          },
+          kb(b.colorBytes),
+        ],
+        [
+          { pt: 'profundidade e estêncil: bits', en: 'depth and stencil: bits' },
+          `${b.bits.depth} + ${b.bits.stencil}`,
+        ],
+        [
+          { pt: 'profundidade e estêncil: bytes', en: 'depth and stencil: bytes' },
+          kb(b.depthStencilBytes),
+        ],
+        [
+          { pt: 'preserveDrawingBuffer', en: 'preserveDrawingBuffer' },
+          String(b.preserveDrawingBuffer),
+        ],
+        [
+          { pt: 'maior renderbuffer', en: 'largest renderbuffer' },
+          `${b.maxRenderbufferSize} × ${b.maxRenderbufferSize}`,
+        ],
+        [{ pt: 'renderizador', en: 'renderer' }, b.renderer],
+      ];
+      for (const [name, value] of rows) {
+        const tr = el('tr', {}, factsTable);
+        ctx.bindText(el('td', {}, tr), name);
+        el('td', {}, tr).textContent = value;
+      }
+    }
+
+    /** @type {{ near: number, z: number, formula: number,
+     *   measured: ({ step: number, everywhere: number }|null)[] }[]} */
+    let results = [];
+    /** @type {any} */
+    let plot = null;
+    function measure() {
+      results = [];
+      const reversed = scene.reversedZ;
+      for (const near of PROBE_NEARS) {
+        for (const z of PROBE_DISTANCES) {
+          const measured = PROBE_FORMATS.map((f) => {
+            if (f.reversed && !reversed) return null;
+            const guess = depthResolution(z, near, PROBE_FAR, f.depth, f.reversed);
+            const m = scene.measureDepth({
+              z,
+              near,
+              far: PROBE_FAR,
+              depth: f.depth,
+              reversed: f.reversed,
+              guess,
+            });
+            return { step: m.step, everywhere: m.delta };
+          });
+          results.push({ near, z, formula: depthResolution(z, near, PROBE_FAR, 'd24'), measured });
+        }
+      }
+      showResults(reversed);
+    }
+    const fmt = (/** @type {number} */ v) => v.toExponential(1);
+    const pair = (/** @type {{ step: number, everywhere: number }|null} */ m) =>
+      m ? `${fmt(m.step)} (${fmt(m.everywhere)})` : '—';
+    function showResults(/** @type {boolean} */ reversed) {
+      tableHead(ctx, probeTable, [
+        { pt: 'near', en: 'near' },
+        { pt: 'z', en: 'z' },
+        { pt: 'fórmula, 24 bits', en: 'formula, 24 bits' },
+        ...PROBE_FORMATS.map((f) => ({
+          pt: `medido, ${f.label.replace('reversed', 'invertido')}`,
+          en: `measured, ${f.label}`,
+        })),
+        { pt: 'degrau/fórmula (24)', en: 'step/formula (24)' },
+      ]);
+      for (const r of results) {
+        const tr = el('tr', {}, probeTable);
+        for (const v of [String(r.near), String(r.z), fmt(r.formula), ...r.measured.map(pair)])
+          el('td', {}, tr).textContent = v;
+        const m24 = r.measured[1];
+        el('td', {}, tr).textContent = m24 ? (m24.step / r.formula).toFixed(2) : '—';
+      }
+      ctx.bindText(
+        probeNote,
+        reversed
+          ? {
+              pt: 'Invertido: float de 32 bits com EXT_clip_control (zero a um), near em 1 e far em 0, teste GREATER. A distância do float é fina perto de 0, isto é, longe: a precisão quase não cai com z.',
+              en: 'Reversed: 32-bit float with EXT_clip_control (zero to one), near at 1 and far at 0, test GREATER. Float spacing is fine near 0, that is far away: precision hardly drops with z.',
+            }
+          : {
+              pt: 'Este navegador não tem EXT_clip_control: sem Z invertido aqui (a coluna fica vazia).',
+              en: 'This browser has no EXT_clip_control: no reversed Z here (the column stays empty).',
+            },
+      );
+      drawPlot();
+    }
+    function drawPlot() {
+      Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
+        ([{ default: UPlot }]) => {
+          if (ctx.signal.aborted) return;
+          const near = PROBE_NEARS[1];
+          const rows = results.filter((r) => r.near === near);
+          const xs = rows.map((r) => r.z);
+          /** @type {any[]} */
+          const data = [
+            xs,
+            rows.map((r) => r.formula),
+            ...PROBE_FORMATS.map((_, i) => rows.map((r) => r.measured[i]?.step ?? null)),
+          ];
+          const colors = ['#888', '#e67e22', '#3498db', '#2ecc71', '#e84393'];
+          const series = [
+            {},
+            { label: 'Δz 24 bits (formula)', stroke: colors[0], dash: [6, 4] },
+            ...PROBE_FORMATS.map((f, i) => ({
+              label: f.label,
+              stroke: colors[i + 1],
+              points: { show: true },
+            })),
+          ];
+          plot?.destroy();
+          plot = new UPlot(
+            {
+              width: Math.min(560, ctx.text.clientWidth || 560),
+              height: 260,
+              title: `near = ${near}`,
+              scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
+              axes: [
+                { label: 'z' },
+                {
+                  label: 'δ',
+                  size: 60,
+                  values: (/** @type {any} */ _u, /** @type {number[]} */ ticks) =>
+                    ticks.map((v) => (Number.isFinite(v) ? v.toExponential(0) : '')),
+                },
+              ],
+              series,
+            },
+            data,
+            plotBox,
+          );
+        },
+      );
+    }
+
+    let measured = false;
+    ctx.signal.addEventListener('abort', () => plot?.destroy());
+
+    return {
+      params,
+      /** The probe's last results (tests read them). */
+      get depthProbe() {
+        return results;
+      },
+      draw() {
+        if (!measured) {
+          measured = true;
+          measure();
+        }
+        showFacts();
+        const rects = views.layout();
+        const near = params.near;
+        const far = Math.max(params.far, near * 2);
+        lit.begin(lights, surface);
+        scene.clear();
+        // Colour and depth: one target with a sampleable depth texture of the chosen format.
+        const r0 = rects[0];
+        const a = scene.target('colour + depth', r0[2], r0[3], { depth: params.depth });
+        scene.clear(a);
+        whole[2] = a.width;
+        whole[3] = a.height;
+        lit.draw(teapot, whole, 'phong', {
+          model,
+          doubleSided: true,
+          target: a,
+          near,
+          far,
+          label: 'teapot',
+        });
+        showValues.mode = 0;
+        show.image = a;
+        showItem.viewport = r0;
+        scene.draw(showItem);
+        showValues.mode = params.view === 'raw' ? 1 : 2;
+        showValues.clipPlanes[0] = near;
+        showValues.clipPlanes[1] = far;
+        const distance = ctx.orbit.state.distance;
+        showValues.range[0] = Math.max(near, distance - 2);
+        showValues.range[1] = distance + 2;
+        show.image = /** @type {any} */ (a.depthView);
+        showItem.viewport = rects[1];
+        scene.draw(showItem);
+
+        // The stencil in use, and what it holds (depth and stencil renderbuffer targets).
+        const r2 = rects[2];
+        const s = scene.target('stencil in use', r2[2], r2[3]);
+        const c = scene.target('stencil contents', r2[2], r2[3]);
+        whole[2] = s.width;
+        whole[3] = s.height;
+        scene.clear(s);
+        scene.clear(c, BLACK);
+        if (params.stencil === 'mask') {
+          writeDisc(s);
+          lit.draw(teapot, whole, 'phong', {
+            model,
+            target: s,
+            state: WHERE_ONE,
+            near,
+            far,
+            label: 'teapot',
+          });
+          writeDisc(c);
+        } else {
+          lit.draw(teapot, whole, 'phong', {
+            model,
+            target: s,
+            state: TEAPOT_WRITES_ONE,
+            near,
+            far,
+            label: 'teapot',
+          });
+          lit.drawUnlit(teapot, whole, {
+            model: outlineModel,
+            target: s,
+            state: OUTSIDE_ONE,
+            near,
+            far,
+            color: OUTLINE,
+            label: 'teapot',
+          });
+          lit.draw(teapot, whole, 'phong', {
+            model,
+            target: c,
+            state: TEAPOT_MARKS_ONE,
+            near,
+            far,
+            label: 'teapot',
+          });
+        }
+        showStencilOne(c);
+        showValues.mode = 0;
+        show.image = s;
+        showItem.viewport = r2;
+        scene.draw(showItem);
+        show.image = c;
+        showItem.viewport = rects[3];
+        scene.draw(showItem);
+        views.place();
+      },
+    };
+  },
+};
