@@ -185,6 +185,20 @@ export const pages = [
     ],
   },
   {
+    id: 'float-buffers',
+    slides: { pt: 'Outros Buffers', en: 'Other buffers' },
+    title: {
+      pt: 'Buffers de 8 bits e float, e o buffer de acumulação',
+      en: '8-bit and float buffers, and the accumulation buffer',
+    },
+    summary: {
+      pt: 'RGBA8, RGBA16F e RGBA32F medidos contra uma referência float64; a acumulação que para em 8 bits.',
+      en: 'RGBA8, RGBA16F and RGBA32F measured against a float64 reference; accumulation that stalls in 8 bits.',
+    },
+    load: () => import('./pages/float-buffers.js'),
+    captures: [{ name: 'default' }, { name: 'frames-4', query: 'frames=4&gain=32' }],
+  },
+  {
     id: 'render-to-texture',
     slides: { pt: 'Renderizar em textura', en: 'Render to texture' },
     title: { pt: 'Renderizar em textura (FBOs)', en: 'Render to texture (FBOs)' },

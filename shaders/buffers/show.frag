@@ -1,4 +1,5 @@
-// A render target on screen (slides "Buffer", "Onde estão estes buffers?"): its colour, or its
+// A render target on screen (slides "Buffer", "Onde estão estes buffers?", "Outros Buffers"):
+// its colour (times a gain), or its
 // depth as stored (raw window depth w in [0, 1]) or linearised back to the eye distance
 // d = n f / (f − w (f − n)) and shown between two distances (black at range.x, white at range.y).
 precision highp float;
@@ -7,6 +8,7 @@ uniform sampler2D image;
 uniform int mode;         // 0: colour, 1: raw depth, 2: linearised depth
 uniform vec2 clipPlanes;  // near, far
 uniform vec2 range;       // linearised: the distances shown as black and white
+uniform float gain;       // colour: shown times this (a dim image's levels made visible)
 
 varying vec2 ndc;
 
@@ -14,7 +16,7 @@ void main()
 {
   vec4 c = texture2D(image, ndc * 0.5 + 0.5);
   if (mode == 0) {
-    gl_FragColor = vec4(c.rgb, 1.0);
+    gl_FragColor = vec4(clamp(c.rgb * gain, 0.0, 1.0), 1.0);
     return;
   }
   float w = c.r;

@@ -59,16 +59,32 @@ out vec4 fragColor;
 void main() { fragColor = sampling == 1 ? texture(image, vec2(0.5, 0.5)) : color; }`;
 
 /**
- * @typedef {{ format: string, extension: string|null, extensionPresent: boolean,
- *   renderable: boolean, filterable: boolean, blendable: boolean, note: string }} FormatRow
+ * What each capability of a colour format needs in WebGL 2 (null: core). Float targets need
+ * EXT_color_buffer_float; RGBA32F filters with OES_texture_float_linear and blends with
+ * EXT_float_blend; RGBA16F filters in core and blends once renderable.
+ */
+const NEEDS = Object.freeze({
+  rgba8: { render: null, filter: null, blend: null },
+  rgba16f: { render: 'EXT_color_buffer_float', filter: null, blend: 'EXT_color_buffer_float' },
+  rgba32f: {
+    render: 'EXT_color_buffer_float',
+    filter: 'OES_texture_float_linear',
+    blend: 'EXT_float_blend',
+  },
+});
+
+/**
+ * @typedef {{ name: string|null, present: boolean }} Needed  an extension (null: none needed)
+ * @typedef {{ format: string, renderable: boolean, filterable: boolean, blendable: boolean,
+ *   needs: { render: Needed, filter: Needed, blend: Needed }, note: string }} FormatRow
  */
 
 /**
- * Which colour formats this context can render to, filter (bilinear) and blend, each tried:
- * rendering by framebuffer completeness; filtering by sampling a two-texel texture of the format
- * half-way (0.5 when it filters, 0 or 1 when the sampler falls back to nearest or to an
- * incomplete texture's black); blending by a draw with blending on (INVALID_OPERATION when the
- * format does not blend) and its value.
+ * Which colour formats this context can render to, filter (bilinear) and blend, each tried with
+ * the extension it needs enabled: rendering by framebuffer completeness; filtering by sampling a
+ * two-texel texture of the format half-way (0.5 when it filters; an unfilterable float texture
+ * is incomplete and samples as black); blending by a draw with blending on (INVALID_OPERATION
+ * when the format does not blend) and its value.
  * @param {WebGL2RenderingContext} gl
  * @returns {FormatRow[]}
  */
@@ -122,15 +138,22 @@ export function formatSupport(gl) {
   /** @type {FormatRow[]} */
   const rows = [];
   for (const [name, f] of Object.entries(COLOR_FORMATS)) {
-    const extensionPresent = f.extension ? !!gl.getExtension(f.extension) : true;
+    const need = NEEDS[/** @type {keyof typeof NEEDS} */ (name)];
+    const enable = (/** @type {string|null} */ ext) => ({
+      name: ext,
+      present: ext ? !!gl.getExtension(ext) : true,
+    });
     /** @type {FormatRow} */
     const row = {
       format: name.toUpperCase(),
-      extension: f.extension,
-      extensionPresent,
       renderable: false,
       filterable: false,
       blendable: false,
+      needs: {
+        render: enable(need.render),
+        filter: enable(need.filter),
+        blend: enable(need.blend),
+      },
       note: '',
     };
     rows.push(row);
@@ -156,7 +179,9 @@ export function formatSupport(gl) {
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    // (Made after the texture, whose binding it leaves unbound: bound again below.)
     const probe = createTarget(gl, 1, 1, { color: 'rgba8', depth: 'none' });
+    gl.bindTexture(gl.TEXTURE_2D, tex);
     gl.bindFramebuffer(gl.FRAMEBUFFER, probe.fbo);
     gl.viewport(0, 0, 1, 1);
     gl.disable(gl.BLEND);

@@ -168,6 +168,7 @@ export default {
     };
     const showValues = {
       mode: 0,
+      gain: 1,
       clipPlanes: new Float32Array(2),
       range: new Float32Array(2),
     };

@@ -1,0 +1,414 @@
+/**
+ * 8-bit and float buffers, and the accumulation buffer rebuilt with render targets (slide "Outros
+ * Buffers", and "A maioria dos buffers RGBA possui 8 bits por componente; os mais recentes são do
+ * tipo float"). One smooth, dim lighting (a sphere computed per pixel, shaders/float/sphere.frag)
+ * stored in RGBA8, RGBA16F and RGBA32F and shown amplified: 8 bits band, float does not; each
+ * read back and measured against the float64 reference (shading/analyticSphere.js). Below, the
+ * running mean of N jittered frames (antialiasing) in each format, and its error against N: in
+ * RGBA8 the increment (sample − mean)/n falls under half a level after a few dozen frames and
+ * the mean stops moving; in float it keeps converging. Which formats this browser renders,
+ * filters and blends is read from it (gl/caps.js).
+ */
+import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
+import { FULL_SCREEN } from '../gl/renderer.js';
+import { createViews } from '../app/viewports.js';
+import { el, tableHead } from '../app/dom.js';
+import {
+  DIM_SPHERE,
+  JITTERS,
+  jitter,
+  lightDirection,
+  renderSphere,
+  imageError,
+} from '../shading/analyticSphere.js';
+
+/** The three colour formats, in the order of the views. */
+export const FORMATS = /** @type {const} */ (['rgba8', 'rgba16f', 'rgba32f']);
+/** The banding measurement's size, and the accumulation's (fixed: the numbers do not follow the window). */
+export const BANDING_SIZE = 128;
+export const ACCUMULATION_SIZE = 48;
+/** Where the accumulation curve is read. */
+export const CURVE_FRAMES = [1, 2, 4, 8, 16, 32, 64, 128, 256];
+/** The accumulated scene: the same sphere at full brightness (no channel passes 1: max 0.95). */
+export const BRIGHT_SPHERE = Object.freeze({ ...DIM_SPHERE, intensity: 0.7 });
+
+const TEXT = {
+  pt: `<p>O OpenGL de mesa tinha outros buffers (auxiliares, de acumulação), hoje obsoletos; as
+  GPUs têm memória de textura e buffers fora da tela, que podem ser <i>float</i>. Em cima, a mesma
+  iluminação suave e escura guardada em RGBA8, RGBA16F e RGBA32F e mostrada amplificada: com 8 bits
+  há só uns 16 níveis nesta faixa e as faixas aparecem; em float, não. Embaixo, o buffer de
+  acumulação refeito com alvos de renderização: a média de N quadros com a amostra deslocada dentro
+  do pixel (antisserrilhado), ampliada para ver os pixels.</p>
+  <p><b>Experimente:</b> suba o ganho; leve N de 1 a 256 e compare as bordas; veja na tabela e no
+  gráfico que o erro de RGBA8 para de cair depois de algumas dezenas de quadros, porque o incremento
+  (amostra − média)/n fica abaixo de meio nível (e pode até voltar a subir: cada arredondamento
+  puxa a média para o lado das amostras recentes). RGBA16F para também, mais tarde: seu degrau perto
+  de 0,5 é 2<sup>−11</sup> ≈ 5·10<sup>−4</sup>, e o modo de arredondar para meio float muda de um
+  renderizador para outro. Só RGBA32F chega à referência em 256 quadros.</p>`,
+  en: `<p>Desktop OpenGL had other buffers (auxiliary, accumulation), now deprecated; GPUs have
+  texture memory and off-screen buffers, which can be floating point. Top: the same smooth, dim
+  lighting stored in RGBA8, RGBA16F and RGBA32F and shown amplified: 8 bits have only about 16
+  levels in this range and the bands show; float does not. Bottom: the accumulation buffer rebuilt
+  with render targets: the mean of N frames with the sample moved inside the pixel
+  (antialiasing), magnified to show the pixels.</p>
+  <p><b>Try:</b> raise the gain; take N from 1 to 256 and compare the edges; see in the table and
+  the plot that the RGBA8 error stops falling after a few dozen frames, because the increment
+  (sample − mean)/n drops under half a level (it may even rise again: each rounding pulls the
+  mean towards the latest samples). RGBA16F stalls too, later: its step near 0.5 is
+  2<sup>−11</sup> ≈ 5·10<sup>−4</sup>, and how a renderer rounds to half floats differs. Only
+  RGBA32F reaches the reference in 256 frames.</p>`,
+};
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  camera: false,
+  mount(ctx) {
+    const { scene } = ctx;
+    let accumulated = -1;
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'gain',
+          type: 'number',
+          value: 12,
+          min: 1,
+          max: 64,
+          step: 1,
+          label: { pt: 'ganho (em cima)', en: 'gain (top)' },
+        },
+        {
+          key: 'frames',
+          type: 'number',
+          value: 256,
+          min: 1,
+          max: JITTERS,
+          integer: true,
+          label: { pt: 'quadros acumulados N', en: 'accumulated frames N' },
+        },
+      ],
+      { changed: () => ctx.invalidate() },
+    );
+
+    ctx.text.className = 'text';
+    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
+    const bandingTitle = el('h3', {}, ctx.text);
+    ctx.bindText(bandingTitle, {
+      pt: `Erro contra a referência float64 (${BANDING_SIZE} × ${BANDING_SIZE}, centro do pixel)`,
+      en: `Error against the float64 reference (${BANDING_SIZE} × ${BANDING_SIZE}, pixel centres)`,
+    });
+    const bandingTable = el('table', { 'data-testid': 'banding', class: 'numbers' }, ctx.text);
+    const curveTitle = el('h3', {}, ctx.text);
+    ctx.bindText(curveTitle, {
+      pt: `Acumulação: erro RMS contra a média de 256 amostras em float64 (${ACCUMULATION_SIZE} × ${ACCUMULATION_SIZE})`,
+      en: `Accumulation: RMS error against the 256-sample float64 mean (${ACCUMULATION_SIZE} × ${ACCUMULATION_SIZE})`,
+    });
+    const plotBox = el('div', { class: 'plot', 'data-testid': 'accumulation-plot' }, ctx.text);
+    const curveTable = el('table', { 'data-testid': 'accumulation', class: 'numbers' }, ctx.text);
+    const formatsTitle = el('h3', {}, ctx.text);
+    ctx.bindText(formatsTitle, {
+      pt: 'Formatos de cor neste navegador (cada um testado)',
+      en: 'Colour formats in this browser (each one tried)',
+    });
+    const formatsTable = el('table', { 'data-testid': 'formats' }, ctx.text);
+
+    const views = createViews(ctx, 3, 2, [
+      ...FORMATS.map((f) => ({ pt: f.toUpperCase(), en: f.toUpperCase() })),
+      ...FORMATS.map((f) => ({
+        pt: `${f.toUpperCase()}: média de N`,
+        en: `${f.toUpperCase()}: mean of N`,
+      })),
+    ]);
+    const light = lightDirection(DIM_SPHERE);
+    const sphereValues = {
+      resolution: new Float32Array(2),
+      jitter: new Float32Array([0.5, 0.5]),
+      radius: DIM_SPHERE.radius,
+      lightDirection: new Float32Array(light),
+      color: new Float32Array(DIM_SPHERE.color),
+      terms: new Float32Array([
+        DIM_SPHERE.ambient,
+        DIM_SPHERE.diffuse,
+        DIM_SPHERE.specular,
+        DIM_SPHERE.intensity,
+      ]),
+      shininess: DIM_SPHERE.shininess,
+      count: 0,
+    };
+    const previous = {
+      previous: /** @type {import('../gl/renderer.js').TextureLike} */ (
+        /** @type {unknown} */ ({ texture: null })
+      ),
+    };
+    /** @type {import('../app/scene.js').Item} */
+    const sphereItem = {
+      mesh: FULL_SCREEN_QUAD,
+      program: scene.programFiles('fullscreen3.vert', 'float/sphere.frag'),
+      uniforms: sphereValues,
+      state: FULL_SCREEN,
+      textures: null,
+      viewport: [0, 0, 1, 1],
+      label: 'full-screen quad',
+    };
+    const show = {
+      image: /** @type {import('../gl/renderer.js').TextureLike} */ (
+        /** @type {unknown} */ ({ texture: null })
+      ),
+    };
+    const showValues = {
+      mode: 0,
+      gain: 1,
+      clipPlanes: new Float32Array(2),
+      range: new Float32Array(2),
+    };
+    /** @type {import('../app/scene.js').Item} */
+    const showItem = {
+      mesh: FULL_SCREEN_QUAD,
+      program: scene.programFiles('fullscreen.vert', 'buffers/show.frag'),
+      uniforms: showValues,
+      state: FULL_SCREEN,
+      textures: show,
+      viewport: [0, 0, 1, 1],
+      label: 'full-screen quad',
+    };
+
+    /** Formats this browser cannot render to, with why (said on the page, views left empty). */
+    /** @type {Map<string, string>} */
+    const missing = new Map();
+    /**
+     * The named target of this format, or null (and a message) where the format is missing.
+     * @param {string} name @param {number} w @param {number} h @param {typeof FORMATS[number]} color
+     */
+    function target(name, w, h, color) {
+      if (missing.has(color)) return null;
+      try {
+        return scene.target(name, w, h, { color });
+      } catch (e) {
+        missing.set(color, /** @type {Error} */ (e).message);
+        ctx.status(
+          {
+            pt: `${color.toUpperCase()}: ${/** @type {Error} */ (e).message}`,
+            en: `${color.toUpperCase()}: ${/** @type {Error} */ (e).message}`,
+          },
+          'warn',
+        );
+        return null;
+      }
+    }
+
+    /** Draw the sphere (a frame, or one accumulation step) into `t`. */
+    function drawSphere(
+      /** @type {import('../gl/renderer.js').Target} */ t,
+      /** @type {number} */ count,
+      /** @type {import('../gl/renderer.js').Target|null} */ from,
+    ) {
+      sphereValues.resolution[0] = t.width;
+      sphereValues.resolution[1] = t.height;
+      sphereValues.count = count;
+      sphereItem.textures = from ? previous : null;
+      if (from) previous.previous = from;
+      sphereItem.target = t;
+      sphereItem.viewport[2] = t.width;
+      sphereItem.viewport[3] = t.height;
+      scene.draw(sphereItem);
+    }
+
+    /**
+     * The running mean of the first `n` jittered frames in `color`, in one of its two targets
+     * (ping-pong: each step reads the other). `onStep(k, target)` after step k.
+     * @param {typeof FORMATS[number]} color @param {number} n
+     * @param {(k: number, t: import('../gl/renderer.js').Target) => void} [onStep]
+     */
+    function accumulate(color, n, onStep) {
+      const a = target(`${color} mean a`, ACCUMULATION_SIZE, ACCUMULATION_SIZE, color);
+      const b = target(`${color} mean b`, ACCUMULATION_SIZE, ACCUMULATION_SIZE, color);
+      if (!a || !b) return null;
+      sphereValues.terms[3] = BRIGHT_SPHERE.intensity;
+      let from = b;
+      let to = a;
+      for (let k = 1; k <= n; k++) {
+        const j = jitter(k - 1);
+        sphereValues.jitter[0] = j[0];
+        sphereValues.jitter[1] = j[1];
+        drawSphere(to, k, k > 1 ? from : null);
+        onStep?.(k, to);
+        [from, to] = [to, from];
+      }
+      sphereValues.jitter[0] = sphereValues.jitter[1] = 0.5;
+      sphereValues.terms[3] = DIM_SPHERE.intensity;
+      return from; // the last one written
+    }
+
+    /** Read a target back as RGBA floats in [0, 1] (8-bit levels divided by 255). */
+    const readBack = (/** @type {import('../gl/renderer.js').Target} */ t) => {
+      const rect = /** @type {[number, number, number, number]} */ ([0, 0, t.width, t.height]);
+      if (t.color === 'rgba8') {
+        const bytes = scene.read(t, rect, new Uint8Array(t.width * t.height * 4));
+        return Float32Array.from(bytes, (v) => v / 255);
+      }
+      return scene.read(t, rect, new Float32Array(t.width * t.height * 4));
+    };
+
+    /** @type {{ format: string, rmse: number, max: number, over: number }[]} */
+    let banding = [];
+    /** @type {{ format: string, errors: (number|null)[] }[]} */
+    let curve = [];
+    /** @type {any} */
+    let plot = null;
+    ctx.signal.addEventListener('abort', () => plot?.destroy());
+
+    function measure() {
+      const reference = renderSphere(DIM_SPHERE, BANDING_SIZE, BANDING_SIZE, 1);
+      banding = [];
+      for (const f of FORMATS) {
+        const t = target(`${f} measured`, BANDING_SIZE, BANDING_SIZE, f);
+        if (!t) continue;
+        scene.clear(t);
+        drawSphere(t, 0, null);
+        banding.push({ format: f.toUpperCase(), ...imageError(readBack(t), reference) });
+        scene.dropTarget(`${f} measured`);
+      }
+      const mean = renderSphere(BRIGHT_SPHERE, ACCUMULATION_SIZE, ACCUMULATION_SIZE, JITTERS);
+      curve = FORMATS.map((f) => {
+        /** @type {(number|null)[]} */
+        const errors = CURVE_FRAMES.map(() => null);
+        accumulate(f, JITTERS, (k, t) => {
+          const i = CURVE_FRAMES.indexOf(k);
+          if (i >= 0) errors[i] = imageError(readBack(t), mean).rmse;
+        });
+        return { format: f.toUpperCase(), errors };
+      });
+      accumulated = -1; // the targets now hold the curve's last frames
+      showTables();
+    }
+
+    const e = (/** @type {number|null} */ v) => (v === null ? '—' : v.toExponential(1));
+    function showTables() {
+      tableHead(ctx, bandingTable, [
+        { pt: 'formato', en: 'format' },
+        { pt: 'erro RMS', en: 'RMS error' },
+        { pt: 'erro máximo', en: 'max error' },
+        { pt: '> ½ nível de 8 bits', en: '> ½ 8-bit level' },
+      ]);
+      for (const b of banding) {
+        const tr = el('tr', {}, bandingTable);
+        for (const v of [b.format, e(b.rmse), e(b.max), `${(b.over * 100).toFixed(1)} %`])
+          el('td', {}, tr).textContent = v;
+      }
+      tableHead(ctx, curveTable, [
+        { pt: 'N', en: 'N' },
+        ...curve.map((c) => ({ pt: c.format, en: c.format })),
+      ]);
+      CURVE_FRAMES.forEach((n, i) => {
+        const tr = el('tr', {}, curveTable);
+        el('td', {}, tr).textContent = String(n);
+        for (const c of curve) el('td', {}, tr).textContent = e(c.errors[i]);
+      });
+      tableHead(ctx, formatsTable, [
+        { pt: 'formato', en: 'format' },
+        { pt: 'renderiza', en: 'renders' },
+        { pt: 'filtra (bilinear)', en: 'filters (bilinear)' },
+        { pt: 'mistura (blend)', en: 'blends' },
+      ]);
+      /** @param {boolean} ok @param {{ name: string|null, present: boolean }} need */
+      const cell = (ok, need) =>
+        `${ok ? '✓' : '✗'}${need.name ? ` (${need.name}${need.present ? '' : ': absent'})` : ''}`;
+      for (const r of scene.formatSupport()) {
+        const tr = el('tr', {}, formatsTable);
+        const cells = [
+          r.format,
+          cell(r.renderable, r.needs.render),
+          cell(r.filterable, r.needs.filter),
+          cell(r.blendable, r.needs.blend),
+        ];
+        for (const v of cells) el('td', {}, tr).textContent = v;
+      }
+      drawPlot();
+    }
+    function drawPlot() {
+      Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
+        ([{ default: UPlot }]) => {
+          if (ctx.signal.aborted) return;
+          const colors = ['#e67e22', '#3498db', '#2ecc71'];
+          plot?.destroy();
+          plot = new UPlot(
+            {
+              width: Math.min(560, ctx.text.clientWidth || 560),
+              height: 240,
+              scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
+              axes: [
+                { label: 'N' },
+                {
+                  label: 'RMS',
+                  size: 60,
+                  values: (/** @type {any} */ _u, /** @type {number[]} */ ticks) =>
+                    ticks.map((v) => (Number.isFinite(v) ? v.toExponential(0) : '')),
+                },
+              ],
+              series: [
+                {},
+                ...curve.map((c, i) => ({
+                  label: c.format,
+                  stroke: colors[i],
+                  points: { show: true },
+                })),
+              ],
+            },
+            /** @type {any} */ ([CURVE_FRAMES, ...curve.map((c) => c.errors)]),
+            plotBox,
+          );
+        },
+      );
+    }
+
+    /** The targets holding each format's mean of N (kept while N stays). */
+    /** @type {(import('../gl/renderer.js').Target|null)[]} */
+    const means = [null, null, null];
+    /** @type {import('../app/viewports.js').Rect} */
+    const square = [0, 0, 1, 1];
+    let measured = false;
+    return {
+      params,
+      /** The last measurements (tests read them). */
+      get measurements() {
+        return { banding, curve, formats: scene.formatSupport() };
+      },
+      draw() {
+        if (!measured) {
+          measured = true;
+          measure();
+        }
+        const rects = views.layout();
+        scene.clear();
+        showValues.gain = params.gain;
+        for (let i = 0; i < 3; i++) {
+          const r = rects[i];
+          const t = target(`${FORMATS[i]} view`, r[2], r[3], FORMATS[i]);
+          if (!t) continue;
+          drawSphere(t, 0, null);
+          show.image = t;
+          showItem.viewport = r;
+          scene.draw(showItem);
+        }
+        if (accumulated !== params.frames) {
+          accumulated = params.frames;
+          for (let i = 0; i < 3; i++) means[i] = accumulate(FORMATS[i], params.frames);
+        }
+        showValues.gain = 1;
+        for (let i = 0; i < 3; i++) {
+          const t = means[i];
+          if (!t) continue;
+          // A square, magnified (nearest): the pixels the jitter antialiases show.
+          const r = rects[3 + i];
+          const side = Math.min(r[2], r[3]);
+          square[0] = r[0] + ((r[2] - side) >> 1);
+          square[1] = r[1] + ((r[3] - side) >> 1);
+          square[2] = square[3] = side;
+          showItem.viewport = square;
+          show.image = t;
+          scene.draw(showItem);
+        }
+        views.place();
+      },
+    };
+  },
+};
