@@ -203,9 +203,11 @@ export const pages = [
     slides: { pt: 'Renderizar em textura', en: 'Render to texture' },
     title: { pt: 'Renderizar em textura (FBOs)', en: 'Render to texture (FBOs)' },
     summary: {
-      pt: 'Uma cena desenhada numa textura e lida de volta.',
-      en: 'A scene drawn into a texture and read back.',
+      pt: 'Uma cena desenhada numa textura, processada (desfoque, Sobel) e conferida; GPGPU.',
+      en: 'A scene drawn into a texture, processed (blur, Sobel) and checked; GPGPU.',
     },
+    load: () => import('./pages/render-to-texture.js'),
+    captures: [{ name: 'blur' }, { name: 'sobel-half', query: 'filter=sobel&format=rgba16f' }],
   },
   {
     id: 'orange',

@@ -29,3 +29,19 @@ export function createDisc(radius = 1, segments = 64) {
   }
   return { positions, indices };
 }
+
+/**
+ * A w × h rectangle in the z = 0 plane facing +z, centred, with uvs (0, 0) at the lower left
+ * and normals +z: a picture for a texture (the render-to-texture page).
+ * @param {number} [width] @param {number} [height]
+ */
+export function createPlane(width = 2, height = 2) {
+  const x = width / 2;
+  const y = height / 2;
+  return {
+    positions: new Float32Array([-x, -y, 0, x, -y, 0, x, y, 0, -x, y, 0]),
+    normals: new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1]),
+    uvs: new Float32Array([0, 0, 1, 0, 1, 1, 0, 1]),
+    indices: new Uint16Array([0, 1, 2, 0, 2, 3]),
+  };
+}

@@ -1,0 +1,393 @@
+/**
+ * Render to texture (slide "Renderizar em textura": FBOs, image processing, GPGPU). A scene is
+ * drawn into a framebuffer object (a colour texture and a depth attachment), then processed live
+ * by full-screen passes (a separable Gaussian blur by ping-pong, Sobel edges), and the result is
+ * used as the texture of a plane in a second scene. Each filter is checked against a float64 JS
+ * reference on the read-back (shading/imageFilters.js; within 1/255 in RGBA8, 1e-3 in half
+ * float). GPGPU: the lecture's Blinn-Phong equation for 65 536 inputs in a fragment shader,
+ * read back from a float target and compared with the JS model (shading/gpgpu.js).
+ */
+import { mat4 } from 'gl-matrix';
+import { createTeapot } from '../geometry/teapot.js';
+import { createPlane, FULL_SCREEN_QUAD } from '../geometry/quad.js';
+import { createLitScene } from '../app/litScene.js';
+import { createViews } from '../app/viewports.js';
+import { createFrameUniforms, updateMatrices } from '../shading/frame.js';
+import { material, lightRig } from '../shading/materials.js';
+import {
+  gaussianWeights,
+  gaussianBlur,
+  sobel,
+  store8,
+  storeHalf,
+  maxDifference,
+  MAX_RADIUS,
+} from '../shading/imageFilters.js';
+import { gpgpuReference, GPGPU_TERMS } from '../shading/gpgpu.js';
+import { FULL_SCREEN } from '../gl/renderer.js';
+import { el, tableHead } from '../app/dom.js';
+import { teapotModelMatrix } from './teapot.js';
+
+/** The checks' fixed size (the numbers do not follow the window), and the GPGPU grid's. */
+export const CHECK_WIDTH = 96;
+export const CHECK_HEIGHT = 72;
+export const GPGPU_SIZE = 256;
+/** The bounds the read-backs are held to. */
+export const BOUNDS = Object.freeze({ rgba8: 1 / 255, rgba16f: 1e-3 });
+
+const TEXT = {
+  pt: `<p>Com <i>frame buffer objects</i> (FBOs) a cena é desenhada numa textura (cor) com um
+  buffer de profundidade, fora do controle do sistema de janelas, e depois lida: aqui por
+  passadas de tela cheia que a processam (desfoque gaussiano separável, em duas passadas que se
+  alternam entre dois alvos; bordas de Sobel), e como textura de um plano numa segunda cena.
+  Cada filtro é conferido contra uma referência em JS (float64) sobre os pixels lidos de volta.</p>
+  <p>GPGPU: a equação de Blinn-Phong da aula calculada num fragment shader para 65 536 entradas
+  (normais, luzes, brilho de 1 a 1024), num alvo float, lida e comparada com o modelo em JS.</p>
+  <p><b>Experimente:</b> troque o filtro e σ; gire o bule e veja a textura do plano seguir;
+  compare RGBA8 e RGBA16F na tabela.</p>`,
+  en: `<p>With frame buffer objects (FBOs) the scene is drawn into a texture (colour) with a depth
+  buffer, outside the window system's control, and then read: here by full-screen passes that
+  process it (a separable Gaussian blur, in two passes that alternate between two targets; Sobel
+  edges), and as the texture of a plane in a second scene. Each filter is checked against a JS
+  reference (float64) on the pixels read back.</p>
+  <p>GPGPU: the lecture's Blinn-Phong equation computed in a fragment shader for 65 536 inputs
+  (normals, lights, shininess from 1 to 1024), into a float target, read back and compared with
+  the JS model.</p>
+  <p><b>Try:</b> change the filter and σ; turn the teapot and watch the plane's texture follow;
+  compare RGBA8 and RGBA16F in the table.</p>`,
+};
+
+/** @typedef {import('../gl/renderer.js').Target} Target */
+
+/** The first scene's background: lighter than the page's, so the plane shows in the second. */
+const SCENE_BACKGROUND = Object.freeze([0.2, 0.23, 0.3, 1]);
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const { scene } = ctx;
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'filter',
+          type: 'choice',
+          value: 'blur',
+          options: [
+            { value: 'none', label: { pt: 'nenhum', en: 'none' } },
+            { value: 'blur', label: { pt: 'desfoque gaussiano', en: 'Gaussian blur' } },
+            { value: 'sobel', label: { pt: 'bordas (Sobel)', en: 'edges (Sobel)' } },
+          ],
+          label: { pt: 'filtro', en: 'filter' },
+        },
+        {
+          key: 'sigma',
+          type: 'number',
+          value: 3,
+          min: 0.5,
+          max: 8,
+          step: 0.5,
+          applies: (v) => v.filter === 'blur',
+          label: { pt: 'σ (pixels)', en: 'σ (pixels)' },
+        },
+        {
+          key: 'format',
+          type: 'choice',
+          value: 'rgba8',
+          options: [
+            { value: 'rgba8', label: { pt: 'RGBA8', en: 'RGBA8' } },
+            { value: 'rgba16f', label: { pt: 'RGBA16F', en: 'RGBA16F' } },
+          ],
+          label: { pt: 'formato dos alvos', en: 'target format' },
+        },
+      ],
+      { changed: () => ctx.invalidate() },
+    );
+
+    ctx.text.className = 'text';
+    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
+    const checkTitle = el('h3', {}, ctx.text);
+    ctx.bindText(checkTitle, {
+      pt: `Conferido contra JS (${CHECK_WIDTH} × ${CHECK_HEIGHT}, σ = 3)`,
+      en: `Checked against JS (${CHECK_WIDTH} × ${CHECK_HEIGHT}, σ = 3)`,
+    });
+    const checkTable = el('table', { 'data-testid': 'filter-checks', class: 'numbers' }, ctx.text);
+    const gpgpuLine = el('p', { 'data-testid': 'gpgpu' }, ctx.text);
+
+    const lit = createLitScene(ctx);
+    const lights = lightRig('studio');
+    const surface = material('jade');
+    const teapot = createTeapot({ level: 8 });
+    const model = teapotModelMatrix(mat4.create());
+    const plane = createPlane(2, 1.5);
+    const views = createViews(ctx, 2, 2, [
+      { pt: 'cena, desenhada numa textura', en: 'the scene, drawn into a texture' },
+      { pt: 'a textura processada', en: 'the processed texture' },
+      { pt: 'a textura num plano (2ª cena)', en: 'the texture on a plane (2nd scene)' },
+      { pt: 'GPGPU: Blinn-Phong, 65 536 entradas', en: 'GPGPU: Blinn-Phong, 65 536 inputs' },
+    ]);
+
+    /** @type {import('../app/viewports.js').Rect} */
+    const whole = [0, 0, 1, 1];
+    const image = {
+      image: /** @type {import('../gl/renderer.js').TextureLike} */ (
+        /** @type {unknown} */ ({ texture: null })
+      ),
+    };
+    const weights = new Float32Array(MAX_RADIUS + 1);
+    const blurValues = { weights, radius: 0, direction: new Int32Array(2) };
+    const pass = (/** @type {string} */ frag, /** @type {Record<string, any>} */ uniforms) =>
+      /** @type {import('../app/scene.js').Item} */ ({
+        mesh: FULL_SCREEN_QUAD,
+        program: scene.programFiles('fullscreen3.vert', frag),
+        uniforms,
+        state: FULL_SCREEN,
+        textures: image,
+        viewport: [0, 0, 1, 1],
+        label: 'full-screen quad',
+      });
+    const blurItem = pass('rtt/blur.frag', blurValues);
+    const sobelItem = pass('rtt/sobel.frag', {});
+    const gpgpuValues = {
+      resolution: new Float32Array([GPGPU_SIZE, GPGPU_SIZE]),
+      ambientProduct: new Float32Array(GPGPU_TERMS.ambientProduct),
+      diffuseProduct: new Float32Array(GPGPU_TERMS.diffuseProduct),
+      specularProduct: new Float32Array(GPGPU_TERMS.specularProduct),
+    };
+    const gpgpuItem = { ...pass('rtt/gpgpu.frag', gpgpuValues), textures: null };
+    const showValues = {
+      mode: 0,
+      gain: 1,
+      clipPlanes: new Float32Array(2),
+      range: new Float32Array(2),
+    };
+    /** @type {import('../app/scene.js').Item} */
+    const showItem = {
+      mesh: FULL_SCREEN_QUAD,
+      program: scene.programFiles('fullscreen.vert', 'buffers/show.frag'),
+      uniforms: showValues,
+      state: FULL_SCREEN,
+      textures: image,
+      viewport: [0, 0, 1, 1],
+      label: 'full-screen quad',
+    };
+    const second = createFrameUniforms(1);
+    mat4.lookAt(second.view, [0, 0.3, 2.6], [0, 0, 0], [0, 1, 0]);
+    mat4.fromYRotation(second.model, -0.45);
+    /** @type {import('../app/scene.js').Item} */
+    const planeItem = {
+      mesh: plane,
+      program: scene.programFiles('rtt/textured.vert', 'rtt/textured.frag'),
+      uniforms: {
+        modelViewMatrix: second.modelViewMatrix,
+        projectionMatrix: second.projectionMatrix,
+      },
+      state: { cull: false },
+      textures: image,
+      viewport: [0, 0, 1, 1],
+      label: 'plane',
+    };
+
+    /** Draw the teapot into `t` (cleared). @param {Target} t */
+    function drawScene(t) {
+      scene.clear(t, SCENE_BACKGROUND);
+      whole[2] = t.width;
+      whole[3] = t.height;
+      lit.begin(lights, surface);
+      lit.draw(teapot, whole, 'phong', { model, doubleSided: true, target: t, label: 'teapot' });
+    }
+    /** Run one full-screen pass from `from` into `to`. */
+    function run(
+      /** @type {import('../app/scene.js').Item} */ item,
+      /** @type {Target} */ from,
+      /** @type {Target} */ to,
+    ) {
+      image.image = from;
+      item.target = to;
+      item.viewport[2] = to.width;
+      item.viewport[3] = to.height;
+      scene.draw(item);
+    }
+    /**
+     * The filter applied to `src`: the target holding the result (src itself for none).
+     * @param {Target} src @param {string} filter @param {number} sigma @param {string} prefix
+     */
+    function process(src, filter, sigma, prefix) {
+      const opts = {
+        color: /** @type {'rgba8'|'rgba16f'} */ (src.color),
+        depth: /** @type {const} */ ('none'),
+      };
+      if (filter === 'none') return src;
+      const a = scene.target(`${prefix} pass a`, src.width, src.height, opts);
+      if (filter === 'sobel') {
+        run(sobelItem, src, a);
+        return a;
+      }
+      const b = scene.target(`${prefix} pass b`, src.width, src.height, opts);
+      const w = gaussianWeights(sigma);
+      weights.fill(0);
+      weights.set(w);
+      blurValues.radius = w.length - 1;
+      blurValues.direction[0] = 1;
+      blurValues.direction[1] = 0;
+      run(blurItem, src, a);
+      blurValues.direction[0] = 0;
+      blurValues.direction[1] = 1;
+      run(blurItem, a, b);
+      return b;
+    }
+    /** A target read back as floats in [0, 1] (RGBA8 levels over 255). @param {Target} t */
+    function readBack(t) {
+      const rect = /** @type {[number, number, number, number]} */ ([0, 0, t.width, t.height]);
+      if (t.color === 'rgba8')
+        return Float64Array.from(
+          scene.read(t, rect, new Uint8Array(t.width * t.height * 4)),
+          (v) => v / 255,
+        );
+      return Float64Array.from(scene.read(t, rect, new Float32Array(t.width * t.height * 4)));
+    }
+
+    /** @type {{ filter: string, format: string, max: number, bound: number, range: number }[]} */
+    let checks = [];
+    /** @type {{ max: number, nonFinite: number, at: number }|null} */
+    let gpgpu = null;
+    function check() {
+      checks = [];
+      for (const format of /** @type {const} */ (['rgba8', 'rgba16f'])) {
+        const store = format === 'rgba8' ? store8 : storeHalf;
+        const input = scene.target(`check ${format}`, CHECK_WIDTH, CHECK_HEIGHT, { color: format });
+        drawScene(input);
+        const src = readBack(input);
+        // The input's contrast: a check on a flat image would prove nothing.
+        let lo = Infinity;
+        let hi = -Infinity;
+        for (let i = 0; i < src.length; i++) {
+          if ((i & 3) === 3) continue;
+          lo = Math.min(lo, src[i]);
+          hi = Math.max(hi, src[i]);
+        }
+        for (const filter of ['blur', 'sobel']) {
+          const out = readBack(process(input, filter, 3, 'check'));
+          const ref =
+            filter === 'blur'
+              ? gaussianBlur(src, CHECK_WIDTH, CHECK_HEIGHT, 3, store)
+              : sobel(src, CHECK_WIDTH, CHECK_HEIGHT, store);
+          checks.push({
+            filter,
+            format,
+            max: maxDifference(out, ref),
+            bound: BOUNDS[format],
+            range: hi - lo,
+          });
+        }
+        scene.dropTarget(`check ${format}`);
+        scene.dropTarget('check pass a');
+        scene.dropTarget('check pass b');
+      }
+      // GPGPU: the grid into a float target, read back against the JS model.
+      const g = scene.target('gpgpu', GPGPU_SIZE, GPGPU_SIZE, { color: 'rgba32f', depth: 'none' });
+      gpgpuItem.target = g;
+      gpgpuItem.viewport[2] = GPGPU_SIZE;
+      gpgpuItem.viewport[3] = GPGPU_SIZE;
+      scene.draw(gpgpuItem);
+      const got = readBack(g);
+      const ref = gpgpuReference(GPGPU_SIZE, GPGPU_SIZE);
+      let max = 0;
+      let at = 0;
+      let nonFinite = 0;
+      for (let i = 0; i < ref.length; i++) {
+        if (!Number.isFinite(got[i])) nonFinite++;
+        const d = Math.abs(got[i] - ref[i]);
+        if (d > max) {
+          max = d;
+          at = i;
+        }
+      }
+      gpgpu = { max, nonFinite, at };
+      showChecks();
+    }
+    function showChecks() {
+      tableHead(ctx, checkTable, [
+        { pt: 'filtro', en: 'filter' },
+        { pt: 'formato', en: 'format' },
+        { pt: 'máx |GPU − JS|', en: 'max |GPU − JS|' },
+        { pt: 'limite', en: 'bound' },
+        { pt: 'dentro', en: 'within' },
+      ]);
+      for (const c of checks) {
+        const tr = el('tr', {}, checkTable);
+        const name = c.filter === 'blur' ? 'blur' : 'Sobel';
+        for (const v of [
+          name,
+          c.format.toUpperCase(),
+          c.max.toExponential(2),
+          c.bound.toExponential(2),
+          c.max <= c.bound ? '✓' : '✗',
+        ])
+          el('td', {}, tr).textContent = v;
+      }
+      if (!gpgpu) return;
+      const p = Math.floor(gpgpu.at / 4);
+      const block =
+        Math.floor((p % GPGPU_SIZE) / (GPGPU_SIZE / 4)) +
+        4 * Math.floor(p / GPGPU_SIZE / (GPGPU_SIZE / 4));
+      const beta = (2 ** ((10 * block) / 15)).toFixed(0);
+      const { max, nonFinite } = gpgpu;
+      ctx.bindText(gpgpuLine, {
+        pt: `GPGPU: ${GPGPU_SIZE * GPGPU_SIZE} avaliações; máx |GPU − JS| = ${max.toExponential(2)} (no bloco de β = ${beta}: o erro de float32 cresce com β); ${nonFinite} valores não finitos.`,
+        en: `GPGPU: ${GPGPU_SIZE * GPGPU_SIZE} evaluations; max |GPU − JS| = ${max.toExponential(2)} (in the block with β = ${beta}: float32 error grows with β); ${nonFinite} non-finite values.`,
+      });
+    }
+
+    let checked = false;
+    /** @type {import('../app/viewports.js').Rect} */
+    const square = [0, 0, 1, 1];
+    return {
+      params,
+      /** The read-back checks (tests read them). */
+      get checks() {
+        return { filters: checks, gpgpu };
+      },
+      draw() {
+        if (!checked) {
+          checked = true;
+          check();
+        }
+        const rects = views.layout();
+        scene.clear();
+        const r0 = rects[0];
+        const format = /** @type {'rgba8'|'rgba16f'} */ (params.format);
+        const src = scene.target('scene', r0[2], r0[3], { color: format });
+        drawScene(src);
+        const out = process(src, params.filter, params.sigma, 'view');
+        if (params.filter === 'none') {
+          scene.dropTarget('view pass a');
+          scene.dropTarget('view pass b');
+        } else if (params.filter === 'sobel') scene.dropTarget('view pass b');
+        image.image = src;
+        showItem.viewport = r0;
+        scene.draw(showItem);
+        image.image = out;
+        showItem.viewport = rects[1];
+        scene.draw(showItem);
+        // The second scene: the processed texture on a plane.
+        const r2 = rects[2];
+        updateMatrices(second, r2[2] / r2[3]);
+        image.image = out;
+        planeItem.viewport = r2;
+        scene.draw(planeItem);
+        image.image = scene.target('gpgpu', GPGPU_SIZE, GPGPU_SIZE, {
+          color: 'rgba32f',
+          depth: 'none',
+        });
+        const r3 = rects[3];
+        const side = Math.min(r3[2], r3[3]);
+        square[0] = r3[0] + ((r3[2] - side) >> 1);
+        square[1] = r3[1] + ((r3[3] - side) >> 1);
+        square[2] = square[3] = side;
+        showItem.viewport = square;
+        scene.draw(showItem);
+        views.place();
+      },
+    };
+  },
+};
