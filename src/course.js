@@ -199,6 +199,20 @@ export const pages = [
     captures: [{ name: 'default' }, { name: 'frames-4', query: 'frames=4&gain=32' }],
   },
   {
+    id: 'images',
+    slides: { pt: 'Imagens', en: 'Images' },
+    title: {
+      pt: 'Bytes do frame buffer e formatos de imagem',
+      en: 'Frame-buffer bytes and image formats',
+    },
+    summary: {
+      pt: 'readPixels em bytes crus, codificados em PNG, JPEG e WebP e medidos; um arquivo como textura.',
+      en: 'readPixels as raw bytes, encoded as PNG, JPEG and WebP and measured; a file as a texture.',
+    },
+    load: () => import('./pages/images.js'),
+    captures: [{ name: 'default' }, { name: 'difference-q10', query: 'quality=0.1&difference=1' }],
+  },
+  {
     id: 'render-to-texture',
     slides: { pt: 'Renderizar em textura', en: 'Render to texture' },
     title: { pt: 'Renderizar em textura (FBOs)', en: 'Render to texture (FBOs)' },

@@ -5,7 +5,8 @@
 precision highp float;
 
 uniform sampler2D image;
-uniform int mode;         // 0: colour, 1: raw depth, 2: linearised depth
+uniform sampler2D other;  // mode 3: the image the difference is taken against
+uniform int mode;         // 0: colour, 1: raw depth, 2: linearised depth, 3: |image − other|
 uniform vec2 clipPlanes;  // near, far
 uniform vec2 range;       // linearised: the distances shown as black and white
 uniform float gain;       // colour: shown times this (a dim image's levels made visible)
@@ -15,6 +16,11 @@ varying vec2 ndc;
 void main()
 {
   vec4 c = texture2D(image, ndc * 0.5 + 0.5);
+  if (mode == 3) {
+    vec3 d = abs(c.rgb - texture2D(other, ndc * 0.5 + 0.5).rgb);
+    gl_FragColor = vec4(clamp(d * gain, 0.0, 1.0), 1.0);
+    return;
+  }
   if (mode == 0) {
     gl_FragColor = vec4(clamp(c.rgb * gain, 0.0, 1.0), 1.0);
     return;

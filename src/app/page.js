@@ -22,7 +22,7 @@ import { editStore, firstEdits, storedEditsOf } from './incomingEdits.js';
 import { createHeader, createPageFrame } from './pageFrame.js';
 import { createEditWatch } from './editWatch.js';
 import { bindPresenting } from './presenting.js';
-import { installTestHooks, lab, fail } from './testHooks.js';
+import { installTestHooks, lab, fail, awaitSettled, settled } from './testHooks.js';
 import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, t, bindText, onLang } from './i18n.js';
 import { findPage } from '../course.js';
@@ -142,7 +142,7 @@ async function main() {
           if (errs.length) fail(`WebGL error after frame ${lab.frames}: ${errs.join(', ')}`);
         }
         lab.frames++;
-        lab.ready = true;
+        if (settled()) lab.ready = true;
         sceneReport.update();
         gpu.after(watchNext);
         watchNext = false;
@@ -299,6 +299,7 @@ async function main() {
       watchNext = true;
     }
     lab.view = view;
+    awaitSettled(view, invalidate);
     lab.page = entry.id;
     editor.refresh();
     invalidate();

@@ -31,7 +31,8 @@ import { readParams, buildPanel } from './params.js';
  *   the page's parameters, described once (params.js): their values from the URL, checked, and
  *   the panel; `into`: the object the values go into (the page's own state) instead of a new one
  * @typedef {{ draw: () => void, params?: object, dispose?: () => void,
- *   lessonFile?: () => string }} PageView  lessonFile: the file the editor opens on
+ *   lessonFile?: () => string, settled?: Promise<void> }} PageView  lessonFile: the file the
+ *   editor opens on; settled: async work the first picture waits for (testHooks.awaitSettled)
  * @typedef {{ mount: (ctx: PageContext) => Promise<PageView>|PageView, camera?: boolean }} PageModule
  *   camera: false for a page with no camera to move (a 2-D shader): no "camera: reset"
  */

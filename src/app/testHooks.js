@@ -10,6 +10,33 @@ import { countNonFinitePixels } from '../gl/framebuffers.js';
 export const lab = { ready: false, frames: 0, error: null, view: null };
 /** @type {any} */ (window).__lab = lab;
 
+/** The mounted page's `settled` promise while it runs (null: nothing pending). @type {Promise<void>|null} */
+let pending = null;
+/**
+ * A page whose first picture waits on async work (an image encoded and decoded by the browser)
+ * says so with `settled`: the page counts as ready (a capture is taken) only after it resolves and
+ * a frame follows. A rejection fails the capture.
+ * @param {{ settled?: Promise<void> }} view @param {() => void} invalidate
+ */
+export function awaitSettled(view, invalidate) {
+  const p = view.settled ?? null;
+  pending = p;
+  p?.then(
+    () => {
+      if (pending !== p) return;
+      pending = null;
+      invalidate();
+    },
+    (e) => {
+      if (pending !== p) return;
+      pending = null;
+      fail(`page work after mount failed: ${/** @type {Error} */ (e)?.message ?? e}`);
+    },
+  );
+}
+/** Whether the mounted page has nothing pending. */
+export const settled = () => pending === null;
+
 /** A failure a capture must not pass: on `__lab.error` and as a console error. */
 export function fail(/** @type {string} */ message) {
   lab.error = message;

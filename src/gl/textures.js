@@ -17,6 +17,8 @@ export function createTexture(gl, { width, height, data }) {
 
 /**
  * Put an image into `tex` (flipped so that v = 0 is the image's bottom row, as in Shadertoy).
+ * An ImageBitmap is not flipped here (WebGL ignores UNPACK_FLIP_Y_WEBGL for bitmaps): make it
+ * with imageOrientation 'flipY' (app/imageCodec.js, textureBitmap).
  * @param {WebGL2RenderingContext} gl
  * @param {{ texture: WebGLTexture, width: number, height: number }} tex
  * @param {ImageBitmap|HTMLImageElement|HTMLCanvasElement} image

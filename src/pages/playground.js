@@ -9,6 +9,7 @@
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { registerConvention } from '../app/programs.js';
 import { el } from '../app/dom.js';
+import { textureBitmap } from '../app/imageCodec.js';
 import { uvChecker } from '../shading/patterns.js';
 import { LOOP_CAP } from '../gl/loopGuard.js';
 
@@ -126,7 +127,8 @@ export default {
         picker.value = '';
         if (!f) return;
         try {
-          const image = await createImageBitmap(f);
+          // Flipped by the bitmap (WebGL ignores FLIP_Y for an ImageBitmap): v = 0 at the bottom.
+          const image = await textureBitmap(f);
           scene.setTextureImage(texture, image);
           image.close();
           setTextureSize();

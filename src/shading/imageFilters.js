@@ -121,3 +121,24 @@ export function maxDifference(a, b) {
   for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i]));
   return m;
 }
+
+/**
+ * The error of 8-bit image `b` against `a` over the colour channels (alpha left out: JPEG has
+ * none), in levels: root mean square, maximum, and PSNR in dB (Infinity when identical).
+ * @param {ArrayLike<number>} a @param {ArrayLike<number>} b
+ */
+export function byteError(a, b) {
+  let sum = 0;
+  let max = 0;
+  let n = 0;
+  for (let i = 0; i < a.length; i += 4) {
+    for (let c = 0; c < 3; c++) {
+      const d = Math.abs(a[i + c] - b[i + c]);
+      sum += d * d;
+      if (d > max) max = d;
+      n++;
+    }
+  }
+  const rmse = n ? Math.sqrt(sum / n) : 0;
+  return { rmse, max, psnr: rmse === 0 ? Infinity : 20 * Math.log10(255 / rmse) };
+}

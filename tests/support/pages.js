@@ -27,15 +27,24 @@ export async function getContext() {
 /**
  * @param {string} path  e.g. 'page.html?p=blinn-phong&capture'
  * @param {{ width?: number, height?: number, waitReady?: boolean, reducedMotion?: boolean,
- *   trace?: boolean }} [opts]
+ *   trace?: boolean, before?: (page: import('puppeteer-core').Page) => Promise<void> }} [opts]
  *   reducedMotion: the system asks for reduced motion (the playground starts paused);
- *   trace: WebGL calls witnessed from outside the site (glTrace.js), as window.__glTrace
+ *   trace: WebGL calls witnessed from outside the site (glTrace.js), as window.__glTrace;
+ *   before: run before the page loads (a request intercepted: a missing file)
  */
 export async function openPage(
   path,
-  { width = 1280, height = 900, waitReady = true, reducedMotion = false, trace = false } = {},
+  {
+    width = 1280,
+    height = 900,
+    waitReady = true,
+    reducedMotion = false,
+    trace = false,
+    before,
+  } = {},
 ) {
   const page = await (await getContext()).newPage();
+  if (before) await before(page);
   if (trace) await page.evaluateOnNewDocument(installGlTrace);
   await page.setViewport({ width, height, deviceScaleFactor: 1 });
   if (reducedMotion) {

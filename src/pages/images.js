@@ -1,0 +1,325 @@
+/**
+ * Images (slide "Imagens"): the frame buffer's content has no format (RGBA, one byte each, no
+ * compression); image formats (JPEG, GIF, PNG) are the browser's business, and WebGL has no
+ * conversion of its own but takes those formats as textures. A fixed frame of the teapot is
+ * read back as bytes, encoded by this browser as PNG, JPEG and WebP (app/imageCodec.js),
+ * decoded again into textures, and measured against the raw bytes; an image file from public/
+ * (made by the project's own script, src/tools/makeTextures.js) is used as a texture.
+ */
+import { mat4 } from 'gl-matrix';
+import { createTeapot } from '../geometry/teapot.js';
+import { createPlane, FULL_SCREEN_QUAD } from '../geometry/quad.js';
+import { createLitScene } from '../app/litScene.js';
+import { createViews } from '../app/viewports.js';
+import { createFrameUniforms, updateMatrices } from '../shading/frame.js';
+import { material, lightRig } from '../shading/materials.js';
+import { uvChecker } from '../shading/patterns.js';
+import { byteError } from '../shading/imageFilters.js';
+import { FULL_SCREEN } from '../gl/renderer.js';
+import { bytesToCanvas, encode, decode, textureBitmap } from '../app/imageCodec.js';
+import { el, tableHead } from '../app/dom.js';
+import { teapotModelMatrix } from './teapot.js';
+
+/** The frame's fixed size (the file sizes do not follow the window). */
+export const FRAME_WIDTH = 320;
+export const FRAME_HEIGHT = 240;
+/** The image file loaded as a texture (relative: the site runs from any folder). */
+export const IMAGE_FILE = 'textures/uv-grid.png';
+const CODECS = /** @type {const} */ ([
+  { name: 'PNG', type: 'image/png', lossy: false },
+  { name: 'JPEG', type: 'image/jpeg', lossy: true },
+  { name: 'WebP', type: 'image/webp', lossy: true },
+]);
+
+const TEXT = {
+  pt: `<p>O conteúdo do <i>frame buffer</i> não tem formato: <code>readPixels</code> dá RGBA, um
+  byte por componente, sem compressão. Formatos de imagem (jpeg, gif, png) são do navegador: o
+  WebGL não converte, mas aceita esses formatos como texturas. Aqui um quadro fixo é lido, o
+  navegador o codifica em PNG, JPEG e WebP, e cada arquivo é decodificado de novo numa textura e
+  comparado com os bytes crus. A quarta vista é um arquivo de imagem de <code>public/</code> usado
+  como textura.</p>
+  <p><b>Experimente:</b> baixe a qualidade e veja os blocos do JPEG; ligue “diferença ×8”; salve
+  o quadro da página como PNG (botão no alto).</p>`,
+  en: `<p>The frame buffer's content has no format: <code>readPixels</code> gives RGBA, one byte
+  per component, no compression. Image formats (jpeg, gif, png) are the browser's: WebGL does not
+  convert, but it takes those formats as textures. Here a fixed frame is read back, the browser
+  encodes it as PNG, JPEG and WebP, and each file is decoded again into a texture and compared
+  with the raw bytes. The fourth view is an image file from <code>public/</code> used as a
+  texture.</p>
+  <p><b>Try:</b> lower the quality and see JPEG's blocks; turn on "difference ×8"; save the
+  page's frame as PNG (button at the top).</p>`,
+};
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  camera: false,
+  mount(ctx) {
+    const { scene } = ctx;
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'quality',
+          type: 'number',
+          value: 0.5,
+          min: 0.05,
+          max: 1,
+          step: 0.05,
+          label: { pt: 'qualidade (JPEG, WebP)', en: 'quality (JPEG, WebP)' },
+        },
+        {
+          key: 'difference',
+          type: 'boolean',
+          value: false,
+          label: { pt: 'diferença ×8', en: 'difference ×8' },
+        },
+      ],
+      // A new quality is encoded again; the difference view is only a redraw.
+      { changed: () => (params.quality !== encodedQuality ? encodeAll() : ctx.invalidate()) },
+    );
+
+    ctx.text.className = 'text';
+    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
+    const bytesLine = el('p', { 'data-testid': 'raw-bytes' }, ctx.text);
+    const table = el('table', { 'data-testid': 'codecs', class: 'numbers' }, ctx.text);
+
+    const views = createViews(ctx, 2, 2, [
+      { pt: 'bytes crus (readPixels)', en: 'raw bytes (readPixels)' },
+      { pt: 'JPEG, decodificado', en: 'JPEG, decoded' },
+      { pt: 'WebP, decodificado', en: 'WebP, decoded' },
+      { pt: `arquivo ${IMAGE_FILE} como textura`, en: `file ${IMAGE_FILE} as a texture` },
+    ]);
+    const lit = createLitScene(ctx);
+    const lights = lightRig('studio');
+    const surface = material('red plastic');
+    const teapot = createTeapot({ level: 8 });
+    const model = teapotModelMatrix(mat4.create());
+
+    // Textures for the decoded files and the image file; until they arrive, the uv checker made
+    // by code stands in (and stays, with a message, if the file is missing).
+    const placeholder = () => ({ width: 64, height: 64, data: uvChecker(64) });
+    const decoded = {
+      'image/jpeg': scene.texture(placeholder(), 'JPEG decoded'),
+      'image/webp': scene.texture(placeholder(), 'WebP decoded'),
+    };
+    const file = scene.texture(placeholder(), IMAGE_FILE);
+
+    const textures = {
+      image: /** @type {import('../gl/renderer.js').TextureLike} */ (
+        /** @type {unknown} */ ({ texture: null })
+      ),
+      other: /** @type {import('../gl/renderer.js').TextureLike} */ (
+        /** @type {unknown} */ ({ texture: null })
+      ),
+    };
+    const showValues = {
+      mode: 0,
+      gain: 1,
+      clipPlanes: new Float32Array(2),
+      range: new Float32Array(2),
+    };
+    /** @type {import('../app/scene.js').Item} */
+    const showItem = {
+      mesh: FULL_SCREEN_QUAD,
+      program: scene.programFiles('fullscreen.vert', 'buffers/show.frag'),
+      uniforms: showValues,
+      state: FULL_SCREEN,
+      textures,
+      viewport: [0, 0, 1, 1],
+      label: 'full-screen quad',
+    };
+    const plane = createPlane(2, 2);
+    const planeUniforms = createFrameUniforms(1);
+    mat4.lookAt(planeUniforms.view, [0, 1.2, 2.4], [0, 0, 0], [0, 1, 0]);
+    mat4.fromXRotation(planeUniforms.model, -0.5);
+    const planeTextures = { image: file };
+    /** @type {import('../app/scene.js').Item} */
+    const planeItem = {
+      mesh: plane,
+      program: scene.programFiles('rtt/textured.vert', 'rtt/textured.frag'),
+      uniforms: {
+        modelViewMatrix: planeUniforms.modelViewMatrix,
+        projectionMatrix: planeUniforms.projectionMatrix,
+      },
+      state: { cull: false },
+      textures: planeTextures,
+      viewport: [0, 0, 1, 1],
+      label: 'plane',
+    };
+
+    /** The raw frame: rendered once into its target and read back. */
+    const raw = new Uint8Array(FRAME_WIDTH * FRAME_HEIGHT * 4);
+    /** @type {import('../gl/renderer.js').Target|null} */
+    let frame = null;
+    function renderFrame() {
+      frame = scene.target('frame', FRAME_WIDTH, FRAME_HEIGHT);
+      scene.clear(frame);
+      lit.begin(lights, surface);
+      lit.draw(teapot, [0, 0, FRAME_WIDTH, FRAME_HEIGHT], 'phong', {
+        model,
+        doubleSided: true,
+        target: frame,
+        label: 'teapot',
+      });
+      scene.read(frame, [0, 0, FRAME_WIDTH, FRAME_HEIGHT], raw);
+      const hex = (/** @type {number} */ i) =>
+        Array.from(raw.subarray(i * 4, i * 4 + 4), (b) => b.toString(16).padStart(2, '0')).join(
+          ' ',
+        );
+      const centre = (FRAME_HEIGHT / 2) * FRAME_WIDTH + FRAME_WIDTH / 2;
+      const n = raw.length.toLocaleString('en-US');
+      ctx.bindText(bytesLine, {
+        pt: `readPixels: ${FRAME_WIDTH} × ${FRAME_HEIGHT} × 4 = ${n} bytes. Pixel (0, 0): ${hex(0)}; pixel do centro: ${hex(centre)} (R G B A, em hexadecimal).`,
+        en: `readPixels: ${FRAME_WIDTH} × ${FRAME_HEIGHT} × 4 = ${n} bytes. Pixel (0, 0): ${hex(0)}; centre pixel: ${hex(centre)} (R G B A, in hex).`,
+      });
+    }
+
+    /** @type {{ name: string, bytes: number|null, rmse: number|null, max: number|null, psnr: number|null, note: string }[]} */
+    let results = [];
+    let generation = 0;
+    let encodedQuality = NaN;
+    /** Encode the raw frame with every codec, decode each back, measure; newest call wins. */
+    async function encodeAll() {
+      ctx.invalidate();
+      const mine = ++generation;
+      encodedQuality = params.quality;
+      const canvas = bytesToCanvas(raw, FRAME_WIDTH, FRAME_HEIGHT);
+      /** @type {typeof results} */
+      const out = [];
+      for (const c of CODECS) {
+        try {
+          const blob = await encode(canvas, c.type, c.lossy ? params.quality : undefined);
+          const d = await decode(blob);
+          if (mine !== generation) return;
+          const e = byteError(raw, d.bytes);
+          out.push({ name: c.name, bytes: blob.size, ...e, note: '' });
+          if (c.type !== 'image/png')
+            scene.setTextureImage(
+              decoded[/** @type {'image/jpeg'|'image/webp'} */ (c.type)],
+              d.bitmap,
+            );
+          d.bitmap.close();
+        } catch (err) {
+          out.push({
+            name: c.name,
+            bytes: null,
+            rmse: null,
+            max: null,
+            psnr: null,
+            note: String(/** @type {Error} */ (err).message),
+          });
+        }
+      }
+      if (mine !== generation) return;
+      results = out;
+      showTable();
+      ctx.invalidate();
+    }
+    function showTable() {
+      tableHead(ctx, table, [
+        { pt: 'formato', en: 'format' },
+        { pt: 'bytes', en: 'bytes' },
+        { pt: 'do cru', en: 'of raw' },
+        { pt: 'erro RMS (níveis)', en: 'RMS error (levels)' },
+        { pt: 'máx', en: 'max' },
+        { pt: 'PSNR', en: 'PSNR' },
+      ]);
+      const rawRow = el('tr', {}, table);
+      for (const v of ['RGBA', raw.length.toLocaleString('en-US'), '100 %', '0', '0', '∞'])
+        el('td', {}, rawRow).textContent = v;
+      for (const r of results) {
+        const tr = el('tr', {}, table);
+        const cells =
+          r.bytes === null
+            ? [r.name, r.note, '', '', '', '']
+            : [
+                r.name,
+                r.bytes.toLocaleString('en-US'),
+                `${((100 * r.bytes) / raw.length).toFixed(1)} %`,
+                /** @type {number} */ (r.rmse).toFixed(2),
+                String(r.max),
+                Number.isFinite(r.psnr)
+                  ? `${/** @type {number} */ (r.psnr).toFixed(1)} dB`
+                  : '∞ (lossless)',
+              ];
+        for (const v of cells) el('td', {}, tr).textContent = v;
+      }
+    }
+
+    /** The image file from public/, as a texture; a clear message if it cannot be had. */
+    async function loadFile() {
+      try {
+        const res = await fetch(IMAGE_FILE);
+        if (!res.ok) throw new Error(`HTTP ${res.status}`);
+        const bitmap = await textureBitmap(await res.blob());
+        scene.setTextureImage(file, bitmap);
+        bitmap.close();
+      } catch (err) {
+        const why = String(/** @type {Error} */ (err).message ?? err);
+        ctx.status(
+          {
+            pt: `Não foi possível carregar ${IMAGE_FILE} (${why}): a textura feita por código fica no lugar.`,
+            en: `Could not load ${IMAGE_FILE} (${why}): the texture made by code stands in.`,
+          },
+          'warn',
+        );
+      }
+      ctx.invalidate();
+    }
+
+    /** The frame's 4 : 3 inside each view, letterboxed (rects made once). */
+    /** @type {import('../app/viewports.js').Rect[]} */
+    const boxes = [
+      [0, 0, 1, 1],
+      [0, 0, 1, 1],
+      [0, 0, 1, 1],
+    ];
+    const fit = (
+      /** @type {import('../app/viewports.js').Rect} */ r,
+      /** @type {import('../app/viewports.js').Rect} */ out,
+    ) => {
+      const s = Math.min(r[2] / FRAME_WIDTH, r[3] / FRAME_HEIGHT);
+      out[2] = Math.max(1, Math.round(FRAME_WIDTH * s));
+      out[3] = Math.max(1, Math.round(FRAME_HEIGHT * s));
+      out[0] = r[0] + ((r[2] - out[2]) >> 1);
+      out[1] = r[1] + ((r[3] - out[3]) >> 1);
+      return out;
+    };
+
+    renderFrame();
+    const settled = Promise.all([encodeAll(), loadFile()]).then(() => undefined);
+
+    return {
+      params,
+      settled,
+      /** The codecs' measurements (tests read them). */
+      get codecs() {
+        return results;
+      },
+      draw() {
+        const rects = views.layout();
+        scene.clear();
+        if (!frame) return;
+        // The frame target is kept (named); drawn again only if the context came back.
+        showValues.gain = 1;
+        showValues.mode = 0;
+        textures.image = frame;
+        textures.other = frame;
+        showItem.viewport = fit(rects[0], boxes[0]);
+        scene.draw(showItem);
+        showValues.mode = params.difference ? 3 : 0;
+        showValues.gain = params.difference ? 8 : 1;
+        textures.image = decoded['image/jpeg'];
+        showItem.viewport = fit(rects[1], boxes[1]);
+        scene.draw(showItem);
+        textures.image = decoded['image/webp'];
+        showItem.viewport = fit(rects[2], boxes[2]);
+        scene.draw(showItem);
+        const r3 = rects[3];
+        updateMatrices(planeUniforms, r3[2] / r3[3]);
+        planeItem.viewport = r3;
+        scene.draw(planeItem);
+        views.place();
+      },
+    };
+  },
+};
