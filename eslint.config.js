@@ -9,7 +9,13 @@ export default [
     languageOptions: { globals: { ...globals.browser } },
   },
   {
-    files: ['tests/**/*.js', '*.config.js', '.ci/**/*.js', 'src/geometry/wasm/build.js', 'src/tools/**/*.js'],
+    files: [
+      'tests/**/*.js',
+      '*.config.js',
+      '.ci/**/*.js',
+      'src/geometry/wasm/build.js',
+      'src/tools/**/*.js',
+    ],
     languageOptions: { globals: { ...globals.node, ...globals.browser } },
   },
   {
