@@ -15,6 +15,8 @@ export function el(tag, attrs = {}, parent) {
  */
 export function tableHead(ctx, table, headings) {
   table.replaceChildren();
+  // A wide table scrolls inside the text column (style.css): reachable by keyboard too.
+  table.tabIndex = 0;
   const head = el('tr', {}, table);
   for (const h of headings) ctx.bindText(el('th', {}, head), h);
   return head;

@@ -118,23 +118,35 @@ describe.concurrent('what each scene built, and nothing more', () => {
   });
 });
 
-/** Listeners on window, document and the canvas, read through the DevTools protocol. */
+/**
+ * Listeners on window, document and the canvas, read through the DevTools protocol, as sorted
+ * "target:type" names.
+ */
 async function domListeners(/** @type {import('puppeteer-core').Page} */ page) {
   const cdp = await page.createCDPSession();
   try {
-    let total = 0;
+    /** @type {string[]} */
+    const all = [];
     for (const expr of ['window', 'document', 'document.querySelector("canvas")']) {
       const { result } = await cdp.send('Runtime.evaluate', { expression: expr });
       const { listeners } = await cdp.send('DOMDebugger.getEventListeners', {
         objectId: /** @type {string} */ (result.objectId),
       });
-      total += listeners.length;
+      for (const l of listeners)
+        all.push(`${expr.replace(/document\.querySelector.*/, 'canvas')}:${l.type}`);
     }
-    return total;
+    return all.sort();
   } finally {
     await cdp.detach();
   }
 }
+
+/**
+ * What a library adds once per document when its module is first evaluated, not per mount:
+ * uPlot (the plots of the buffers pages) listens on window for resize, scroll (capture) and its
+ * own dppxchange, for all its plots, and never removes them. Those may appear after the visits.
+ */
+const ONCE_PER_DOCUMENT = ['window:dppxchange', 'window:resize', 'window:scroll'];
 
 describe('mount and unmount', () => {
   it('visiting every page in place and back, editor open (context lost and restored each time), returns GL objects and listeners to where they started', async () => {
@@ -162,7 +174,15 @@ describe('mount and unmount', () => {
       const start = await count();
       expect(start.gl.program).toBeGreaterThan(0);
       for (const id of [...PAGES.slice(1), first]) await visit(id);
-      expect(await count()).toEqual(start);
+      const end = await count();
+      expect({ ...end, dom: end.dom.length }).toEqual({
+        ...start,
+        dom: start.dom.length + ONCE_PER_DOCUMENT.length,
+      });
+      // The extra ones are exactly the library's, once each.
+      const extra = [...end.dom];
+      for (const l of start.dom) extra.splice(extra.indexOf(l), 1);
+      expect(extra).toEqual(ONCE_PER_DOCUMENT);
       expect(errors).toEqual([]);
     } finally {
       await page.close();
