@@ -23,7 +23,8 @@ import {
   maxDifference,
   MAX_RADIUS,
 } from '../shading/imageFilters.js';
-import { gpgpuReference, GPGPU_TERMS } from '../shading/gpgpu.js';
+import { gpgpuReference } from '../shading/gpgpu.js';
+import { createGpgpuPass } from '../app/gpgpuPass.js';
 import { FULL_SCREEN } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
 import { teapotModelMatrix } from './teapot.js';
@@ -147,13 +148,7 @@ export default {
       });
     const blurItem = pass('rtt/blur.frag', blurValues);
     const sobelItem = pass('rtt/sobel.frag', {});
-    const gpgpuValues = {
-      resolution: new Float32Array([GPGPU_SIZE, GPGPU_SIZE]),
-      ambientProduct: new Float32Array(GPGPU_TERMS.ambientProduct),
-      diffuseProduct: new Float32Array(GPGPU_TERMS.diffuseProduct),
-      specularProduct: new Float32Array(GPGPU_TERMS.specularProduct),
-    };
-    const gpgpuItem = { ...pass('rtt/gpgpu.frag', gpgpuValues), textures: null };
+    const gpgpuPass = createGpgpuPass(scene, GPGPU_SIZE);
     const showValues = {
       mode: 0,
       gain: 1,
@@ -284,12 +279,7 @@ export default {
         scene.dropTarget('check pass b');
       }
       // GPGPU: the grid into a float target, read back against the JS model.
-      const g = scene.target('gpgpu', GPGPU_SIZE, GPGPU_SIZE, { color: 'rgba32f', depth: 'none' });
-      gpgpuItem.target = g;
-      gpgpuItem.viewport[2] = GPGPU_SIZE;
-      gpgpuItem.viewport[3] = GPGPU_SIZE;
-      scene.draw(gpgpuItem);
-      const got = readBack(g);
+      const got = gpgpuPass.run();
       const ref = gpgpuReference(GPGPU_SIZE, GPGPU_SIZE);
       let max = 0;
       let at = 0;
@@ -375,10 +365,7 @@ export default {
         image.image = out;
         planeItem.viewport = r2;
         scene.draw(planeItem);
-        image.image = scene.target('gpgpu', GPGPU_SIZE, GPGPU_SIZE, {
-          color: 'rgba32f',
-          depth: 'none',
-        });
+        image.image = gpgpuPass.target();
         const r3 = rects[3];
         const side = Math.min(r3[2], r3[3]);
         square[0] = r3[0] + ((r3[2] - side) >> 1);

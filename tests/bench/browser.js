@@ -1,7 +1,7 @@
 /**
  * Browser benchmarks (headless Chromium on SwiftShader, the same browser for both sides):
  * the per-fragment teapot at 512x512 against three.js MeshPhongMaterial at about 6k and 230k
- * triangles, and Gouraud against Phong.
+ * triangles, and Gouraud against Phong; the GPGPU Blinn-Phong grid against its JS reference.
  */
 import puppeteer from 'puppeteer-core';
 import { ensureChromium, chromiumArgs } from '../support/chromium.js';
@@ -23,6 +23,17 @@ export async function runBrowserBenches(report) {
       await page.close();
       // Reported, not a target: it tells how far vertexCache.js's per-batch model is pessimistic.
       report('SwiftShader vertex cache across batches (probe)', r, []);
+    }
+    {
+      const page = await browser.newPage();
+      await page.goto(new URL('tests/probe/gpgpu.html', site.url).href);
+      await page.waitForFunction('window.gpgpuReady === true', { timeout: 60_000 });
+      const r = await page.evaluate(() => /** @type {any} */ (window).runGpgpu({ size: 512 }));
+      await page.close();
+      report('GPGPU: Blinn-Phong for 512x512 inputs, fragment shader + read-back against JS', r, [
+        ['GPU (with its read-back) faster than the JS reference', r.gpuOverJs < 1],
+        ['max |GPU - JS| under 2e-3', r.maxDifference < 2e-3],
+      ]);
     }
     for (const [level, target] of /** @type {[number, number][]} */ ([
       [10, 0.85],

@@ -14,6 +14,8 @@ declare global {
     probeReady: boolean;
     runBench: any;
     benchReady: boolean;
+    runGpgpu: any;
+    gpgpuReady: boolean;
   }
 }
 
