@@ -18,6 +18,7 @@ import { depthResolution } from '../shading/depth.js';
 import { FULL_SCREEN } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
 import { teapotModelMatrix } from './teapot.js';
+import { createPreserveDemo } from '../gl/preserveDemo.js';
 
 /** @typedef {import('../gl/renderer.js').DrawState} DrawState */
 
@@ -117,6 +118,16 @@ export default {
           label: { pt: 'estêncil', en: 'stencil' },
         },
         {
+          key: 'preserve',
+          type: 'boolean',
+          value: false,
+          change: (/** @type {boolean} */ v) => runPreserve(v),
+          label: {
+            pt: 'preserveDrawingBuffer (canvas pequeno)',
+            en: 'preserveDrawingBuffer (small canvas)',
+          },
+        },
+        {
           key: 'measure',
           type: 'action',
           url: false,
@@ -131,6 +142,38 @@ export default {
     const intro = el('div', {}, ctx.text);
     ctx.bindText(intro, TEXT, { html: true });
     const factsTable = el('table', { 'data-testid': 'canvas-buffers' }, ctx.text);
+    const frontBack = el('h3', {}, ctx.text);
+    ctx.bindText(frontBack, { pt: 'Buffers front e back', en: 'Front and back buffers' });
+    const swatch = el('div', { class: 'swatches' }, ctx.text);
+    const preserveLine = el('p', { 'data-testid': 'preserve' }, ctx.text);
+    const preserveDemo = createPreserveDemo(swatch);
+    ctx.signal.addEventListener('abort', () => preserveDemo.dispose());
+    /** @type {import('../gl/preserveDemo.js').PreserveResult|null} */
+    let preserveResult = null;
+    /** @param {boolean} preserve */
+    async function runPreserve(preserve) {
+      const rgb = (/** @type {number[]} */ p) => `(${p.slice(0, 3).join(', ')})`;
+      try {
+        const r = await preserveDemo.run(preserve);
+        if (!r || ctx.signal.aborted) return;
+        preserveResult = r;
+        ctx.bindText(
+          preserveLine,
+          r.kept
+            ? {
+                pt: `preserveDrawingBuffer = ${r.preserve}: o canvas pequeno foi limpo uma vez para ${rgb(r.first)}; lido de novo depois que o navegador mostrou um quadro: ${rgb(r.second)}, o conteúdo foi copiado e mantido.`,
+                en: `preserveDrawingBuffer = ${r.preserve}: the small canvas was cleared once to ${rgb(r.first)}; read again after the browser showed a frame: ${rgb(r.second)}, the content was copied and kept.`,
+              }
+            : {
+                pt: `preserveDrawingBuffer = ${r.preserve}: o canvas pequeno foi limpo uma vez para ${rgb(r.first)}; lido de novo depois que o navegador mostrou um quadro: ${rgb(r.second)}. O buffer back foi para o compositor (virou o front) e o novo back começa limpo.`,
+                en: `preserveDrawingBuffer = ${r.preserve}: the small canvas was cleared once to ${rgb(r.first)}; read again after the browser showed a frame: ${rgb(r.second)}. The back buffer went to the compositor (it became the front) and the new back buffer starts cleared.`,
+              },
+        );
+      } catch (e) {
+        ctx.status(String(/** @type {Error} */ (e).message), 'warn');
+      }
+    }
+    const preserveDone = runPreserve(params.preserve);
     const probeTitle = el('h3', {}, ctx.text);
     ctx.bindText(probeTitle, {
       pt: 'Precisão da profundidade, medida (far = 100)',
@@ -423,6 +466,11 @@ export default {
 
     return {
       params,
+      settled: preserveDone,
+      /** The front/back demonstration's last result (tests read it). */
+      get preserve() {
+        return preserveResult;
+      },
       /** The probe's last results (tests read them). */
       get depthProbe() {
         return results;

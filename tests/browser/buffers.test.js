@@ -34,7 +34,7 @@ describe.concurrent('buffers', () => {
     }
   });
 
-  it('the canvas table is read from this context; the stencil mask limits the teapot', async () => {
+  it('the canvas table is read from this context; a second read of the back buffer with and without preserveDrawingBuffer; the stencil mask limits the teapot', async () => {
     const { page, errors } = await openPage('page.html?p=buffers&capture');
     try {
       const facts = await page.$$eval('[data-testid=canvas-buffers] tr', (trs) =>
@@ -60,6 +60,18 @@ describe.concurrent('buffers', () => {
       });
       expect(px.centre.slice(0, 3)).toEqual([255, 255, 255]);
       expect(px.corner.slice(0, 3)).toEqual([0, 0, 0]);
+      // Front and back: without preserveDrawingBuffer a second read, after a frame was shown,
+      // finds the new back buffer cleared; with it, the colour kept.
+      const before = await page.evaluate(() => window.__lab.view.preserve);
+      expect(before.preserve).toBe(false);
+      expect(before.first.slice(0, 3)).toEqual([230, 128, 26]);
+      expect(before.kept).toBe(false);
+      await setControl(page, 'preserveDrawingBuffer (small canvas)', 'click');
+      await page.waitForFunction(() => window.__lab.view.preserve?.preserve === true);
+      const after = await page.evaluate(() => window.__lab.view.preserve);
+      expect(after.second).toEqual(after.first);
+      expect(after.kept).toBe(true);
+      expect(await page.$eval('[data-testid=preserve]', (e) => e.textContent)).toMatch(/kept/);
       await setControl(page, 'stencil', 'outline');
       const outline = await page.evaluate(() => window.__lab.sceneReport().frame.draws);
       expect(outline).toBeGreaterThan(0);
