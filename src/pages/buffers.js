@@ -128,6 +128,14 @@ export default {
           },
         },
         {
+          key: 'plotNear',
+          type: 'choice',
+          value: 0.1,
+          options: PROBE_NEARS.map((n) => ({ value: n, label: { pt: String(n), en: String(n) } })),
+          change: () => drawPlot(),
+          label: { pt: 'gráfico: near', en: 'plot: near' },
+        },
+        {
           key: 'measure',
           type: 'action',
           url: false,
@@ -417,7 +425,7 @@ export default {
       Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
         ([{ default: UPlot }]) => {
           if (ctx.signal.aborted) return;
-          const near = PROBE_NEARS[1];
+          const near = Number(params.plotNear);
           const rows = results.filter((r) => r.near === near);
           const xs = rows.map((r) => r.z);
           /** @type {any[]} */

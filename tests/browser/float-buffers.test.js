@@ -71,3 +71,33 @@ describe.concurrent('float buffers', () => {
     }
   });
 });
+
+describe('float buffers without the float extensions', () => {
+  it('a browser without EXT_color_buffer_float: said on the page, the table says ✗, RGBA8 still drawn and measured', async () => {
+    const { page, errors } = await openPage('page.html?p=float-buffers&capture&scale=0.25', {
+      before: (p) =>
+        p.evaluateOnNewDocument(() => {
+          const get = WebGL2RenderingContext.prototype.getExtension;
+          WebGL2RenderingContext.prototype.getExtension = function (name) {
+            return name === 'EXT_color_buffer_float' ? null : get.call(this, name);
+          };
+        }),
+    });
+    try {
+      const m = await page.evaluate(() => window.__lab.view.measurements);
+      expect(m.formats.map((/** @type {any} */ r) => r.renderable)).toEqual([true, false, false]);
+      expect(m.banding.map((/** @type {any} */ b) => b.format)).toEqual(['RGBA8']);
+      expect(m.banding[0].max).toBeLessThanOrEqual(0.5 / 255 + 2e-5);
+      expect(await page.$eval('.status', (e) => e.textContent)).toMatch(
+        /EXT_color_buffer_float is not available/,
+      );
+      const table = await page.$$eval('[data-testid=formats] tr', (trs) =>
+        trs.map((tr) => tr.children[1]?.textContent),
+      );
+      expect(table[2]).toBe('✗ (EXT_color_buffer_float: absent)');
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
