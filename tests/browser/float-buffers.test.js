@@ -75,13 +75,14 @@ describe.concurrent('float buffers', () => {
 describe('float buffers without the float extensions', () => {
   it('a browser without EXT_color_buffer_float: said on the page, the table says ✗, RGBA8 still drawn and measured', async () => {
     const { page, errors } = await openPage('page.html?p=float-buffers&capture&scale=0.25', {
-      before: (p) =>
-        p.evaluateOnNewDocument(() => {
+      before: async (p) => {
+        await p.evaluateOnNewDocument(() => {
           const get = WebGL2RenderingContext.prototype.getExtension;
           WebGL2RenderingContext.prototype.getExtension = function (name) {
             return name === 'EXT_color_buffer_float' ? null : get.call(this, name);
           };
-        }),
+        });
+      },
     });
     try {
       const m = await page.evaluate(() => window.__lab.view.measurements);
