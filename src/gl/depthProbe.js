@@ -19,6 +19,10 @@
 import { mat4 } from 'gl-matrix';
 import { createTarget } from './framebuffers.js';
 
+/** The bisection searches 2^±SPAN times the guess, in STEPS halvings (2·SPAN/2^STEPS octaves: 2 %). */
+const SPAN = 5;
+const STEPS = 9;
+
 const VERTEX = `#version 300 es
 in vec4 vPosition;
 uniform mat4 projection;
@@ -103,11 +107,17 @@ export function createDepthProbe(gl, width = 256) {
    * @param {number} z @param {number} delta @param {number} tilt  eye-space span across the row
    */
   function wins(z, delta, tilt) {
+    // The distances as the shader gets them (float32): the separation drawn is f0 − n0, which is
+    // 0 below float32's own spacing at z (then nothing resolves, whatever the buffer).
+    const n0 = Math.fround(z);
+    const n1 = Math.fround(z + tilt);
+    const f0 = Math.fround(z + delta);
+    const f1 = Math.fround(f0 + (n1 - n0));
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    gl.uniform2f(loc.distances, z + delta, z + delta + tilt);
+    gl.uniform2f(loc.distances, f0, f1);
     gl.uniform4f(loc.color, 0, 1, 0, 1);
     gl.drawArrays(gl.TRIANGLE_STRIP, 0, 2 * (width + 1));
-    gl.uniform2f(loc.distances, z, z + tilt);
+    gl.uniform2f(loc.distances, n0, n1);
     gl.uniform4f(loc.color, 1, 0, 0, 1);
     gl.drawArrays(gl.TRIANGLE_STRIP, 0, 2 * (width + 1));
     gl.readPixels(0, 0, width, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
@@ -115,6 +125,9 @@ export function createDepthProbe(gl, width = 256) {
     for (let i = 0; i < width; i++) if (pixels[i * 4] > 127) n++;
     return n;
   }
+  /** The separation actually drawn for δ (float32 distances). */
+  const drawn = (/** @type {number} */ z, /** @type {number} */ delta) =>
+    Math.fround(z + delta) - Math.fround(z);
 
   return {
     /** Whether reversed Z can be measured here (EXT_clip_control). */
@@ -123,7 +136,7 @@ export function createDepthProbe(gl, width = 256) {
      * The smallest δ that resolves at eye distance z, for near n and far f, in this depth format.
      * @param {{ z: number, near: number, far: number, depth: import('./framebuffers.js').DepthFormat,
      *   reversed?: boolean, guess: number }} q  guess: the expected order of magnitude (the
-     *   bisection searches 2^-8 to 2^8 times it; the tilt spans 4 × guess)
+     *   bisection searches 2^-5 to 2^5 times it; the tilt spans 4 × guess)
      * @returns {{ delta: number, step: number, bracketed: boolean }}  delta: the smallest δ that
      *   resolves at every pixel (the worst alignment, with the float32 vertex arithmetic's own
      *   rounding on top of the buffer's); step: the buffer's step, estimated as twice the δ that
@@ -168,15 +181,15 @@ export function createDepthProbe(gl, width = 256) {
       /** The smallest δ (log2 bisection) at which at least `share` of the pixels resolve. */
       const search = (/** @type {number} */ share) => {
         const need = Math.ceil(share * width);
-        let lo = Math.log2(guess) - 8;
-        let hi = Math.log2(guess) + 8;
+        let lo = Math.log2(guess) - SPAN;
+        let hi = Math.log2(guess) + SPAN;
         const bracketed = wins(z, 2 ** hi, tilt) >= need && wins(z, 2 ** lo, tilt) < need;
-        for (let i = 0; i < 11; i++) {
+        for (let i = 0; i < STEPS; i++) {
           const mid = (lo + hi) / 2;
           if (wins(z, 2 ** mid, tilt) >= need) hi = mid;
           else lo = mid;
         }
-        return { delta: 2 ** hi, bracketed };
+        return { delta: drawn(z, 2 ** hi), bracketed };
       };
       const all = search(1);
       const half = search(0.5);

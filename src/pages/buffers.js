@@ -190,8 +190,8 @@ export default {
     const plotBox = el('div', { class: 'plot', 'data-testid': 'depth-plot' }, ctx.text);
     const probeCaption = el('p', {}, ctx.text);
     ctx.bindText(probeCaption, {
-      pt: 'Cada célula medida: o degrau do buffer, estimado como o dobro do δ que metade dos alinhamentos resolve, e entre parênteses o δ que resolve em todos os pixels (o pior alinhamento, com o arredondamento da aritmética float32 dos vértices somado ao do buffer). Em unidades do olho, como z.',
-      en: "Each measured cell: the buffer's step, estimated as twice the δ that half the alignments resolve, and in brackets the δ that resolves at every pixel (the worst alignment, with the rounding of the vertices' float32 arithmetic on top of the buffer's). In eye units, as z.",
+      pt: 'Cada célula medida: o degrau do buffer, estimado como o dobro do δ que metade dos alinhamentos resolve, e entre parênteses o δ que resolve em todos os pixels (o pior alinhamento, com o arredondamento da aritmética float32 dos vértices somado ao do buffer). Em unidades do olho, como z. Nenhuma sonda desenhada com vértices float32 desce abaixo do espaçamento dos números float32 em z (2,4e-7 em z = 2): onde a fórmula é tão pequena (near 1, z 2) a sonda mede as posições, não o buffer, e o Z invertido ali é tão fino quanto as posições permitem.',
+      en: "Each measured cell: the buffer's step, estimated as twice the δ that half the alignments resolve, and in brackets the δ that resolves at every pixel (the worst alignment, with the rounding of the vertices' float32 arithmetic on top of the buffer's). In eye units, as z. No probe drawn with float32 vertices can go below the spacing of float32 numbers at z (2.4e-7 at z = 2): where the formula is that small (near 1, z 2) the probe measures the positions, not the buffer, and reversed Z there is as fine as the positions allow.",
     });
     const probeTable = el('table', { 'data-testid': 'depth-probe', class: 'numbers' }, ctx.text);
     const probeNote = el('p', {}, ctx.text);
@@ -359,7 +359,7 @@ export default {
     }
 
     /** @type {{ near: number, z: number, formula: number,
-     *   measured: ({ step: number, everywhere: number }|null)[] }[]} */
+     *   measured: ({ step: number, everywhere: number, bracketed: boolean }|null)[] }[]} */
     let results = [];
     /** @type {any} */
     let plot = null;
@@ -379,7 +379,7 @@ export default {
               reversed: f.reversed,
               guess,
             });
-            return { step: m.step, everywhere: m.delta };
+            return { step: m.step, everywhere: m.delta, bracketed: m.bracketed };
           });
           results.push({ near, z, formula: depthResolution(z, near, PROBE_FAR, 'd24'), measured });
         }
@@ -483,10 +483,20 @@ export default {
       get depthProbe() {
         return results;
       },
+      /** Run the probe now (the panel's button does the same), and give its results. */
+      measureDepth() {
+        measured = true;
+        measure();
+        return results;
+      },
       draw() {
-        if (!measured) {
+        // The probe (about a thousand read-backs) runs after the first frame is shown, not
+        // before it; a capture (a fixed picture, no table in it) runs it only when asked.
+        if (!measured && !ctx.capture) {
           measured = true;
-          measure();
+          setTimeout(() => {
+            if (!ctx.signal.aborted) measure();
+          }, 0);
         }
         showFacts();
         const rects = views.layout();

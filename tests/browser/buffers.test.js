@@ -5,18 +5,27 @@
  */
 import { describe, it, expect } from 'vitest';
 import { openPage, setControl } from '../support/pages.js';
+import { ulp32 } from '../../src/shading/depth.js';
 
 describe.concurrent('buffers', () => {
   it('depth precision: the probe lands within 2× of Δz ≈ z²(f − n)/(f n 2²⁴); 16 bits 2⁸ times coarser; reversed Z finer far away', async () => {
     const { page, errors } = await openPage('page.html?p=buffers&capture&scale=0.25');
     try {
-      const rows = await page.evaluate(() => window.__lab.view.depthProbe);
+      // A capture runs the probe only when asked (as the panel's button does).
+      expect(await page.evaluate(() => window.__lab.view.depthProbe.length)).toBe(0);
+      const rows = await page.evaluate(() => window.__lab.view.measureDepth());
       expect(rows.length).toBe(12);
       for (const r of rows) {
         const [d16, d24, , reversed] = r.measured;
         const where = `near ${r.near}, z ${r.z}`;
+        // Every answer inside the bisection's range (not pinned to an end of it).
+        for (const m of r.measured) if (m) expect(m.bracketed, where).toBe(true);
+        // Within 2× of the formula, give or take the float32 spacing of the planes' own
+        // distances (one ulp each): below it no probe drawn with float32 vertices can go.
+        const positions = 2 * ulp32(r.z);
         expect(d24.step / r.formula, where).toBeGreaterThan(0.5);
-        expect(d24.step / r.formula, where).toBeLessThan(2);
+        expect(d24.step, where).toBeLessThan(2 * r.formula + positions);
+        if (r.formula > 4 * positions) expect(d24.step / r.formula, where).toBeLessThan(2);
         // Every pixel needs at least what half of them need.
         expect(d24.everywhere, where).toBeGreaterThanOrEqual(d24.step / 2);
         expect(d16.step / (r.formula * 256), where).toBeGreaterThan(0.5);
