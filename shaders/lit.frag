@@ -10,6 +10,11 @@ varying vec4 fColor;
 #else
 #include <lit_lights>
 varying vec3 N;
+#ifdef USE_MAP
+uniform sampler2D map;
+uniform vec2 mapRepeat;  // uv scale: the texture repeats this many times across the surface
+varying vec2 uv;
+#endif
 #ifdef FRAGMENT_POSITION
 uniform mat4 inverseProjectionMatrix;
 uniform vec4 viewport;  // x, y, width, height in pixels
@@ -57,6 +62,9 @@ void main()
   vec3 e = bpSafeNormalize(-P, vec3(0.0, 0.0, 1.0));
   n = bpSafeNormalize(n, e);
   vec3 color = vec3(0.0);
+#ifdef USE_MAP
+  vec4 albedo = vec4(texture2D(map, uv * mapRepeat).rgb, 1.0);
+#endif
   ALL_LIGHTS(P)
   gl_FragColor = vec4(color, 1.0);
 #endif

@@ -7,6 +7,7 @@
 //     FRAGMENT_POSITION  dense meshes (more triangles than pixels): the position is not passed
 //                 but recovered per fragment from the window position and depth: fewer varyings
 //                 to set up per triangle, which is where SwiftShader spends its time on such meshes;
+//     USE_MAP    (Phong) the uv coordinates passed on for a texture (lit.frag);
 //   otherwise   the geometry pages' one light: N, L and E passed unnormalised, as the lecture's
 //               corrected per-fragment shader does (lecture/... and phong.vert).
 attribute vec4 vPosition;
@@ -26,6 +27,10 @@ varying vec4 fColor;
 varying vec3 P;
 #endif
 varying vec3 N;
+#ifdef USE_MAP
+attribute vec2 vTexCoord;
+varying vec2 uv;
+#endif
 #endif
 #else
 uniform mat4 projectionMatrix;
@@ -50,6 +55,9 @@ void main()
   P = (modelViewMatrix * vPosition).xyz;
 #endif
   N = normalMatrix * vNormal;
+#ifdef USE_MAP
+  uv = vTexCoord;
+#endif
 #endif
   gl_Position = modelViewProjectionMatrix * vPosition;
 #else

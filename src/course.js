@@ -224,6 +224,24 @@ export const pages = [
     captures: [{ name: 'blur' }, { name: 'sobel-half', query: 'filter=sobel&format=rgba16f' }],
   },
   {
+    id: 'texture-mapping',
+    slides: {
+      pt: 'Três tipos de mapeamento · Mapeamento de textura',
+      en: 'Three kinds of mapping · Texture mapping',
+    },
+    title: { pt: 'Mapeamento de textura e filtragem', en: 'Texture mapping and filtering' },
+    summary: {
+      pt: 'Coordenadas uv em quatro objetos; filtros e envoltório medidos num plano oblíquo.',
+      en: 'uv coordinates on four objects; filters and wrapping measured on an oblique plane.',
+    },
+    load: () => import('./pages/texture-mapping.js'),
+    captures: [
+      { name: 'sphere-grid' },
+      { name: 'teapot-nearest', query: 'object=teapot&texture=checker&filter=nearest' },
+      { name: 'cube-overlay', query: 'object=cube&texture=orange&overlay=1&wrap=mirror' },
+    ],
+  },
+  {
     id: 'orange',
     slides: {
       pt: 'Modelando uma laranja · Três tipos de mapeamento',

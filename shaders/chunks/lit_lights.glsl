@@ -8,11 +8,19 @@ uniform vec4 specularProduct[NUM_LIGHTS];
 uniform vec3 attenuation[NUM_LIGHTS];
 uniform float shininess;
 
+// USE_MAP (slide "Mapeamento de textura"): the ambient and diffuse products times the texel
+// (`albedo`, a vec4 the fragment shader reads before the lights); the highlight keeps its colour.
+#ifdef USE_MAP
+#define ALBEDO(k) ((k) * albedo)
+#else
+#define ALBEDO(k) (k)
+#endif
+
 // L = light - p for a point light (w = 1), the direction itself for w = 0: no branch.
 #define LIGHT(i, p) color += blinnPhongUnit(n, e, \
     lightPosition[i].xyz - p * lightPosition[i].w, \
-    lightPosition[i].w, ambientProduct[i], diffuseProduct[i], specularProduct[i], shininess, \
-    attenuation[i]);
+    lightPosition[i].w, ALBEDO(ambientProduct[i]), ALBEDO(diffuseProduct[i]), \
+    specularProduct[i], shininess, attenuation[i]);
 
 // One block per light in use, with constant indices (unrolled by the preprocessor: a loop with
 // a dynamic index costs SwiftShader about twice the whole shader). Needs n, e and color.

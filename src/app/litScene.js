@@ -18,9 +18,11 @@ export const DENSE_TRIANGLES = 100000;
 /**
  * @typedef {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,
  *   label?: string, state?: import('../gl/renderer.js').DrawState, near?: number, far?: number,
- *   color?: ArrayLike<number> }} DrawOptions
+ *   color?: ArrayLike<number>, map?: import('../gl/renderer.js').TextureLike,
+ *   mapRepeat?: number }} DrawOptions
  *   state: in place of the cull state doubleSided gives (a stencil pass); near, far: the
- *   clipping planes; color: the unlit colour
+ *   clipping planes; color: the unlit colour; map: a texture on the ambient and diffuse colour
+ *   (Phong only: USE_MAP), repeated mapRepeat times across the uvs
  */
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
@@ -49,6 +51,11 @@ export function createLitScene(ctx) {
     shininess: 0,
     inverseProjectionMatrix: mat4.create(),
     viewport: new Float32Array(4),
+    mapRepeat: new Float32Array([1, 1]),
+  };
+  /** The texture record of a textured draw (updated in place). */
+  const mapTextures = {
+    map: /** @type {import('../gl/renderer.js').TextureLike} */ (/** @type {unknown} */ (null)),
   };
   const inverseProjection = values.inverseProjectionMatrix;
   const viewport = values.viewport;
@@ -63,6 +70,7 @@ export function createLitScene(ctx) {
     /** @type {number} */ n,
     doubleSided = false,
     dense = false,
+    texture = false,
   ) => {
     // The ambient term's attenuation matters only where there is attenuation.
     const ambientAttenuated = attenuated && ambientAttenuation;
@@ -72,13 +80,24 @@ export function createLitScene(ctx) {
       4 * (attenuated ? 1 : 0) +
       8 * (dense ? 1 : 0) +
       16 * (ambientAttenuated ? 1 : 0) +
-      32 * n;
+      32 * n +
+      1024 * (texture ? 1 : 0);
     let f = featureRecords.get(key);
     if (!f) {
       f =
         mode === 'gouraud'
           ? { shading: mode, lights: n, attenuated, ambientAttenuated }
-          : { shading: mode, lights: n, attenuated, ambientAttenuated, doubleSided, dense };
+          : texture
+            ? {
+                shading: mode,
+                lights: n,
+                attenuated,
+                ambientAttenuated,
+                doubleSided,
+                dense,
+                texture,
+              }
+            : { shading: mode, lights: n, attenuated, ambientAttenuated, doubleSided, dense };
       featureRecords.set(key, f);
     }
     return f;
@@ -162,8 +181,14 @@ export function createLitScene(ctx) {
       item.mesh = mesh;
       // Per-vertex lighting cannot turn the normal per fragment: double-sided is the cull state
       // alone there.
-      item.features = features(mode, count, mode === 'phong' && doubleSided, dense);
+      const textured = mode === 'phong' && !!opts.map;
+      item.features = features(mode, count, mode === 'phong' && doubleSided, dense, textured);
       item.uniforms = values;
+      if (textured) {
+        mapTextures.map = /** @type {import('../gl/renderer.js').TextureLike} */ (opts.map);
+        values.mapRepeat[0] = values.mapRepeat[1] = opts.mapRepeat ?? 1;
+      }
+      item.textures = textured ? mapTextures : null;
       item.state = opts.state ?? (doubleSided ? UNCULLED : CULLED);
       item.viewport = rect;
       item.target = opts.target ?? null;
@@ -184,6 +209,7 @@ export function createLitScene(ctx) {
       item.mesh = mesh;
       item.features = UNLIT;
       item.uniforms = markerValues;
+      item.textures = null;
       item.state = opts.state ?? (opts.doubleSided ? UNCULLED : CULLED);
       item.viewport = rect;
       item.target = opts.target ?? null;
@@ -199,6 +225,7 @@ export function createLitScene(ctx) {
       item.mesh = marker;
       item.features = UNLIT;
       item.uniforms = markerValues;
+      item.textures = null;
       item.viewport = rect;
       item.state = CULLED; // closed spheres
       item.target = null;

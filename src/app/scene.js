@@ -151,6 +151,20 @@ export function createScene(gl) {
     setTextureImage(tex, image) {
       renderer.setTextureImage(tex, image);
     },
+    /**
+     * How a texture of this scene is sampled (filter, wrapping). Throws when an anisotropic
+     * filter is asked for and the extension is missing.
+     * @param {ReturnType<typeof renderer.createTexture>} tex
+     * @param {Parameters<typeof renderer.setSampling>[1]} sampling
+     */
+    setSampling(tex, sampling) {
+      renderer.setSampling(tex, sampling);
+    },
+    /** Whether anisotropic filtering exists here, and up to how many samples (0: none). */
+    get maxAnisotropy() {
+      const ext = gl.getExtension('EXT_texture_filter_anisotropic');
+      return ext ? gl.getParameter(ext.MAX_TEXTURE_MAX_ANISOTROPY_EXT) : 0;
+    },
     /** The program an item's features compile to (once per session). @param {Features} f */
     program(f) {
       return programOf(f).info;

@@ -10,7 +10,7 @@
  */
 import { uploadMesh } from './buffers.js';
 import { createTarget } from './framebuffers.js';
-import { createTexture, setTextureImage } from './textures.js';
+import { createTexture, setTextureImage, setSampling } from './textures.js';
 import { setUniforms } from './program.js';
 
 /**
@@ -416,6 +416,18 @@ export function createRenderer(gl) {
       textureUnbound();
       const o = owned.get(tex);
       if (o) o.bytes = Math.round(image.width * image.height * 4 * (4 / 3));
+    },
+    /**
+     * How a texture made here is sampled: filter and wrapping (textures.js).
+     * @param {ReturnType<typeof createTexture>} tex
+     * @param {Parameters<typeof setSampling>[2]} sampling
+     */
+    setSampling(tex, sampling) {
+      try {
+        setSampling(gl, tex, sampling);
+      } finally {
+        textureUnbound();
+      }
     },
     /**
      * Free a resource made here.

@@ -41,3 +41,43 @@ function finish(/** @type {WebGL2RenderingContext} */ gl) {
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.REPEAT);
   gl.bindTexture(gl.TEXTURE_2D, null);
 }
+
+/**
+ * @typedef {'nearest'|'bilinear'|'trilinear'|'aniso2'|'aniso4'|'aniso8'|'aniso16'} Filter
+ *   nearest: the texel; bilinear: four texels of level 0 (no mipmaps); trilinear: bilinear in
+ *   the two nearest mip levels; anisoN: trilinear with up to N samples along the footprint's
+ *   long axis (EXT_texture_filter_anisotropic)
+ * @typedef {'repeat'|'clamp'|'mirror'} Wrap
+ */
+
+/**
+ * How a texture is sampled (slide "Mapeamento de textura"): its filter and wrapping. Throws when
+ * an anisotropic filter is asked for and the extension is missing (the caller says so).
+ * @param {WebGL2RenderingContext} gl
+ * @param {{ texture: WebGLTexture }} tex
+ * @param {{ filter: Filter, wrap: Wrap }} s
+ */
+export function setSampling(gl, tex, { filter, wrap }) {
+  const aniso = filter.startsWith('aniso') ? Number(filter.slice(5)) : 1;
+  const ext = gl.getExtension('EXT_texture_filter_anisotropic');
+  if (aniso > 1 && !ext)
+    throw new Error('EXT_texture_filter_anisotropic is not available: no anisotropic filtering');
+  gl.bindTexture(gl.TEXTURE_2D, tex.texture);
+  const min =
+    filter === 'nearest' ? gl.NEAREST : filter === 'bilinear' ? gl.LINEAR : gl.LINEAR_MIPMAP_LINEAR;
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, min);
+  gl.texParameteri(
+    gl.TEXTURE_2D,
+    gl.TEXTURE_MAG_FILTER,
+    filter === 'nearest' ? gl.NEAREST : gl.LINEAR,
+  );
+  const w =
+    wrap === 'clamp' ? gl.CLAMP_TO_EDGE : wrap === 'mirror' ? gl.MIRRORED_REPEAT : gl.REPEAT;
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, w);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, w);
+  if (ext) {
+    const max = gl.getParameter(ext.MAX_TEXTURE_MAX_ANISOTROPY_EXT);
+    gl.texParameterf(gl.TEXTURE_2D, ext.TEXTURE_MAX_ANISOTROPY_EXT, Math.min(aniso, max));
+  }
+  gl.bindTexture(gl.TEXTURE_2D, null);
+}

@@ -116,9 +116,13 @@ export const FEATURE_TABLE = Object.freeze([
   {
     key: 'texture',
     define: 'USE_MAP',
-    shadings: [],
+    // Per fragment only: the texture modulates ambient and diffuse where the model is evaluated.
+    shadings: ['phong'],
     attributes: ['uvs'],
-    meaning: { pt: 'textura (coordenadas uv)', en: 'texture (uv coordinates)' },
+    meaning: {
+      pt: 'textura (uv): cor difusa e ambiente vezes a textura',
+      en: 'texture (uv): diffuse and ambient colour times the texture',
+    },
   },
   {
     key: 'environment',

@@ -19,6 +19,7 @@ describe('the feature table', () => {
       ATTENUATE_AMBIENT: false,
       DOUBLE_SIDED: false,
       FRAGMENT_POSITION: false,
+      USE_MAP: false,
     });
     expect(p.key).toBe('lit.vert|lit.frag|LIGHTS,NO_ATTENUATION,NUM_LIGHTS=1');
     expect(programFor({ shading: 'phong', lights: 3, attenuated: true }).defines.NUM_LIGHTS).toBe(
@@ -47,6 +48,14 @@ describe('the feature table', () => {
       /doubleSided.*gouraud/,
     );
     expect(() => programFor({ shading: 'surface', texture: true })).toThrow(/texture/);
+    expect(() => programFor({ shading: 'gouraud', lights: 1, texture: true })).toThrow(/texture/);
+    // A texture on the per-fragment shading: USE_MAP and the uvs, nothing else.
+    const t = programFor({ shading: 'phong', lights: 1, texture: true });
+    expect(t.defines.USE_MAP).toBe(true);
+    expect(t.attributes).toEqual(['positions', 'normals', 'uvs']);
+    expect(() => programFor({ shading: 'phong', lights: 1, environment: true })).toThrow(
+      /environment/,
+    );
   });
 
   it('light counts outside 1..4 and unknown shadings are refused', () => {

@@ -1,0 +1,409 @@
+/**
+ * Texture mapping (slides "Três tipos de mapeamento", "Mapeamento de textura"): uv-mapped
+ * textures on a sphere, an ellipsoid, the teapot (its patch parameters) and a cube, lit per
+ * fragment (the feature table's USE_MAP); and on a fixed oblique ground plane, the filter and the
+ * wrapping chosen live, a mip-level overlay, and each filter's error against a 16 × 16
+ * supersampled reference (PSNR, SSIM by ssim.js) and its frame time (median and interquartile
+ * range of read-back-forced frames).
+ */
+import { mat4 } from 'gl-matrix';
+import { ssim } from 'ssim.js';
+import { createSphere } from '../geometry/sphere.js';
+import { createCube } from '../geometry/cube.js';
+import { createPlane } from '../geometry/quad.js';
+import { createTeapot } from '../geometry/teapot.js';
+import { tessellate } from '../geometry/parametric.js';
+import { ellipsoid } from '../geometry/surfaces.js';
+import { createLitScene } from '../app/litScene.js';
+import { createViews } from '../app/viewports.js';
+import { createFrameUniforms, updateMatrices } from '../shading/frame.js';
+import { lightRig } from '../shading/materials.js';
+import { checker, uvGridNumbers, noiseTexture, orangePeel } from '../shading/patterns.js';
+import { byteError } from '../shading/imageFilters.js';
+import { textureBitmap } from '../app/imageCodec.js';
+import { el, tableHead } from '../app/dom.js';
+import { teapotModelMatrix } from './teapot.js';
+
+/** The filters, in the order the table lists them. */
+export const FILTERS = /** @type {const} */ ([
+  'nearest',
+  'bilinear',
+  'trilinear',
+  'aniso2',
+  'aniso4',
+  'aniso8',
+  'aniso16',
+]);
+/** The measurement's fixed size and its frames per filter. */
+export const MEASURE_SIZE = 256;
+const TIMED_FRAMES = 9;
+const TEXTURE_SIZE = 256;
+/** A white material: the texture gives the colour. @type {import('../shading/blinnPhong.js').Material} */
+const WHITE = {
+  ambient: [0.35, 0.35, 0.35, 1],
+  diffuse: [0.85, 0.85, 0.85, 1],
+  specular: [0.35, 0.35, 0.35, 1],
+  shininess: 40,
+};
+
+const FILTER_LABELS = {
+  nearest: { pt: 'mais próximo', en: 'nearest' },
+  bilinear: { pt: 'bilinear (sem mipmaps)', en: 'bilinear (no mipmaps)' },
+  trilinear: { pt: 'trilinear (mipmaps)', en: 'trilinear (mipmaps)' },
+  aniso2: { pt: 'anisotrópico 2×', en: 'anisotropic 2×' },
+  aniso4: { pt: 'anisotrópico 4×', en: 'anisotropic 4×' },
+  aniso8: { pt: 'anisotrópico 8×', en: 'anisotropic 8×' },
+  aniso16: { pt: 'anisotrópico 16×', en: 'anisotropic 16×' },
+};
+
+const TEXT = {
+  pt: `<p>Três tipos de mapeamento: textura (a cor), ambiente (o reflexo) e rugosidade (a normal).
+  No mapeamento de textura cada vértice leva coordenadas (u, v) e cada fragmento lê a textura
+  nelas: aqui a cor ambiente e difusa do material é multiplicada pelo texel, e o brilho especular
+  fica com a sua cor.</p>
+  <p>À direita, um plano oblíquo: longe, um pixel cobre muitos texels, e o filtro decide o que se
+  vê. “Mais próximo” e bilinear serrilham (moiré); mipmaps (trilinear) borram na direção em que o
+  pixel é estreito; o filtro anisotrópico amostra ao longo do lado comprido. A tabela mede cada um
+  contra uma referência com 16 × 16 amostras por pixel.</p>
+  <p><b>Experimente:</b> ligue a sobreposição dos níveis de mipmap; troque o envoltório para
+  “espelhado” ou “preso à borda”; veja os números da grade uv nos polos e na emenda da esfera.</p>`,
+  en: `<p>Three kinds of mapping: texture (the colour), environment (the reflection) and bump (the
+  normal). In texture mapping each vertex carries coordinates (u, v) and each fragment reads the
+  texture there: here the material's ambient and diffuse colour are multiplied by the texel, and
+  the highlight keeps its own colour.</p>
+  <p>Right: an oblique plane. Far away a pixel covers many texels, and the filter decides what is
+  seen. Nearest and bilinear alias (moiré); mipmaps (trilinear) blur in the direction the pixel
+  is narrow; anisotropic filtering samples along the long side. The table measures each one
+  against a reference with 16 × 16 samples a pixel.</p>
+  <p><b>Try:</b> turn on the mip-level overlay; set the wrapping to mirrored or clamped; read the
+  uv grid's numbers at the sphere's poles and seam.</p>`,
+};
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const { scene } = ctx;
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'object',
+          type: 'choice',
+          value: 'sphere',
+          options: [
+            { value: 'sphere', label: { pt: 'esfera', en: 'sphere' } },
+            { value: 'ellipsoid', label: { pt: 'elipsoide', en: 'ellipsoid' } },
+            { value: 'teapot', label: { pt: 'bule', en: 'teapot' } },
+            { value: 'cube', label: { pt: 'cubo', en: 'cube' } },
+          ],
+          label: { pt: 'objeto', en: 'object' },
+        },
+        {
+          key: 'texture',
+          type: 'choice',
+          value: 'grid',
+          options: [
+            { value: 'grid', label: { pt: 'grade uv numerada', en: 'numbered uv grid' } },
+            { value: 'checker', label: { pt: 'xadrez', en: 'checkerboard' } },
+            { value: 'noise', label: { pt: 'ruído', en: 'noise' } },
+            { value: 'orange', label: { pt: 'casca de laranja', en: 'orange peel' } },
+            { value: 'file', label: { pt: 'arquivo uv-grid.png', en: 'file uv-grid.png' } },
+          ],
+          label: { pt: 'textura', en: 'texture' },
+        },
+        {
+          key: 'filter',
+          type: 'choice',
+          value: 'trilinear',
+          options: FILTERS.map((f) => ({ value: f, label: FILTER_LABELS[f] })),
+          label: { pt: 'filtro (plano)', en: 'filter (plane)' },
+        },
+        {
+          key: 'wrap',
+          type: 'choice',
+          value: 'repeat',
+          options: [
+            { value: 'repeat', label: { pt: 'repetir', en: 'repeat' } },
+            { value: 'mirror', label: { pt: 'espelhado', en: 'mirrored' } },
+            { value: 'clamp', label: { pt: 'preso à borda', en: 'clamp to edge' } },
+          ],
+          label: { pt: 'envoltório (plano)', en: 'wrapping (plane)' },
+        },
+        {
+          key: 'overlay',
+          type: 'boolean',
+          value: false,
+          label: { pt: 'níveis de mipmap', en: 'mip levels' },
+        },
+        {
+          key: 'measure',
+          type: 'action',
+          url: false,
+          run: () => measure(),
+          label: { pt: 'medir os filtros', en: 'measure the filters' },
+        },
+      ],
+      { changed: () => ctx.invalidate() },
+    );
+
+    ctx.text.className = 'text';
+    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
+    const title = el('h3', {}, ctx.text);
+    ctx.bindText(title, {
+      pt: `Filtros no plano oblíquo (${MEASURE_SIZE} × ${MEASURE_SIZE}, repetir), contra 16 × 16 amostras por pixel`,
+      en: `Filters on the oblique plane (${MEASURE_SIZE} × ${MEASURE_SIZE}, repeat), against 16 × 16 samples a pixel`,
+    });
+    const table = el('table', { 'data-testid': 'filters', class: 'numbers' }, ctx.text);
+
+    const views = createViews(ctx, 2, 1, [
+      { pt: 'objeto com textura', en: 'textured object' },
+      { pt: 'plano oblíquo', en: 'oblique plane' },
+    ]);
+    const lit = createLitScene(ctx);
+    const lights = lightRig('studio');
+
+    // The objects, made when first chosen (uvs: the sphere's and ellipsoid's (u, v), the
+    // teapot's patch parameters, each cube face the whole texture).
+    /** @type {Record<string, { mesh: import('../gl/buffers.js').Mesh, model: mat4, repeat: number }>} */
+    const objects = {};
+    const objectOf = (/** @type {string} */ name) => {
+      if (!objects[name]) {
+        const model = mat4.create();
+        let mesh;
+        let repeat = 1;
+        if (name === 'sphere' || name === 'ellipsoid') {
+          mesh =
+            name === 'sphere'
+              ? createSphere({ radius: 1, segments: 48, rings: 24 })
+              : tessellate(ellipsoid(1.3, 0.8, 0.8), { nu: 64, nv: 32 });
+          mat4.fromXRotation(model, -Math.PI / 2); // poles up
+        } else if (name === 'teapot') {
+          mesh = createTeapot({ level: 10 });
+          teapotModelMatrix(model);
+          repeat = 2;
+        } else {
+          mesh = createCube(1.6);
+          mat4.fromYRotation(model, 0.5);
+        }
+        objects[name] = { mesh, model, repeat };
+      }
+      return objects[name];
+    };
+
+    // Textures made by code, on first use; the file loads once (a message if it cannot).
+    /** @type {Record<string, ReturnType<typeof scene.texture>>} */
+    const textures = {};
+    const make = {
+      grid: () => uvGridNumbers(TEXTURE_SIZE),
+      checker: () => checker(TEXTURE_SIZE, 8),
+      noise: () => noiseTexture(TEXTURE_SIZE),
+      orange: () => orangePeel(TEXTURE_SIZE),
+      file: () => uvGridNumbers(TEXTURE_SIZE), // stands in until the file arrives
+    };
+    const textureOf = (/** @type {keyof typeof make} */ name) => {
+      if (!textures[name]) {
+        textures[name] = scene.texture(
+          { width: TEXTURE_SIZE, height: TEXTURE_SIZE, data: make[name]() },
+          name,
+        );
+        if (name === 'file') loadFile(textures[name]);
+      }
+      return textures[name];
+    };
+    async function loadFile(/** @type {ReturnType<typeof scene.texture>} */ tex) {
+      try {
+        const res = await fetch('textures/uv-grid.png');
+        if (!res.ok) throw new Error(`HTTP ${res.status}`);
+        const bitmap = await textureBitmap(await res.blob());
+        if (ctx.signal.aborted) return;
+        scene.setTextureImage(tex, bitmap);
+        bitmap.close();
+        ctx.invalidate();
+      } catch (e) {
+        ctx.status(
+          {
+            pt: `Não foi possível carregar textures/uv-grid.png (${/** @type {Error} */ (e).message}): a grade feita por código fica no lugar.`,
+            en: `Could not load textures/uv-grid.png (${/** @type {Error} */ (e).message}): the grid made by code stands in.`,
+          },
+          'warn',
+        );
+      }
+    }
+
+    // The oblique plane: a 24 × 90 ground (inside the far plane), the checkerboard texture
+    // repeated once a unit (8 squares), seen from just above it towards the horizon (a fixed
+    // camera, so the measurement does not follow the orbit).
+    const planeTexture = scene.texture(
+      { width: TEXTURE_SIZE, height: TEXTURE_SIZE, data: checker(TEXTURE_SIZE, 8) },
+      'plane checkerboard',
+    );
+    const plane = createPlane(24, 90);
+    const pu = createFrameUniforms(1);
+    mat4.lookAt(pu.view, [0, 1, 3], [0, 0, -2], [0, 1, 0]);
+    mat4.fromXRotation(pu.model, -Math.PI / 2);
+    mat4.translate(pu.model, pu.model, [0, 43, 0]); // world z from 2 to −88
+    const planeValues = {
+      modelViewMatrix: pu.modelViewMatrix,
+      projectionMatrix: pu.projectionMatrix,
+      mapRepeat: new Float32Array([24, 90]),
+    };
+    const planeProgram = (/** @type {Record<string, boolean>} */ defines) =>
+      scene.programFiles('mapping/plane.vert', 'mapping/plane.frag', defines);
+    /** @type {import('../app/scene.js').Item} */
+    const planeItem = {
+      mesh: plane,
+      program: planeProgram({}),
+      uniforms: planeValues,
+      state: { cull: false },
+      textures: { map: planeTexture },
+      viewport: [0, 0, 1, 1],
+      label: 'plane',
+    };
+    let sampled = '';
+    /** Set the plane texture's sampling (only when it changes: it is a GL call). */
+    function sample(
+      /** @type {import('../gl/textures.js').Filter} */ filter,
+      /** @type {any} */ wrap,
+    ) {
+      const key = `${filter} ${wrap}`;
+      if (key === sampled) return true;
+      try {
+        scene.setSampling(planeTexture, { filter, wrap });
+        sampled = key;
+        return true;
+      } catch (e) {
+        ctx.status(String(/** @type {Error} */ (e).message), 'warn');
+        return false;
+      }
+    }
+
+    /** @type {{ filter: string, psnr: number, ssim: number, ms: number, iqr: number }[]} */
+    let results = [];
+    function measure() {
+      const t = scene.target('filter measure', MEASURE_SIZE, MEASURE_SIZE, { depth: 'none' });
+      const rect = /** @type {[number, number, number, number]} */ ([
+        0,
+        0,
+        MEASURE_SIZE,
+        MEASURE_SIZE,
+      ]);
+      const draw = () => {
+        scene.clear(t);
+        scene.draw(planeItem);
+      };
+      updateMatrices(pu, 1);
+      planeItem.target = t;
+      planeItem.viewport = rect;
+      // The reference: level 0, bilinear, 16 × 16 samples over each pixel's footprint.
+      sample('trilinear', 'repeat');
+      planeItem.program = planeProgram({ REFERENCE: true });
+      draw();
+      const ref = new Uint8Array(MEASURE_SIZE * MEASURE_SIZE * 4);
+      scene.read(t, rect, ref);
+      planeItem.program = planeProgram({});
+      const img = (/** @type {Uint8Array} */ d) => ({
+        data: new Uint8ClampedArray(d.buffer, d.byteOffset, d.byteLength),
+        width: MEASURE_SIZE,
+        height: MEASURE_SIZE,
+      });
+      const one = new Uint8Array(4);
+      /** @type {[number, number, number, number]} */
+      const pixel = [0, 0, 1, 1];
+      results = [];
+      const maxAniso = scene.maxAnisotropy;
+      for (const f of FILTERS) {
+        if (f.startsWith('aniso') && Number(f.slice(5)) > maxAniso) continue;
+        if (!sample(f, 'repeat')) continue;
+        draw();
+        const got = new Uint8Array(MEASURE_SIZE * MEASURE_SIZE * 4);
+        scene.read(t, rect, got);
+        const e = byteError(ref, got);
+        // Frame time: each frame forced to finish by a one-pixel read-back.
+        /** @type {number[]} */
+        const times = [];
+        for (let k = 0; k < TIMED_FRAMES; k++) {
+          const t0 = performance.now();
+          draw();
+          scene.read(t, pixel, one);
+          times.push(performance.now() - t0);
+        }
+        times.sort((a, b) => a - b);
+        const q = (/** @type {number} */ p) => times[Math.round(p * (times.length - 1))];
+        results.push({
+          filter: f,
+          psnr: e.psnr,
+          ssim: ssim(img(ref), img(got)).mssim,
+          ms: q(0.5),
+          iqr: q(0.75) - q(0.25),
+        });
+      }
+      scene.dropTarget('filter measure');
+      planeItem.target = null;
+      sampled = '';
+      showTable();
+      ctx.invalidate();
+    }
+    function showTable() {
+      tableHead(ctx, table, [
+        { pt: 'filtro', en: 'filter' },
+        { pt: 'PSNR', en: 'PSNR' },
+        { pt: 'SSIM', en: 'SSIM' },
+        { pt: 'ms por quadro (mediana ± IQR)', en: 'ms a frame (median ± IQR)' },
+      ]);
+      for (const r of results) {
+        const tr = el('tr', {}, table);
+        ctx.bindText(
+          el('td', {}, tr),
+          FILTER_LABELS[/** @type {keyof typeof FILTER_LABELS} */ (r.filter)],
+        );
+        for (const v of [
+          `${r.psnr.toFixed(1)} dB`,
+          r.ssim.toFixed(3),
+          `${r.ms.toFixed(2)} ± ${r.iqr.toFixed(2)}`,
+        ])
+          el('td', {}, tr).textContent = v;
+      }
+    }
+
+    let measured = false;
+    return {
+      params,
+      /** The filters' measurements (tests read them). */
+      get filters() {
+        return results;
+      },
+      /** Measure now (the panel's button does the same). */
+      measureFilters() {
+        measured = true;
+        measure();
+        return results;
+      },
+      draw() {
+        // Measured after the first frame is shown; a capture measures only when asked.
+        if (!measured && !ctx.capture) {
+          measured = true;
+          setTimeout(() => {
+            if (!ctx.signal.aborted) measure();
+          }, 0);
+        }
+        const rects = views.layout();
+        scene.clear();
+        const o = objectOf(params.object);
+        lit.begin(lights, WHITE);
+        lit.draw(o.mesh, rects[0], 'phong', {
+          model: o.model,
+          doubleSided: params.object === 'teapot',
+          map: textureOf(params.texture),
+          mapRepeat: o.repeat,
+          label: params.object,
+        });
+        const r = rects[1];
+        updateMatrices(pu, r[2] / r[3]);
+        sample(params.filter, params.wrap);
+        planeItem.program = planeProgram(params.overlay ? { MIP_OVERLAY: true } : {});
+        planeItem.viewport = r;
+        scene.draw(planeItem);
+        views.place();
+      },
+    };
+  },
+};

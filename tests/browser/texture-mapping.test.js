@@ -1,0 +1,47 @@
+/**
+ * Texture mapping: the filters measured on the oblique plane against the 16 × 16 supersampled
+ * reference come out in the order filtering theory gives, by the margins measured here on both
+ * renderers (trilinear over bilinear by more than 5 dB; anisotropic over trilinear by more than
+ * 1.5 dB: llvmpipe stops at 2×, SwiftShader goes on to 16×); a textured draw compiles USE_MAP and
+ * uploads uvs, an untextured one neither.
+ */
+import { describe, it, expect } from 'vitest';
+import { openPage } from '../support/pages.js';
+
+describe.concurrent('texture mapping', () => {
+  it('filters in the measured order: nearest ≤ bilinear < trilinear < anisotropic', async () => {
+    const { page, errors } = await openPage('page.html?p=texture-mapping&capture&scale=0.25');
+    try {
+      expect(await page.evaluate(() => window.__lab.view.filters.length)).toBe(0); // a capture waits to be asked
+      const rows = await page.evaluate(() => window.__lab.view.measureFilters());
+      const by = Object.fromEntries(rows.map((/** @type {any} */ r) => [r.filter, r]));
+      expect(by.trilinear.psnr - by.bilinear.psnr).toBeGreaterThan(5);
+      expect(by.bilinear.psnr).toBeGreaterThanOrEqual(by.nearest.psnr - 0.5);
+      expect(by.aniso16.psnr - by.trilinear.psnr).toBeGreaterThan(1.5);
+      expect(by.aniso16.ssim).toBeGreaterThan(by.trilinear.ssim);
+      expect(by.trilinear.ssim).toBeGreaterThan(by.bilinear.ssim);
+      for (const r of rows) expect(r.ms, r.filter).toBeGreaterThanOrEqual(0);
+      const cells = await page.$$eval('[data-testid=filters] tr', (trs) => trs.length);
+      expect(cells).toBe(rows.length + 1);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('the textured object builds USE_MAP with uvs; the plane reads uvs and no normals', async () => {
+    const { page, errors } = await openPage('page.html?p=texture-mapping&capture&scale=0.25');
+    try {
+      const r = await page.evaluate(() => window.__lab.sceneReport());
+      const lit = r.programs.find((/** @type {any} */ p) => p.key.startsWith('lit.vert'));
+      expect(lit.key).toMatch(/USE_MAP/);
+      const sphere = r.meshes.find((/** @type {any} */ m) => m.label === 'sphere');
+      expect(sphere.attributes).toEqual(['positions', 'normals', 'uvs']);
+      const plane = r.meshes.find((/** @type {any} */ m) => m.label === 'plane');
+      expect(plane.attributes).toEqual(['positions', 'uvs']);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
