@@ -242,6 +242,25 @@ export const pages = [
     ],
   },
   {
+    id: 'environment-mapping',
+    slides: { pt: 'Mapeamento de ambiente', en: 'Environment mapping' },
+    title: {
+      pt: 'Mapeamento de ambiente: reflexão, refração, Fresnel',
+      en: 'Environment mapping: reflection, refraction, Fresnel',
+    },
+    summary: {
+      pt: 'Mapa cúbico no espaço do mundo, por vértice e por fragmento; Schlick contra Fresnel exato; mapa dinâmico.',
+      en: 'A cube map in world space, per vertex and per fragment; Schlick against exact Fresnel; a dynamic map.',
+    },
+    load: () => import('./pages/environment-mapping.js'),
+    captures: [
+      { name: 'teapot-reflect' },
+      { name: 'sphere-fresnel-inside', query: 'object=sphere&divisions=4&mode=exact&inside=1' },
+      { name: 'eye-space', query: 'space=eye&mode=refract' },
+      { name: 'dynamic', query: 'object=sphere&divisions=16&environment=dynamic&orbit=60' },
+    ],
+  },
+  {
     id: 'orange',
     slides: {
       pt: 'Modelando uma laranja · Três tipos de mapeamento',

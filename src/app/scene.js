@@ -230,6 +230,26 @@ export function createScene(gl) {
       targets.set(name, made);
       return made;
     },
+    /**
+     * A cube-map render target of `size` (made again when the size changes; freed with the scene).
+     * @param {string} name @param {number} size
+     */
+    cubeTarget(name, size) {
+      const t = /** @type {any} */ (targets.get(name));
+      if (t && t.cube && t.width === size)
+        return /** @type {ReturnType<typeof renderer.createCubeTarget>} */ (t);
+      if (t) {
+        renderer.release(t);
+        targets.delete(name);
+      }
+      const made = renderer.createCubeTarget(size, name);
+      targets.set(name, /** @type {any} */ (made));
+      return made;
+    },
+    /** A cube map from six RGBA8 faces, freed with the scene. @param {number} size @param {Uint8Array[]} faces @param {string} [label] */
+    cubeTexture(size, faces, label) {
+      return renderer.createCubeTexture(size, faces, label);
+    },
     /** Free a named target. @param {string} name */
     dropTarget(name) {
       const t = targets.get(name);

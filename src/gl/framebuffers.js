@@ -221,3 +221,75 @@ export function countNonFinitePixels(gl, draw) {
     target.dispose();
   }
 }
+
+/**
+ * A cube-map render target (a dynamic environment map): an RGBA8 cube texture, bilinear, and
+ * one framebuffer a face sharing one depth buffer. Each face is a target of its own
+ * (`faces[f]`, GL's order +X, −X, +Y, −Y, +Z, −Z); the whole is sampled as a cube.
+ * @param {WebGL2RenderingContext} gl @param {number} size
+ */
+export function createCubeTarget(gl, size) {
+  const max = gl.getParameter(gl.MAX_CUBE_MAP_TEXTURE_SIZE);
+  if (size > max || size < 1)
+    throw new Error(`a ${size} × ${size} cube map is outside this browser's limit (1 to ${max})`);
+  const texture = /** @type {WebGLTexture} */ (gl.createTexture());
+  gl.bindTexture(gl.TEXTURE_CUBE_MAP, texture);
+  for (let f = 0; f < 6; f++)
+    gl.texImage2D(
+      gl.TEXTURE_CUBE_MAP_POSITIVE_X + f,
+      0,
+      gl.RGBA8,
+      size,
+      size,
+      0,
+      gl.RGBA,
+      gl.UNSIGNED_BYTE,
+      null,
+    );
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+  gl.bindTexture(gl.TEXTURE_CUBE_MAP, null);
+  const depth = /** @type {WebGLRenderbuffer} */ (gl.createRenderbuffer());
+  gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+  gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, size, size);
+  gl.bindRenderbuffer(gl.RENDERBUFFER, null);
+  /** @type {{ fbo: WebGLFramebuffer, width: number, height: number, color: string, float: boolean }[]} */
+  const faces = [];
+  for (let f = 0; f < 6; f++) {
+    const fbo = /** @type {WebGLFramebuffer} */ (gl.createFramebuffer());
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+    gl.framebufferTexture2D(
+      gl.FRAMEBUFFER,
+      gl.COLOR_ATTACHMENT0,
+      gl.TEXTURE_CUBE_MAP_POSITIVE_X + f,
+      texture,
+      0,
+    );
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    faces.push({ fbo, width: size, height: size, color: 'rgba8', float: false });
+  }
+  const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  const dispose = () => {
+    for (const f of faces) gl.deleteFramebuffer(f.fbo);
+    gl.deleteTexture(texture);
+    gl.deleteRenderbuffer(depth);
+  };
+  if (status !== gl.FRAMEBUFFER_COMPLETE) {
+    dispose();
+    throw new Error(
+      `the cube-map framebuffer is incomplete here (status 0x${status.toString(16)})`,
+    );
+  }
+  return {
+    texture,
+    cube: true,
+    width: size,
+    height: size,
+    faces,
+    bytes: size * size * 6 * 4 + size * size * 4,
+    dispose,
+  };
+}

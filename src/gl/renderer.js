@@ -9,15 +9,16 @@
  * that the record is not trusted where it may be wrong.
  */
 import { uploadMesh } from './buffers.js';
-import { createTarget } from './framebuffers.js';
-import { createTexture, setTextureImage, setSampling } from './textures.js';
+import { createTarget, createCubeTarget } from './framebuffers.js';
+import { createTexture, setTextureImage, setSampling, createCubeTexture } from './textures.js';
 import { setUniforms } from './program.js';
 
 /**
  * @typedef {import('./buffers.js').GpuMesh} GpuMesh
  * @typedef {import('./program.js').ProgramInfo} ProgramInfo
  * @typedef {ReturnType<typeof createTarget>} Target
- * @typedef {{ texture: WebGLTexture }} TextureLike  a texture, or a target (its colour texture)
+ * @typedef {{ texture: WebGLTexture, cube?: boolean }} TextureLike  a texture, or a target (its
+ *   colour texture); cube: a cube map (bound to TEXTURE_CUBE_MAP)
  * @typedef {'less'|'lequal'|'always'|'equal'|'notequal'|'greater'|'never'} CompareName
  * @typedef {'keep'|'replace'|'incr'|'decr'|'invert'|'zero'} StencilOpName
  * @typedef {{ func: CompareName, ref: number, mask?: number, fail?: StencilOpName,
@@ -208,15 +209,16 @@ export function createRenderer(gl) {
     if (rec.unit !== UNSET) rec.units[rec.unit] = null;
     else rec.units.fill(UNSET);
   }
-  /** @param {number} unit @param {WebGLTexture|null} tex */
-  function bindTexture(unit, tex) {
+  /** @param {number} unit @param {WebGLTexture|null} tex @param {boolean} [cube] */
+  function bindTexture(unit, tex, cube = false) {
     if (rec.units[unit] === tex) return;
     if (rec.unit !== unit) {
       gl.activeTexture(gl.TEXTURE0 + unit);
       rec.unit = unit;
       change();
     }
-    gl.bindTexture(gl.TEXTURE_2D, tex);
+    gl.bindTexture(cube ? gl.TEXTURE_CUBE_MAP : gl.TEXTURE_2D, tex);
+    // A unit holds a 2-D and a cube binding at once; the record keeps the last one bound.
     rec.units[unit] = tex;
     change();
   }
@@ -303,7 +305,7 @@ export function createRenderer(gl) {
         for (const name in textures) {
           const sampler = info.uniforms.get(name);
           if (!sampler) continue; // the compiler removed it: nothing to bind
-          bindTexture(unit, textures[name].texture);
+          bindTexture(unit, textures[name].texture, !!textures[name].cube);
           sampler.driven = true;
           sampler.set(unit);
           unit++;
@@ -389,6 +391,27 @@ export function createRenderer(gl) {
       rec.fb = null;
       textureUnbound();
       owned.set(t, { kind: 'target', bytes: t.bytes, label });
+      return t;
+    },
+    /**
+     * A cube-map render target (framebuffers.js): six face targets, one cube texture.
+     * @param {number} size @param {string} [label]
+     */
+    createCubeTarget(size, label = 'cube target') {
+      const t = createCubeTarget(gl, size);
+      rec.fb = null;
+      this.forgetState();
+      owned.set(t, { kind: 'target', bytes: t.bytes, label });
+      return t;
+    },
+    /**
+     * A cube map from six RGBA8 faces (textures.js), owned here until released.
+     * @param {number} size @param {Uint8Array[]} faces @param {string} [label]
+     */
+    createCubeTexture(size, faces, label = 'cube map') {
+      const t = createCubeTexture(gl, size, faces);
+      this.forgetState();
+      owned.set(t, { kind: 'texture', bytes: Math.round(size * size * 6 * 4 * (4 / 3)), label });
       return t;
     },
     /**

@@ -81,3 +81,38 @@ export function setSampling(gl, tex, { filter, wrap }) {
   }
   gl.bindTexture(gl.TEXTURE_2D, null);
 }
+
+/**
+ * A cube map from six RGBA8 faces (GL's order +X, −X, +Y, −Y, +Z, −Z), mipmapped, trilinear,
+ * clamped at the edges (slide "Mapeamento de ambiente").
+ * @param {WebGL2RenderingContext} gl @param {number} size @param {Uint8Array[]} faces
+ */
+export function createCubeTexture(gl, size, faces) {
+  const texture = /** @type {WebGLTexture} */ (gl.createTexture());
+  gl.bindTexture(gl.TEXTURE_CUBE_MAP, texture);
+  for (let f = 0; f < 6; f++)
+    gl.texImage2D(
+      gl.TEXTURE_CUBE_MAP_POSITIVE_X + f,
+      0,
+      gl.RGBA8,
+      size,
+      size,
+      0,
+      gl.RGBA,
+      gl.UNSIGNED_BYTE,
+      faces[f],
+    );
+  gl.generateMipmap(gl.TEXTURE_CUBE_MAP);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+  gl.bindTexture(gl.TEXTURE_CUBE_MAP, null);
+  return {
+    texture,
+    width: size,
+    height: size,
+    cube: true,
+    dispose: () => gl.deleteTexture(texture),
+  };
+}

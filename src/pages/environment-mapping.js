@@ -1,0 +1,459 @@
+/**
+ * Environment mapping (slide "Mapeamento de ambiente"): a cube map reflected (and refracted) by
+ * the teapot or a sphere, computed in world space, per fragment and per vertex side by side (the
+ * lecture's Gouraud/Phong lesson again). The textbook's eye-space version is an option, named:
+ * its reflection turns with the camera. Refraction with the index as a control; Fresnel by
+ * Schlick's approximation or the exact equations, plotted against each other; seen from inside
+ * glass (an air bubble), total internal reflection. The environment is a static cube map made by
+ * code (sky, ground, a 15° grid) or a dynamic one rendered from the object's position in six
+ * render-to-texture passes, with other objects in it, re-rendered only when they move.
+ */
+import { mat3, mat4, vec3 } from 'gl-matrix';
+import { createSphere } from '../geometry/sphere.js';
+import { createTeapot } from '../geometry/teapot.js';
+import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
+import { createViews } from '../app/viewports.js';
+import { skyCubeFaces } from '../shading/envmap.js';
+import { fresnelCurves } from '../shading/fresnel.js';
+import { FULL_SCREEN, DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
+import { el } from '../app/dom.js';
+import { teapotModelMatrix } from './teapot.js';
+
+/** The cube maps' size (texels a face). */
+export const CUBE_SIZE = 128;
+/** GL's faces: the direction each looks along and its up vector (rendering into a cube face). */
+const FACES = [
+  [
+    [1, 0, 0],
+    [0, -1, 0],
+  ],
+  [
+    [-1, 0, 0],
+    [0, -1, 0],
+  ],
+  [
+    [0, 1, 0],
+    [0, 0, 1],
+  ],
+  [
+    [0, -1, 0],
+    [0, 0, -1],
+  ],
+  [
+    [0, 0, 1],
+    [0, -1, 0],
+  ],
+  [
+    [0, 0, -1],
+    [0, -1, 0],
+  ],
+];
+const ORBITERS = [
+  [1, 0.25, 0.2],
+  [0.2, 0.8, 0.3],
+  [0.25, 0.4, 1],
+];
+
+const TEXT = {
+  pt: `<p>No mapeamento de ambiente a superfície não tem cor própria: cada fragmento reflete o
+  raio de visão, <code>R = reflect(I, N)</code>, e lê um mapa cúbico do ambiente nessa direção.
+  Aqui R é calculado no espaço do mundo; o código do livro o calcula no espaço do olho e usa o
+  resultado como direção do mundo, e o reflexo gira com a câmera (opção “espaço do olho (erro do
+  livro)”). À esquerda por fragmento, à direita com os vetores calculados nos vértices e
+  interpolados: a lição de Gouraud e Phong de novo.</p>
+  <p>Refração: <code>refract(I, N, n1/n2)</code>. Fresnel: quanto se reflete depende do ângulo;
+  Schlick aproxima as equações exatas (gráfico abaixo). De dentro do vidro (uma bolha de ar),
+  além do ângulo crítico não há raio refratado: reflexão interna total.</p>
+  <p><b>Experimente:</b> gire a câmera com “espaço do olho”; use poucas divisões e compare os dois
+  lados; troque para o ambiente dinâmico e mova as esferas.</p>`,
+  en: `<p>In environment mapping the surface has no colour of its own: each fragment reflects the
+  view ray, <code>R = reflect(I, N)</code>, and reads a cube map of the surroundings in that
+  direction. Here R is computed in world space; the textbook's code computes it in eye space and
+  uses it as a world direction, so the reflection turns with the camera (option "eye space
+  (textbook's mistake)"). Left per fragment, right with the vectors computed at the vertices and
+  interpolated: Gouraud's and Phong's lesson again.</p>
+  <p>Refraction: <code>refract(I, N, n1/n2)</code>. Fresnel: how much is reflected depends on the
+  angle; Schlick approximates the exact equations (plot below). From inside glass (an air
+  bubble), past the critical angle there is no refracted ray: total internal reflection.</p>
+  <p><b>Try:</b> orbit the camera with "eye space"; use few divisions and compare the two sides;
+  switch to the dynamic environment and move the spheres.</p>`,
+};
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const { scene } = ctx;
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'object',
+          type: 'choice',
+          value: 'teapot',
+          rebuild: true,
+          options: [
+            { value: 'teapot', label: { pt: 'bule', en: 'teapot' } },
+            { value: 'sphere', label: { pt: 'esfera', en: 'sphere' } },
+          ],
+          label: { pt: 'objeto', en: 'object' },
+        },
+        {
+          key: 'divisions',
+          type: 'number',
+          value: 6,
+          min: 2,
+          max: 32,
+          integer: true,
+          rebuild: true,
+          label: { pt: 'divisões', en: 'divisions' },
+        },
+        {
+          key: 'mode',
+          type: 'choice',
+          value: 'reflect',
+          options: [
+            { value: 'reflect', label: { pt: 'reflexão', en: 'reflection' } },
+            { value: 'refract', label: { pt: 'refração', en: 'refraction' } },
+            { value: 'schlick', label: { pt: 'Fresnel (Schlick)', en: 'Fresnel (Schlick)' } },
+            { value: 'exact', label: { pt: 'Fresnel (exato)', en: 'Fresnel (exact)' } },
+          ],
+          label: { pt: 'modo', en: 'mode' },
+        },
+        {
+          key: 'eta',
+          type: 'number',
+          value: 1.5,
+          min: 1,
+          max: 2.5,
+          step: 0.01,
+          label: { pt: 'índice de refração', en: 'index of refraction' },
+        },
+        {
+          key: 'inside',
+          type: 'boolean',
+          value: false,
+          label: { pt: 'de dentro do vidro (bolha de ar)', en: 'from inside glass (air bubble)' },
+        },
+        {
+          key: 'space',
+          type: 'choice',
+          value: 'world',
+          options: [
+            { value: 'world', label: { pt: 'espaço do mundo', en: 'world space' } },
+            {
+              value: 'eye',
+              label: { pt: 'espaço do olho (erro do livro)', en: "eye space (textbook's mistake)" },
+            },
+          ],
+          label: { pt: 'R calculado em', en: 'R computed in' },
+        },
+        {
+          key: 'environment',
+          type: 'choice',
+          value: 'static',
+          options: [
+            {
+              value: 'static',
+              label: { pt: 'estático (feito por código)', en: 'static (made by code)' },
+            },
+            { value: 'dynamic', label: { pt: 'dinâmico (6 passadas)', en: 'dynamic (6 passes)' } },
+          ],
+          label: { pt: 'ambiente', en: 'environment' },
+        },
+        {
+          key: 'orbit',
+          type: 'number',
+          value: 30,
+          min: 0,
+          max: 360,
+          step: 1,
+          applies: (v) => v.environment === 'dynamic',
+          label: { pt: 'esferas: ângulo (°)', en: 'spheres: angle (°)' },
+        },
+      ],
+      { rebuild: () => build(), changed: () => ctx.invalidate() },
+    );
+
+    ctx.text.className = 'text';
+    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
+    const fresnelTitle = el('h3', {}, ctx.text);
+    const plotBox = el('div', { class: 'plot', 'data-testid': 'fresnel-plot' }, ctx.text);
+    const worstLine = el('p', { 'data-testid': 'fresnel-worst' }, ctx.text);
+    const passesLine = el('p', { 'data-testid': 'passes' }, ctx.text);
+
+    const views = createViews(ctx, 2, 1, [
+      { pt: 'por fragmento', en: 'per fragment' },
+      { pt: 'por vértice (vetores interpolados)', en: 'per vertex (vectors interpolated)' },
+    ]);
+    const sky = scene.cubeTexture(CUBE_SIZE, skyCubeFaces(CUBE_SIZE), 'sky (made by code)');
+
+    /** @type {import('../gl/buffers.js').Mesh} */
+    let mesh = { positions: new Float32Array(0) };
+    const model = mat4.create();
+    function build() {
+      if (params.object === 'teapot') {
+        mesh = createTeapot({ level: params.divisions });
+        teapotModelMatrix(model);
+      } else {
+        const n = Math.max(3, params.divisions * 2);
+        mesh = createSphere({ radius: 1, segments: n, rings: Math.max(2, n >> 1) });
+        mat4.fromXRotation(model, -Math.PI / 2);
+      }
+      ctx.invalidate();
+    }
+    build();
+    const orbiter = createSphere({ radius: 0.35, segments: 24, rings: 12 });
+
+    // Programs by their defines (each compiled once a session).
+    /** @type {Map<string, import('../gl/program.js').ProgramInfo>} */
+    const programs = new Map();
+    const programOf = (/** @type {boolean} */ perVertex) => {
+      const key = `${perVertex}|${params.space}|${params.mode}`;
+      let p = programs.get(key);
+      if (!p) {
+        /** @type {Record<string, boolean>} */
+        const d = {};
+        if (perVertex) d.PER_VERTEX = true;
+        if (params.space === 'eye') d.EYE_SPACE = true;
+        if (params.mode === 'refract') d.REFRACT = true;
+        if (params.mode === 'schlick' || params.mode === 'exact') d.FRESNEL = true;
+        if (params.mode === 'exact') d.FRESNEL_EXACT = true;
+        p = scene.programFiles('env/reflect.vert', 'env/reflect.frag', d);
+        programs.set(key, p);
+      }
+      return p;
+    };
+
+    const view = mat4.create();
+    const projection = mat4.create();
+    const inverseView = mat4.create();
+    const objectValues = {
+      modelMatrix: model,
+      viewMatrix: view,
+      projectionMatrix: projection,
+      worldNormalMatrix: mat3.create(),
+      cameraPosition: new Float32Array(3),
+      indices: new Float32Array([1, 1.5]),
+    };
+    const envTextures = {
+      environment: /** @type {import('../gl/renderer.js').TextureLike} */ (sky),
+    };
+    /** @type {import('../app/scene.js').Item} */
+    const objectItem = {
+      mesh,
+      program: undefined,
+      uniforms: objectValues,
+      state: NO_CULL,
+      textures: envTextures,
+      viewport: [0, 0, 1, 1],
+      label: 'reflective object',
+    };
+    const skyValues = { cameraRotation: mat3.create(), spread: new Float32Array(2) };
+    /** @type {import('../app/scene.js').Item} */
+    const skyItem = {
+      mesh: FULL_SCREEN_QUAD,
+      program: scene.programFiles('fullscreen3.vert', 'env/sky.frag'),
+      uniforms: skyValues,
+      state: FULL_SCREEN,
+      textures: { environment: sky },
+      viewport: [0, 0, 1, 1],
+      label: 'full-screen quad',
+    };
+    const orbiterValues = {
+      modelViewMatrix: mat4.create(),
+      projectionMatrix: projection,
+      color: new Float32Array(4),
+    };
+    /** @type {import('../app/scene.js').Item} */
+    const orbiterItem = {
+      mesh: orbiter,
+      features: { shading: 'unlit' },
+      uniforms: orbiterValues,
+      state: DEFAULT_STATE,
+      viewport: [0, 0, 1, 1],
+      label: 'spheres',
+    };
+    const orbiterModel = mat4.create();
+
+    /** Draw the sky and (dynamic) the orbiting spheres for camera `v` into `target`. */
+    function drawSurroundings(
+      /** @type {mat4} */ v,
+      /** @type {import('../app/viewports.js').Rect} */ rect,
+      /** @type {any} */ target,
+      /** @type {boolean} */ spheres,
+    ) {
+      mat3.fromMat4(skyValues.cameraRotation, v);
+      mat3.transpose(skyValues.cameraRotation, skyValues.cameraRotation);
+      skyItem.viewport = rect;
+      skyItem.target = target;
+      scene.draw(skyItem);
+      if (!spheres) return;
+      orbiterItem.viewport = rect;
+      orbiterItem.target = target;
+      for (let i = 0; i < ORBITERS.length; i++) {
+        const a = ((params.orbit + i * 120) * Math.PI) / 180;
+        mat4.fromTranslation(orbiterModel, [2.4 * Math.cos(a), 0.3 * (i - 1), 2.4 * Math.sin(a)]);
+        mat4.multiply(orbiterValues.modelViewMatrix, v, orbiterModel);
+        orbiterValues.color.set(ORBITERS[i]);
+        orbiterValues.color[3] = 1;
+        scene.draw(orbiterItem);
+      }
+    }
+
+    // The dynamic cube map: six passes from the object's centre, only when the spheres moved.
+    let passes = 0;
+    let shownPasses = -1;
+    let renderedFor = NaN;
+    const faceView = mat4.create();
+    const faceRect = /** @type {import('../app/viewports.js').Rect} */ ([
+      0,
+      0,
+      CUBE_SIZE,
+      CUBE_SIZE,
+    ]);
+    const eye0 = vec3.create();
+    const centre = vec3.create();
+    /** @param {boolean} spheres */
+    function renderCube(spheres) {
+      const cube = scene.cubeTarget('dynamic environment', CUBE_SIZE);
+      mat4.perspective(projection, Math.PI / 2, 1, 0.1, 100);
+      skyValues.spread[0] = skyValues.spread[1] = 1;
+      for (let f = 0; f < 6; f++) {
+        const [dir, up] = FACES[f];
+        vec3.set(centre, dir[0], dir[1], dir[2]);
+        mat4.lookAt(faceView, eye0, centre, /** @type {any} */ (up));
+        const face = cube.faces[f];
+        scene.clear(/** @type {any} */ (face));
+        drawSurroundings(faceView, faceRect, face, spheres);
+        passes++;
+      }
+      return cube;
+    }
+
+    let plot = /** @type {any} */ (null);
+    let plotted = '';
+    ctx.signal.addEventListener('abort', () => plot?.destroy());
+    function showFresnel() {
+      const n1 = params.inside ? params.eta : 1;
+      const n2 = params.inside ? 1 : params.eta;
+      const key = `${n1} ${n2}`;
+      if (key === plotted) return;
+      plotted = key;
+      const c = fresnelCurves(n1, n2, 180);
+      const diff = c.exact.map((e, i) => Math.abs(e - c.schlick[i]));
+      let worst = 0;
+      let at = 0;
+      diff.forEach((d, i) => {
+        if (d > worst) {
+          worst = d;
+          at = c.angle[i];
+        }
+      });
+      ctx.bindText(fresnelTitle, {
+        pt: `Fresnel de n1 = ${n1} para n2 = ${n2}`,
+        en: `Fresnel from n1 = ${n1} into n2 = ${n2}`,
+      });
+      const naiveWorst = Math.max(...c.exact.map((e, i) => Math.abs(e - c.naive[i])));
+      ctx.bindText(worstLine, {
+        pt: `Pior erro de Schlick contra as equações exatas: ${worst.toFixed(3)} a ${at.toFixed(1)}°.${n1 > n2 ? ` Schlick com o ângulo de incidência (sem reflexão interna total): erro de até ${naiveWorst.toFixed(2)}.` : ''}`,
+        en: `Schlick's worst error against the exact equations: ${worst.toFixed(3)} at ${at.toFixed(1)}°.${n1 > n2 ? ` Schlick with the incidence angle (no total internal reflection): off by up to ${naiveWorst.toFixed(2)}.` : ''}`,
+      });
+      Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
+        ([{ default: UPlot }]) => {
+          if (ctx.signal.aborted) return;
+          plot?.destroy();
+          const series = [
+            {},
+            { label: 'exact', stroke: '#2c3e50', width: 2 },
+            { label: 'Schlick', stroke: '#e67e22' },
+            { label: '|exact − Schlick|', stroke: '#c0392b', dash: [4, 3] },
+          ];
+          /** @type {any[]} */
+          const data = [c.angle, c.exact, c.schlick, diff];
+          if (n1 > n2) {
+            series.push({ label: 'Schlick, incidence angle', stroke: '#8e44ad', dash: [2, 2] });
+            data.push(c.naive);
+          }
+          plot = new UPlot(
+            {
+              width: Math.min(560, ctx.text.clientWidth || 560),
+              height: 240,
+              scales: { x: { time: false }, y: { range: [0, 1] } },
+              axes: [{ label: 'θi (°)' }, { label: 'R' }],
+              series,
+            },
+            data,
+            plotBox,
+          );
+        },
+      );
+    }
+
+    return {
+      params,
+      /** Passes rendered into the dynamic cube map so far (tests count them). */
+      get passes() {
+        return passes;
+      },
+      /**
+       * The dynamic map rendered with the sky alone, against the static one it samples: the mean
+       * |difference| of each face's read-back, in levels (GL's face conventions hold when small).
+       */
+      checkFaces() {
+        const cube = renderCube(false);
+        renderedFor = NaN;
+        const faces = skyCubeFaces(CUBE_SIZE);
+        const px = new Uint8Array(CUBE_SIZE * CUBE_SIZE * 4);
+        return cube.faces.map((face, f) => {
+          scene.read(/** @type {any} */ (face), faceRect, px);
+          let sum = 0;
+          for (let i = 0; i < px.length; i++)
+            if ((i & 3) !== 3) sum += Math.abs(px[i] - faces[f][i]);
+          return sum / ((px.length / 4) * 3);
+        });
+      },
+      draw() {
+        showFresnel();
+        const dynamic = params.environment === 'dynamic';
+        if (dynamic && renderedFor !== params.orbit) {
+          renderCube(true);
+          renderedFor = params.orbit;
+        } else if (!dynamic) {
+          scene.dropTarget('dynamic environment');
+          renderedFor = NaN;
+        }
+        if (passes !== shownPasses) {
+          shownPasses = passes;
+          ctx.bindText(passesLine, {
+            pt: `Passadas no mapa cúbico dinâmico até agora: ${passes} (6 a cada vez que as esferas se movem).`,
+            en: `Passes into the dynamic cube map so far: ${passes} (6 each time the spheres move).`,
+          });
+        }
+        envTextures.environment = dynamic
+          ? /** @type {any} */ (scene.cubeTarget('dynamic environment', CUBE_SIZE))
+          : sky;
+        objectValues.indices[0] = params.inside ? params.eta : 1;
+        objectValues.indices[1] = params.inside ? 1 : params.eta;
+        ctx.orbit.viewMatrix(view);
+        mat4.invert(inverseView, view);
+        objectValues.cameraPosition[0] = inverseView[12];
+        objectValues.cameraPosition[1] = inverseView[13];
+        objectValues.cameraPosition[2] = inverseView[14];
+        mat3.normalFromMat4(objectValues.worldNormalMatrix, model);
+        const rects = views.layout();
+        scene.clear();
+        objectItem.mesh = mesh;
+        for (let i = 0; i < 2; i++) {
+          const r = rects[i];
+          mat4.perspective(projection, Math.PI / 4, r[2] / r[3], 0.1, 100);
+          skyValues.spread[1] = Math.tan(Math.PI / 8);
+          skyValues.spread[0] = skyValues.spread[1] * (r[2] / r[3]);
+          drawSurroundings(view, r, null, dynamic);
+          objectItem.program = programOf(i === 1);
+          objectItem.viewport = r;
+          scene.draw(objectItem);
+        }
+        views.place();
+      },
+    };
+  },
+};

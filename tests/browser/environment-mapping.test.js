@@ -1,0 +1,84 @@
+/**
+ * Environment mapping: the dynamic cube map rendered with the sky alone is the static one texel
+ * for texel (GL's face conventions held); it is rendered again only when the scene changes (six
+ * passes each time); the eye-space version's reflection on a sphere does not change when the
+ * camera orbits (it turns with the camera), the world-space one does; Schlick's worst error is
+ * reported for the chosen glass.
+ */
+import { describe, it, expect } from 'vitest';
+import { openPage, setControl } from '../support/pages.js';
+
+/** Mean |difference| between the centre of the left view now and after orbiting by `yaw`. */
+const orbitChange = (
+  /** @type {import('puppeteer-core').Page} */ page,
+  /** @type {number} */ yaw,
+) =>
+  page.evaluate(async (y) => {
+    const lab = window.__lab;
+    const grab = () => {
+      const c = /** @type {HTMLCanvasElement} */ (document.querySelector('canvas'));
+      const g = document.createElement('canvas');
+      g.width = c.width;
+      g.height = c.height;
+      const x = /** @type {CanvasRenderingContext2D} */ (g.getContext('2d'));
+      x.drawImage(c, 0, 0);
+      // A box well inside the sphere, at the centre of the left view.
+      const s = Math.round(c.height * 0.12);
+      return x.getImageData(Math.round(c.width / 4 - s / 2), Math.round(c.height / 2 - s / 2), s, s)
+        .data;
+    };
+    await lab.nextFrame();
+    const a = grab();
+    const st = lab.orbit.state;
+    lab.orbit.set({ yaw: st.yaw + y, pitch: st.pitch, distance: st.distance });
+    await lab.nextFrame();
+    const b = grab();
+    let sum = 0;
+    for (let i = 0; i < a.length; i += 4)
+      for (let k = 0; k < 3; k++) sum += Math.abs(a[i + k] - b[i + k]);
+    return sum / ((a.length / 4) * 3);
+  }, yaw);
+
+describe.concurrent('environment mapping', () => {
+  it('the dynamic cube map of the sky alone is the static one; six passes only when the spheres move', async () => {
+    const { page, errors } = await openPage(
+      'page.html?p=environment-mapping&capture&scale=0.25&environment=dynamic',
+    );
+    try {
+      expect(await page.evaluate(() => window.__lab.view.passes)).toBe(6);
+      await page.evaluate(() => window.__lab.nextFrame());
+      expect(await page.evaluate(() => window.__lab.view.passes)).toBe(6);
+      await page.evaluate(() => window.__lab.update((p) => (p.orbit = 90)));
+      expect(await page.evaluate(() => window.__lab.view.passes)).toBe(12);
+      const faces = await page.evaluate(() => window.__lab.view.checkFaces());
+      expect(faces.length).toBe(6);
+      for (const d of faces) expect(d).toBeLessThan(1);
+      await setControl(page, 'environment', 'static (made by code)');
+      const before = await page.evaluate(() => window.__lab.view.passes);
+      await page.evaluate(() => window.__lab.update((p) => (p.orbit = 200)));
+      expect(await page.evaluate(() => window.__lab.view.passes)).toBe(before);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it("the eye-space mistake: the sphere's reflection stays put when the camera orbits; in world space it changes", async () => {
+    const { page, errors } = await openPage(
+      'page.html?p=environment-mapping&capture&object=sphere&divisions=24',
+    );
+    try {
+      const world = await orbitChange(page, 1.2);
+      await setControl(page, 'R computed in', "eye space (textbook's mistake)");
+      const eye = await orbitChange(page, 1.2);
+      expect(world).toBeGreaterThan(10);
+      expect(eye).toBeLessThan(1);
+      expect(await page.$eval('[data-testid=fresnel-worst]', (e) => e.textContent)).toMatch(
+        /worst error against the exact equations: 0\.03\d at 8\d/,
+      );
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
