@@ -261,6 +261,20 @@ export const pages = [
     ],
   },
   {
+    id: 'bump-mapping',
+    slides: { pt: 'Mapeamento de rugosidade', en: 'Bump mapping' },
+    title: {
+      pt: 'Rugosidade e deslocamento',
+      en: 'Bump and displacement mapping',
+    },
+    summary: {
+      pt: 'Normal perturbada no referencial tangente e por derivadas em tela, medida; o deslocamento muda a silhueta.',
+      en: 'The normal tilted in the tangent frame and from screen derivatives, measured; displacement moves the silhouette.',
+    },
+    load: () => import('./pages/bump-mapping.js'),
+    captures: [{ name: 'default' }, { name: 'high', query: 'amplitude=0.08&divisions=64' }],
+  },
+  {
     id: 'orange',
     slides: {
       pt: 'Modelando uma laranja · Três tipos de mapeamento',

@@ -246,6 +246,13 @@ export function createScene(gl) {
       targets.set(name, /** @type {any} */ (made));
       return made;
     },
+    /**
+     * A float texture (RGBA32F) from data, freed with the scene.
+     * @param {{ width: number, height: number, data: Float32Array }} pixels @param {string} [label]
+     */
+    floatTexture(pixels, label) {
+      return renderer.createFloatTexture(pixels, label);
+    },
     /** A cube map from six RGBA8 faces, freed with the scene. @param {number} size @param {Uint8Array[]} faces @param {string} [label] */
     cubeTexture(size, faces, label) {
       return renderer.createCubeTexture(size, faces, label);

@@ -10,7 +10,13 @@
  */
 import { uploadMesh } from './buffers.js';
 import { createTarget, createCubeTarget } from './framebuffers.js';
-import { createTexture, setTextureImage, setSampling, createCubeTexture } from './textures.js';
+import {
+  createTexture,
+  setTextureImage,
+  setSampling,
+  createCubeTexture,
+  createFloatTexture,
+} from './textures.js';
 import { setUniforms } from './program.js';
 
 /**
@@ -391,6 +397,16 @@ export function createRenderer(gl) {
       rec.fb = null;
       textureUnbound();
       owned.set(t, { kind: 'target', bytes: t.bytes, label });
+      return t;
+    },
+    /**
+     * A float texture (RGBA32F) from data (textures.js), owned here until released.
+     * @param {{ width: number, height: number, data: Float32Array }} pixels @param {string} [label]
+     */
+    createFloatTexture(pixels, label = 'float texture') {
+      const t = createFloatTexture(gl, pixels);
+      textureUnbound();
+      owned.set(t, { kind: 'texture', bytes: pixels.width * pixels.height * 16, label });
       return t;
     },
     /**

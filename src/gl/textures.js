@@ -116,3 +116,24 @@ export function createCubeTexture(gl, size, faces) {
     dispose: () => gl.deleteTexture(texture),
   };
 }
+
+/**
+ * A float texture (RGBA32F) from data, bilinear where OES_texture_float_linear allows (else
+ * nearest), no mipmaps; wrapping repeats in u and clamps in v (a sphere's (u, v): the seam
+ * wraps, the poles do not). A height field needs more than 8 bits: its differences are taken.
+ * @param {WebGL2RenderingContext} gl
+ * @param {{ width: number, height: number, data: Float32Array }} pixels  RGBA, row 0 at the bottom
+ */
+export function createFloatTexture(gl, { width, height, data }) {
+  const linear = !!gl.getExtension('OES_texture_float_linear');
+  const texture = /** @type {WebGLTexture} */ (gl.createTexture());
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, width, height, 0, gl.RGBA, gl.FLOAT, data);
+  const f = linear ? gl.LINEAR : gl.NEAREST;
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, f);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, f);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.REPEAT);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+  gl.bindTexture(gl.TEXTURE_2D, null);
+  return { texture, width, height, linear, dispose: () => gl.deleteTexture(texture) };
+}

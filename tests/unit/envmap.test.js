@@ -67,3 +67,45 @@ describe('Fresnel', () => {
     expect(fresnelExact(Math.cos(critical - 1e-9), 1.5, 1)).toBeGreaterThan(0.99);
   });
 });
+
+describe('dimples (the bump and orange height field)', () => {
+  it('its analytic gradient is the central differences of the field', async () => {
+    const { dimples, dimplesGradient } = await import('../../src/shading/dimples.js');
+    const g = [0, 0, 0];
+    for (const p of [
+      [0.3, -0.5, 0.81],
+      [0, 0, 1],
+      [-0.7, 0.7, 0.1],
+    ]) {
+      dimplesGradient(p[0], p[1], p[2], g);
+      const h = 1e-6;
+      for (let k = 0; k < 3; k++) {
+        const a = [...p];
+        const b = [...p];
+        a[k] += h;
+        b[k] -= h;
+        const fd = (dimples(a[0], a[1], a[2]) - dimples(b[0], b[1], b[2])) / (2 * h);
+        expect(g[k]).toBeCloseTo(fd, 5);
+      }
+    }
+  });
+
+  it('baked over (u, v): the field of the surface point, so the seam and each pole carry one value', async () => {
+    const { bakeDimples, dimples, spherePoint } = await import('../../src/shading/dimples.js');
+    const w = 64;
+    const h = 32;
+    const t = bakeDimples(w, h);
+    const [x, y, z] = spherePoint(5.5 / w, 9.5 / h);
+    expect(t[(9 * w + 5) * 4]).toBeCloseTo(dimples(x, y, z), 6);
+    // u and u + 1 are one point (the seam), and at v = 0 every u is the north pole.
+    const h0 = (/** @type {number} */ u, /** @type {number} */ v) => {
+      const p = spherePoint(u, v);
+      return dimples(p[0], p[1], p[2]);
+    };
+    for (const u of [0, 0.3, 0.77]) {
+      expect(h0(u, 0.4)).toBeCloseTo(h0(u + 1, 0.4), 12);
+      expect(h0(u, 0)).toBeCloseTo(h0(0, 0), 12);
+    }
+    expect(t.every(Number.isFinite)).toBe(true);
+  });
+});

@@ -1,0 +1,293 @@
+/**
+ * Bump and displacement mapping (slide "Mapeamento de rugosidade"): a height field (the dimples
+ * of shading/dimples.js, baked into a float texture over (u, v)) on the unit sphere, three ways
+ * side by side: (1) bump mapping in the tangent frame of the analytic dP/du, dP/dv (the
+ * tessellator's tangents), (2) bump mapping from screen-space derivatives with no stored
+ * tangents (Mikkelsen 2010), and displacement mapping in the vertex shader, whose silhouette
+ * changes. Each bump way is measured by read-back against the analytic perturbed normal (angular
+ * error, RMS and maximum, the poles apart), with the finite-difference step stated and its
+ * effect shown.
+ */
+import { mat3, mat4 } from 'gl-matrix';
+import { tessellate } from '../geometry/parametric.js';
+import { ellipsoid } from '../geometry/surfaces.js';
+import { createViews } from '../app/viewports.js';
+import { bakeDimples } from '../shading/dimples.js';
+import { NO_CULL } from '../gl/renderer.js';
+import { el, tableHead } from '../app/dom.js';
+
+/** The height texture's size (texels over u and v). */
+export const HEIGHT_SIZE = [1024, 512];
+/** The measurement's fixed size and the polar caps reported apart (within 20° of a pole). */
+export const MEASURE_SIZE = 256;
+const POLE = Math.sin((20 * Math.PI) / 180);
+const WAYS = /** @type {const} */ (['tangent', 'screen', 'displace']);
+
+const TEXT = {
+  pt: `<p>Bump mapping (“rugosidade”) muda a normal, não a forma: a altura <i>h</i> de um campo
+  sobre a superfície inclina a normal, <code>n' = n − ∇h</code> (∇h o gradiente na superfície,
+  Blinn 1978), e a iluminação vê covinhas onde a geometria é lisa. Três maneiras: (1) no referencial
+  tangente de dP/du e dP/dv, com diferenças centrais da textura de alturas; (2) sem tangentes, com
+  as derivadas em tela da posição e da altura (Mikkelsen 2010); e o deslocamento de verdade, no
+  vertex shader, que muda a silhueta.</p>
+  <p><b>Experimente:</b> aumente a altura e compare as silhuetas; mude o passo das diferenças
+  finitas e veja o erro na tabela; reduza as divisões: o deslocamento precisa de triângulos, o
+  bump não.</p>`,
+  en: `<p>Bump mapping changes the normal, not the shape: the height <i>h</i> of a field over the
+  surface tilts the normal, <code>n' = n − ∇h</code> (∇h the surface gradient, Blinn 1978), and
+  the lighting sees dimples where the geometry is smooth. Three ways: (1) in the tangent frame of
+  dP/du and dP/dv, with central differences of the height texture; (2) with no tangents, from the
+  screen-space derivatives of the position and the height (Mikkelsen 2010); and real
+  displacement, in the vertex shader, which changes the silhouette.</p>
+  <p><b>Try:</b> raise the height and compare the silhouettes; change the finite-difference step
+  and watch the error in the table; lower the divisions: displacement needs triangles, bump
+  mapping does not.</p>`,
+};
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const { scene } = ctx;
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'amplitude',
+          type: 'number',
+          value: 0.02,
+          min: 0,
+          max: 0.2,
+          step: 0.005,
+          label: { pt: 'altura', en: 'height' },
+        },
+        {
+          key: 'fdStep',
+          type: 'number',
+          value: 1,
+          min: 0.25,
+          max: 8,
+          step: 0.25,
+          label: { pt: 'passo das diferenças (texels)', en: 'difference step (texels)' },
+        },
+        {
+          key: 'divisions',
+          type: 'number',
+          value: 128,
+          min: 8,
+          max: 512,
+          integer: true,
+          rebuild: true,
+          label: { pt: 'divisões (u)', en: 'divisions (u)' },
+        },
+        {
+          key: 'measure',
+          type: 'action',
+          url: false,
+          run: () => measure(),
+          label: { pt: 'medir o erro', en: 'measure the error' },
+        },
+      ],
+      { rebuild: () => build(), changed: () => ctx.invalidate() },
+    );
+
+    ctx.text.className = 'text';
+    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
+    const title = el('h3', {}, ctx.text);
+    const table = el('table', { 'data-testid': 'bump-errors', class: 'numbers' }, ctx.text);
+
+    const views = createViews(ctx, 3, 1, [
+      { pt: '(1) referencial tangente', en: '(1) tangent frame' },
+      { pt: '(2) derivadas em tela', en: '(2) screen-space derivatives' },
+      { pt: 'deslocamento (vértices)', en: 'displacement (vertices)' },
+    ]);
+    const [hw, hh] = HEIGHT_SIZE;
+    const height = scene.floatTexture(
+      { width: hw, height: hh, data: bakeDimples(hw, hh) },
+      'height field',
+    );
+
+    /** @type {import('../gl/buffers.js').Mesh} */
+    let mesh = { positions: new Float32Array(0) };
+    function build() {
+      const n = params.divisions;
+      mesh = tessellate(ellipsoid(1, 1, 1), { nu: n, nv: Math.max(4, n >> 1), tangents: true });
+      ctx.invalidate();
+    }
+    build();
+
+    const model = mat4.fromXRotation(mat4.create(), -Math.PI / 2); // poles up
+    const view = mat4.create();
+    const projection = mat4.create();
+    const inverse = mat4.create();
+    const values = {
+      modelMatrix: model,
+      viewMatrix: view,
+      projectionMatrix: projection,
+      worldNormalMatrix: mat3.normalFromMat4(mat3.create(), model),
+      amplitude: 0,
+      heightSize: new Float32Array(HEIGHT_SIZE),
+      fdStep: 1,
+      lightDirection: new Float32Array([0.45, 0.65, 0.61]),
+      cameraPosition: new Float32Array(3),
+      albedo: new Float32Array([0.95, 0.55, 0.12]),
+    };
+    /** @type {Map<string, import('../gl/program.js').ProgramInfo>} */
+    const programs = new Map();
+    const program = (/** @type {string} */ way, /** @type {boolean} */ normalOut) => {
+      const key = `${way} ${normalOut}`;
+      let p = programs.get(key);
+      if (!p) {
+        /** @type {Record<string, boolean>} */
+        const d = normalOut ? { NORMAL_OUT: true } : {};
+        if (way === 'tangent') d.TANGENT_FRAME = true;
+        if (way === 'screen') d.SCREEN_SPACE = true;
+        if (way === 'displace') d.DISPLACE = true;
+        if (way === 'reference') d.REFERENCE = true;
+        p = scene.programFiles('bump/bump.vert', 'bump/bump.frag', d);
+        programs.set(key, p);
+      }
+      return p;
+    };
+    /** @type {import('../app/scene.js').Item} */
+    const item = {
+      mesh,
+      program: undefined,
+      uniforms: values,
+      state: NO_CULL,
+      textures: { height },
+      viewport: [0, 0, 1, 1],
+      label: 'sphere',
+    };
+    const setCamera = (/** @type {number} */ aspect) => {
+      mat4.perspective(projection, Math.PI / 4, aspect, 0.1, 100);
+      mat4.invert(inverse, view);
+      values.cameraPosition[0] = inverse[12];
+      values.cameraPosition[1] = inverse[13];
+      values.cameraPosition[2] = inverse[14];
+    };
+
+    /** @type {{ way: string, rms: number, max: number, polesRms: number, pixels: number, polePixels: number }[]} */
+    let results = [];
+    function measure() {
+      const t = scene.target('normals', MEASURE_SIZE, MEASURE_SIZE, { color: 'rgba32f' });
+      const rect = /** @type {[number, number, number, number]} */ ([
+        0,
+        0,
+        MEASURE_SIZE,
+        MEASURE_SIZE,
+      ]);
+      // A fixed camera that sees the north pole: the measurement does not follow the orbit.
+      mat4.lookAt(view, [0, 1.7, 2.6], [0, 0, 0], [0, 1, 0]);
+      setCamera(1);
+      values.amplitude = params.amplitude;
+      values.fdStep = params.fdStep;
+      item.mesh = mesh;
+      item.target = t;
+      item.viewport = rect;
+      const render = (/** @type {string} */ way) => {
+        scene.clear(t, [0, 0, 0, 0]);
+        item.program = program(way, true);
+        scene.draw(item);
+        return scene.read(t, rect, new Float32Array(MEASURE_SIZE * MEASURE_SIZE * 4));
+      };
+      const ref = render('reference');
+      results = [];
+      for (const way of ['tangent', 'screen']) {
+        const got = render(way);
+        let sum = 0;
+        let n = 0;
+        let max = 0;
+        let poleSum = 0;
+        let poles = 0;
+        for (let i = 0; i < ref.length; i += 4) {
+          if (ref[i] === 0 && ref[i + 1] === 0 && ref[i + 2] === 0) continue; // background
+          const d = Math.min(
+            1,
+            Math.max(-1, ref[i] * got[i] + ref[i + 1] * got[i + 1] + ref[i + 2] * got[i + 2]),
+          );
+          const a = (Math.acos(d) * 180) / Math.PI;
+          if (Math.sin(Math.PI * ref[i + 3]) < POLE) {
+            poleSum += a * a;
+            poles++;
+          } else {
+            sum += a * a;
+            n++;
+            max = Math.max(max, a);
+          }
+        }
+        results.push({
+          way,
+          rms: Math.sqrt(sum / Math.max(1, n)),
+          max,
+          polesRms: Math.sqrt(poleSum / Math.max(1, poles)),
+          pixels: n,
+          polePixels: poles,
+        });
+      }
+      scene.dropTarget('normals');
+      item.target = null;
+      showTable();
+      ctx.invalidate();
+    }
+    function showTable() {
+      ctx.bindText(title, {
+        pt: `Erro angular contra a normal perturbada analítica (${MEASURE_SIZE} × ${MEASURE_SIZE}, altura ${params.amplitude}, passo ${params.fdStep} texel; textura ${hw} × ${hh})`,
+        en: `Angular error against the analytic perturbed normal (${MEASURE_SIZE} × ${MEASURE_SIZE}, height ${params.amplitude}, step ${params.fdStep} texel; texture ${hw} × ${hh})`,
+      });
+      tableHead(ctx, table, [
+        { pt: 'maneira', en: 'way' },
+        { pt: 'RMS (°)', en: 'RMS (°)' },
+        { pt: 'máx (°)', en: 'max (°)' },
+        { pt: 'polos, RMS (°)', en: 'poles, RMS (°)' },
+      ]);
+      for (const r of results) {
+        const tr = el('tr', {}, table);
+        ctx.bindText(
+          el('td', {}, tr),
+          r.way === 'tangent'
+            ? { pt: '(1) referencial tangente', en: '(1) tangent frame' }
+            : { pt: '(2) derivadas em tela', en: '(2) screen-space derivatives' },
+        );
+        for (const v of [r.rms.toFixed(3), r.max.toFixed(2), r.polesRms.toFixed(3)])
+          el('td', {}, tr).textContent = v;
+      }
+    }
+
+    let measured = false;
+    return {
+      params,
+      /** The last measurement (tests read it). */
+      get errors() {
+        return results;
+      },
+      /** Measure now (the panel's button does the same). */
+      measureErrors() {
+        measured = true;
+        measure();
+        return results;
+      },
+      draw() {
+        if (!measured && !ctx.capture) {
+          measured = true;
+          setTimeout(() => {
+            if (!ctx.signal.aborted) measure();
+          }, 0);
+        }
+        const rects = views.layout();
+        scene.clear();
+        ctx.orbit.viewMatrix(view);
+        values.amplitude = params.amplitude;
+        values.fdStep = params.fdStep;
+        item.mesh = mesh;
+        item.target = null;
+        for (let i = 0; i < 3; i++) {
+          const r = rects[i];
+          setCamera(r[2] / r[3]);
+          item.program = program(WAYS[i], false);
+          item.viewport = r;
+          scene.draw(item);
+        }
+        views.place();
+      },
+    };
+  },
+};
