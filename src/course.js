@@ -282,9 +282,11 @@ export const pages = [
     },
     title: { pt: 'Modelando uma laranja', en: 'Modelling an orange' },
     summary: {
-      pt: 'Textura, ambiente (reflexão), rugosidade e deslocamento.',
-      en: 'Texture, environment (reflection), bump and displacement mapping.',
+      pt: 'Esfera, textura, rugosidade, deslocamento; quantos triângulos a geometria precisaria.',
+      en: 'Sphere, texture, bump, displacement; how many triangles geometry would need.',
     },
+    load: () => import('./pages/orange.js'),
+    captures: [{ name: 'default' }, { name: 'coarse-deep', query: 'divisions=24&amplitude=0.03' }],
   },
   {
     id: 'playground',

@@ -9,7 +9,10 @@
 //   SCREEN_SPACE   (2) no tangents: the screen-space derivatives of the position and of the
 //                  height (Mikkelsen, "Bump Mapping Unparametrized Surfaces on the GPU", 2010);
 //   otherwise      the interpolated normal (displacement mapping: already the displaced one).
-//   NORMAL_OUT     write the normal and v (for the read-back measurement) instead of shading.
+//   NORMAL_OUT     write the normal and v (for the read-back measurement) instead of shading;
+//   COLOR_MAP      the albedo read from the texture `colorMap` at uv (the orange's peel);
+//   COUNT          write 1 in red (counted with additive blending into a float target: how many
+//                  fragments ran, slide "Mapeamento no pipeline").
 precision highp float;
 
 uniform sampler2D height;
@@ -20,6 +23,9 @@ uniform vec3 lightDirection;  // world, unit, towards the light
 uniform vec3 cameraPosition;
 uniform vec3 albedo;
 uniform mat3 worldNormalMatrix;  // the reference is made in the sphere's own space, then turned
+#ifdef COLOR_MAP
+uniform sampler2D colorMap;
+#endif
 
 #include <dimples>
 
@@ -64,13 +70,20 @@ void main()
   vec3 m = abs(det) * n - grad;
   ns = dot(m, m) > 1e-30 ? normalize(m) : n;
 #endif
-#ifdef NORMAL_OUT
+#if defined(COUNT)
+  fragColor = vec4(1.0, 0.0, 0.0, 1.0);
+#elif defined(NORMAL_OUT)
   fragColor = vec4(ns, uv.y);
 #else
   vec3 e = normalize(cameraPosition - P);
   vec3 hh = normalize(lightDirection + e);
   float kd = max(dot(ns, lightDirection), 0.0);
   float ks = kd > 0.0 ? pow(max(dot(ns, hh), 1e-30), 60.0) : 0.0;
-  fragColor = vec4(albedo * (0.15 + 0.85 * kd) + 0.35 * ks, 1.0);
+#ifdef COLOR_MAP
+  vec3 base = texture(colorMap, uv).rgb;
+#else
+  vec3 base = albedo;
+#endif
+  fragColor = vec4(base * (0.15 + 0.85 * kd) + 0.35 * ks, 1.0);
 #endif
 }

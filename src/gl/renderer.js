@@ -476,8 +476,14 @@ export function createRenderer(gl) {
       if (!owned.has(r)) return;
       owned.delete(r);
       r.dispose();
-      // A deleted object may have been bound: its binding is gone with it.
-      this.forgetState();
+      // A deleted object may have been bound: its binding is gone with it. Only the bindings are
+      // forgotten (vertex array, framebuffer, texture units), not the rest of the record: a mesh
+      // uploaded again mid-frame (a program that reads one more attribute) must not make the
+      // next frame set its clear colour, masks and flags again.
+      rec.vao = UNSET;
+      rec.fb = UNSET;
+      rec.unit = UNSET;
+      rec.units.fill(UNSET);
     },
     /** What exists now, for the scene report: label, kind, bytes. */
     resources() {

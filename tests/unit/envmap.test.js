@@ -109,3 +109,28 @@ describe('dimples (the bump and orange height field)', () => {
     expect(t.every(Number.isFinite)).toBe(true);
   });
 });
+
+describe('the orange field', () => {
+  it('seeded: the same orange every time, another with another seed; gradient = central differences', async () => {
+    const { orangeField } = await import('../../src/shading/orangeField.js');
+    const a = orangeField();
+    const b = orangeField();
+    const c = orangeField({ seed: 7 });
+    expect(a.value(0.2, 0.5, 0.84)).toBe(b.value(0.2, 0.5, 0.84));
+    expect(a.value(0.2, 0.5, 0.84)).not.toBe(c.value(0.2, 0.5, 0.84));
+    const g = [0, 0, 0];
+    const p = [0.6, -0.48, 0.64];
+    a.gradient(p[0], p[1], p[2], g);
+    const h = 1e-6;
+    for (let k = 0; k < 3; k++) {
+      const u = [...p];
+      const v = [...p];
+      u[k] += h;
+      v[k] -= h;
+      expect(g[k]).toBeCloseTo(
+        (a.value(u[0], u[1], u[2]) - a.value(v[0], v[1], v[2])) / (2 * h),
+        4,
+      );
+    }
+  });
+});

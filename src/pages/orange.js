@@ -1,0 +1,448 @@
+/**
+ * Modelling an orange (slides "Modelagem geométrica", "Modelando uma laranja" (both), "Exemplo",
+ * "Mapeamento no pipeline"): the slides' progression side by side, an orange sphere, a textured
+ * sphere, textured and bump-mapped, and displaced, all from one seeded 3-D field of dimples
+ * (shading/orangeField.js, baked over (u, v)). Measured: how many triangles displacement needs
+ * before it matches the bump-mapped orange at this view (error and frame time against
+ * triangles, plotted), and how many fragments ran the texture lookup against the vertices and
+ * the covered pixels, the orange seen whole and up close (counted by additive blending into a
+ * float target).
+ */
+import { mat3, mat4 } from 'gl-matrix';
+import { tessellate } from '../geometry/parametric.js';
+import { ellipsoid } from '../geometry/surfaces.js';
+import { createViews } from '../app/viewports.js';
+import { orangeField, bakeOrange } from '../shading/orangeField.js';
+import { byteError } from '../shading/imageFilters.js';
+import { NO_CULL, DEFAULT_STATE } from '../gl/renderer.js';
+import { el, tableHead } from '../app/dom.js';
+
+/** The baked field's size, and the measurements' fixed image size. */
+export const FIELD_SIZE = [512, 256];
+export const MEASURE_SIZE = 256;
+/** The displacement's tessellations tried (divisions in u; v gets half). */
+export const DIVISIONS = [16, 32, 64, 128, 256, 384];
+const BASE_DIVISIONS = 64;
+
+const STAGES = [
+  { way: 'plain', name: { pt: 'esfera laranja', en: 'an orange sphere' } },
+  { way: 'textured', name: { pt: 'com textura', en: 'textured' } },
+  { way: 'bump', name: { pt: 'textura + rugosidade', en: 'textured + bump' } },
+  { way: 'displace', name: { pt: 'deslocada', en: 'displaced' } },
+];
+
+const TEXT = {
+  pt: `<p>Começamos com uma esfera laranja: simples demais. Trocar a esfera por uma forma mais
+  complexa pede muitos polígonos para as pequenas rugosidades. Em vez disso “colamos” uma imagem
+  da casca (mapeamento de textura), mas a aparência fica lisa demais; a rugosidade (bump mapping)
+  muda a normal localmente, e o deslocamento muda a forma de verdade. As covinhas vêm de um campo
+  3-D com semente fixa: a mesma laranja em qualquer máquina, sem emenda nem polo.</p>
+  <p>O mapeamento acontece por fragmento, depois do recorte: a tabela conta os fragmentos que
+  leram a textura, contra os vértices e os pixels cobertos, com a laranja inteira e de perto.</p>`,
+  en: `<p>We start with an orange sphere: too simple. Replacing the sphere by a more complex shape
+  needs many polygons for the small dimples. Instead we "paste" an image of the peel (texture
+  mapping), but the look is too smooth; bump mapping changes the normal locally, and displacement
+  really changes the shape. The dimples come from a seeded 3-D field: the same orange on every
+  machine, with no seam or pole.</p>
+  <p>Mapping happens per fragment, after clipping: the table counts the fragments that read the
+  texture against the vertices and the covered pixels, with the orange seen whole and up close.</p>`,
+};
+
+/** The clear colour's bytes (the page's background, renderer.js). */
+const BG = [15, 18, 20];
+const isBackground = (/** @type {Uint8Array} */ px, /** @type {number} */ i) =>
+  Math.abs(px[i] - BG[0]) + Math.abs(px[i + 1] - BG[1]) + Math.abs(px[i + 2] - BG[2]) < 4;
+
+/**
+ * Pixels inside both images' silhouettes, at least 3 pixels from either edge (a mask, one byte a
+ * pixel). @param {Uint8Array} a @param {Uint8Array} b
+ */
+function interior(a, b) {
+  const n = MEASURE_SIZE;
+  let m = new Uint8Array(n * n);
+  for (let i = 0; i < n * n; i++) m[i] = isBackground(a, i * 4) || isBackground(b, i * 4) ? 0 : 1;
+  for (let pass = 0; pass < 3; pass++) {
+    const e = new Uint8Array(n * n);
+    for (let y = 1; y < n - 1; y++)
+      for (let x = 1; x < n - 1; x++) {
+        const i = y * n + x;
+        e[i] = m[i] & m[i - 1] & m[i + 1] & m[i - n] & m[i + n];
+      }
+    m = e;
+  }
+  return m;
+}
+/** The image with the pixels outside `inside` set to 0. @param {Uint8Array} px @param {Uint8Array} inside */
+function mask(px, inside) {
+  const out = new Uint8Array(px.length);
+  for (let i = 0; i < inside.length; i++)
+    if (inside[i]) out.set(px.subarray(i * 4, i * 4 + 4), i * 4);
+  return out;
+}
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  mount(ctx) {
+    const { scene } = ctx;
+    const { values: params } = ctx.declare(
+      [
+        {
+          key: 'amplitude',
+          type: 'number',
+          value: 0.005,
+          min: 0,
+          max: 0.05,
+          step: 0.001,
+          label: { pt: 'altura das covinhas', en: 'dimple height' },
+        },
+        {
+          key: 'divisions',
+          type: 'number',
+          value: BASE_DIVISIONS,
+          min: 8,
+          max: 512,
+          integer: true,
+          rebuild: true,
+          label: { pt: 'divisões (u)', en: 'divisions (u)' },
+        },
+        {
+          key: 'measure',
+          type: 'action',
+          url: false,
+          run: () => measure(),
+          label: { pt: 'medir', en: 'measure' },
+        },
+      ],
+      { rebuild: () => build(), changed: () => ctx.invalidate() },
+    );
+
+    ctx.text.className = 'text';
+    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
+    const curveTitle = el('h3', {}, ctx.text);
+    ctx.bindText(curveTitle, {
+      pt: `Modelagem geométrica: quantos triângulos o deslocamento precisa (${MEASURE_SIZE} × ${MEASURE_SIZE}, contra a laranja com rugosidade e ${BASE_DIVISIONS} divisões)`,
+      en: `Geometric modelling: how many triangles displacement needs (${MEASURE_SIZE} × ${MEASURE_SIZE}, against the bump-mapped orange at ${BASE_DIVISIONS} divisions)`,
+    });
+    const plotBox = el('div', { class: 'plot', 'data-testid': 'orange-plot' }, ctx.text);
+    const curveTable = el('table', { 'data-testid': 'triangles', class: 'numbers' }, ctx.text);
+    const verdict = el('p', { 'data-testid': 'verdict' }, ctx.text);
+    const pipelineTitle = el('h3', {}, ctx.text);
+    ctx.bindText(pipelineTitle, { pt: 'Mapeamento no pipeline', en: 'Mapping in the pipeline' });
+    const pipelineTable = el('table', { 'data-testid': 'fragments', class: 'numbers' }, ctx.text);
+
+    const views = createViews(
+      ctx,
+      2,
+      2,
+      STAGES.map((s) => s.name),
+    );
+    const field = orangeField();
+    const [fw, fh] = FIELD_SIZE;
+    const baked = bakeOrange(field, fw, fh);
+    const height = scene.floatTexture({ width: fw, height: fh, data: baked.heights }, 'dimples');
+    const peel = scene.texture({ width: fw, height: fh, data: baked.peel }, 'peel');
+
+    /** @type {Map<number, import('../gl/buffers.js').Mesh>} */
+    const meshes = new Map();
+    const sphereOf = (/** @type {number} */ n) => {
+      let m = meshes.get(n);
+      if (!m) {
+        m = tessellate(ellipsoid(1, 1, 1), { nu: n, nv: Math.max(4, n >> 1), tangents: true });
+        meshes.set(n, m);
+      }
+      return m;
+    };
+    let mesh = sphereOf(params.divisions);
+    function build() {
+      mesh = sphereOf(params.divisions);
+      ctx.invalidate();
+    }
+
+    const model = mat4.fromXRotation(mat4.create(), -Math.PI / 2);
+    const view = mat4.create();
+    const projection = mat4.create();
+    const inverse = mat4.create();
+    const values = {
+      modelMatrix: model,
+      viewMatrix: view,
+      projectionMatrix: projection,
+      worldNormalMatrix: mat3.normalFromMat4(mat3.create(), model),
+      amplitude: 0,
+      heightSize: new Float32Array(FIELD_SIZE),
+      fdStep: 1,
+      lightDirection: new Float32Array([0.45, 0.65, 0.61]),
+      cameraPosition: new Float32Array(3),
+      albedo: new Float32Array([0.98, 0.53, 0.08]),
+    };
+    /** @type {Map<string, import('../gl/program.js').ProgramInfo>} */
+    const programs = new Map();
+    const program = (/** @type {string} */ way) => {
+      let p = programs.get(way);
+      if (!p) {
+        /** @type {Record<string, boolean>} */
+        const d = {};
+        if (way !== 'plain') d.COLOR_MAP = true;
+        if (way === 'bump') d.TANGENT_FRAME = true;
+        if (way === 'displace') d.DISPLACE = true;
+        if (way === 'count') d.COUNT = true;
+        p = scene.programFiles('bump/bump.vert', 'bump/bump.frag', d);
+        programs.set(way, p);
+      }
+      return p;
+    };
+    const textures = { height, colorMap: peel };
+    /** @type {import('../app/scene.js').Item} */
+    const item = {
+      mesh,
+      program: undefined,
+      uniforms: values,
+      state: DEFAULT_STATE,
+      textures,
+      viewport: [0, 0, 1, 1],
+      label: 'orange',
+    };
+    const setCamera = (/** @type {number} */ aspect) => {
+      mat4.perspective(projection, Math.PI / 4, aspect, 0.05, 100);
+      mat4.invert(inverse, view);
+      values.cameraPosition[0] = inverse[12];
+      values.cameraPosition[1] = inverse[13];
+      values.cameraPosition[2] = inverse[14];
+    };
+
+    /** @type {{ divisions: number, triangles: number, rms: number, over: number, ms: number }[]} */
+    let curve = [];
+    /** @type {{ view: string, fragments: number, covered: number, vertices: number }[]} */
+    let pipeline = [];
+    /** @type {any} */
+    let plot = null;
+    ctx.signal.addEventListener('abort', () => plot?.destroy());
+
+    function measure() {
+      const t = scene.target('orange measure', MEASURE_SIZE, MEASURE_SIZE);
+      const rect = /** @type {[number, number, number, number]} */ ([
+        0,
+        0,
+        MEASURE_SIZE,
+        MEASURE_SIZE,
+      ]);
+      mat4.lookAt(view, [0, 0.8, 3.2], [0, 0, 0], [0, 1, 0]);
+      setCamera(1);
+      values.amplitude = params.amplitude;
+      item.target = t;
+      item.viewport = rect;
+      item.state = DEFAULT_STATE;
+      const render = (
+        /** @type {string} */ way,
+        /** @type {import('../gl/buffers.js').Mesh} */ m,
+      ) => {
+        scene.clear(t);
+        item.program = program(way);
+        item.mesh = m;
+        scene.draw(item);
+      };
+      const image = () => {
+        const px = new Uint8Array(MEASURE_SIZE * MEASURE_SIZE * 4);
+        scene.read(t, rect, px);
+        return px;
+      };
+      render('bump', sphereOf(BASE_DIVISIONS));
+      const ref = image();
+      const one = new Uint8Array(4);
+      /** @type {[number, number, number, number]} */
+      const pixel = [0, 0, 1, 1];
+      curve = DIVISIONS.map((n) => {
+        const m = sphereOf(n);
+        render('displace', m);
+        const got = image();
+        // Inside the silhouette only (3 pixels in from both images' edges): displacement moves
+        // the silhouette, which bump mapping cannot, so the outline is left out of the
+        // comparison of the shading (the page's text says so).
+        const inside = interior(ref, got);
+        const e = byteError(mask(ref, inside), mask(got, inside));
+        let over = 0;
+        let count = 0;
+        for (let i = 0; i < got.length; i += 4) {
+          if (!inside[i >> 2]) continue;
+          count++;
+          const d = Math.max(
+            Math.abs(got[i] - ref[i]),
+            Math.abs(got[i + 1] - ref[i + 1]),
+            Math.abs(got[i + 2] - ref[i + 2]),
+          );
+          if (d > 1) over++;
+        }
+        /** @type {number[]} */
+        const times = [];
+        for (let k = 0; k < 7; k++) {
+          const t0 = performance.now();
+          render('displace', m);
+          scene.read(t, pixel, one);
+          times.push(performance.now() - t0);
+        }
+        times.sort((a, b) => a - b);
+        return {
+          divisions: n,
+          triangles: /** @type {Uint32Array} */ (m.indices).length / 3,
+          // byteError averages over every pixel; the masked-out ones add 0: rescaled to the inside.
+          rms: e.rmse * Math.sqrt((MEASURE_SIZE * MEASURE_SIZE) / Math.max(1, count)),
+          over: over / Math.max(1, count),
+          ms: times[3],
+        };
+      });
+      // Fragments that ran: 1 each, added into a float target (no depth test: every fragment).
+      const counter = scene.target('fragment count', MEASURE_SIZE, MEASURE_SIZE, {
+        color: 'rgba32f',
+        depth: 'none',
+      });
+      const px = new Float32Array(MEASURE_SIZE * MEASURE_SIZE * 4);
+      pipeline = [];
+      for (const [name, eye] of /** @type {[string, [number, number, number]][]} */ ([
+        ['whole', [0, 0.8, 3.2]],
+        ['close', [0, 0.35, 1.45]],
+      ])) {
+        mat4.lookAt(view, eye, [0, 0, 0], [0, 1, 0]);
+        setCamera(1);
+        scene.clear(counter, [0, 0, 0, 0]);
+        item.program = program('count');
+        item.mesh = sphereOf(BASE_DIVISIONS);
+        item.target = counter;
+        item.state = { depth: false, blend: 'add' };
+        scene.draw(item);
+        scene.read(counter, rect, px);
+        let fragments = 0;
+        let covered = 0;
+        for (let i = 0; i < px.length; i += 4) {
+          fragments += px[i];
+          if (px[i] > 0) covered++;
+        }
+        pipeline.push({
+          view: name,
+          fragments,
+          covered,
+          vertices: sphereOf(BASE_DIVISIONS).positions.length / 3,
+        });
+      }
+      item.state = DEFAULT_STATE;
+      item.target = null;
+      scene.dropTarget('orange measure');
+      scene.dropTarget('fragment count');
+      show();
+      ctx.invalidate();
+    }
+    function show() {
+      tableHead(ctx, curveTable, [
+        { pt: 'divisões', en: 'divisions' },
+        { pt: 'triângulos', en: 'triangles' },
+        { pt: 'erro RMS por dentro (níveis)', en: 'RMS error inside (levels)' },
+        { pt: 'pixels por dentro > 1/255', en: 'pixels inside > 1/255' },
+        { pt: 'ms por quadro', en: 'ms a frame' },
+      ]);
+      for (const r of curve) {
+        const tr = el('tr', {}, curveTable);
+        for (const v of [
+          String(r.divisions),
+          r.triangles.toLocaleString('en-US'),
+          r.rms.toFixed(2),
+          `${(100 * r.over).toFixed(1)} %`,
+          r.ms.toFixed(1),
+        ])
+          el('td', {}, tr).textContent = v;
+      }
+      const enough = curve.find((r) => r.rms < 1);
+      ctx.bindText(
+        verdict,
+        enough
+          ? {
+              pt: `O deslocamento precisa de ${enough.triangles.toLocaleString('pt-BR')} triângulos para ficar, em média, a menos de 1/255 da laranja com rugosidade (${(2 * BASE_DIVISIONS * (BASE_DIVISIONS >> 1)).toLocaleString('pt-BR')} triângulos); a silhueta, que a rugosidade não muda, fica diferente.`,
+              en: `Displacement needs ${enough.triangles.toLocaleString('en-US')} triangles to come, on average, within 1/255 of the bump-mapped orange (${(2 * BASE_DIVISIONS * (BASE_DIVISIONS >> 1)).toLocaleString('en-US')} triangles); the silhouette, which bump mapping does not change, stays different.`,
+            }
+          : {
+              pt: `Até ${curve.at(-1)?.triangles.toLocaleString('pt-BR')} triângulos o deslocamento não chega a 1/255 (RMS, por dentro) da laranja com rugosidade: a curva se achata em ${curve.at(-1)?.rms.toFixed(1)} níveis, o que a rugosidade deixa de fora (a superfície de fato se move: posições e silhueta), não o que mais triângulos acrescentariam. Com poucos triângulos, o deslocamento perde as covinhas.`,
+              en: `Up to ${curve.at(-1)?.triangles.toLocaleString('en-US')} triangles displacement does not come within 1/255 (RMS, inside) of the bump-mapped orange: the curve flattens at ${curve.at(-1)?.rms.toFixed(1)} levels, what bump mapping leaves out (the surface really moves: positions and silhouette), not what more triangles would add. With few triangles, displacement loses the dimples.`,
+            },
+      );
+      tableHead(ctx, pipelineTable, [
+        { pt: 'vista', en: 'view' },
+        { pt: 'fragmentos que leram a textura', en: 'fragments that read the texture' },
+        { pt: 'pixels cobertos', en: 'pixels covered' },
+        { pt: 'vértices', en: 'vertices' },
+      ]);
+      for (const r of pipeline) {
+        const tr = el('tr', {}, pipelineTable);
+        ctx.bindText(
+          el('td', {}, tr),
+          r.view === 'whole' ? { pt: 'inteira', en: 'whole' } : { pt: 'de perto', en: 'up close' },
+        );
+        for (const v of [r.fragments, r.covered, r.vertices])
+          el('td', {}, tr).textContent = v.toLocaleString('en-US');
+      }
+      Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
+        ([{ default: UPlot }]) => {
+          if (ctx.signal.aborted) return;
+          plot?.destroy();
+          plot = new UPlot(
+            {
+              width: Math.min(560, ctx.text.clientWidth || 560),
+              height: 240,
+              scales: { x: { time: false, distr: 3 }, err: { auto: true }, ms: { auto: true } },
+              axes: [
+                { label: 'triangles' },
+                { scale: 'err', label: 'RMS (levels)' },
+                { scale: 'ms', side: 1, label: 'ms', grid: { show: false } },
+              ],
+              series: [
+                {},
+                { label: 'RMS error', scale: 'err', stroke: '#e67e22', points: { show: true } },
+                { label: 'ms a frame', scale: 'ms', stroke: '#3498db', points: { show: true } },
+              ],
+            },
+            /** @type {any} */ ([
+              curve.map((r) => r.triangles),
+              curve.map((r) => r.rms),
+              curve.map((r) => r.ms),
+            ]),
+            plotBox,
+          );
+        },
+      );
+    }
+
+    let measured = false;
+    return {
+      params,
+      /** The last measurements (tests read them). */
+      get measurements() {
+        return { curve, pipeline };
+      },
+      /** Measure now (the panel's button does the same). */
+      measureNow() {
+        measured = true;
+        measure();
+        return { curve, pipeline };
+      },
+      draw() {
+        if (!measured && !ctx.capture) {
+          measured = true;
+          setTimeout(() => {
+            if (!ctx.signal.aborted) measure();
+          }, 0);
+        }
+        const rects = views.layout();
+        scene.clear();
+        ctx.orbit.viewMatrix(view);
+        values.amplitude = params.amplitude;
+        item.target = null;
+        item.state = NO_CULL;
+        for (let i = 0; i < STAGES.length; i++) {
+          const r = rects[i];
+          setCamera(r[2] / r[3]);
+          item.program = program(STAGES[i].way);
+          item.mesh = STAGES[i].way === 'displace' ? mesh : sphereOf(BASE_DIVISIONS);
+          item.viewport = r;
+          scene.draw(item);
+        }
+        views.place();
+      },
+    };
+  },
+};

@@ -1,0 +1,30 @@
+/**
+ * Modelling an orange: coarse displacement loses the dimples (its error against the bump-mapped
+ * orange falls as the triangles grow), and mapping happens per fragment: the texture lookups
+ * counted by additive blending are the covered pixels (back faces culled), more of them up close,
+ * whatever the vertex count.
+ */
+import { describe, it, expect } from 'vitest';
+import { openPage } from '../support/pages.js';
+
+describe.concurrent('orange', () => {
+  it('displacement converges with triangles; one texture lookup per covered pixel', async () => {
+    const { page, errors } = await openPage('page.html?p=orange&capture&scale=0.25');
+    try {
+      expect(await page.evaluate(() => window.__lab.view.measurements.curve.length)).toBe(0);
+      const { curve, pipeline } = await page.evaluate(() => window.__lab.view.measureNow());
+      const rms = curve.map((/** @type {any} */ r) => r.rms);
+      expect(rms[0]).toBeGreaterThan(2 * rms[3]); // 256 triangles against 16 384
+      for (let i = 1; i < 4; i++) expect(rms[i]).toBeLessThan(rms[i - 1]);
+      const [whole, close] = pipeline;
+      expect(whole.fragments).toBeGreaterThanOrEqual(whole.covered);
+      expect(whole.fragments).toBeLessThan(whole.covered * 1.05);
+      expect(close.covered).toBeGreaterThan(whole.covered);
+      expect(close.vertices).toBe(whole.vertices);
+      expect(whole.covered).toBeGreaterThan(whole.vertices * 4);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
