@@ -6,6 +6,8 @@
 //   TANGENT_FRAME  (1) the texture's central differences in (u, v), step `fdStep` texels, in the
 //                  tangent frame of dP/du, dP/dv: n' = n − (h_u/|P_u|) t − (h_v/|P_v|) b, with
 //                  |P_u| = 2π sin θ and |P_v| = π on the unit sphere (0 at a pole: that term goes);
+//   NORMAL_MAP     (3) a tangent-space normal map (baked from the analytic field) decoded in the
+//                  mesh's MikkTSpace frame: n' = m.x t + m.y b + m.z n, b = w · n × t;
 //   SCREEN_SPACE   (2) no tangents: the screen-space derivatives of the position and of the
 //                  height (Mikkelsen, "Bump Mapping Unparametrized Surfaces on the GPU", 2010);
 //   otherwise      the interpolated normal (displacement mapping: already the displaced one).
@@ -32,8 +34,11 @@ uniform sampler2D colorMap;
 in vec3 P;
 in vec3 N;
 in vec2 uv;
-#ifdef TANGENT_FRAME
+#if defined(TANGENT_FRAME) || defined(NORMAL_MAP)
 in vec4 T;
+#endif
+#ifdef NORMAL_MAP
+uniform sampler2D normalMap;
 #endif
 out vec4 fragColor;
 
@@ -57,6 +62,12 @@ void main()
   t = dot(t, t) > 1e-20 ? normalize(t) : vec3(1.0, 0.0, 0.0);
   vec3 b = T.w * cross(n, t);
   ns = normalize(n - (lu > 1e-4 ? hu / lu : 0.0) * t - (hv / lv) * b);
+#elif defined(NORMAL_MAP)
+  vec3 t = T.xyz - dot(T.xyz, n) * n;
+  t = dot(t, t) > 1e-20 ? normalize(t) : vec3(1.0, 0.0, 0.0);
+  vec3 b = T.w * cross(n, t);
+  vec3 m = texture(normalMap, uv).xyz;
+  ns = normalize(m.x * t + m.y * b + m.z * n);
 #elif defined(SCREEN_SPACE)
   vec3 dpdx = dFdx(P);
   vec3 dpdy = dFdy(P);

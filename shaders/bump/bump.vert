@@ -1,6 +1,7 @@
 #version 300 es
 // Bump and displacement mapping on the unit sphere (slide "Mapeamento de rugosidade"). Defines:
 //   TANGENT_FRAME  the tessellator's tangents (along dP/du, w the handedness) passed on;
+//   NORMAL_MAP     the mesh's MikkTSpace tangents passed on (geometry/mikk.js);
 //   DISPLACE       the vertex moved along the normal by the height (read from the texture in the
 //                  vertex shader) and its normal rebuilt from the displaced surface's partials,
 //                  by central differences in (u, v) (at a pole, where dP/du vanishes, the
@@ -10,7 +11,7 @@ precision highp float;
 in vec4 vPosition;
 in vec3 vNormal;
 in vec2 vTexCoord;
-#ifdef TANGENT_FRAME
+#if defined(TANGENT_FRAME) || defined(NORMAL_MAP)
 in vec4 vTangent;
 out vec4 T;
 #endif
@@ -52,7 +53,7 @@ void main()
   P = world.xyz;
   N = worldNormalMatrix * n;
   uv = vTexCoord;
-#ifdef TANGENT_FRAME
+#if defined(TANGENT_FRAME) || defined(NORMAL_MAP)
   T = vec4(mat3(modelMatrix) * vTangent.xyz, vTangent.w);
 #endif
   gl_Position = projectionMatrix * (viewMatrix * world);

@@ -253,6 +253,10 @@ export function createScene(gl) {
     floatTexture(pixels, label) {
       return renderer.createFloatTexture(pixels, label);
     },
+    /** Free a texture of this scene before the scene goes (one replaced by another). @param {{ dispose: () => void }} r */
+    release(r) {
+      renderer.release(r);
+    },
     /** A cube map from six RGBA8 faces, freed with the scene. @param {number} size @param {Uint8Array[]} faces @param {string} [label] */
     cubeTexture(size, faces, label) {
       return renderer.createCubeTexture(size, faces, label);

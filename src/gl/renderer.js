@@ -475,15 +475,16 @@ export function createRenderer(gl) {
     release(r) {
       if (!owned.has(r)) return;
       owned.delete(r);
+      const o = /** @type {any} */ (r);
       r.dispose();
-      // A deleted object may have been bound: its binding is gone with it. Only the bindings are
-      // forgotten (vertex array, framebuffer, texture units), not the rest of the record: a mesh
-      // uploaded again mid-frame (a program that reads one more attribute) must not make the
-      // next frame set its clear colour, masks and flags again.
-      rec.vao = UNSET;
-      rec.fb = UNSET;
-      rec.unit = UNSET;
-      rec.units.fill(UNSET);
+      // Deleting a bound object unbinds it (WebGL: the binding becomes null): the record follows,
+      // for exactly the bindings that held it, and keeps the rest (a mesh freed at a frame's end,
+      // or uploaded again mid-frame, must not make the next frame bind or set everything again).
+      for (const part of o.parts ?? []) if (rec.vao === part.vao) rec.vao = null;
+      const textures = [o.texture, o.depthView?.texture].filter(Boolean);
+      for (let u = 0; u < MAX_UNITS; u++) if (textures.includes(rec.units[u])) rec.units[u] = null;
+      const fbos = [o.fbo, ...(o.faces ?? []).map((/** @type {any} */ f) => f.fbo)].filter(Boolean);
+      if (fbos.includes(rec.fb)) rec.fb = null;
     },
     /** What exists now, for the scene report: label, kind, bytes. */
     resources() {

@@ -4,7 +4,8 @@
  * side by side: (1) bump mapping in the tangent frame of the analytic dP/du, dP/dv (the
  * tessellator's tangents), (2) bump mapping from screen-space derivatives with no stored
  * tangents (Mikkelsen 2010), and displacement mapping in the vertex shader, whose silhouette
- * changes. Each bump way is measured by read-back against the analytic perturbed normal (angular
+ * changes, and (3) a tangent-space normal map decoded with MikkTSpace tangents (the mikktspace
+ * package, WebAssembly: geometry/mikk.js). Each bump way is measured by read-back against the analytic perturbed normal (angular
  * error, RMS and maximum, the poles apart), with the finite-difference step stated and its
  * effect shown.
  */
@@ -12,7 +13,8 @@ import { mat3, mat4 } from 'gl-matrix';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid } from '../geometry/surfaces.js';
 import { createViews } from '../app/viewports.js';
-import { bakeDimples } from '../shading/dimples.js';
+import { bakeDimples, bakeNormalMap } from '../shading/dimples.js';
+import { mikkTangents } from '../geometry/mikk.js';
 import { NO_CULL } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
 
@@ -21,15 +23,18 @@ export const HEIGHT_SIZE = [1024, 512];
 /** The measurement's fixed size and the polar caps reported apart (within 20° of a pole). */
 export const MEASURE_SIZE = 256;
 const POLE = Math.sin((20 * Math.PI) / 180);
-const WAYS = /** @type {const} */ (['tangent', 'screen', 'displace']);
+const WAYS = /** @type {const} */ (['tangent', 'screen', 'normalmap', 'displace']);
+/** The normal map's size (baked again when the height changes). */
+export const NORMAL_MAP_SIZE = [512, 256];
 
 const TEXT = {
   pt: `<p>Bump mapping (“rugosidade”) muda a normal, não a forma: a altura <i>h</i> de um campo
   sobre a superfície inclina a normal, <code>n' = n − ∇h</code> (∇h o gradiente na superfície,
   Blinn 1978), e a iluminação vê covinhas onde a geometria é lisa. Três maneiras: (1) no referencial
   tangente de dP/du e dP/dv, com diferenças centrais da textura de alturas; (2) sem tangentes, com
-  as derivadas em tela da posição e da altura (Mikkelsen 2010); e o deslocamento de verdade, no
-  vertex shader, que muda a silhueta.</p>
+  as derivadas em tela da posição e da altura (Mikkelsen 2010); (3) um mapa de normais no espaço
+  tangente, lido com as tangentes MikkTSpace da malha (o padrão dos programas de bake); e o
+  deslocamento de verdade, no vertex shader, que muda a silhueta.</p>
   <p><b>Experimente:</b> aumente a altura e compare as silhuetas; mude o passo das diferenças
   finitas e veja o erro na tabela; reduza as divisões: o deslocamento precisa de triângulos, o
   bump não.</p>`,
@@ -42,6 +47,12 @@ const TEXT = {
   <p><b>Try:</b> raise the height and compare the silhouettes; change the finite-difference step
   and watch the error in the table; lower the divisions: displacement needs triangles, bump
   mapping does not.</p>`,
+};
+
+const WAY_NAMES = {
+  tangent: { pt: '(1) referencial tangente', en: '(1) tangent frame' },
+  screen: { pt: '(2) derivadas em tela', en: '(2) screen-space derivatives' },
+  normalmap: { pt: '(3) mapa de normais, MikkTSpace', en: '(3) normal map, MikkTSpace' },
 };
 
 /** @type {import('../app/page.js').PageModule} */
@@ -94,9 +105,10 @@ export default {
     const title = el('h3', {}, ctx.text);
     const table = el('table', { 'data-testid': 'bump-errors', class: 'numbers' }, ctx.text);
 
-    const views = createViews(ctx, 3, 1, [
+    const views = createViews(ctx, 2, 2, [
       { pt: '(1) referencial tangente', en: '(1) tangent frame' },
       { pt: '(2) derivadas em tela', en: '(2) screen-space derivatives' },
+      { pt: '(3) mapa de normais, MikkTSpace', en: '(3) normal map, MikkTSpace' },
       { pt: 'deslocamento (vértices)', en: 'displacement (vertices)' },
     ]);
     const [hw, hh] = HEIGHT_SIZE;
@@ -107,12 +119,51 @@ export default {
 
     /** @type {import('../gl/buffers.js').Mesh} */
     let mesh = { positions: new Float32Array(0) };
+    /** The same sphere unwelded, with MikkTSpace tangents (when the WebAssembly has loaded). */
+    /** @type {import('../gl/buffers.js').Mesh|null} */
+    let mikkMesh = null;
+    /** @type {((p: Float32Array, n: Float32Array, t: Float32Array) => Float32Array)|null} */
+    let generate = null;
     function build() {
       const n = params.divisions;
       mesh = tessellate(ellipsoid(1, 1, 1), { nu: n, nv: Math.max(4, n >> 1), tangents: true });
+      mikkMesh = generate ? mikkTangents(/** @type {any} */ (mesh), generate) : null;
       ctx.invalidate();
     }
     build();
+    // The tangent-space normal map, baked for the current height.
+    const [nw, nh] = NORMAL_MAP_SIZE;
+    let normalMap = scene.floatTexture(
+      { width: nw, height: nh, data: bakeNormalMap(nw, nh, params.amplitude) },
+      'normal map',
+    );
+    let bakedFor = params.amplitude;
+    const normalTextures = { height, normalMap };
+    /** Bake the normal map again if the height changed. */
+    function normalMapFor(/** @type {number} */ a) {
+      if (a === bakedFor) return;
+      scene.release(normalMap);
+      normalMap = scene.floatTexture(
+        { width: nw, height: nh, data: bakeNormalMap(nw, nh, a) },
+        'normal map',
+      );
+      normalTextures.normalMap = normalMap;
+      bakedFor = a;
+    }
+    const mikkLoaded = import('mikktspace')
+      .then((m) => {
+        generate = m.generateTangents;
+        if (!ctx.signal.aborted) build();
+      })
+      .catch((e) =>
+        ctx.status(
+          {
+            pt: `MikkTSpace não carregou (${e.message}): a vista (3) fica vazia.`,
+            en: `MikkTSpace did not load (${e.message}): view (3) stays empty.`,
+          },
+          'warn',
+        ),
+      );
 
     const model = mat4.fromXRotation(mat4.create(), -Math.PI / 2); // poles up
     const view = mat4.create();
@@ -142,6 +193,7 @@ export default {
         if (way === 'screen') d.SCREEN_SPACE = true;
         if (way === 'displace') d.DISPLACE = true;
         if (way === 'reference') d.REFERENCE = true;
+        if (way === 'normalmap') d.NORMAL_MAP = true;
         p = scene.programFiles('bump/bump.vert', 'bump/bump.frag', d);
         programs.set(key, p);
       }
@@ -156,6 +208,14 @@ export default {
       textures: { height },
       viewport: [0, 0, 1, 1],
       label: 'sphere',
+    };
+    const heightTextures = { height };
+    /** The mesh and textures a way draws with. @param {string} way */
+    const prepare = (way) => {
+      const mikk = way === 'normalmap';
+      item.mesh = mikk && mikkMesh ? mikkMesh : mesh;
+      item.label = mikk ? 'sphere (MikkTSpace)' : 'sphere';
+      item.textures = mikk ? normalTextures : heightTextures;
     };
     const setCamera = (/** @type {number} */ aspect) => {
       mat4.perspective(projection, Math.PI / 4, aspect, 0.1, 100);
@@ -180,18 +240,20 @@ export default {
       setCamera(1);
       values.amplitude = params.amplitude;
       values.fdStep = params.fdStep;
-      item.mesh = mesh;
       item.target = t;
       item.viewport = rect;
+      normalMapFor(params.amplitude);
       const render = (/** @type {string} */ way) => {
         scene.clear(t, [0, 0, 0, 0]);
         item.program = program(way, true);
+        prepare(way);
         scene.draw(item);
         return scene.read(t, rect, new Float32Array(MEASURE_SIZE * MEASURE_SIZE * 4));
       };
       const ref = render('reference');
       results = [];
-      for (const way of ['tangent', 'screen']) {
+      for (const way of ['tangent', 'screen', 'normalmap']) {
+        if (way === 'normalmap' && !mikkMesh) continue;
         const got = render(way);
         let sum = 0;
         let n = 0;
@@ -241,12 +303,7 @@ export default {
       ]);
       for (const r of results) {
         const tr = el('tr', {}, table);
-        ctx.bindText(
-          el('td', {}, tr),
-          r.way === 'tangent'
-            ? { pt: '(1) referencial tangente', en: '(1) tangent frame' }
-            : { pt: '(2) derivadas em tela', en: '(2) screen-space derivatives' },
-        );
+        ctx.bindText(el('td', {}, tr), WAY_NAMES[/** @type {'tangent'} */ (r.way)]);
         for (const v of [r.rms.toFixed(3), r.max.toFixed(2), r.polesRms.toFixed(3)])
           el('td', {}, tr).textContent = v;
       }
@@ -255,6 +312,7 @@ export default {
     let measured = false;
     return {
       params,
+      settled: mikkLoaded,
       /** The last measurement (tests read it). */
       get errors() {
         return results;
@@ -268,21 +326,24 @@ export default {
       draw() {
         if (!measured && !ctx.capture) {
           measured = true;
-          setTimeout(() => {
+          // After the first frame, and once MikkTSpace is there (way 3 needs its tangents).
+          mikkLoaded.then(() => {
             if (!ctx.signal.aborted) measure();
-          }, 0);
+          });
         }
         const rects = views.layout();
         scene.clear();
         ctx.orbit.viewMatrix(view);
         values.amplitude = params.amplitude;
         values.fdStep = params.fdStep;
-        item.mesh = mesh;
+        normalMapFor(params.amplitude);
         item.target = null;
-        for (let i = 0; i < 3; i++) {
+        for (let i = 0; i < WAYS.length; i++) {
+          if (WAYS[i] === 'normalmap' && !mikkMesh) continue;
           const r = rects[i];
           setCamera(r[2] / r[3]);
           item.program = program(WAYS[i], false);
+          prepare(WAYS[i]);
           item.viewport = r;
           scene.draw(item);
         }

@@ -45,3 +45,43 @@ export function bakeDimples(width, height) {
     }
   return out;
 }
+
+/**
+ * The normal map of the field at height `amplitude` (h = amplitude · h̃), over (u, v), RGBA32F:
+ * the analytic perturbed normal n' = normalize(n − ∇s h) written in the sphere's tangent frame,
+ * (n'·t, n'·b, n'·n) with t along dP/du and b along dP/dv (at a pole, t is the limit direction
+ * (−sin φ, cos φ, 0)). Float, so that the map itself adds no 8-bit error to the measurement.
+ * @param {number} width @param {number} height @param {number} amplitude
+ */
+export function bakeNormalMap(width, height, amplitude) {
+  const out = new Float32Array(width * height * 4);
+  const g = [0, 0, 0];
+  for (let j = 0; j < height; j++) {
+    const theta = (Math.PI * (j + 0.5)) / height;
+    const st = Math.sin(theta);
+    const ct = Math.cos(theta);
+    for (let i = 0; i < width; i++) {
+      const phi = (2 * Math.PI * (i + 0.5)) / width;
+      const sp = Math.sin(phi);
+      const cp = Math.cos(phi);
+      const n = [st * cp, st * sp, ct];
+      dimplesGradient(n[0], n[1], n[2], g);
+      const gn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+      let x = n[0] - amplitude * (g[0] - gn * n[0]);
+      let y = n[1] - amplitude * (g[1] - gn * n[1]);
+      let z = n[2] - amplitude * (g[2] - gn * n[2]);
+      const l = Math.hypot(x, y, z);
+      x /= l;
+      y /= l;
+      z /= l;
+      const t = [-sp, cp, 0];
+      const b = [ct * cp, ct * sp, -st];
+      const o = (j * width + i) * 4;
+      out[o] = x * t[0] + y * t[1] + z * t[2];
+      out[o + 1] = x * b[0] + y * b[1] + z * b[2];
+      out[o + 2] = x * n[0] + y * n[1] + z * n[2];
+      out[o + 3] = 1;
+    }
+  }
+  return out;
+}

@@ -1,6 +1,6 @@
 /**
  * Bump mapping measured by read-back against the analytic perturbed normal: the tangent-frame
- * way within 1° RMS away from and at the poles (reported apart); the screen-space way, with no
+ * way and the MikkTSpace normal map within 1° RMS away from and at the poles (reported apart); the screen-space way, with no
  * tangents, worse; a coarser difference step costs accuracy; no NaN or infinity from a height of
  * 0 to the extreme.
  */
@@ -12,7 +12,13 @@ describe.concurrent('bump mapping', () => {
     const { page, errors } = await openPage('page.html?p=bump-mapping&capture&scale=0.25');
     try {
       expect(await page.evaluate(() => window.__lab.view.errors.length)).toBe(0);
-      const [tangent, screen] = await page.evaluate(() => window.__lab.view.measureErrors());
+      const [tangent, screen, normalMap] = await page.evaluate(() =>
+        window.__lab.view.measureErrors(),
+      );
+      // (3) a normal map decoded with MikkTSpace tangents: under 1° too, poles included.
+      expect(normalMap.way).toBe('normalmap');
+      expect(normalMap.rms).toBeLessThan(1);
+      expect(normalMap.polesRms).toBeLessThan(1);
       expect(tangent.pixels).toBeGreaterThan(10000);
       expect(tangent.polePixels).toBeGreaterThan(100);
       expect(tangent.rms).toBeLessThan(1);
