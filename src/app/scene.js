@@ -311,6 +311,10 @@ export function createScene(gl) {
       formats ??= instrument(() => formatSupport(gl));
       return formats;
     },
+    /** Whether the context is lost (a page switch drops it on purpose; a GPU reset does too). */
+    get lost() {
+      return gl.isContextLost();
+    },
     /** Whether reversed Z can be measured here (EXT_clip_control). */
     get reversedZ() {
       return !!gl.getExtension('EXT_clip_control');

@@ -17,6 +17,7 @@ import { material, lightRig } from '../shading/materials.js';
 import { depthResolution } from '../shading/depth.js';
 import { FULL_SCREEN } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
+import { measureLater } from '../app/measureLater.js';
 import { teapotModelMatrix } from './teapot.js';
 import { createPreserveDemo } from '../gl/preserveDemo.js';
 
@@ -469,7 +470,7 @@ export default {
       );
     }
 
-    let measured = false;
+    const later = measureLater(ctx, measure);
     ctx.signal.addEventListener('abort', () => plot?.destroy());
 
     return {
@@ -485,19 +486,12 @@ export default {
       },
       /** Run the probe now (the panel's button does the same), and give its results. */
       measureDepth() {
-        measured = true;
-        measure();
+        later.run();
         return results;
       },
       draw() {
-        // The probe (about a thousand read-backs) runs after the first frame is shown, not
-        // before it; a capture (a fixed picture, no table in it) runs it only when asked.
-        if (!measured && !ctx.capture) {
-          measured = true;
-          setTimeout(() => {
-            if (!ctx.signal.aborted) measure();
-          }, 0);
-        }
+        // After the first frame is shown (a capture measures only when asked).
+        later.schedule();
         showFacts();
         const rects = views.layout();
         const near = params.near;

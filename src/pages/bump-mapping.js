@@ -17,6 +17,7 @@ import { bakeDimples, bakeNormalMap } from '../shading/dimples.js';
 import { mikkTangents } from '../geometry/mikk.js';
 import { NO_CULL } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
+import { measureLater } from '../app/measureLater.js';
 
 /** The height texture's size (texels over u and v). */
 export const HEIGHT_SIZE = [1024, 512];
@@ -309,7 +310,7 @@ export default {
       }
     }
 
-    let measured = false;
+    const later = measureLater(ctx, measure, mikkLoaded);
     return {
       params,
       settled: mikkLoaded,
@@ -319,18 +320,12 @@ export default {
       },
       /** Measure now (the panel's button does the same). */
       measureErrors() {
-        measured = true;
-        measure();
+        later.run();
         return results;
       },
       draw() {
-        if (!measured && !ctx.capture) {
-          measured = true;
-          // After the first frame, and once MikkTSpace is there (way 3 needs its tangents).
-          mikkLoaded.then(() => {
-            if (!ctx.signal.aborted) measure();
-          });
-        }
+        // After the first frame is shown, and once MikkTSpace is there (way 3 needs its tangents); a capture measures only when asked.
+        later.schedule();
         const rects = views.layout();
         scene.clear();
         ctx.orbit.viewMatrix(view);

@@ -16,6 +16,7 @@ import { orangeField, bakeOrange } from '../shading/orangeField.js';
 import { byteError } from '../shading/imageFilters.js';
 import { NO_CULL, DEFAULT_STATE } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
+import { measureLater } from '../app/measureLater.js';
 
 /** The baked field's size, and the measurements' fixed image size. */
 export const FIELD_SIZE = [512, 256];
@@ -407,7 +408,7 @@ export default {
       );
     }
 
-    let measured = false;
+    const later = measureLater(ctx, measure);
     return {
       params,
       /** The last measurements (tests read them). */
@@ -416,17 +417,12 @@ export default {
       },
       /** Measure now (the panel's button does the same). */
       measureNow() {
-        measured = true;
-        measure();
+        later.run();
         return { curve, pipeline };
       },
       draw() {
-        if (!measured && !ctx.capture) {
-          measured = true;
-          setTimeout(() => {
-            if (!ctx.signal.aborted) measure();
-          }, 0);
-        }
+        // After the first frame is shown; a capture measures only when asked.
+        later.schedule();
         const rects = views.layout();
         scene.clear();
         ctx.orbit.viewMatrix(view);

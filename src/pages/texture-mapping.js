@@ -22,6 +22,7 @@ import { checker, uvGridNumbers, noiseTexture, orangePeel } from '../shading/pat
 import { byteError } from '../shading/imageFilters.js';
 import { textureBitmap } from '../app/imageCodec.js';
 import { el, tableHead } from '../app/dom.js';
+import { measureLater } from '../app/measureLater.js';
 import { teapotModelMatrix } from './teapot.js';
 
 /** The filters, in the order the table lists them. */
@@ -364,7 +365,7 @@ export default {
       }
     }
 
-    let measured = false;
+    const later = measureLater(ctx, measure);
     return {
       params,
       /** The filters' measurements (tests read them). */
@@ -373,18 +374,12 @@ export default {
       },
       /** Measure now (the panel's button does the same). */
       measureFilters() {
-        measured = true;
-        measure();
+        later.run();
         return results;
       },
       draw() {
-        // Measured after the first frame is shown; a capture measures only when asked.
-        if (!measured && !ctx.capture) {
-          measured = true;
-          setTimeout(() => {
-            if (!ctx.signal.aborted) measure();
-          }, 0);
-        }
+        // After the first frame is shown (a capture measures only when asked).
+        later.schedule();
         const rects = views.layout();
         scene.clear();
         const o = objectOf(params.object);
