@@ -1,7 +1,8 @@
 /**
  * Browser benchmarks (headless Chromium on SwiftShader, the same browser for both sides):
  * the per-fragment teapot at 512x512 against three.js MeshPhongMaterial at about 6k and 230k
- * triangles, and Gouraud against Phong; the GPGPU Blinn-Phong grid against its JS reference.
+ * triangles, and Gouraud against Phong; the GPGPU Blinn-Phong grid against its JS reference; the
+ * texture filters' error and frame time.
  */
 import puppeteer from 'puppeteer-core';
 import { ensureChromium, chromiumArgs } from '../support/chromium.js';
@@ -34,6 +35,36 @@ export async function runBrowserBenches(report) {
         ['GPU (with its read-back) faster than the JS reference', r.gpuOverJs < 1],
         ['max |GPU - JS| under 2e-3', r.maxDifference < 2e-3],
       ]);
+    }
+    {
+      // The texture-mapping page's own measurement: each filter's error against 16 × 16
+      // supersampling and its frame time (median of read-back-forced frames), in one run.
+      const page = await browser.newPage();
+      await page.goto(new URL('page.html?p=texture-mapping&capture', site.url).href);
+      await page.waitForFunction('window.__lab && (window.__lab.ready || window.__lab.error)', {
+        timeout: 60_000,
+      });
+      const rows = await page.evaluate(() =>
+        /** @type {any} */ (window).__lab.view.measureFilters(),
+      );
+      await page.close();
+      const by = Object.fromEntries(rows.map((/** @type {any} */ x) => [x.filter, x]));
+      /** @type {Record<string, any>} */
+      const r = {};
+      for (const x of rows) {
+        r[`${x.filter} PSNR (dB)`] = x.psnr;
+        r[`${x.filter} ms`] = x.ms;
+      }
+      r.trilinearOverBilinearTime = by.trilinear.ms / by.bilinear.ms;
+      if (by.aniso16) r.aniso16OverTrilinearTime = by.aniso16.ms / by.trilinear.ms;
+      report(
+        'Texture filters, oblique plane 256x256: error against 16x16 supersampling, frame time',
+        r,
+        [
+          ['trilinear beats bilinear by more than 5 dB', by.trilinear.psnr - by.bilinear.psnr > 5],
+          ['anisotropic 16x beats trilinear', !!by.aniso16 && by.aniso16.psnr > by.trilinear.psnr],
+        ],
+      );
     }
     for (const [level, target] of /** @type {[number, number][]} */ ([
       [10, 0.85],

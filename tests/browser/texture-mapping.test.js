@@ -44,4 +44,32 @@ describe.concurrent('texture mapping', () => {
       await page.close();
     }
   });
+
+  it('a file that is not an image: a message where the user looks, the grid made by code stays', async () => {
+    const { page, errors } = await openPage(
+      'page.html?p=texture-mapping&capture&scale=0.25&texture=file',
+      {
+        before: async (p) => {
+          await p.setRequestInterception(true);
+          p.on('request', (r) =>
+            r.url().endsWith('textures/uv-grid.png')
+              ? r.respond({ status: 200, contentType: 'image/png', body: 'not a png' })
+              : r.continue(),
+          );
+        },
+      },
+    );
+    try {
+      await page.waitForFunction(() =>
+        /Could not load/.test(document.querySelector('.status')?.textContent ?? ''),
+      );
+      expect(await page.evaluate(() => window.__lab.error)).toBeNull();
+      const frames = await page.evaluate(() => window.__lab.frames);
+      await page.evaluate(() => window.__lab.nextFrame());
+      expect(await page.evaluate(() => window.__lab.frames)).toBeGreaterThan(frames);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
 });
