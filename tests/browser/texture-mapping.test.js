@@ -6,6 +6,7 @@
  * uploads uvs, an untextured one neither.
  */
 import { describe, it, expect } from 'vitest';
+import { PNG } from 'pngjs';
 import { openPage } from '../support/pages.js';
 
 describe.concurrent('texture mapping', () => {
@@ -67,6 +68,39 @@ describe.concurrent('texture mapping', () => {
       const frames = await page.evaluate(() => window.__lab.frames);
       await page.evaluate(() => window.__lab.nextFrame());
       expect(await page.evaluate(() => window.__lab.frames)).toBeGreaterThan(frames);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('a non-power-of-two image file takes mipmaps (WebGL 2) and draws, with no message', async () => {
+    const png = new PNG({ width: 300, height: 200 });
+    for (let i = 0; i < png.data.length; i += 4) png.data.set([200, (i / 4) % 255, 60, 255], i);
+    const body = PNG.sync.write(png);
+    const { page, errors } = await openPage(
+      'page.html?p=texture-mapping&capture&scale=0.25&texture=file',
+      {
+        before: async (p) => {
+          await p.setRequestInterception(true);
+          p.on('request', (r) =>
+            r.url().endsWith('textures/uv-grid.png')
+              ? r.respond({ status: 200, contentType: 'image/png', body })
+              : r.continue(),
+          );
+        },
+      },
+    );
+    try {
+      // The texture takes the file's size (its bytes in the scene report: 300 × 200 × 4 × 4/3).
+      await page.waitForFunction(() =>
+        window.__lab
+          .sceneReport()
+          .resources.some((/** @type {any} */ r) => r.label === 'file' && r.bytes === 320000),
+      );
+      await page.evaluate(() => window.__lab.nextFrame());
+      expect(await page.$eval('.status', (e) => e.textContent)).toBe('');
+      expect(await page.evaluate(() => window.__lab.error)).toBeNull();
       expect(errors).toEqual([]);
     } finally {
       await page.close();
