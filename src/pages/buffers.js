@@ -15,9 +15,9 @@ import { createLitScene } from '../app/litScene.js';
 import { createViews } from '../app/viewports.js';
 import { material, lightRig } from '../shading/materials.js';
 import { depthResolution } from '../shading/depth.js';
-import { FULL_SCREEN } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
+import { createShowPass, SHOW } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 import { createPreserveDemo } from '../gl/preserveDemo.js';
 
@@ -213,27 +213,7 @@ export default {
 
     /** @type {import('../app/viewports.js').Rect} */
     const whole = [0, 0, 1, 1];
-    const show = {
-      image: /** @type {import('../gl/renderer.js').TextureLike} */ (
-        /** @type {unknown} */ ({ texture: null })
-      ),
-    };
-    const showValues = {
-      mode: 0,
-      gain: 1,
-      clipPlanes: new Float32Array(2),
-      range: new Float32Array(2),
-    };
-    /** @type {import('../app/scene.js').Item} */
-    const showItem = {
-      mesh: FULL_SCREEN_QUAD,
-      program: scene.programFiles('fullscreen.vert', 'buffers/show.frag'),
-      uniforms: showValues,
-      state: FULL_SCREEN,
-      textures: show,
-      viewport: [0, 0, 1, 1],
-      label: 'full-screen quad',
-    };
+    const show = createShowPass(scene);
     const identity = mat4.create();
     const discValues = {
       modelViewMatrix: mat4.create(),
@@ -512,19 +492,17 @@ export default {
           far,
           label: 'teapot',
         });
-        showValues.mode = 0;
-        show.image = a;
-        showItem.viewport = r0;
-        scene.draw(showItem);
-        showValues.mode = params.view === 'raw' ? 1 : 2;
-        showValues.clipPlanes[0] = near;
-        showValues.clipPlanes[1] = far;
+        show.draw(a, r0);
+        show.values.clipPlanes[0] = near;
+        show.values.clipPlanes[1] = far;
         const distance = ctx.orbit.state.distance;
-        showValues.range[0] = Math.max(near, distance - 2);
-        showValues.range[1] = distance + 2;
-        show.image = /** @type {any} */ (a.depthView);
-        showItem.viewport = rects[1];
-        scene.draw(showItem);
+        show.values.range[0] = Math.max(near, distance - 2);
+        show.values.range[1] = distance + 2;
+        show.draw(
+          /** @type {any} */ (a.depthView),
+          rects[1],
+          params.view === 'raw' ? SHOW.RAW_DEPTH : SHOW.LINEAR_DEPTH,
+        );
 
         // The stencil in use, and what it holds (depth and stencil renderbuffer targets).
         const r2 = rects[2];
@@ -573,13 +551,8 @@ export default {
           });
         }
         showStencilOne(c);
-        showValues.mode = 0;
-        show.image = s;
-        showItem.viewport = r2;
-        scene.draw(showItem);
-        show.image = c;
-        showItem.viewport = rects[3];
-        scene.draw(showItem);
+        show.draw(s, r2);
+        show.draw(c, rects[3]);
         views.place();
       },
     };

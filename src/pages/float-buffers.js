@@ -13,6 +13,7 @@ import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { FULL_SCREEN } from '../gl/renderer.js';
 import { createViews } from '../app/viewports.js';
 import { el, tableHead } from '../app/dom.js';
+import { createShowPass, SHOW } from '../app/showPass.js';
 import {
   DIM_SPHERE,
   JITTERS,
@@ -149,27 +150,7 @@ export default {
       viewport: [0, 0, 1, 1],
       label: 'full-screen quad',
     };
-    const show = {
-      image: /** @type {import('../gl/renderer.js').TextureLike} */ (
-        /** @type {unknown} */ ({ texture: null })
-      ),
-    };
-    const showValues = {
-      mode: 0,
-      gain: 1,
-      clipPlanes: new Float32Array(2),
-      range: new Float32Array(2),
-    };
-    /** @type {import('../app/scene.js').Item} */
-    const showItem = {
-      mesh: FULL_SCREEN_QUAD,
-      program: scene.programFiles('fullscreen.vert', 'buffers/show.frag'),
-      uniforms: showValues,
-      state: FULL_SCREEN,
-      textures: show,
-      viewport: [0, 0, 1, 1],
-      label: 'full-screen quad',
-    };
+    const show = createShowPass(scene);
 
     /** Formats this browser cannot render to, with why (said on the page, views left empty). */
     /** @type {Map<string, string>} */
@@ -379,21 +360,17 @@ export default {
         }
         const rects = views.layout();
         scene.clear();
-        showValues.gain = params.gain;
         for (let i = 0; i < 3; i++) {
           const r = rects[i];
           const t = target(`${FORMATS[i]} view`, r[2], r[3], FORMATS[i]);
           if (!t) continue;
           drawSphere(t, 0, null);
-          show.image = t;
-          showItem.viewport = r;
-          scene.draw(showItem);
+          show.draw(t, r, SHOW.COLOR, params.gain);
         }
         if (accumulated !== params.frames) {
           accumulated = params.frames;
           for (let i = 0; i < 3; i++) means[i] = accumulate(FORMATS[i], params.frames);
         }
-        showValues.gain = 1;
         for (let i = 0; i < 3; i++) {
           const t = means[i];
           if (!t) continue;
@@ -403,9 +380,7 @@ export default {
           square[0] = r[0] + ((r[2] - side) >> 1);
           square[1] = r[1] + ((r[3] - side) >> 1);
           square[2] = square[3] = side;
-          showItem.viewport = square;
-          show.image = t;
-          scene.draw(showItem);
+          show.draw(t, square);
         }
         views.place();
       },

@@ -8,16 +8,16 @@
  */
 import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
-import { createPlane, FULL_SCREEN_QUAD } from '../geometry/quad.js';
+import { createPlane } from '../geometry/quad.js';
 import { createLitScene } from '../app/litScene.js';
 import { createViews } from '../app/viewports.js';
 import { createFrameUniforms, updateMatrices } from '../shading/frame.js';
 import { material, lightRig } from '../shading/materials.js';
 import { uvChecker } from '../shading/patterns.js';
 import { byteError } from '../shading/imageFilters.js';
-import { FULL_SCREEN } from '../gl/renderer.js';
 import { bytesToCanvas, encode, decode, textureBitmap } from '../app/imageCodec.js';
 import { el, tableHead } from '../app/dom.js';
+import { createShowPass, SHOW } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 
 /** The frame's fixed size (the file sizes do not follow the window). */
@@ -103,30 +103,7 @@ export default {
     };
     const file = scene.texture(placeholder(), IMAGE_FILE);
 
-    const textures = {
-      image: /** @type {import('../gl/renderer.js').TextureLike} */ (
-        /** @type {unknown} */ ({ texture: null })
-      ),
-      other: /** @type {import('../gl/renderer.js').TextureLike} */ (
-        /** @type {unknown} */ ({ texture: null })
-      ),
-    };
-    const showValues = {
-      mode: 0,
-      gain: 1,
-      clipPlanes: new Float32Array(2),
-      range: new Float32Array(2),
-    };
-    /** @type {import('../app/scene.js').Item} */
-    const showItem = {
-      mesh: FULL_SCREEN_QUAD,
-      program: scene.programFiles('fullscreen.vert', 'buffers/show.frag'),
-      uniforms: showValues,
-      state: FULL_SCREEN,
-      textures,
-      viewport: [0, 0, 1, 1],
-      label: 'full-screen quad',
-    };
+    const show = createShowPass(scene);
     const plane = createPlane(2, 2);
     const planeUniforms = createFrameUniforms(1);
     mat4.lookAt(planeUniforms.view, [0, 1.2, 2.4], [0, 0, 0], [0, 1, 0]);
@@ -300,20 +277,13 @@ export default {
         scene.clear();
         if (!frame) return;
         // The frame target is kept (named); drawn again only if the context came back.
-        showValues.gain = 1;
-        showValues.mode = 0;
-        textures.image = frame;
-        textures.other = frame;
-        showItem.viewport = fit(rects[0], boxes[0]);
-        scene.draw(showItem);
-        showValues.mode = params.difference ? 3 : 0;
-        showValues.gain = params.difference ? 8 : 1;
-        textures.image = decoded['image/jpeg'];
-        showItem.viewport = fit(rects[1], boxes[1]);
-        scene.draw(showItem);
-        textures.image = decoded['image/webp'];
-        showItem.viewport = fit(rects[2], boxes[2]);
-        scene.draw(showItem);
+        show.draw(frame, fit(rects[0], boxes[0]));
+        // The decoded files as they look, or |decoded − raw| × 8.
+        const mode = params.difference ? SHOW.DIFFERENCE : SHOW.COLOR;
+        const gain = params.difference ? 8 : 1;
+        const other = params.difference ? frame : null;
+        show.draw(decoded['image/jpeg'], fit(rects[1], boxes[1]), mode, gain, other);
+        show.draw(decoded['image/webp'], fit(rects[2], boxes[2]), mode, gain, other);
         const r3 = rects[3];
         updateMatrices(planeUniforms, r3[2] / r3[3]);
         planeItem.viewport = r3;

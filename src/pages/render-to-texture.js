@@ -27,6 +27,7 @@ import { gpgpuReference } from '../shading/gpgpu.js';
 import { createGpgpuPass } from '../app/gpgpuPass.js';
 import { FULL_SCREEN } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
+import { createShowPass } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 
 /** The checks' fixed size (the numbers do not follow the window), and the GPGPU grid's. */
@@ -149,22 +150,7 @@ export default {
     const blurItem = pass('rtt/blur.frag', blurValues);
     const sobelItem = pass('rtt/sobel.frag', {});
     const gpgpuPass = createGpgpuPass(scene, GPGPU_SIZE);
-    const showValues = {
-      mode: 0,
-      gain: 1,
-      clipPlanes: new Float32Array(2),
-      range: new Float32Array(2),
-    };
-    /** @type {import('../app/scene.js').Item} */
-    const showItem = {
-      mesh: FULL_SCREEN_QUAD,
-      program: scene.programFiles('fullscreen.vert', 'buffers/show.frag'),
-      uniforms: showValues,
-      state: FULL_SCREEN,
-      textures: image,
-      viewport: [0, 0, 1, 1],
-      label: 'full-screen quad',
-    };
+    const show = createShowPass(scene);
     const second = createFrameUniforms(1);
     mat4.lookAt(second.view, [0, 0.3, 2.6], [0, 0, 0], [0, 1, 0]);
     mat4.fromYRotation(second.model, -0.45);
@@ -353,26 +339,20 @@ export default {
           scene.dropTarget('view pass a');
           scene.dropTarget('view pass b');
         } else if (params.filter === 'sobel') scene.dropTarget('view pass b');
-        image.image = src;
-        showItem.viewport = r0;
-        scene.draw(showItem);
-        image.image = out;
-        showItem.viewport = rects[1];
-        scene.draw(showItem);
+        show.draw(src, r0);
+        show.draw(out, rects[1]);
         // The second scene: the processed texture on a plane.
         const r2 = rects[2];
         updateMatrices(second, r2[2] / r2[3]);
         image.image = out;
         planeItem.viewport = r2;
         scene.draw(planeItem);
-        image.image = gpgpuPass.target();
         const r3 = rects[3];
         const side = Math.min(r3[2], r3[3]);
         square[0] = r3[0] + ((r3[2] - side) >> 1);
         square[1] = r3[1] + ((r3[3] - side) >> 1);
         square[2] = square[3] = side;
-        showItem.viewport = square;
-        scene.draw(showItem);
+        show.draw(gpgpuPass.target(), square);
         views.place();
       },
     };
