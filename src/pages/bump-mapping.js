@@ -9,7 +9,7 @@
  * error, RMS and maximum, the poles apart), with the finite-difference step stated and its
  * effect shown.
  */
-import { mat3, mat4 } from 'gl-matrix';
+import { mat4 } from 'gl-matrix';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid } from '../geometry/surfaces.js';
 import { createViews } from '../app/viewports.js';
@@ -18,6 +18,7 @@ import { mikkTangents } from '../geometry/mikk.js';
 import { NO_CULL } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
+import { createBumpSphere } from '../app/bumpSphere.js';
 
 /** The height texture's size (texels over u and v). */
 export const HEIGHT_SIZE = [1024, 512];
@@ -166,39 +167,17 @@ export default {
         ),
       );
 
-    const model = mat4.fromXRotation(mat4.create(), -Math.PI / 2); // poles up
-    const view = mat4.create();
-    const projection = mat4.create();
-    const inverse = mat4.create();
-    const values = {
-      modelMatrix: model,
-      viewMatrix: view,
-      projectionMatrix: projection,
-      worldNormalMatrix: mat3.normalFromMat4(mat3.create(), model),
-      amplitude: 0,
-      heightSize: new Float32Array(HEIGHT_SIZE),
-      fdStep: 1,
-      lightDirection: new Float32Array([0.45, 0.65, 0.61]),
-      cameraPosition: new Float32Array(3),
-      albedo: new Float32Array([0.95, 0.55, 0.12]),
-    };
-    /** @type {Map<string, import('../gl/program.js').ProgramInfo>} */
-    const programs = new Map();
+    const sphere = createBumpSphere(scene, { heightSize: HEIGHT_SIZE, albedo: [0.95, 0.55, 0.12] });
+    const { values, view } = sphere;
     const program = (/** @type {string} */ way, /** @type {boolean} */ normalOut) => {
-      const key = `${way} ${normalOut}`;
-      let p = programs.get(key);
-      if (!p) {
-        /** @type {Record<string, boolean>} */
-        const d = normalOut ? { NORMAL_OUT: true } : {};
-        if (way === 'tangent') d.TANGENT_FRAME = true;
-        if (way === 'screen') d.SCREEN_SPACE = true;
-        if (way === 'displace') d.DISPLACE = true;
-        if (way === 'reference') d.REFERENCE = true;
-        if (way === 'normalmap') d.NORMAL_MAP = true;
-        p = scene.programFiles('bump/bump.vert', 'bump/bump.frag', d);
-        programs.set(key, p);
-      }
-      return p;
+      /** @type {Record<string, boolean>} */
+      const d = normalOut ? { NORMAL_OUT: true } : {};
+      if (way === 'tangent') d.TANGENT_FRAME = true;
+      if (way === 'screen') d.SCREEN_SPACE = true;
+      if (way === 'displace') d.DISPLACE = true;
+      if (way === 'reference') d.REFERENCE = true;
+      if (way === 'normalmap') d.NORMAL_MAP = true;
+      return sphere.program(`${way} ${normalOut}`, d);
     };
     /** @type {import('../app/scene.js').Item} */
     const item = {
@@ -218,13 +197,7 @@ export default {
       item.label = mikk ? 'sphere (MikkTSpace)' : 'sphere';
       item.textures = mikk ? normalTextures : heightTextures;
     };
-    const setCamera = (/** @type {number} */ aspect) => {
-      mat4.perspective(projection, Math.PI / 4, aspect, 0.1, 100);
-      mat4.invert(inverse, view);
-      values.cameraPosition[0] = inverse[12];
-      values.cameraPosition[1] = inverse[13];
-      values.cameraPosition[2] = inverse[14];
-    };
+    const setCamera = (/** @type {number} */ aspect) => sphere.setCamera(aspect);
 
     /** @type {{ way: string, rms: number, max: number, polesRms: number, pixels: number, polePixels: number }[]} */
     let results = [];

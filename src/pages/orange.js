@@ -8,7 +8,7 @@
  * the covered pixels, the orange seen whole and up close (counted by additive blending into a
  * float target).
  */
-import { mat3, mat4 } from 'gl-matrix';
+import { mat4 } from 'gl-matrix';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid } from '../geometry/surfaces.js';
 import { createViews } from '../app/viewports.js';
@@ -17,6 +17,7 @@ import { byteError } from '../shading/imageFilters.js';
 import { NO_CULL, DEFAULT_STATE } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
+import { createBumpSphere } from '../app/bumpSphere.js';
 
 /** The baked field's size, and the measurements' fixed image size. */
 export const FIELD_SIZE = [512, 256];
@@ -159,37 +160,20 @@ export default {
       ctx.invalidate();
     }
 
-    const model = mat4.fromXRotation(mat4.create(), -Math.PI / 2);
-    const view = mat4.create();
-    const projection = mat4.create();
-    const inverse = mat4.create();
-    const values = {
-      modelMatrix: model,
-      viewMatrix: view,
-      projectionMatrix: projection,
-      worldNormalMatrix: mat3.normalFromMat4(mat3.create(), model),
-      amplitude: 0,
-      heightSize: new Float32Array(FIELD_SIZE),
-      fdStep: 1,
-      lightDirection: new Float32Array([0.45, 0.65, 0.61]),
-      cameraPosition: new Float32Array(3),
-      albedo: new Float32Array([0.98, 0.53, 0.08]),
-    };
-    /** @type {Map<string, import('../gl/program.js').ProgramInfo>} */
-    const programs = new Map();
+    const sphere = createBumpSphere(scene, {
+      heightSize: FIELD_SIZE,
+      albedo: [0.98, 0.53, 0.08],
+      near: 0.05,
+    });
+    const { values, view } = sphere;
     const program = (/** @type {string} */ way) => {
-      let p = programs.get(way);
-      if (!p) {
-        /** @type {Record<string, boolean>} */
-        const d = {};
-        if (way !== 'plain') d.COLOR_MAP = true;
-        if (way === 'bump') d.TANGENT_FRAME = true;
-        if (way === 'displace') d.DISPLACE = true;
-        if (way === 'count') d.COUNT = true;
-        p = scene.programFiles('bump/bump.vert', 'bump/bump.frag', d);
-        programs.set(way, p);
-      }
-      return p;
+      /** @type {Record<string, boolean>} */
+      const d = {};
+      if (way !== 'plain') d.COLOR_MAP = true;
+      if (way === 'bump') d.TANGENT_FRAME = true;
+      if (way === 'displace') d.DISPLACE = true;
+      if (way === 'count') d.COUNT = true;
+      return sphere.program(way, d);
     };
     const textures = { height, colorMap: peel };
     /** @type {import('../app/scene.js').Item} */
@@ -202,13 +186,7 @@ export default {
       viewport: [0, 0, 1, 1],
       label: 'orange',
     };
-    const setCamera = (/** @type {number} */ aspect) => {
-      mat4.perspective(projection, Math.PI / 4, aspect, 0.05, 100);
-      mat4.invert(inverse, view);
-      values.cameraPosition[0] = inverse[12];
-      values.cameraPosition[1] = inverse[13];
-      values.cameraPosition[2] = inverse[14];
-    };
+    const setCamera = (/** @type {number} */ aspect) => sphere.setCamera(aspect);
 
     /** @type {{ divisions: number, triangles: number, rms: number, over: number, ms: number }[]} */
     let curve = [];
