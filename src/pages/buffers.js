@@ -402,6 +402,10 @@ export default {
       );
       drawPlot();
     }
+    // The plot's legend in the page's language.
+    ctx.onLang(() => {
+      if (results.length) drawPlot();
+    });
     function drawPlot() {
       Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
         ([{ default: UPlot }]) => {
@@ -417,10 +421,14 @@ export default {
           ];
           const colors = ['#888', '#e67e22', '#3498db', '#2ecc71', '#e84393'];
           const series = [
-            {},
-            { label: 'Δz 24 bits (formula)', stroke: colors[0], dash: [6, 4] },
+            { label: 'z' },
+            {
+              label: ctx.t({ pt: 'Δz 24 bits (fórmula)', en: 'Δz 24 bits (formula)' }),
+              stroke: colors[0],
+              dash: [6, 4],
+            },
             ...PROBE_FORMATS.map((f, i) => ({
-              label: f.label,
+              label: ctx.t({ pt: f.label.replace('reversed', 'invertido'), en: f.label }),
               stroke: colors[i + 1],
               points: { show: true },
             })),

@@ -332,6 +332,11 @@ export default {
     let plot = /** @type {any} */ (null);
     let plotted = '';
     ctx.signal.addEventListener('abort', () => plot?.destroy());
+    // The plot's legend in the page's language: drawn again on a switch.
+    ctx.onLang(() => {
+      plotted = '';
+      ctx.invalidate();
+    });
     function showFresnel() {
       const n1 = params.inside ? params.eta : 1;
       const n2 = params.inside ? 1 : params.eta;
@@ -362,15 +367,23 @@ export default {
           if (ctx.signal.aborted) return;
           plot?.destroy();
           const series = [
-            {},
-            { label: 'exact', stroke: '#2c3e50', width: 2 },
+            { label: 'θi (°)' },
+            { label: ctx.t({ pt: 'exato', en: 'exact' }), stroke: '#2c3e50', width: 2 },
             { label: 'Schlick', stroke: '#e67e22' },
-            { label: '|exact − Schlick|', stroke: '#c0392b', dash: [4, 3] },
+            {
+              label: ctx.t({ pt: '|exato − Schlick|', en: '|exact − Schlick|' }),
+              stroke: '#c0392b',
+              dash: [4, 3],
+            },
           ];
           /** @type {any[]} */
           const data = [c.angle, c.exact, c.schlick, diff];
           if (n1 > n2) {
-            series.push({ label: 'Schlick, incidence angle', stroke: '#8e44ad', dash: [2, 2] });
+            series.push({
+              label: ctx.t({ pt: 'Schlick, ângulo de incidência', en: 'Schlick, incidence angle' }),
+              stroke: '#8e44ad',
+              dash: [2, 2],
+            });
             data.push(c.naive);
           }
           plot = new UPlot(

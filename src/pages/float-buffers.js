@@ -326,7 +326,7 @@ export default {
                 },
               ],
               series: [
-                {},
+                { label: 'N' },
                 ...curve.map((c, i) => ({
                   label: c.format,
                   stroke: colors[i],

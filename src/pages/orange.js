@@ -308,6 +308,10 @@ export default {
       show();
       ctx.invalidate();
     }
+    // The plot's legend in the page's language.
+    ctx.onLang(() => {
+      if (curve.length) show();
+    });
     function show() {
       tableHead(ctx, curveTable, [
         { pt: 'divisões', en: 'divisions' },
@@ -370,9 +374,19 @@ export default {
                 { scale: 'ms', side: 1, label: 'ms', grid: { show: false } },
               ],
               series: [
-                {},
-                { label: 'RMS error', scale: 'err', stroke: '#e67e22', points: { show: true } },
-                { label: 'ms a frame', scale: 'ms', stroke: '#3498db', points: { show: true } },
+                { label: ctx.t({ pt: 'triângulos', en: 'triangles' }) },
+                {
+                  label: ctx.t({ pt: 'erro RMS', en: 'RMS error' }),
+                  scale: 'err',
+                  stroke: '#e67e22',
+                  points: { show: true },
+                },
+                {
+                  label: ctx.t({ pt: 'ms por quadro', en: 'ms a frame' }),
+                  scale: 'ms',
+                  stroke: '#3498db',
+                  points: { show: true },
+                },
               ],
             },
             /** @type {any} */ ([

@@ -76,6 +76,21 @@ describe.concurrent('environment mapping', () => {
       expect(await page.$eval('[data-testid=fresnel-worst]', (e) => e.textContent)).toMatch(
         /worst error against the exact equations: 0\.03\d at 8\d/,
       );
+      // The plot's legend follows the page's language.
+      const legend = () =>
+        page.$$eval('[data-testid=fresnel-plot] .u-legend .u-label', (ls) =>
+          ls.map((l) => l.textContent),
+        );
+      await page.waitForFunction(() =>
+        document.querySelector('[data-testid=fresnel-plot] .u-legend'),
+      );
+      expect(await legend()).toContain('exact');
+      await page.click('[data-testid=lang]');
+      await page.waitForFunction(() =>
+        [...document.querySelectorAll('[data-testid=fresnel-plot] .u-legend .u-label')].some(
+          (l) => l.textContent === 'exato',
+        ),
+      );
       expect(errors).toEqual([]);
     } finally {
       await page.close();
