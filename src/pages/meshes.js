@@ -8,6 +8,7 @@ import { flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid } from '../geometry/surfaces.js';
 import { createMeshScene } from '../app/meshScene.js';
+import { createViews } from '../app/viewports.js';
 import { el } from '../app/dom.js';
 
 /** An octahedron as a triangle list (counter-clockwise seen from outside): 8 triangles. */
@@ -53,8 +54,16 @@ export default {
           change: () => updateBytes(),
         },
       ],
-      { changed: () => {} },
+      { changed: () => ctx.invalidate() },
     );
+    // The octahedron of the tables, and the large sphere whose bytes are counted, drawn flat so
+    // that its triangles show (the divisions change what is drawn, not only the text).
+    const views = createViews(ctx, 2, 1, [
+      { pt: 'octaedro (as tabelas)', en: 'octahedron (the tables)' },
+      { pt: 'esfera grande (faces planas)', en: 'large sphere (flat faces)' },
+    ]);
+    /** @type {import('../gl/buffers.js').Mesh} */
+    let bigFlat = flat;
 
     const text = ctx.text;
     ctx.bindText(el('p', {}, text), {
@@ -85,6 +94,7 @@ export default {
       // Weld the grid's seam and pole copies, as a real indexed mesh would.
       const welded = weldIndexed(big.positions, big.indices, 1e-6);
       const nt = welded.indices.length / 3;
+      bigFlat = flatShaded(welded);
       const b = layoutBytes(nt, welded.positions.length / 3);
       ctx.bindText(bytes, {
         pt: `Esfera ${n}×${n / 2}: ${fmtPt(nt)} triângulos, ${fmtPt(welded.positions.length / 3)} vértices. Lista de triângulos: ${fmtPt(b.triangleList)} bytes; indexada: ${fmtPt(b.indexed)} bytes (índices de ${b.indexBytes * 8} bits), ${(b.triangleList / b.indexed).toFixed(2).replace('.', ',')}× menor.`,
@@ -95,7 +105,11 @@ export default {
     return {
       params,
       draw() {
-        scene.drawFull(flat);
+        scene.begin();
+        const rects = views.layout();
+        scene.draw(flat, rects[0], { label: 'octahedron' });
+        scene.draw(bigFlat, rects[1], { label: 'large sphere' });
+        views.place();
       },
     };
   },

@@ -165,3 +165,32 @@ describe('a frame that throws', () => {
     }
   });
 });
+
+describe('the meshes page draws what it counts', () => {
+  it('"large sphere: divisions" changes the sphere drawn, with the triangles the text counts', async () => {
+    const { page, errors } = await openPage('page.html?p=meshes&capture&scale=0.25');
+    try {
+      const drawn = () =>
+        page.evaluate(
+          () =>
+            window.__lab
+              .sceneReport()
+              .meshes.find((/** @type {any} */ m) => m.label === 'large sphere')?.primitives,
+        );
+      const counted = async () =>
+        Number(
+          (await page.$eval('[data-testid=bytes]', (e) => e.textContent ?? ''))
+            .match(/: ([\d,]+) triangles/)?.[1]
+            .replace(/,/g, ''),
+        );
+      expect(await drawn()).toBe(await counted());
+      await setControl(page, 'large sphere: divisions', '16');
+      await page.evaluate(() => window.__lab.nextFrame());
+      expect(await counted()).toBeLessThan(1000);
+      expect(await drawn()).toBe(await counted());
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
