@@ -4,6 +4,16 @@
  * compiled once a session), and the camera's matrices for a view's aspect. No GL here.
  */
 import { mat3, mat4 } from 'gl-matrix';
+import { tessellate } from '../geometry/parametric.js';
+import { ellipsoid } from '../geometry/surfaces.js';
+
+/**
+ * The unit sphere these shaders expect: the ellipsoid (1, 1, 1) tessellated with n divisions in
+ * u and n/2 (at least 4) in v, with uvs and the tessellator's tangents. @param {number} n
+ */
+export function unitSphere(n) {
+  return tessellate(ellipsoid(1, 1, 1), { nu: n, nv: Math.max(4, n >> 1), tangents: true });
+}
 
 /**
  * @param {import('./scene.js').Scene} scene

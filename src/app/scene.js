@@ -267,6 +267,20 @@ export function createScene(gl) {
       if (t) renderer.release(t);
       targets.delete(name);
     },
+    /**
+     * The whole of a target read back as values in [0, 1] (float64): an RGBA8 target's levels
+     * over 255, a float target's values as stored. For comparisons with a JS reference.
+     * @param {Target} t
+     */
+    readUnit(t) {
+      const rect = /** @type {Rect} */ ([0, 0, t.width, t.height]);
+      if (t.color === 'rgba8')
+        return Float64Array.from(
+          renderer.read(t, rect, new Uint8Array(t.width * t.height * 4)),
+          (v) => v / 255,
+        );
+      return Float64Array.from(renderer.read(t, rect, new Float32Array(t.width * t.height * 4)));
+    },
     /** @param {Target|null} target @param {Rect} rect @param {Uint8Array|Float32Array} out */
     read(target, rect, out) {
       return renderer.read(target, rect, out);

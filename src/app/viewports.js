@@ -36,6 +36,20 @@ export function viewports(width, height, cols, rows, out = []) {
 }
 
 /**
+ * The largest width × height rectangle (that aspect) centred inside `rect`, whole pixels, into
+ * `out` (no allocation): a picture letterboxed in its view.
+ * @param {Rect} rect @param {number} width @param {number} height @param {Rect} out
+ */
+export function fitRect(rect, width, height, out) {
+  const s = Math.min(rect[2] / width, rect[3] / height);
+  out[2] = Math.max(1, Math.round(width * s));
+  out[3] = Math.max(1, Math.round(height * s));
+  out[0] = rect[0] + ((rect[2] - out[2]) >> 1);
+  out[1] = rect[1] + ((rect[3] - out[3]) >> 1);
+  return out;
+}
+
+/**
  * The matrices of one view: the frame uniforms' model matrix to `model` (identity without one),
  * and the matrices that follow at the rect's aspect. Pure: the viewport itself is the draw
  * item's.

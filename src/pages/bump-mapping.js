@@ -10,15 +10,13 @@
  * effect shown.
  */
 import { mat4 } from 'gl-matrix';
-import { tessellate } from '../geometry/parametric.js';
-import { ellipsoid } from '../geometry/surfaces.js';
 import { createViews } from '../app/viewports.js';
 import { bakeDimples, bakeNormalMap } from '../shading/dimples.js';
 import { mikkTangents } from '../geometry/mikk.js';
 import { NO_CULL } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
-import { createBumpSphere } from '../app/bumpSphere.js';
+import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
 
 /** The height texture's size (texels over u and v). */
 export const HEIGHT_SIZE = [1024, 512];
@@ -128,7 +126,7 @@ export default {
     let generate = null;
     function build() {
       const n = params.divisions;
-      mesh = tessellate(ellipsoid(1, 1, 1), { nu: n, nv: Math.max(4, n >> 1), tangents: true });
+      mesh = unitSphere(n);
       mikkMesh = generate ? mikkTangents(/** @type {any} */ (mesh), generate) : null;
       ctx.invalidate();
     }

@@ -11,7 +11,7 @@
  */
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { FULL_SCREEN } from '../gl/renderer.js';
-import { createViews } from '../app/viewports.js';
+import { createViews, fitRect } from '../app/viewports.js';
 import { el, tableHead } from '../app/dom.js';
 import { createShowPass, SHOW } from '../app/showPass.js';
 import {
@@ -219,16 +219,6 @@ export default {
       return from; // the last one written
     }
 
-    /** Read a target back as RGBA floats in [0, 1] (8-bit levels divided by 255). */
-    const readBack = (/** @type {import('../gl/renderer.js').Target} */ t) => {
-      const rect = /** @type {[number, number, number, number]} */ ([0, 0, t.width, t.height]);
-      if (t.color === 'rgba8') {
-        const bytes = scene.read(t, rect, new Uint8Array(t.width * t.height * 4));
-        return Float32Array.from(bytes, (v) => v / 255);
-      }
-      return scene.read(t, rect, new Float32Array(t.width * t.height * 4));
-    };
-
     /** @type {{ format: string, rmse: number, max: number, over: number }[]} */
     let banding = [];
     /** @type {{ format: string, errors: (number|null)[] }[]} */
@@ -245,7 +235,7 @@ export default {
         if (!t) continue;
         scene.clear(t);
         drawSphere(t, 0, null);
-        banding.push({ format: f.toUpperCase(), ...imageError(readBack(t), reference) });
+        banding.push({ format: f.toUpperCase(), ...imageError(scene.readUnit(t), reference) });
         scene.dropTarget(`${f} measured`);
       }
       const mean = renderSphere(BRIGHT_SPHERE, ACCUMULATION_SIZE, ACCUMULATION_SIZE, JITTERS);
@@ -254,7 +244,7 @@ export default {
         const errors = CURVE_FRAMES.map(() => null);
         accumulate(f, JITTERS, (k, t) => {
           const i = CURVE_FRAMES.indexOf(k);
-          if (i >= 0) errors[i] = imageError(readBack(t), mean).rmse;
+          if (i >= 0) errors[i] = imageError(scene.readUnit(t), mean).rmse;
         });
         return { format: f.toUpperCase(), errors };
       });
@@ -376,10 +366,7 @@ export default {
           if (!t) continue;
           // A square, magnified (nearest): the pixels the jitter antialiases show.
           const r = rects[3 + i];
-          const side = Math.min(r[2], r[3]);
-          square[0] = r[0] + ((r[2] - side) >> 1);
-          square[1] = r[1] + ((r[3] - side) >> 1);
-          square[2] = square[3] = side;
+          fitRect(r, 1, 1, square);
           show.draw(t, square);
         }
         views.place();

@@ -10,7 +10,7 @@ import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
 import { createPlane } from '../geometry/quad.js';
 import { createLitScene } from '../app/litScene.js';
-import { createViews } from '../app/viewports.js';
+import { createViews, fitRect } from '../app/viewports.js';
 import { createFrameUniforms, updateMatrices } from '../shading/frame.js';
 import { material, lightRig } from '../shading/materials.js';
 import { uvChecker } from '../shading/patterns.js';
@@ -253,14 +253,7 @@ export default {
     const fit = (
       /** @type {import('../app/viewports.js').Rect} */ r,
       /** @type {import('../app/viewports.js').Rect} */ out,
-    ) => {
-      const s = Math.min(r[2] / FRAME_WIDTH, r[3] / FRAME_HEIGHT);
-      out[2] = Math.max(1, Math.round(FRAME_WIDTH * s));
-      out[3] = Math.max(1, Math.round(FRAME_HEIGHT * s));
-      out[0] = r[0] + ((r[2] - out[2]) >> 1);
-      out[1] = r[1] + ((r[3] - out[3]) >> 1);
-      return out;
-    };
+    ) => fitRect(r, FRAME_WIDTH, FRAME_HEIGHT, out);
 
     renderFrame();
     const settled = Promise.all([encodeAll(), loadFile()]).then(() => undefined);

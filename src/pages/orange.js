@@ -9,15 +9,14 @@
  * float target).
  */
 import { mat4 } from 'gl-matrix';
-import { tessellate } from '../geometry/parametric.js';
-import { ellipsoid } from '../geometry/surfaces.js';
 import { createViews } from '../app/viewports.js';
 import { orangeField, bakeOrange } from '../shading/orangeField.js';
 import { byteError } from '../shading/imageFilters.js';
-import { NO_CULL, DEFAULT_STATE } from '../gl/renderer.js';
+import { NO_CULL, DEFAULT_STATE, BACKGROUND } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
-import { createBumpSphere } from '../app/bumpSphere.js';
+import { timeFrames } from '../app/frameTimes.js';
+import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
 
 /** The baked field's size, and the measurements' fixed image size. */
 export const FIELD_SIZE = [512, 256];
@@ -51,7 +50,7 @@ const TEXT = {
 };
 
 /** The clear colour's bytes (the page's background, renderer.js). */
-const BG = [15, 18, 20];
+const BG = BACKGROUND.map((c) => Math.round(c * 255));
 const isBackground = (/** @type {Uint8Array} */ px, /** @type {number} */ i) =>
   Math.abs(px[i] - BG[0]) + Math.abs(px[i + 1] - BG[1]) + Math.abs(px[i + 2] - BG[2]) < 4;
 
@@ -149,7 +148,7 @@ export default {
     const sphereOf = (/** @type {number} */ n) => {
       let m = meshes.get(n);
       if (!m) {
-        m = tessellate(ellipsoid(1, 1, 1), { nu: n, nv: Math.max(4, n >> 1), tangents: true });
+        m = unitSphere(n);
         meshes.set(n, m);
       }
       return m;
@@ -250,22 +249,17 @@ export default {
           );
           if (d > 1) over++;
         }
-        /** @type {number[]} */
-        const times = [];
-        for (let k = 0; k < 7; k++) {
-          const t0 = performance.now();
+        const time = timeFrames(() => {
           render('displace', m);
           scene.read(t, pixel, one);
-          times.push(performance.now() - t0);
-        }
-        times.sort((a, b) => a - b);
+        }, 7);
         return {
           divisions: n,
           triangles: /** @type {Uint32Array} */ (m.indices).length / 3,
           // byteError averages over every pixel; the masked-out ones add 0: rescaled to the inside.
           rms: e.rmse * Math.sqrt((MEASURE_SIZE * MEASURE_SIZE) / Math.max(1, count)),
           over: over / Math.max(1, count),
-          ms: times[3],
+          ms: time.median,
         };
       });
       // Fragments that ran: 1 each, added into a float target (no depth test: every fragment).

@@ -11,7 +11,7 @@ import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
 import { createPlane, FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { createLitScene } from '../app/litScene.js';
-import { createViews } from '../app/viewports.js';
+import { createViews, fitRect } from '../app/viewports.js';
 import { createFrameUniforms, updateMatrices } from '../shading/frame.js';
 import { material, lightRig } from '../shading/materials.js';
 import {
@@ -216,16 +216,6 @@ export default {
       run(blurItem, a, b);
       return b;
     }
-    /** A target read back as floats in [0, 1] (RGBA8 levels over 255). @param {Target} t */
-    function readBack(t) {
-      const rect = /** @type {[number, number, number, number]} */ ([0, 0, t.width, t.height]);
-      if (t.color === 'rgba8')
-        return Float64Array.from(
-          scene.read(t, rect, new Uint8Array(t.width * t.height * 4)),
-          (v) => v / 255,
-        );
-      return Float64Array.from(scene.read(t, rect, new Float32Array(t.width * t.height * 4)));
-    }
 
     /** @type {{ filter: string, format: string, max: number, bound: number, range: number }[]} */
     let checks = [];
@@ -237,7 +227,7 @@ export default {
         const store = format === 'rgba8' ? store8 : storeHalf;
         const input = scene.target(`check ${format}`, CHECK_WIDTH, CHECK_HEIGHT, { color: format });
         drawScene(input);
-        const src = readBack(input);
+        const src = scene.readUnit(input);
         // The input's contrast: a check on a flat image would prove nothing.
         let lo = Infinity;
         let hi = -Infinity;
@@ -247,7 +237,7 @@ export default {
           hi = Math.max(hi, src[i]);
         }
         for (const filter of ['blur', 'sobel']) {
-          const out = readBack(process(input, filter, 3, 'check'));
+          const out = scene.readUnit(process(input, filter, 3, 'check'));
           const ref =
             filter === 'blur'
               ? gaussianBlur(src, CHECK_WIDTH, CHECK_HEIGHT, 3, store)
@@ -348,10 +338,7 @@ export default {
         planeItem.viewport = r2;
         scene.draw(planeItem);
         const r3 = rects[3];
-        const side = Math.min(r3[2], r3[3]);
-        square[0] = r3[0] + ((r3[2] - side) >> 1);
-        square[1] = r3[1] + ((r3[3] - side) >> 1);
-        square[2] = square[3] = side;
+        fitRect(r3, 1, 1, square);
         show.draw(gpgpuPass.target(), square);
         views.place();
       },

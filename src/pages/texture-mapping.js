@@ -23,6 +23,7 @@ import { byteError } from '../shading/imageFilters.js';
 import { textureBitmap } from '../app/imageCodec.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
+import { timeFrames } from '../app/frameTimes.js';
 import { teapotModelMatrix } from './teapot.js';
 
 /** The filters, in the order the table lists them. */
@@ -319,22 +320,16 @@ export default {
         scene.read(t, rect, got);
         const e = byteError(ref, got);
         // Frame time: each frame forced to finish by a one-pixel read-back.
-        /** @type {number[]} */
-        const times = [];
-        for (let k = 0; k < TIMED_FRAMES; k++) {
-          const t0 = performance.now();
+        const time = timeFrames(() => {
           draw();
           scene.read(t, pixel, one);
-          times.push(performance.now() - t0);
-        }
-        times.sort((a, b) => a - b);
-        const q = (/** @type {number} */ p) => times[Math.round(p * (times.length - 1))];
+        }, TIMED_FRAMES);
         results.push({
           filter: f,
           psnr: e.psnr,
           ssim: ssim(img(ref), img(got)).mssim,
-          ms: q(0.5),
-          iqr: q(0.75) - q(0.25),
+          ms: time.median,
+          iqr: time.iqr,
         });
       }
       scene.dropTarget('filter measure');
