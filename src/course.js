@@ -9,8 +9,56 @@
  * @typedef {{ name: string, query?: string }} Capture  query: extra URL parameters for that state
  * @typedef {{ id: string, slides: Msg, title: Msg, summary: Msg,
  *   load?: () => Promise<{ default: import('./app/page.js').PageModule }>,
- *   captures?: Capture[] }} PageEntry
+ *   captures?: Capture[], reading?: boolean }} PageEntry
+ *   reading: a slide that is a reading, not a page (listed in the index, never "coming")
  */
+
+/**
+ * Every slide title of the lecture, in its order (from the lecture's own text, its repeated
+ * titles once; "Onde estão estes buffers ?" without the space before "?"). Each one belongs to
+ * an entry of `pages` below, which names it in `slides.pt`; tests hold that.
+ */
+export const LECTURE_SLIDES = Object.freeze([
+  'Triângulos',
+  'Indexação de triângulos',
+  'Orientação consistente',
+  'Normal de um triângulo',
+  'Vetor normal à esfera',
+  'Superfícies implícitas',
+  'Equação paramétrica da elipsóide',
+  'Superfícies paramétricas',
+  'Klein bottle',
+  'Outros exemplos',
+  'Supertoróides',
+  'Modelo Blinn-Phong',
+  'Atenuação por distância',
+  'Especificando fontes de luz',
+  'Especificando materiais',
+  'Processo de tonalização',
+  'Vetor normal',
+  'Tonalização suave',
+  'Tonalização de malhas',
+  'Gouraud e Phong',
+  'Comparação',
+  'Shaders de tonalização por vértice',
+  'Shaders de tonalização por fragmento',
+  'Exemplo com teapot',
+  'Buffer',
+  'WebGL Frame Buffer',
+  'Onde estão estes buffers?',
+  'Outros Buffers',
+  'Imagens',
+  'Renderizar em textura',
+  'Modelagem geométrica',
+  'Modelando uma laranja',
+  'Exemplo',
+  'Três tipos de mapeamento',
+  'Mapeamento de textura',
+  'Mapeamento de ambiente',
+  'Mapeamento de rugosidade',
+  'Mapeamento no pipeline',
+  'Tarefa',
+]);
 
 /** @type {PageEntry[]} */
 export const pages = [
@@ -64,8 +112,8 @@ export const pages = [
   {
     id: 'parametric',
     slides: {
-      pt: 'Elipsóide · Superfícies paramétricas · Klein bottle · Supertoróides',
-      en: 'Ellipsoid · Parametric surfaces · Klein bottle · Supertoroids',
+      pt: 'Equação paramétrica da elipsóide · Superfícies paramétricas · Klein bottle · Outros exemplos · Supertoróides',
+      en: "The ellipsoid's parametric equation · Parametric surfaces · Klein bottle · Other examples · Supertoroids",
     },
     title: { pt: 'Normais de superfícies paramétricas', en: 'Normals of parametric surfaces' },
     summary: {
@@ -85,8 +133,8 @@ export const pages = [
   {
     id: 'blinn-phong',
     slides: {
-      pt: 'Modelo Blinn-Phong · Atenuação · Fontes de luz · Materiais · Tonalização suave',
-      en: 'Blinn-Phong model · Attenuation · Light sources · Materials · Smooth shading',
+      pt: 'Modelo Blinn-Phong · Atenuação por distância · Especificando fontes de luz · Especificando materiais · Tonalização suave',
+      en: 'Blinn-Phong model · Distance attenuation · Specifying light sources · Specifying materials · Smooth shading',
     },
     title: {
       pt: 'Blinn-Phong na esfera: por vértice e por fragmento',
@@ -104,8 +152,25 @@ export const pages = [
     ],
   },
   {
+    id: 'shading-process',
+    slides: {
+      pt: 'Processo de tonalização · Vetor normal',
+      en: 'The shading process · The normal vector',
+    },
+    title: {
+      pt: 'Cor por vértice: atributo ou vertex shader; uma normal por triângulo',
+      en: 'Colour per vertex: attribute or vertex shader; one normal per triangle',
+    },
+    summary: {
+      pt: 'A cor calculada na CPU e enviada como atributo, contra a luz enviada ao shader; o varying interpolado; quando os cantos de um triângulo têm a mesma cor.',
+      en: "The colour computed on the CPU and sent as an attribute, against the light sent to the shader; the interpolated varying; when a triangle's corners share one colour.",
+    },
+    load: () => import('./pages/shading-process.js'),
+    captures: [{ name: 'default' }, { name: 'local-smooth', query: 'viewer=local&normals=vertex' }],
+  },
+  {
     id: 'mesh-normals',
-    slides: { pt: 'Vetor normal · Tonalização de malhas', en: 'Vertex normals · Shading meshes' },
+    slides: { pt: 'Tonalização de malhas', en: 'Shading meshes' },
     title: {
       pt: 'Normais por vértice: a média de Gouraud',
       en: "Vertex normals: Gouraud's average",
@@ -135,7 +200,7 @@ export const pages = [
   {
     id: 'lecture-shaders',
     slides: {
-      pt: 'Shaders de tonalização por vértice · por fragmento',
+      pt: 'Shaders de tonalização por vértice · Shaders de tonalização por fragmento',
       en: 'Per-vertex shading shaders · Per-fragment shading shaders',
     },
     title: { pt: 'Os shaders da aula, corrigidos', en: "The lecture's shaders, corrected" },
@@ -168,7 +233,7 @@ export const pages = [
     id: 'buffers',
     slides: {
       pt: 'Buffer · WebGL Frame Buffer · Onde estão estes buffers?',
-      en: 'Buffers · The WebGL frame buffer',
+      en: 'Buffer · WebGL frame buffer · Where are these buffers?',
     },
     title: {
       pt: 'Buffers de cor, profundidade e estêncil',
@@ -277,8 +342,8 @@ export const pages = [
   {
     id: 'orange',
     slides: {
-      pt: 'Modelando uma laranja · Três tipos de mapeamento',
-      en: 'Modelling an orange · Three kinds of mapping',
+      pt: 'Modelagem geométrica · Modelando uma laranja · Exemplo · Mapeamento no pipeline',
+      en: 'Geometric modelling · Modelling an orange · Example · Mapping in the pipeline',
     },
     title: { pt: 'Modelando uma laranja', en: 'Modelling an orange' },
     summary: {
@@ -287,6 +352,16 @@ export const pages = [
     },
     load: () => import('./pages/orange.js'),
     captures: [{ name: 'default' }, { name: 'coarse-deep', query: 'divisions=24&amplitude=0.03' }],
+  },
+  {
+    id: 'reading',
+    slides: { pt: 'Tarefa', en: 'Assignment' },
+    title: { pt: 'Tarefa: leitura', en: 'Assignment: reading' },
+    summary: {
+      pt: 'Shirley e Marschner, Fundamentals of Computer Graphics, 3ª ed., CRC Press, 2010: capítulos 2 a 4.',
+      en: 'Shirley and Marschner, Fundamentals of Computer Graphics, 3rd ed., CRC Press, 2010: chapters 2 to 4.',
+    },
+    reading: true,
   },
   {
     id: 'playground',

@@ -1,6 +1,6 @@
 /**
  * The course index: the lecture's sections in its order, each linking to its page, or marked
- * "coming" when it is not built yet (no dead links).
+ * "coming" when it is not built yet (no dead links); a reading (the assignment) is listed as it is.
  */
 import { pages } from '../course.js';
 import { initLang, setLang, lang, bindText, onLang } from './i18n.js';
@@ -28,6 +28,10 @@ for (const p of pages) {
   if (p.load) {
     const a = el('a', { href: `page.html?p=${encodeURIComponent(p.id)}` }, li);
     bindText(a, p.title);
+  } else if (p.reading) {
+    // A slide that is a reading (the lecture's "Tarefa"): its title and the reference, no page.
+    const span = el('span', { class: 'reading-title' }, li);
+    bindText(span, p.title);
   } else {
     const span = el('span', { class: 'coming-title' }, li);
     bindText(span, p.title);

@@ -9,7 +9,7 @@ import { ATTRIBUTE_LOCATIONS } from './program.js';
 
 /**
  * @typedef {{ positions: Float32Array, normals?: Float32Array, uvs?: Float32Array,
- *   tangents?: Float32Array, indices?: Uint16Array|Uint32Array, primitive?: 'triangles'|'lines' }} Mesh
+ *   tangents?: Float32Array, colors?: Float32Array, indices?: Uint16Array|Uint32Array, primitive?: 'triangles'|'lines' }} Mesh
  *   primitive: how the vertices (or indices) are read, triangles by default
  * @typedef {{ vao: WebGLVertexArrayObject, count: number, offset: number }} GpuPart  offset in bytes
  * @typedef {{ parts: GpuPart[], vao: WebGLVertexArrayObject, buffers: WebGLBuffer[], count: number,
@@ -22,6 +22,7 @@ const LAYOUT = /** @type {const} */ ([
   ['normals', 3, ATTRIBUTE_LOCATIONS.vNormal],
   ['uvs', 2, ATTRIBUTE_LOCATIONS.vTexCoord],
   ['tangents', 4, ATTRIBUTE_LOCATIONS.vTangent],
+  ['colors', 4, ATTRIBUTE_LOCATIONS.vColor],
 ]);
 
 /**

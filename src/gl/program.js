@@ -48,6 +48,7 @@ export const ATTRIBUTE_LOCATIONS = Object.freeze({
   vNormal: 1,
   vTexCoord: 2,
   vTangent: 3,
+  vColor: 4,
 });
 
 /**

@@ -1,49 +1,102 @@
 /**
- * The lecture's shader listings as printed, the compile log this browser really gives for them,
- * the printed shaders with only their compile errors mended (rendered, left) beside the corrected
- * ones (right), and each correction explained. Slides "Shaders de tonalização por vértice / por
- * fragmento".
+ * The lecture's shader listings as printed beside their corrections, line against line with the
+ * changed lines marked; the compile log this browser really gives for the printed ones; and three
+ * renderings of each pair: the printed shader with only its compile errors mended (left), the
+ * correction that still reads like the slide (middle), and the site's robust shaders with their
+ * NaN guards and attenuation (right). Slides "Shaders de tonalização por vértice / por fragmento".
  */
 import { shaderSource, chunks } from '../gl/shaderLib.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
 import { sphereLightParams } from '../app/controls.js';
 import { createSphereScene } from '../app/sphereScene.js';
 import { el } from '../app/dom.js';
+import { alignLines, splitLines } from '../app/lineDiff.js';
 import { CORRECTIONS } from './lecture-corrections.js';
+
+/** @param {string} file */
+const source = (file) =>
+  file.startsWith('chunks/') ? chunks[file.slice(7, -5)] : shaderSource(file);
 
 /** @param {string} src */
 const numbered = (src) =>
-  src
-    .replace(/\n$/, '')
-    .split('\n')
+  splitLines(src)
     .map((l, i) => `${String(i + 1).padStart(3)}  ${l}`)
     .join('\n');
 
 /**
- * @param {HTMLElement} parent
- * @param {import('../app/page.js').PageContext} ctx
- * @param {import('../app/i18n.js').Msg} title
- * @param {string} file
- * @param {string} [log]
+ * One listing, numbered, in a focusable scrolling box.
+ * @param {HTMLElement} parent @param {import('../app/page.js').PageContext} ctx
+ * @param {import('../app/i18n.js').Msg} title @param {string} file
  */
-function listing(parent, ctx, title, file, log) {
+function listing(parent, ctx, title, file) {
   const box = el('div', {}, parent);
   ctx.bindText(el('h3', {}, box), title);
-  const name = el('code', {}, box);
-  name.textContent = `shaders/${file}`;
+  el('code', {}, box).textContent = `shaders/${file}`;
   // Listings scroll: focusable, so a keyboard can scroll them too.
   const pre = el('pre', { class: 'listing', tabindex: '0', 'aria-label': `shaders/${file}` }, box);
-  pre.textContent = numbered(
-    file.startsWith('chunks/') ? chunks[file.slice(7, -5)] : shaderSource(file),
+  pre.textContent = numbered(source(file));
+  return box;
+}
+
+/**
+ * The printed listing and its correction side by side, one row per line pair; a changed row is
+ * tinted and marked "≠" (not by colour alone). Under it, the compile log of the printed one.
+ * @param {HTMLElement} parent @param {import('../app/page.js').PageContext} ctx
+ * @param {import('../app/i18n.js').Msg} title @param {string} printed @param {string} corrected
+ * @param {string} [log]  the compile log of `printed` ('' when it compiles; absent: not shown)
+ */
+function pair(parent, ctx, title, printed, corrected, log) {
+  const box = el('section', { class: 'pair' }, parent);
+  ctx.bindText(el('h3', {}, box), title);
+  const a = splitLines(source(printed));
+  const b = splitLines(source(corrected));
+  const scroll = el(
+    'div',
+    {
+      class: 'diff-scroll',
+      tabindex: '0',
+      role: 'region',
+      'aria-label': `${printed} | ${corrected}`,
+    },
+    box,
   );
+  const table = el('table', { class: 'diff', 'data-testid': `diff-${printed}` }, scroll);
+  const head = el('tr', {}, el('thead', {}, table));
+  const th = (/** @type {import('../app/i18n.js').Msg} */ m, /** @type {string} */ file) => {
+    const cell = el('th', { colspan: '2', scope: 'col' }, head);
+    ctx.bindText(el('span', {}, cell), m);
+    el('code', {}, cell).textContent = ` shaders/${file}`;
+  };
+  el('th', { scope: 'col', class: 'mark' }, head).textContent = '';
+  th({ pt: 'Impresso no slide', en: 'As printed on the slide' }, printed);
+  th({ pt: 'Corrigido', en: 'Corrected' }, corrected);
+  const body = el('tbody', {}, table);
+  for (const r of alignLines(a, b)) {
+    const tr = el('tr', r.changed ? { class: 'changed' } : {}, body);
+    const mark = el('td', { class: 'mark' }, tr);
+    if (r.changed) {
+      mark.textContent = '≠';
+      ctx.bindText(el('span', { class: 'sr-only' }, mark), {
+        pt: ' linha mudada',
+        en: ' changed line',
+      });
+    }
+    for (const [k, lines, cls] of /** @type {const} */ ([
+      [r.left, a, 'old'],
+      [r.right, b, 'new'],
+    ])) {
+      el('td', { class: 'ln' }, tr).textContent = k === null ? '' : String(k + 1);
+      el('td', { class: `code ${cls}` }, tr).textContent = k === null ? '' : lines[k];
+    }
+  }
   if (log !== undefined) {
     const p = el(
       'pre',
       {
         class: 'listing log',
-        'data-testid': `log-${file}`,
+        'data-testid': `log-${printed}`,
         tabindex: '0',
-        'aria-label': `log: ${file}`,
+        'aria-label': `log: ${printed}`,
       },
       box,
     );
@@ -69,8 +122,10 @@ export default {
 
     const programs = [
       frame.programFiles('lecture/mended-gouraud.vert', 'lecture/printed-gouraud.frag'),
+      frame.programFiles('lecture/corrected-gouraud.vert', 'lecture/corrected-gouraud.frag'),
       frame.programFiles('gouraud.vert', 'gouraud.frag'),
       frame.programFiles('lecture/mended-phong.vert', 'lecture/printed-phong.frag'),
+      frame.programFiles('lecture/corrected-phong.vert', 'lecture/corrected-phong.frag'),
       frame.programFiles('phong.vert', 'phong.frag'),
     ];
 
@@ -81,70 +136,80 @@ export default {
     // Text column: the corrections, each in one or two sentences.
     const text = ctx.text;
     ctx.bindText(el('p', {}, text), {
-      pt: 'Em cima, por vértice; embaixo, por fragmento. À esquerda, o shader impresso com só os erros de compilação consertados; à direita, o corrigido. A diferença é o efeito dos deslizes que sobram.',
-      en: 'Top: per vertex; bottom: per fragment. Left: the printed shader with only its compile errors mended; right: the corrected one. The difference is what the remaining slips do.',
+      pt: 'Em cima, por vértice; embaixo, por fragmento. À esquerda, o shader impresso com só os erros de compilação consertados; no meio, o corrigido, que ainda se lê como o slide; à direita, os shaders robustos do site (com atenuação e proteções contra NaN). A diferença entre a esquerda e o meio é o efeito dos deslizes que sobram; o meio e a direita coincidem enquanto a atenuação é 1.',
+      en: "Top: per vertex; bottom: per fragment. Left: the printed shader with only its compile errors mended; middle: the correction, which still reads like the slide; right: the site's robust shaders (with attenuation and NaN guards). Left against middle is what the remaining slips do; middle and right agree while the attenuation is 1.",
     });
     const ol = el('ol', { class: 'fixes' }, text);
     for (const c of CORRECTIONS) ctx.bindText(el('li', {}, ol), c, { html: true });
 
-    // Listings under the figure, full width.
+    // Listings under the figure, full width: each printed listing beside its correction.
     const wide = el(
       'section',
       { class: 'wide listings' },
       /** @type {HTMLElement} */ (ctx.stage.parentElement),
     );
-    listing(
+    ctx.bindText(el('p', { class: 'legend' }, wide), {
+      pt: 'Linha a linha: à esquerda o texto do slide, à direita a correção; as linhas marcadas ≠ mudaram. Embaixo de cada par, o que o compilador deste navegador diz do impresso.',
+      en: "Line against line: the slide's text on the left, the correction on the right; rows marked ≠ changed. Under each pair, what this browser's compiler says of the printed one.",
+    });
+    pair(
       wide,
       ctx,
-      { pt: 'Impresso: vértice (por vértice)', en: 'Printed: vertex shader (per vertex)' },
+      { pt: 'Por vértice: vertex shader', en: 'Per vertex: vertex shader' },
       'lecture/printed-gouraud.vert',
+      'lecture/corrected-gouraud.vert',
       logGouraud,
     );
-    listing(
+    pair(
       wide,
       ctx,
-      { pt: 'Corrigido: vértice (por vértice)', en: 'Corrected: vertex shader (per vertex)' },
+      { pt: 'Por vértice: fragment shader', en: 'Per vertex: fragment shader' },
+      'lecture/printed-gouraud.frag',
+      'lecture/corrected-gouraud.frag',
+    );
+    pair(
+      wide,
+      ctx,
+      { pt: 'Por fragmento: vertex shader', en: 'Per fragment: vertex shader' },
+      'lecture/printed-phong.vert',
+      'lecture/corrected-phong.vert',
+      logPhong,
+    );
+    pair(
+      wide,
+      ctx,
+      { pt: 'Por fragmento: fragment shader', en: 'Per fragment: fragment shader' },
+      'lecture/printed-phong.frag',
+      'lecture/corrected-phong.frag',
+    );
+
+    // The third column: the robust shaders the rest of the site uses, and what the left view draws.
+    const more = el('details', { class: 'robust' }, wide);
+    ctx.bindText(el('summary', {}, more), {
+      pt: 'Terceira coluna: os shaders robustos do site, e o impresso só com a compilação consertada',
+      en: "Third column: the site's robust shaders, and the printed one with its compile errors mended only",
+    });
+    const grid = el('div', { class: 'listing-grid' }, more);
+    listing(
+      grid,
+      ctx,
+      { pt: 'Robusto: vértice (por vértice)', en: 'Robust: vertex shader (per vertex)' },
       'gouraud.vert',
     );
     listing(
-      wide,
+      grid,
       ctx,
-      { pt: 'Impresso: vértice (por fragmento)', en: 'Printed: vertex shader (per fragment)' },
-      'lecture/printed-phong.vert',
-      logPhong,
-    );
-    listing(
-      wide,
-      ctx,
-      { pt: 'Corrigido: vértice (por fragmento)', en: 'Corrected: vertex shader (per fragment)' },
+      { pt: 'Robusto: vértice (por fragmento)', en: 'Robust: vertex shader (per fragment)' },
       'phong.vert',
     );
     listing(
-      wide,
+      grid,
       ctx,
-      { pt: 'Impresso: fragmento (por fragmento)', en: 'Printed: fragment shader (per fragment)' },
-      'lecture/printed-phong.frag',
-    );
-    listing(
-      wide,
-      ctx,
-      {
-        pt: 'Corrigido: fragmento (por fragmento)',
-        en: 'Corrected: fragment shader (per fragment)',
-      },
+      { pt: 'Robusto: fragmento (por fragmento)', en: 'Robust: fragment shader (per fragment)' },
       'phong.frag',
     );
     listing(
-      wide,
-      ctx,
-      {
-        pt: 'Impresso: vértice, só erros de compilação consertados',
-        en: 'Printed vertex shader, compile errors mended only',
-      },
-      'lecture/mended-gouraud.vert',
-    );
-    listing(
-      wide,
+      grid,
       ctx,
       {
         pt: 'O trecho incluído: Blinn-Phong com proteções',
@@ -152,16 +217,35 @@ export default {
       },
       'chunks/blinn_phong.glsl',
     );
+    listing(
+      grid,
+      ctx,
+      {
+        pt: 'Impresso (por vértice), só erros de compilação consertados',
+        en: 'Printed (per vertex), compile errors mended only',
+      },
+      'lecture/mended-gouraud.vert',
+    );
+    listing(
+      grid,
+      ctx,
+      {
+        pt: 'Impresso (por fragmento), só erros de compilação consertados',
+        en: 'Printed (per fragment), compile errors mended only',
+      },
+      'lecture/mended-phong.vert',
+    );
 
     const printed = { pt: 'impresso (compila)', en: 'printed (compiles)' };
     const corrected = { pt: 'corrigido', en: 'corrected' };
+    const robust = { pt: 'robusto (site)', en: 'robust (site)' };
     const scene = createSphereScene(
       ctx,
       params,
       programs,
+      3,
       2,
-      2,
-      [printed, corrected, printed, corrected],
+      [printed, corrected, robust, printed, corrected, robust],
       () => light.sync(),
     );
     return {

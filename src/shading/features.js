@@ -196,6 +196,7 @@ export const MESH_ATTRIBUTE = Object.freeze({
   vNormal: 'normals',
   vTexCoord: 'uvs',
   vTangent: 'tangents',
+  vColor: 'colors',
 });
 
 /**
@@ -209,7 +210,7 @@ export function meshAttributes(activeAttributes) {
     const m = /** @type {Record<string, string>} */ (MESH_ATTRIBUTE)[a];
     if (m) names.add(m);
   }
-  return ['positions', 'normals', 'uvs', 'tangents'].filter(
+  return ['positions', 'normals', 'uvs', 'tangents', 'colors'].filter(
     (n) => n === 'positions' || names.has(n),
   );
 }

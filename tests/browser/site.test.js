@@ -10,7 +10,7 @@ import { pages, readyPages } from '../../src/course.js';
 import { decodeView } from '../../src/app/viewLink.js';
 
 describe('the course index', () => {
-  it('lists every section in the lecture order; built ones link, others say "coming"', async () => {
+  it('lists every section in the lecture order; built ones link, the reading is listed, others say "coming"', async () => {
     const { page, errors } = await openPage('?lang=en', { waitReady: false });
     try {
       await page.waitForSelector('ol.toc li');
@@ -19,13 +19,17 @@ describe('the course index', () => {
           id: li.getAttribute('data-page'),
           href: li.querySelector('a')?.getAttribute('href') ?? null,
           coming: !!li.querySelector('.coming'),
+          text: li.textContent,
         })),
       );
       expect(items.map((i) => i.id)).toEqual(pages.map((p) => p.id));
       for (const item of items) {
         const entry = pages.find((p) => p.id === item.id);
         if (entry?.load) expect(item.href).toBe(`page.html?p=${item.id}`);
-        else expect(item.href === null && item.coming).toBe(true);
+        else if (entry?.reading) {
+          expect(item.href === null && !item.coming).toBe(true);
+          expect(item.text).toContain(entry.summary.en);
+        } else expect(item.href === null && item.coming).toBe(true);
       }
       expect(errors).toEqual([]);
     } finally {

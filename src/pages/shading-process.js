@@ -1,0 +1,264 @@
+/**
+ * Slides "Processo de tonalização" and "Vetor normal". Per-vertex shading done two ways: the
+ * application computes each vertex's colour and sends it as an attribute (left), or sends the
+ * light's parameters and the vertex shader computes it (middle); the two agree. On the right, the
+ * middle view's varying rounded into bands, so its interpolation across each triangle shows. With
+ * one normal per triangle, the table measures how far apart a triangle's three corner colours
+ * are: identical only for a distant light and a distant viewer (or no specular term).
+ */
+import { STUDIO, copyPreset } from '../shading/presets.js';
+import { sphereLightParams } from '../app/controls.js';
+import { createViews } from '../app/viewports.js';
+import { createSphere } from '../geometry/sphere.js';
+import { flatShaded } from '../geometry/normals.js';
+import {
+  createFrameUniforms,
+  updateLight,
+  updateMatrices,
+  oneLightValues,
+} from '../shading/frame.js';
+import { createLightTerms, lightProducts } from '../shading/blinnPhong.js';
+import { vertexColors, triangleSpread } from '../shading/vertexColors.js';
+import { el, tableHead } from '../app/dom.js';
+import { mat4, vec4 } from 'gl-matrix';
+
+const TEXT = {
+  pt: `<p>A tonalização por vértice calcula a cor vértice a vértice, de dois modos. <b>À esquerda</b>,
+  a aplicação calcula a cor de cada vértice (em JavaScript, com o mesmo Blinn-Phong do site) e a envia
+  ao vertex shader como <b>atributo</b> (<code>attribute vec4 vColor</code>), que só a repassa.
+  <b>No meio</b>, a aplicação envia os <b>parâmetros da luz</b> como uniformes e o vertex shader calcula
+  a cor. As duas imagens coincidem (um teste confere). Nos dois casos a cor sai do vertex shader num
+  <code>varying</code>, que o rasterizador interpola em cada triângulo; <b>à direita</b>, a mesma cor
+  arredondada em faixas: as bordas das faixas são retas dentro de cada triângulo (a interpolação é
+  linear) e dobram nas arestas.</p>
+  <p><b>Vetor normal.</b> Com uma só normal por triângulo, as cores dos três vértices são quase iguais,
+  e idênticas quando nada muda de um canto a outro: o difuso <code>n·l</code> é constante se a luz é
+  distante (direcional, <code>w = 0</code>), e o especular <code>n·h</code> também se, além disso, o
+  observador é distante (o padrão do OpenGL clássico, <code>E = (0, 0, 1)</code>) ou não há especular.
+  A tabela mede a diferença, em níveis de 255, para a luz e o material atuais.</p>`,
+  en: `<p>Per-vertex shading computes the colour vertex by vertex, in two ways. <b>Left</b>: the
+  application computes each vertex's colour (in JavaScript, with the site's own Blinn-Phong) and sends
+  it to the vertex shader as an <b>attribute</b> (<code>attribute vec4 vColor</code>), which only passes
+  it on. <b>Middle</b>: the application sends the <b>light's parameters</b> as uniforms and the vertex
+  shader computes the colour. The two pictures agree (a test checks). Either way the colour leaves the
+  vertex shader in a <code>varying</code>, which the rasteriser interpolates across each triangle;
+  <b>right</b>: the same colour rounded into bands. The bands' edges are straight inside each triangle
+  (the interpolation is linear) and bend at the edges.</p>
+  <p><b>The normal vector.</b> With one normal per triangle, the three corners' colours are almost the
+  same, and identical when nothing changes from corner to corner: the diffuse <code>n·l</code> is
+  constant if the light is distant (directional, <code>w = 0</code>), and the specular
+  <code>n·h</code> too if, besides, the viewer is distant (classic OpenGL's default,
+  <code>E = (0, 0, 1)</code>) or there is no specular term. The table measures the difference, in
+  levels of 255, for the current light and material.</p>`,
+};
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  // The colours of the left view are computed for one fixed view: no camera to turn.
+  camera: false,
+  mount(ctx) {
+    const { scene } = ctx;
+    const preset = copyPreset(STUDIO);
+    // A distant light by default: the slide's "identical" case, once the viewer is distant too.
+    preset.light.position[3] = 0;
+    const params = {
+      ...preset,
+      segments: 12,
+      normals: 'triangle',
+      viewer: 'distant',
+      specular: true,
+      bands: 10,
+    };
+    let dirty = true;
+    const changed = () => {
+      dirty = true;
+      ctx.invalidate();
+    };
+    const light = sphereLightParams(params, { segments: 12, maxSegments: 48 });
+    ctx.declare(
+      [
+        {
+          key: 'normals',
+          type: 'choice',
+          value: 'triangle',
+          options: [
+            { value: 'triangle', label: { pt: 'uma por triângulo', en: 'one per triangle' } },
+            {
+              value: 'vertex',
+              label: { pt: 'uma por vértice (n = p)', en: 'one per vertex (n = p)' },
+            },
+          ],
+          label: { pt: 'normais', en: 'normals' },
+        },
+        {
+          key: 'viewer',
+          type: 'choice',
+          value: 'distant',
+          options: [
+            { value: 'distant', label: { pt: 'distante', en: 'distant' } },
+            { value: 'local', label: { pt: 'local', en: 'local' } },
+          ],
+          label: { pt: 'observador', en: 'viewer' },
+        },
+        {
+          key: 'specular',
+          type: 'boolean',
+          value: true,
+          label: { pt: 'termo especular', en: 'specular term' },
+        },
+        {
+          key: 'bands',
+          type: 'number',
+          value: 10,
+          min: 2,
+          max: 64,
+          integer: true,
+          label: { pt: 'faixas (à direita)', en: 'bands (right)' },
+        },
+        ...light.params,
+      ],
+      { changed },
+      params,
+    );
+
+    const views = createViews(ctx, 3, 1, [
+      { pt: 'cor como atributo (CPU)', en: 'colour as attribute (CPU)' },
+      { pt: 'luz no vertex shader', en: 'light in the vertex shader' },
+      { pt: 'o varying em faixas', en: 'the varying in bands' },
+    ]);
+    const attributeProgram = scene.programFiles('process/attribute.vert', 'process/color.frag');
+    const lightProgram = scene.programFiles('process/light.vert', 'process/color.frag');
+
+    const u = createFrameUniforms(1);
+    // One fixed view, a little farther than the orbit's default so that three tall views hold
+    // the whole sphere.
+    mat4.lookAt(u.view, [2.3, 1.7, 4.1], [0, 0, 0], [0, 1, 0]);
+    const values = { ...oneLightValues(u), localViewer: 0, bands: 0 };
+    /** @type {import('../gl/buffers.js').Mesh & { indices: Uint16Array|Uint32Array, normals: Float32Array }} */
+    let mesh = createSphere();
+    /** @type {import('../gl/buffers.js').Mesh} */
+    let colored = { positions: new Float32Array(0) };
+    let built = '';
+    /** @type {import('../app/scene.js').Item} */
+    const item = {
+      mesh,
+      program: lightProgram,
+      uniforms: values,
+      viewport: [0, 0, 1, 1],
+      label: 'sphere',
+    };
+
+    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
+    const caption = el('p', {}, ctx.text);
+    ctx.bindText(caption, {
+      pt: 'Diferença entre as cores dos cantos de um triângulo (normal por triângulo), em níveis: a maior, e a média por triângulo.',
+      en: "Difference between a triangle's corner colours (one normal per triangle), in levels: the largest, and the mean per triangle.",
+    });
+    const table = el('table', { 'data-testid': 'spread' }, ctx.text);
+    const terms = createLightTerms();
+
+    /** The spread table: every light × viewer combination, with and without specular. */
+    const updateTable = () => {
+      const flat = params.normals === 'triangle' ? mesh : flatShaded(mesh);
+      tableHead(ctx, table, [
+        { pt: 'luz', en: 'light' },
+        { pt: 'observador', en: 'viewer' },
+        { pt: 'com especular', en: 'with specular' },
+        { pt: 'sem especular', en: 'without specular' },
+      ]);
+      for (const w of [1, 0]) {
+        for (const local of [true, false]) {
+          const tr = el('tr', {}, table);
+          ctx.bindText(
+            el('td', {}, tr),
+            w
+              ? { pt: 'pontual (w = 1)', en: 'point (w = 1)' }
+              : { pt: 'direcional (w = 0)', en: 'directional (w = 0)' },
+          );
+          ctx.bindText(
+            el('td', {}, tr),
+            local ? { pt: 'local', en: 'local' } : { pt: 'distante', en: 'distant' },
+          );
+          for (const spec of [true, false]) {
+            const [x, y, z] = params.light.position;
+            lightProducts(terms, { ...params.light, position: [x, y, z, w] }, params.material);
+            vec4.transformMat4(/** @type {any} */ (terms.position), [x, y, z, w], u.view);
+            if (!spec) terms.specularProduct.fill(0);
+            const c = vertexColors(
+              flat.positions,
+              /** @type {Float32Array} */ (flat.normals),
+              u.modelViewMatrix,
+              u.normalMatrix,
+              terms,
+              params.material.shininess,
+              { localViewer: local },
+            );
+            const s = triangleSpread(c, /** @type {ArrayLike<number>} */ (flat.indices));
+            const td = el(
+              'td',
+              { 'data-w': String(w), 'data-local': String(local), 'data-specular': String(spec) },
+              tr,
+            );
+            td.dataset.max = String(s.max);
+            const txt = s.max === 0 ? null : `${s.max.toFixed(2)} (${s.mean.toFixed(2)})`;
+            ctx.bindText(
+              td,
+              txt
+                ? { pt: txt.replace(/\./g, ','), en: txt }
+                : { pt: '0: idênticas', en: '0: identical' },
+            );
+          }
+        }
+      }
+    };
+
+    return {
+      params,
+      draw() {
+        const key = `${Math.round(params.segments)} ${params.normals}`;
+        if (key !== built) {
+          built = key;
+          const s = Math.round(params.segments);
+          const sphere = createSphere({ segments: s, rings: Math.max(2, s >> 1) });
+          mesh = params.normals === 'triangle' ? flatShaded(sphere) : sphere;
+          dirty = true;
+        }
+        light.sync();
+        scene.clear();
+        const rects = views.layout();
+        updateLight(u, 0, params.light, params.material);
+        if (!params.specular) u.terms[0].specularProduct.fill(0);
+        values.shininess = params.material.shininess;
+        values.localViewer = params.viewer === 'local' ? 1 : 0;
+        updateMatrices(u, rects[0][2] / rects[0][3]);
+        if (dirty) {
+          // The application's per-vertex shading: one colour a vertex, as an attribute.
+          dirty = false;
+          colored = {
+            positions: mesh.positions,
+            colors: vertexColors(
+              mesh.positions,
+              mesh.normals,
+              u.modelViewMatrix,
+              u.normalMatrix,
+              u.terms[0],
+              params.material.shininess,
+              { localViewer: params.viewer === 'local' },
+            ),
+            indices: mesh.indices,
+          };
+          updateTable();
+        }
+        for (let i = 0; i < 3; i++) {
+          updateMatrices(u, rects[i][2] / rects[i][3]);
+          item.mesh = i === 0 ? colored : mesh;
+          item.program = i === 0 ? attributeProgram : lightProgram;
+          values.bands = i === 2 ? Math.round(params.bands) : 0;
+          item.viewport = rects[i];
+          scene.draw(item);
+        }
+        views.place();
+      },
+    };
+  },
+};
