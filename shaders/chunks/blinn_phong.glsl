@@ -4,11 +4,11 @@
 //   ATTENUATE_AMBIENT on the ambient term too (classic OpenGL's fixed function: the slide leaves
 //   it open).
 // Same math and guards as src/shading/blinnPhong.js: zero vectors, light on the surface,
-// l = -v, shininess 0 (pow never sees a zero base), a = b = c = 0 (floored denominator).
+// l = -v, shininess 0 (x^0 = 1, pow never sees a zero base), n.h <= 0 (no highlight at any
+// shininess above 0), a = b = c = 0 (floored denominator).
 const float BP_EPS = 1e-6;
 const float BP_EPS2 = 1e-12;     // BP_EPS squared: lengths are compared squared
 const float BP_MIN_DENOM = 1e-4;
-const float BP_TINY = 1e-30;
 
 // v / |v|, or `fallback` when |v| <= BP_EPS.
 vec3 bpSafeNormalize(vec3 v, vec3 fallback) {
@@ -31,8 +31,12 @@ vec3 blinnPhongUnit(vec3 n, vec3 e, vec3 L, float w,
   vec3 h = l + e;
   float h2 = dot(h, h);
   float NdotH = h2 > BP_EPS2 ? min(dot(n, h) * inversesqrt(h2), 1.0) : 0.0;
-  // The highlight is cut on the unlit side; pow never sees a zero base.
-  float Ks = NdotL > 0.0 ? pow(max(NdotH, BP_TINY), shininess) : 0.0; // max also clears NdotH < 0
+  // max(n.h, 0)^shininess, cut on the unlit side. No highlight where n.h <= 0 at any shininess
+  // above 0 (a tiny exponent must not lift max(n.h, tiny)^s to ~1 there); shininess 0 is the
+  // limit x^0 = 1 (constant specular), never pow(0, 0), which GLSL leaves undefined.
+  float Ks = NdotL <= 0.0 ? 0.0
+           : shininess == 0.0 ? 1.0
+           : NdotH > 0.0 ? pow(NdotH, shininess) : 0.0;
 
   float attenuation = 1.0;
 #ifndef NO_ATTENUATION

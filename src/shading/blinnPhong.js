@@ -14,6 +14,8 @@
  * - light on the surface point (point light, |L| ~ 0): l = n, d = 0 (full diffuse, attenuation 1/a).
  * - l = -v (|l + v| ~ 0): the half vector is undefined; no highlight (n.h taken as 0).
  * - shininess 0: (n.h)^0 = 1 wherever the point is lit (the limit from n.h > 0, also at n.h = 0).
+ * - n.h <= 0 with any shininess above 0, however small (10^-3): no highlight, max(n.h, 0)^s = 0.
+ *   (Flooring the base at a tiny value instead gave 0.93 there at s = 10^-3.)
  * - huge shininess (10^4 and more): the highlight shrinks to the mirror direction, value in [0, 1].
  * - specular is cut where l.n <= 0 (no highlight on the unlit side).
  * - a = b = c = 0: the denominator is floored at MIN_ATTENUATION_DENOMINATOR, so attenuation is
@@ -25,8 +27,6 @@
 export const EPSILON = 1e-6;
 /** Floor of the attenuation denominator (same as BP_MIN_DENOM in the shader). */
 export const MIN_ATTENUATION_DENOMINATOR = 1e-4;
-/** Smallest base handed to pow, so that pow never sees 0 (same as BP_TINY in the shader). */
-export const TINY = 1e-30;
 
 const f = Math.fround;
 
@@ -146,7 +146,9 @@ export function addLight(out, N, L, E, w, t, shininess, ambientAttenuated = fals
   const hl = Math.hypot(hx, hy, hz);
   const nDotH =
     hl > EPSILON ? Math.min(Math.max((n[0] * hx + n[1] * hy + n[2] * hz) / hl, 0), 1) : 0;
-  const ks = nDotL > 0 ? Math.pow(Math.max(nDotH, TINY), f(shininess)) : 0;
+  // No highlight where n·h <= 0 at any shininess above 0; shininess 0 is x^0 = 1 (same in the chunk).
+  const s = f(shininess);
+  const ks = nDotL <= 0 ? 0 : s === 0 ? 1 : nDotH > 0 ? Math.pow(nDotH, s) : 0;
   const att = w === 0 ? 1 : attenuation(t.attenuation, dist > EPSILON ? dist : 0);
   const ambient = ambientAttenuated ? att : 1;
   for (let i = 0; i < 3; i++) {

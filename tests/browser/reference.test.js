@@ -65,6 +65,14 @@ const CASES = {
     shininess: 1e4,
     light: { ...BASE, position: [0, 0, 0, 1], attenuation: [1, 0, 0] },
   },
+  // Lit from behind (l = -z) with normals turned away from the eye: around the centre n·h > 0
+  // and the tiny exponent gives almost 1; farther out n·l > 0 but n·h <= 0, where there is no
+  // highlight at any shininess above 0 (flooring the base gave 0.93 there).
+  'shininess 10^-3, n·h <= 0 where lit': {
+    field: [3, 0, 0, 0, 3, 0, 0, 0, -1],
+    shininess: 1e-3,
+    light: { ...BASE, position: [0, 0, -1, 0], attenuation: [1, 0, 0] },
+  },
   'a = b = c = 0': {
     field: [0.4, 0, 0, 0, 0.4, 0, 0, 0, 1],
     shininess: 10,

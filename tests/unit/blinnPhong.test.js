@@ -114,6 +114,44 @@ describe('Blinn-Phong reference at the extremes: finite, documented results', ()
     expect(back[0]).toBeCloseTo(0.5, 9); // diffuse only: the half vector is undefined
   });
 
+  it('no highlight where n·h <= 0, however small the shininess; shininess 0 gives 1 there', () => {
+    // Light grazing from +x (n·l > 0), eye along -x behind the point: h tilts away from n.
+    const lightRight = [1, 0, 0.05, 0];
+    for (const s of [1e-3, 1e-6, 0.5, 40]) {
+      const c = addLight(
+        [0, 0, 0],
+        [0, 0, 1],
+        lightRight,
+        [-1, 0, -0.5],
+        0,
+        terms({ ka: 0, kd: 0 }),
+        s,
+      );
+      expect(c[0], `shininess ${s}`).toBe(0);
+    }
+    const flat = addLight(
+      [0, 0, 0],
+      [0, 0, 1],
+      lightRight,
+      [-1, 0, -0.5],
+      0,
+      terms({ ka: 0, kd: 0 }),
+      0,
+    );
+    expect(flat[0]).toBeCloseTo(0.4, 6);
+    // Just inside n·h > 0 the tiny exponent gives almost 1, continuously.
+    const near = addLight(
+      [0, 0, 0],
+      [0, 0, 1],
+      lightRight,
+      [-1, 0, 0.2],
+      0,
+      terms({ ka: 0, kd: 0 }),
+      1e-3,
+    );
+    expect(near[0]).toBeGreaterThan(0.39);
+  });
+
   it('a = b = c = 0: the denominator is floored, result finite', () => {
     const t = terms({ position: [0, 0, 0, 1], att: [0, 0, 0], ka: 0, ks: 0 });
     const c = blinnPhong(out(), [0, 0, -2], [0, 0, 1], [t], 1);
