@@ -290,9 +290,19 @@ async function main() {
     if (fallback) {
       status(HOST.fallback(sharedEdits, fallback), 'warn');
     }
-    if (saved && !restorePanel(saved) && fromLink) {
+    /** @type {Msg[]} */
+    const linkMessages = [];
+    if (saved && !restorePanel(saved, linkMessages) && fromLink) {
       status(HOST.otherPanel, 'warn');
     }
+    if (linkMessages.length)
+      status(
+        {
+          pt: linkMessages.map((m) => m.pt).join('\n'),
+          en: linkMessages.map((m) => m.en).join('\n'),
+        },
+        'warn',
+      );
     if (fromLink) orbit.set(fromLink.camera);
     if (Object.keys(currentEdits()).length) {
       markUnverified(store, entry.id, true);

@@ -20,6 +20,17 @@ import { modelOptions, NAMES } from '../app/names.js';
 
 const DOUBLE = Object.freeze({ doubleSided: true });
 const SINGLE = Object.freeze({});
+/**
+ * Supertoroids with small exponents crowd whole rows of the grid into their corners: long sliver
+ * triangles, thinner than the rasteriser's sub-pixel grid, whose winding flips once snapped to it.
+ * Culled as back faces, they left a dotted crack through which the background showed (e1 = e2 =
+ * 0.05, resolution 128). Drawn without culling, a closed mesh covers its whole silhouette whatever
+ * its triangles' winding, and a flipped sliver is shaded with its own (outward) normals. Only
+ * while both exponents are at most 2 (convex cross-sections): above, the arms of the star-shaped
+ * sections are thinner than the depth buffer can separate, and the hidden back faces would fight
+ * through the front ones, so those are culled as usual.
+ */
+const UNCULLED = Object.freeze({ cull: false });
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
@@ -155,8 +166,8 @@ export default {
         });
         mesh = m;
         msg = {
-          pt: `Expoentes ε1 = ${params.e1}, ε2 = ${params.e2}. As derivadas têm |cos w|^(m−1), infinito em cos w = 0 para m < 1: a normal vem da forma fechada de Barr, calculada em (sinal, log) para nunca dar NaN.`,
-          en: `Exponents ε1 = ${params.e1}, ε2 = ${params.e2}. The partials hold |cos w|^(m−1), infinite at cos w = 0 for m < 1: the normal comes from Barr's closed form, computed as (sign, log) so it is never NaN.`,
+          pt: `Expoentes ε1 = ${params.e1}, ε2 = ${params.e2}. As derivadas têm |cos w|^(m−1), infinito em cos w = 0 para m < 1: a normal vem da forma fechada de Barr, calculada em (sinal, log) para nunca dar NaN. Com expoentes pequenos, fileiras inteiras da grade se juntam nos cantos em triângulos finíssimos, cuja orientação se inverte na grade de subpixels do rasterizador: desenhada sem descarte de faces traseiras, a superfície fechada cobre toda a sua silhueta.`,
+          en: `Exponents ε1 = ${params.e1}, ε2 = ${params.e2}. The partials hold |cos w|^(m−1), infinite at cos w = 0 for m < 1: the normal comes from Barr's closed form, computed as (sign, log) so it is never NaN. With small exponents whole rows of the grid crowd into the corners as very thin triangles, whose winding flips on the rasteriser's sub-pixel grid: drawn without back-face culling, the closed surface covers its whole silhouette.`,
         };
       }
       if (params.surface !== 'glyphs') fitToSphere(mesh.positions, 1.4);
@@ -177,7 +188,13 @@ export default {
     return {
       params,
       draw() {
-        scene.drawFull(/** @type {any} */ (shown), params.surface === 'klein' ? DOUBLE : SINGLE);
+        const opts =
+          params.surface === 'klein'
+            ? DOUBLE
+            : params.surface === 'supertoroid' && Math.max(params.e1, params.e2) <= 2
+              ? UNCULLED
+              : SINGLE;
+        scene.drawFull(/** @type {any} */ (shown), opts);
         if (normalLines) scene.drawLines(normalLines, scene.fullRect(), NORMAL_COLOURS.vertex);
       },
     };
