@@ -8,25 +8,30 @@
 
 /**
  * @param {import('./page.js').PageContext} ctx
- * @param {() => void} measure
+ * @param {() => unknown} measure  a promise it returns is awaited for its failure
  * @param {Promise<unknown>} [after]  what the measurement also waits for (a library loading)
  * @returns {{ started: () => boolean, run: () => void, schedule: () => void }}  run: now, as the
  *   panel's button does; schedule: from the page's draw, once
  */
 export function measureLater(ctx, measure, after = Promise.resolve()) {
   let started = false;
+  const fail = (/** @type {unknown} */ e) => {
+    if (ctx.signal.aborted) return;
+    ctx.status(
+      {
+        pt: `A medição falhou: ${/** @type {Error} */ (e)?.message ?? e}`,
+        en: `The measurement failed: ${/** @type {Error} */ (e)?.message ?? e}`,
+      },
+      'warn',
+    );
+  };
   const safely = () => {
     if (ctx.signal.aborted || ctx.scene.lost) return;
     try {
-      measure();
+      // An asynchronous measurement (timer queries read later) fails the same way.
+      Promise.resolve(measure()).catch(fail);
     } catch (e) {
-      ctx.status(
-        {
-          pt: `A medição falhou: ${/** @type {Error} */ (e).message}`,
-          en: `The measurement failed: ${/** @type {Error} */ (e).message}`,
-        },
-        'warn',
-      );
+      fail(e);
     }
   };
   return {

@@ -18,6 +18,7 @@ import { requireProgram, compileLog } from './programs.js';
 import { colorFormatOf } from '../gl/framebuffers.js';
 import { canvasBuffers, formatSupport } from '../gl/caps.js';
 import { createDepthProbe } from '../gl/depthProbe.js';
+import { createFrameTimer } from '../gl/frameTimer.js';
 
 /**
  * @typedef {import('../gl/buffers.js').Mesh} Mesh
@@ -55,6 +56,8 @@ export function createScene(gl) {
   let sweeping = true;
   /** The z-fighting probe, made on first use. @type {ReturnType<typeof createDepthProbe>|null} */
   let depthProbe = null;
+  /** @type {ReturnType<typeof createFrameTimer>|null} */
+  let frameTimer = null;
   /** What the format table found (it does not change within a context). @type {ReturnType<typeof formatSupport>|null} */
   let formats = null;
   /**
@@ -342,6 +345,14 @@ export function createScene(gl) {
         depthProbe ??= createDepthProbe(gl);
         return depthProbe.measure(q);
       });
+    },
+    /**
+     * The frame-time harness (gl/frameTimer.js): timer queries where they exist, read-back
+     * forced frames always. Its draws go through this scene; its queries bind no state.
+     */
+    frameTimer() {
+      frameTimer ??= createFrameTimer(gl);
+      return frameTimer;
     },
     /** What this scene built, for the report. */
     report() {

@@ -2,9 +2,11 @@
  * Flat, Gouraud and Phong side by side (slides "Gouraud e Phong", "Comparação"): one scene, one
  * camera, three shadings, and |Gouraud - Phong| scaled and colour-mapped, which shows where
  * Gouraud loses the highlight at coarse tessellation and high curvature. "Phong costs more" is
- * measured: the frame time of each (median of several frames, each forced to completion with a
- * one-pixel read-back, since finish() returns at once on SwiftShader) and its error against a
- * reference (Phong on a finely tessellated teapot).
+ * measured after the first frame is shown: the frame time of each (gl/frameTimer.js: interleaved
+ * rounds, each frame forced to finish by a one-pixel read-back, and the GPU's timer query where
+ * it exists), median and interquartile range, the cost above the unlit frame never shown below the
+ * noise (app/stats.js), and its error against a reference (Phong on a finely tessellated teapot).
+ * The table says when the view has changed since it was measured.
  */
 import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
@@ -16,6 +18,8 @@ import { lightRig, material } from '../shading/materials.js';
 import { teapotModelMatrix } from './teapot.js';
 import { createViews } from '../app/viewports.js';
 import { el, tableHead } from '../app/dom.js';
+import { measureLater } from '../app/measureLater.js';
+import { summarize, costAbove, formatTime, formatCost, timersAgree } from '../app/stats.js';
 
 const MEASURE_SIZE = 256;
 /** The table's names of the three shadings. */
@@ -149,8 +153,24 @@ export default {
       );
     };
 
-    function measure() {
+    /** The settings a measurement was made at (the table is stale once they change). */
+    let measuredKey = '';
+    const settingsKey = () => `${params.level} ${params.shininess}`;
+    const stale = el('p', { class: 'stale-note', 'data-testid': 'stale', hidden: '' });
+    results.after(stale);
+    /** Run count, so that an older run finishing late does not overwrite a newer one. */
+    let runs = 0;
+
+    /**
+     * Error against the reference (read-backs, now) and frame time (gl/frameTimer.js: interleaved
+     * rounds of every view and the unlit floor, each forced to finish, timer queries where the
+     * browser has them), then the table. Resolves with what it shows.
+     */
+    async function measure() {
       if (!meshes) build();
+      const run = ++runs;
+      const key = settingsKey();
+      const level = builtLevel;
       const size = MEASURE_SIZE;
       const target = frame.target('measure', size, size);
       const rect = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, size, size]);
@@ -165,57 +185,11 @@ export default {
         return px;
       };
       const floorOptions = { model, doubleSided: false, target, label: 'teapot' };
-      /** The mesh unlit (the floor): what every view costs before shading. */
-      const drawFloor = () => {
-        if (meshes) scene.drawUnlit(meshes.smooth, rect, floorOptions);
-      };
-      /**
-       * Frame times, in rounds of one frame of each view then the floor (so that drift hits all
-       * alike), each forced to completion and drawn single-sided (the views differ only in where
-       * they light); the medians, and each view's median time above the floor of its own round.
-       */
-      const time = () => {
-        const modes = /** @type {const} */ (['flat', 'gouraud', 'phong']);
-        /** @type {Record<string, number[]>} */
-        const t = { flat: [], gouraud: [], phong: [], floor: [] };
-        const timed = (/** @type {() => void} */ draw) => {
-          const t0 = performance.now();
-          frame.clear(target);
-          scene.begin(params.lights, params.surface);
-          draw();
-          frame.read(target, onePixel, one); // forces completion
-          return performance.now() - t0;
-        };
-        for (let r = 0; r < 10; r++) {
-          for (const mode of modes)
-            t[mode].push(timed(() => drawView(mode, rect, meshes, false, target)));
-          t.floor.push(timed(drawFloor));
-        }
-        const median = (/** @type {number[]} */ x) =>
-          [...x.slice(1)].sort((a, b) => a - b)[(x.length - 1) >> 1]; // round 0 warms up
-        /** @type {Record<string, { ms: number, shading: number }>} */
-        const out = {};
-        for (const mode of [...modes, 'floor'])
-          out[mode] = {
-            ms: median(t[mode]),
-            shading: median(t[mode].map((v, i) => v - t.floor[i])),
-          };
-        return out;
-      };
-      const t = createTeapot({ level: 32 });
-      const ref = read('phong', { smooth: t, flat: null });
-      tableHead(ctx, results, [
-        { pt: 'vista', en: 'view' },
-        { pt: 'tempo (mediana)', en: 'time (median)' },
-        { pt: 'acima do sem luz', en: 'above unlit' },
-        { pt: 'erro médio', en: 'mean error' },
-        { pt: 'erro máximo', en: 'max error' },
-      ]);
-      /** @type {Record<string, { ms: number, shading: number, mean: number, max: number }>} */
-      const out = {};
-      const times = time();
-      for (const mode of /** @type {const} */ (['flat', 'gouraud', 'phong'])) {
-        const { ms, shading } = times[mode];
+      const modes = /** @type {const} */ (['flat', 'gouraud', 'phong']);
+      /** @type {Record<string, { mean: number, max: number }>} */
+      const errors = {};
+      const ref = read('phong', { smooth: createTeapot({ level: 32 }), flat: null });
+      for (const mode of modes) {
         const px = read(mode, meshes);
         let sum = 0;
         let max = 0;
@@ -233,41 +207,132 @@ export default {
           if (d > max) max = d;
           n++;
         }
-        out[mode] = { ms, shading, mean: n ? sum / n : 0, max };
-        const tr = el('tr', { 'data-mode': mode }, results);
-        ctx.bindText(el('td', {}, tr), MODE_NAMES[mode]);
-        el('td', {}, tr).textContent = `${ms.toFixed(2)} ms`;
-        el('td', {}, tr).textContent = `${shading.toFixed(2)} ms`;
-        el('td', {}, tr).textContent = out[mode].mean.toFixed(2);
-        el('td', {}, tr).textContent = max.toFixed(0);
+        errors[mode] = { mean: n ? sum / n : 0, max };
       }
-      const floorRow = el('tr', { 'data-mode': 'unlit' }, results);
-      ctx.bindText(el('td', {}, floorRow), { pt: 'sem luz (piso)', en: 'unlit (floor)' });
-      el('td', {}, floorRow).textContent = `${times.floor.ms.toFixed(2)} ms`;
-      for (let i = 0; i < 3; i++) el('td', {}, floorRow).textContent = '—';
-      out.unlit = { ms: times.floor.ms, shading: 0, mean: NaN, max: NaN };
+      // Every view drawn single-sided for timing: they differ only in where they light.
+      const frameOf = (/** @type {() => void} */ draw) => () => {
+        frame.clear(target);
+        scene.begin(params.lights, params.surface);
+        draw();
+      };
+      const finish = () => frame.read(target, onePixel, one);
+      const m = meshes;
+      const timer = frame.frameTimer();
+      const t = await timer.time([
+        ...modes.map((mode) => ({
+          name: mode,
+          draw: frameOf(() => drawView(mode, rect, m, false, target)),
+          finish,
+        })),
+        {
+          name: 'unlit',
+          draw: frameOf(() => m && scene.drawUnlit(m.smooth, rect, floorOptions)),
+          finish,
+        },
+      ]);
+      if (run !== runs || ctx.signal.aborted) return lab.measurements;
       frame.dropTarget('measure');
+      const wall = Object.fromEntries(Object.entries(t.wall).map(([k, v]) => [k, summarize(v)]));
+      const gpu = t.gpu
+        ? Object.fromEntries(Object.entries(t.gpu).map(([k, v]) => [k, summarize(v)]))
+        : null;
+      // The GPU's own time is believed only where it is consistent with the wall clock.
+      const useGpu =
+        !!gpu && Object.keys(wall).every((k) => timersAgree(gpu[k], wall[k], t.resolution));
+      const primary = useGpu && t.gpu ? t.gpu : t.wall;
+      const resolution = useGpu ? 1e-3 : t.resolution;
+
+      tableHead(ctx, results, [
+        { pt: 'vista', en: 'view' },
+        { pt: 'quadro (leitura)', en: 'frame (read-back)' },
+        { pt: 'GPU (timer query)', en: 'GPU (timer query)' },
+        { pt: 'acima do sem luz', en: 'above unlit' },
+        { pt: 'erro médio', en: 'mean error' },
+        { pt: 'erro máximo', en: 'max error' },
+      ]);
+      /** @type {Record<string, any>} */
+      const out = {};
+      for (const mode of [...modes, 'unlit']) {
+        const cost = costAbove(primary[mode], primary.unlit, resolution);
+        out[mode] = {
+          ms: wall[mode].median,
+          iqr: wall[mode].iqr,
+          gpu: gpu ? gpu[mode].median : NaN,
+          above: mode === 'unlit' ? null : cost,
+          mean: errors[mode]?.mean ?? NaN,
+          max: errors[mode]?.max ?? NaN,
+        };
+        const tr = el('tr', { 'data-mode': mode }, results);
+        ctx.bindText(
+          el('td', {}, tr),
+          mode === 'unlit'
+            ? { pt: 'sem luz (piso)', en: 'unlit (floor)' }
+            : MODE_NAMES[/** @type {'flat'} */ (mode)],
+        );
+        el('td', {}, tr).textContent = formatTime(wall[mode]);
+        el('td', {}, tr).textContent = gpu ? formatTime(gpu[mode], 3) : '—';
+        const above = el('td', { 'data-testid': `above-${mode}` }, tr);
+        if (mode === 'unlit') above.textContent = '—';
+        else ctx.bindText(above, formatCost(cost, useGpu ? 3 : 2));
+        el('td', {}, tr).textContent = mode === 'unlit' ? '—' : out[mode].mean.toFixed(2);
+        el('td', {}, tr).textContent = mode === 'unlit' ? '—' : out[mode].max.toFixed(0);
+      }
       const note = el('tr', {}, results);
-      const td = el('td', { colspan: '5' }, note);
+      const td = el('td', { colspan: '6' }, note);
       const whole = (out.phong.ms / out.gouraud.ms).toFixed(2);
-      // performance.now() is coarse (0.1 ms in most browsers): a shading time below a few of its
-      // steps is not a ratio worth printing.
-      const resolvable = out.gouraud.shading >= 0.3 && out.phong.shading >= 0.3;
-      const ratio = (out.phong.shading / out.gouraud.shading).toFixed(1);
-      const shading = resolvable
-        ? { pt: `${ratio}× o tempo de tonalização`, en: `${ratio}× the shading time` }
+      const g = out.gouraud.above;
+      const p = out.phong.above;
+      const shading =
+        g.belowNoise || p.belowNoise
+          ? {
+              pt: 'um dos tempos de tonalização está abaixo do ruído: a razão não é mostrada',
+              en: 'one of the shading times is below noise: no ratio is shown',
+            }
+          : {
+              pt: `${(p.median / g.median).toFixed(1).replace('.', ',')}× o tempo de tonalização`,
+              en: `${(p.median / g.median).toFixed(1)}× the shading time`,
+            };
+      const clocks = gpu
+        ? useGpu
+          ? {
+              pt: `"acima do sem luz" pelo timer query da GPU (coerente com a leitura em todas as vistas; ${t.disjoint} rodada(s) descartada(s))`,
+              en: `"above unlit" from the GPU's timer query (consistent with the read-back in every view; ${t.disjoint} round(s) dropped)`,
+            }
+          : {
+              pt: '"acima do sem luz" pela leitura: o timer query da GPU passou do tempo de parede e não é usado',
+              en: '"above unlit" from the read-back: the GPU\'s timer query exceeded the wall clock and is not used',
+            }
         : {
-            pt: 'tempos de tonalização abaixo do que o relógio resolve',
-            en: 'shading times below what the clock resolves',
+            pt: '"acima do sem luz" pela leitura (este navegador não tem timer query)',
+            en: '"above unlit" from the read-back (this browser has no timer query)',
           };
+      const rounds = t.wall.unlit.length;
       ctx.bindText(td, {
-        pt: `${size}×${size} px, nível ${builtLevel}, tempos só com as faces da frente; erro em níveis de 8 bits contra Phong no nível 32. Phong/Gouraud: ${whole}× o tempo do quadro, ${shading.pt} (acima do quadro sem luz). Com mais vértices que pixels (nível alto), Gouraud passa a custar mais: ilumina cada vértice, Phong só os pixels visíveis.`,
-        en: `${size}×${size} px, level ${builtLevel}, times with front faces only; error in 8-bit levels against Phong at level 32. Phong/Gouraud: ${whole}× the frame time, ${shading.en} (above the unlit frame). With more vertices than pixels (high levels) Gouraud costs more: it lights every vertex, Phong only the visible pixels.`,
+        pt: `${size}×${size} px, nível ${level}, ${rounds} rodadas intercaladas, mediana ± meio intervalo interquartil; tempos só com as faces da frente; ${clocks.pt}; erro em níveis de 8 bits contra Phong no nível 32. Phong/Gouraud: ${whole.replace('.', ',')}× o tempo do quadro, ${shading.pt}. Com mais vértices que pixels (nível alto), Gouraud passa a custar mais: ilumina cada vértice, Phong só os pixels visíveis.`,
+        en: `${size}×${size} px, level ${level}, ${rounds} interleaved rounds, median ± half the interquartile range; times with front faces only; ${clocks.en}; error in 8-bit levels against Phong at level 32. Phong/Gouraud: ${whole}× the frame time, ${shading.en}. With more vertices than pixels (high levels) Gouraud costs more: it lights every vertex, Phong only the visible pixels.`,
       });
+      out.method = useGpu ? 'timer query' : 'read-back';
+      measuredKey = key;
+      markStale();
       lab.measurements = out;
       ctx.invalidate();
       return out;
     }
+    /** After a change of what is measured: the table says which settings it is for. */
+    const markStale = () => {
+      const isStale = measuredKey !== '' && measuredKey !== settingsKey();
+      results.classList.toggle('stale', isStale);
+      if (isStale === !stale.hidden) return;
+      stale.hidden = !isStale;
+      if (isStale) {
+        const [lv, sh] = measuredKey.split(' ');
+        ctx.bindText(stale, {
+          pt: `A tabela foi medida no nível ${lv}, brilho ${sh}; a vista mudou desde então: "medir tempo e erro" mede de novo.`,
+          en: `The table was measured at level ${lv}, shininess ${sh}; the view has changed since: "measure time and error" measures again.`,
+        });
+      }
+    };
+    const later = measureLater(ctx, measure);
     const lab = /** @type {any} */ (window).__lab;
 
     const views = createViews(ctx, 2, 2, [
@@ -276,11 +341,12 @@ export default {
       { pt: 'Phong (por fragmento)', en: 'Phong (per fragment)' },
       { pt: '|Gouraud − Phong|', en: '|Gouraud − Phong|' },
     ]);
-    if (!ctx.capture) setTimeout(measure, 0);
     return {
       params,
       measure,
       draw() {
+        later.schedule();
+        markStale();
         frame.clear();
         const vps = views.layout();
         scene.begin(params.lights, params.surface);

@@ -433,14 +433,20 @@ describe('teapot lights', () => {
 });
 
 describe('Gouraud against Phong, measured on the page', () => {
-  it('the table has every view, the unlit floor, times above it, and errors that follow the slide', async () => {
-    const { page, errors } = await openPage('page.html?p=compare&capture&level=3');
+  it('the table has every view, the unlit floor, costs above it never negative, and errors that follow the slide', async () => {
+    const { page, errors } = await openPage('page.html?p=compare&capture&level=3&lang=en');
     try {
       const out = await page.evaluate(() => window.__lab.view.measure());
       for (const mode of ['flat', 'gouraud', 'phong', 'unlit']) {
         expect(Number.isFinite(out[mode].ms) && out[mode].ms > 0).toBe(true);
-        expect(Number.isFinite(out[mode].shading)).toBe(true);
+        expect(out[mode].iqr).toBeGreaterThanOrEqual(0);
       }
+      for (const mode of ['flat', 'gouraud', 'phong']) {
+        const a = out[mode].above;
+        // A cost is a positive time above the noise, or "below noise": never a negative number.
+        expect(a.belowNoise || a.median > a.noise).toBe(true);
+      }
+      expect(['timer query', 'read-back']).toContain(out.method);
       // At level 3 (coarse, curved) Gouraud loses the highlight: its error against the fine
       // Phong reference is above Phong's own, and flat shading's is above both.
       expect(out.gouraud.mean).toBeGreaterThan(out.phong.mean);
@@ -449,13 +455,48 @@ describe('Gouraud against Phong, measured on the page', () => {
         trs.map((tr) => [tr.getAttribute('data-mode'), tr.children.length]),
       );
       expect(rows).toEqual([
-        [null, 5],
-        ['flat', 5],
-        ['gouraud', 5],
-        ['phong', 5],
-        ['unlit', 5],
+        [null, 6],
+        ['flat', 6],
+        ['gouraud', 6],
+        ['phong', 6],
+        ['unlit', 6],
         [null, 1],
       ]);
+      const above = await page.$$eval('[data-testid^=above-]', (tds) =>
+        tds.map((td) => td.textContent ?? ''),
+      );
+      for (const text of above.slice(0, 3))
+        expect(text).toMatch(/^(\+\d+\.\d+ ms ± \d+\.\d+|below noise \(< \d+\.\d+ ms\))$/);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('after the level changes the table says it is stale, until measured again', async () => {
+    const { page, errors } = await openPage('page.html?p=compare&capture&level=3&lang=en');
+    try {
+      await page.evaluate(() => window.__lab.view.measure());
+      expect(
+        await page.$eval('[data-testid=stale]', (e) => /** @type {HTMLElement} */ (e).hidden),
+      ).toBe(true);
+      await setControl(page, 'tessellation level', 5);
+      await page.evaluate(() => window.__lab.nextFrame());
+      expect(
+        await page.$eval('[data-testid=stale]', (e) => /** @type {HTMLElement} */ (e).hidden),
+      ).toBe(false);
+      expect(await page.$eval('[data-testid=stale]', (e) => e.textContent)).toMatch(
+        /measured at level 3, shininess 80; the view has changed/,
+      );
+      expect(await page.$eval('[data-testid=measurements]', (e) => e.className)).toBe('stale');
+      const out = await page.evaluate(() => window.__lab.view.measure());
+      expect(out.method).toBeTruthy();
+      expect(
+        await page.$eval('[data-testid=stale]', (e) => /** @type {HTMLElement} */ (e).hidden),
+      ).toBe(true);
+      expect(
+        await page.$eval('[data-testid=measurements] tr:last-child', (e) => e.textContent),
+      ).toMatch(/level 5/);
       expect(errors).toEqual([]);
     } finally {
       await page.close();

@@ -1,0 +1,83 @@
+/**
+ * Numbers a page shows about time, made defensible: a median with its spread, and a cost above a
+ * baseline that is never negative. Pure, no DOM, no GL (tests/unit/stats.test.js).
+ *
+ * - quantiles interpolate linearly between order statistics (the usual "type 7");
+ * - a cost above a baseline is taken round by round (paired differences, so that drift during the
+ *   run hits both alike), and is "below noise" when its median is under the noise: the larger of
+ *   the differences' interquartile range and the clock's resolution. Such a cost is shown as
+ *   "below noise", never as a number, so a negative cost cannot be printed.
+ */
+
+/** @typedef {{ n: number, median: number, q1: number, q3: number, iqr: number }} Summary */
+/** @typedef {Summary & { belowNoise: boolean, noise: number }} Cost */
+
+/** @param {number[]} sorted ascending, not empty @param {number} p in [0, 1] */
+export function quantile(sorted, p) {
+  const h = (sorted.length - 1) * p;
+  const lo = Math.floor(h);
+  const hi = Math.min(sorted.length - 1, lo + 1);
+  return sorted[lo] + (h - lo) * (sorted[hi] - sorted[lo]);
+}
+
+/**
+ * Median and quartiles of the finite samples (NaN for all when there are none).
+ * @param {ArrayLike<number>} samples @returns {Summary}
+ */
+export function summarize(samples) {
+  const s = Array.from(samples)
+    .filter(Number.isFinite)
+    .sort((a, b) => a - b);
+  if (!s.length) return { n: 0, median: NaN, q1: NaN, q3: NaN, iqr: NaN };
+  const q1 = quantile(s, 0.25);
+  const q3 = quantile(s, 0.75);
+  return { n: s.length, median: quantile(s, 0.5), q1, q3, iqr: q3 - q1 };
+}
+
+/**
+ * The cost of `a` above `base`, from rounds measured in step (a[i] and base[i] in one round).
+ * @param {ArrayLike<number>} a @param {ArrayLike<number>} base
+ * @param {number} resolution  the clock's step (ms): no cost below it is resolvable
+ * @returns {Cost}
+ */
+export function costAbove(a, base, resolution) {
+  const n = Math.min(a.length, base.length);
+  const d = [];
+  for (let i = 0; i < n; i++) d.push(a[i] - base[i]);
+  const s = summarize(d);
+  const noise = Math.max(Number.isFinite(s.iqr) ? s.iqr : 0, resolution);
+  return { ...s, noise, belowNoise: !(s.median > noise) };
+}
+
+/**
+ * A time as text: "1.23 ms ± 0.05" (median ± half the IQR), to the resolution's decimals.
+ * @param {Summary} s @param {number} [digits]
+ */
+export function formatTime(s, digits = 2) {
+  if (!(s.n > 0)) return '—';
+  return `${s.median.toFixed(digits)} ms ± ${(s.iqr / 2).toFixed(digits)}`;
+}
+
+/**
+ * A cost as text in the page's language: a time, or "below noise" (never a negative number).
+ * @param {Cost} c @param {number} [digits] @returns {import('./i18n.js').Msg}
+ */
+export function formatCost(c, digits = 2) {
+  if (!(c.n > 0)) return { pt: '—', en: '—' };
+  if (c.belowNoise) {
+    const n = c.noise.toFixed(digits);
+    return { pt: `abaixo do ruído (< ${n} ms)`, en: `below noise (< ${n} ms)` };
+  }
+  const t = formatTime(c, digits);
+  return { pt: `+${t.replace(/\./g, ',')}`, en: `+${t}` };
+}
+
+/**
+ * Whether two ways of timing the same frames agree: the GPU's own elapsed time (timer query)
+ * cannot exceed the wall-clock time of a frame forced to finish (read-back), which adds the CPU's
+ * submission and the wait, beyond the two clocks' resolutions.
+ * @param {Summary} gpu @param {Summary} wall @param {number} resolution
+ */
+export function timersAgree(gpu, wall, resolution) {
+  return gpu.n > 0 && wall.n > 0 && gpu.median >= 0 && gpu.median <= wall.median + 2 * resolution;
+}

@@ -1,0 +1,46 @@
+import { describe, it, expect } from 'vitest';
+import {
+  quantile,
+  summarize,
+  costAbove,
+  formatCost,
+  formatTime,
+  timersAgree,
+} from '../../src/app/stats.js';
+
+describe('time statistics a page shows', () => {
+  it('quantiles interpolate between order statistics; summaries ignore non-finite samples', () => {
+    expect(quantile([1, 2, 3, 4], 0.5)).toBe(2.5);
+    expect(quantile([1, 2, 3, 4], 0.25)).toBe(1.75);
+    expect(quantile([5], 0.75)).toBe(5);
+    const s = summarize([4, NaN, 1, 3, 2, Infinity]);
+    expect(s).toEqual({ n: 4, median: 2.5, q1: 1.75, q3: 3.25, iqr: 1.5 });
+    expect(summarize([]).n).toBe(0);
+  });
+
+  it('a cost is taken round by round, and below the noise it is never a negative number', () => {
+    // Drift: both grow by 1 ms a round; the paired cost is exactly 0.5.
+    const base = [1, 2, 3, 4, 5, 6];
+    const a = base.map((v) => v + 0.5);
+    const c = costAbove(a, base, 0.1);
+    expect(c.median).toBeCloseTo(0.5, 12);
+    expect(c.belowNoise).toBe(false);
+    expect(formatCost(c).en).toBe('+0.50 ms ± 0.00');
+    // Gouraud "−2.00 ms above unlit" on a busy machine: now "below noise".
+    const noisy = costAbove([3, 1, 9, 2], [5, 4, 3, 6], 0.1);
+    expect(noisy.median).toBeLessThan(0);
+    expect(noisy.belowNoise).toBe(true);
+    expect(formatCost(noisy).en).toMatch(/^below noise \(< \d+\.\d+ ms\)$/);
+    expect(formatCost(noisy).pt).toMatch(/^abaixo do ruído/);
+    // Under the clock's resolution: below noise even without spread.
+    expect(costAbove([1.05, 1.05], [1, 1], 0.1).belowNoise).toBe(true);
+    expect(formatTime(summarize([]))).toBe('—');
+  });
+
+  it('a timer query above the wall clock of the same frames is not believed', () => {
+    const wall = summarize([2, 2.2, 2.1]);
+    expect(timersAgree(summarize([1.5, 1.6, 1.7]), wall, 0.1)).toBe(true);
+    expect(timersAgree(summarize([5, 5, 5]), wall, 0.1)).toBe(false);
+    expect(timersAgree(summarize([]), wall, 0.1)).toBe(false);
+  });
+});
