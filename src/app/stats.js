@@ -81,3 +81,30 @@ export function formatCost(c, digits = 2) {
 export function timersAgree(gpu, wall, resolution) {
   return gpu.n > 0 && wall.n > 0 && gpu.median >= 0 && gpu.median <= wall.median + 2 * resolution;
 }
+
+/**
+ * Which of two paired timings costs more, beyond the noise: 'a', 'b', or 'tie'.
+ * @param {ArrayLike<number>} a @param {ArrayLike<number>} b @param {number} resolution
+ * @returns {'a'|'b'|'tie'}
+ */
+export function dearer(a, b, resolution) {
+  if (!costAbove(a, b, resolution).belowNoise) return 'a';
+  if (!costAbove(b, a, resolution).belowNoise) return 'b';
+  return 'tie';
+}
+
+/**
+ * Where a sweep's verdict turns from 'a' costing more to 'b' costing more: the last x at which a
+ * cost more and the first later x at which b did (null when the sweep never shows both, in
+ * that order). Ties in between are where the two are within the noise.
+ * @param {number[]} xs  ascending @param {('a'|'b'|'tie')[]} verdicts
+ * @returns {{ lastA: number, firstB: number }|null}
+ */
+export function crossover(xs, verdicts) {
+  let lastA = -1;
+  for (let i = 0; i < xs.length; i++) {
+    if (verdicts[i] === 'a') lastA = i;
+    else if (verdicts[i] === 'b' && lastA >= 0) return { lastA: xs[lastA], firstB: xs[i] };
+  }
+  return null;
+}

@@ -19,6 +19,7 @@ import { teapotModelMatrix } from './teapot.js';
 import { createViews } from '../app/viewports.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
+import { createCrossover } from './compare-crossover.js';
 import { summarize, costAbove, formatTime, formatCost, timersAgree } from '../app/stats.js';
 
 const MEASURE_SIZE = 256;
@@ -72,6 +73,12 @@ export default {
           type: 'action',
           run: () => measure(),
           label: { pt: 'medir tempo e erro', en: 'measure time and error' },
+        },
+        {
+          key: 'sweep',
+          type: 'action',
+          run: () => void crossing.measure(),
+          label: { pt: 'medir quando Phong custa mais', en: 'measure when Phong costs more' },
         },
       ],
       { rebuild: () => build() },
@@ -333,6 +340,12 @@ export default {
       }
     };
     const later = measureLater(ctx, measure);
+    const crossing = createCrossover(ctx, {
+      litScene: scene,
+      params,
+      model,
+      currentLevel: () => params.level,
+    });
     const lab = /** @type {any} */ (window).__lab;
 
     const views = createViews(ctx, 2, 2, [
@@ -344,6 +357,8 @@ export default {
     return {
       params,
       measure,
+      /** The "Phong costs more: when" sweeps (tests call its measure with fewer rounds). */
+      crossover: crossing,
       draw() {
         later.schedule();
         markStale();

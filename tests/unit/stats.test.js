@@ -6,6 +6,8 @@ import {
   formatCost,
   formatTime,
   timersAgree,
+  dearer,
+  crossover,
 } from '../../src/app/stats.js';
 
 describe('time statistics a page shows', () => {
@@ -42,5 +44,17 @@ describe('time statistics a page shows', () => {
     expect(timersAgree(summarize([1.5, 1.6, 1.7]), wall, 0.1)).toBe(true);
     expect(timersAgree(summarize([5, 5, 5]), wall, 0.1)).toBe(false);
     expect(timersAgree(summarize([]), wall, 0.1)).toBe(false);
+  });
+
+  it('says which of two costs more beyond the noise, and where a sweep crosses over', () => {
+    expect(dearer([3, 3.1, 3, 3.2], [1, 1.1, 1, 1], 0.1)).toBe('a');
+    expect(dearer([1, 1.1, 1, 1], [3, 3.1, 3, 3.2], 0.1)).toBe('b');
+    expect(dearer([1, 1.05, 0.95, 1], [1, 0.95, 1.05, 1], 0.1)).toBe('tie');
+    expect(crossover([1, 2, 4, 8, 16], ['a', 'a', 'tie', 'b', 'b'])).toEqual({
+      lastA: 2,
+      firstB: 8,
+    });
+    expect(crossover([1, 2, 4], ['b', 'a', 'a'])).toBeNull();
+    expect(crossover([1, 2], ['a', 'tie'])).toBeNull();
   });
 });
