@@ -6,6 +6,14 @@
 // Same math and guards as src/shading/blinnPhong.js: zero vectors, light on the surface,
 // l = -v, shininess 0 (x^0 = 1, pow never sees a zero base), n.h <= 0 (no highlight at any
 // shininess above 0), a = b = c = 0 (floored denominator).
+// EMULATE_MEDIUMP: each step's result rounded to half (chunks/half.glsl), as a phone computing
+// mediump in fp16 would; off, BP_H is nothing.
+#ifdef EMULATE_MEDIUMP
+#include <half>
+#define BP_H(x) toHalf(x)
+#else
+#define BP_H(x) (x)
+#endif
 const float BP_EPS = 1e-6;
 const float BP_EPS2 = 1e-12;     // BP_EPS squared: lengths are compared squared
 const float BP_MIN_DENOM = 1e-4;
@@ -23,20 +31,20 @@ vec3 blinnPhongUnit(vec3 n, vec3 e, vec3 L, float w,
                     float shininess, vec3 att) {
   float len2 = dot(L, L);
   bool onSurface = len2 <= BP_EPS2;
-  vec3 l = onSurface ? n : L * inversesqrt(len2);
+  vec3 l = BP_H(onSurface ? n : L * inversesqrt(len2));
 
-  float NdotL = dot(n, l);
+  float NdotL = BP_H(dot(n, l));
   float Kd = max(NdotL, 0.0);
 
-  vec3 h = l + e;
+  vec3 h = BP_H(l + e);
   float h2 = dot(h, h);
-  float NdotH = h2 > BP_EPS2 ? min(dot(n, h) * inversesqrt(h2), 1.0) : 0.0;
+  float NdotH = BP_H(h2 > BP_EPS2 ? min(dot(n, h) * inversesqrt(h2), 1.0) : 0.0);
   // max(n.h, 0)^shininess, cut on the unlit side. No highlight where n.h <= 0 at any shininess
   // above 0 (a tiny exponent must not lift max(n.h, tiny)^s to ~1 there); shininess 0 is the
   // limit x^0 = 1 (constant specular), never pow(0, 0), which GLSL leaves undefined.
-  float Ks = NdotL <= 0.0 ? 0.0
-           : shininess == 0.0 ? 1.0
-           : NdotH > 0.0 ? pow(NdotH, shininess) : 0.0;
+  float Ks = BP_H(NdotL <= 0.0 ? 0.0
+                : shininess == 0.0 ? 1.0
+                : NdotH > 0.0 ? pow(NdotH, shininess) : 0.0);
 
   float attenuation = 1.0;
 #ifndef NO_ATTENUATION
@@ -47,9 +55,9 @@ vec3 blinnPhongUnit(vec3 n, vec3 e, vec3 L, float w,
   }
 #endif
 #ifdef ATTENUATE_AMBIENT
-  return attenuation * (ambientProduct.rgb + Kd * diffuseProduct.rgb + Ks * specularProduct.rgb);
+  return BP_H(attenuation * (ambientProduct.rgb + Kd * diffuseProduct.rgb + Ks * specularProduct.rgb));
 #else
-  return ambientProduct.rgb + attenuation * (Kd * diffuseProduct.rgb + Ks * specularProduct.rgb);
+  return BP_H(ambientProduct.rgb + attenuation * (Kd * diffuseProduct.rgb + Ks * specularProduct.rgb));
 #endif
 }
 
@@ -57,7 +65,7 @@ vec3 blinnPhongUnit(vec3 n, vec3 e, vec3 L, float w,
 vec3 blinnPhong(vec3 N, vec3 L, vec3 E, float w,
                 vec4 ambientProduct, vec4 diffuseProduct, vec4 specularProduct,
                 float shininess, vec3 att) {
-  vec3 e = bpSafeNormalize(E, vec3(0.0, 0.0, 1.0));
-  vec3 n = bpSafeNormalize(N, e);
+  vec3 e = BP_H(bpSafeNormalize(BP_H(E), vec3(0.0, 0.0, 1.0)));
+  vec3 n = BP_H(bpSafeNormalize(BP_H(N), e));
   return blinnPhongUnit(n, e, L, w, ambientProduct, diffuseProduct, specularProduct, shininess, att);
 }

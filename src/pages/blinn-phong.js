@@ -23,7 +23,13 @@ const TEXT = {
   “da aula”) saturam: o produto ambiente sozinho já é (1, 0, 0), então o vermelho está em 1 antes de
   qualquer luz difusa ou especular e passa de 1 onde elas somam algo; a tela corta em 1, e a esfera
   vira um disco vermelho chapado. “Mostrar canais saturados” listra onde
-  um canal passa de 1 (o quadro é desenhado sem corte num alvo float).</p>`,
+  um canal passa de 1 (o quadro é desenhado sem corte num alvo float).</p>
+  <p><b>mediump num celular.</b> Este navegador de testes calcula <code>mediump</code> em fp32, então
+  um shader com <code>precision mediump float</code> parece certo aqui. Muitas GPUs de celular calculam
+  mediump em fp16 (11 bits significativos). “mediump em fp16, como num celular” arredonda a half cada
+  passo do modelo por fragmento (<code>EMULATE_MEDIUMP</code>, <code>chunks/half.glsl</code>): perto do
+  brilho, <code>n·h</code> anda em degraus de 2<sup>−11</sup>, e <code>(n·h)<sup>β</sup></code> vira
+  anéis com β alto. A vista por vértice não muda: o vertex shader é highp por padrão.</p>`,
   en: `<p>The Blinn-Phong model adds, for each light, the ambient, diffuse
   <code>k<sub>d</sub> I<sub>d</sub> max(0, l·n)</code> and specular
   <code>k<sub>s</sub> I<sub>s</sub> max(0, n·h)<sup>β</sup></code> terms, with
@@ -38,7 +44,13 @@ const TEXT = {
   "lecture") saturate: the ambient product alone is already (1, 0, 0), so red is at 1 before any
   diffuse or specular light and passes 1 wherever they add anything; the screen cuts at 1, and the
   sphere becomes a flat red disc. "Show clipped channels" stripes
-  where a channel passes 1 (the frame is drawn unclamped into a float target).</p>`,
+  where a channel passes 1 (the frame is drawn unclamped into a float target).</p>
+  <p><b>mediump on a phone.</b> This test browser computes <code>mediump</code> in fp32, so a shader
+  with <code>precision mediump float</code> looks right here. Many phone GPUs compute mediump in fp16
+  (11 significant bits). "mediump in fp16, as on a phone" rounds every step of the per-fragment model
+  to half (<code>EMULATE_MEDIUMP</code>, <code>chunks/half.glsl</code>): near the highlight
+  <code>n·h</code> moves in steps of 2<sup>−11</sup>, and <code>(n·h)<sup>β</sup></code> turns into rings
+  at high β. The per-vertex view does not change: vertex shaders are highp by default.</p>`,
 };
 
 /** @type {import('../app/page.js').PageModule} */
@@ -69,6 +81,9 @@ export default {
     const params = Object.assign(chosen, copyPreset(PRESETS[presetName]));
     const gouraud = ctx.scene.programFiles('gouraud.vert', 'gouraud.frag');
     const phong = ctx.scene.programFiles('phong.vert', 'phong.frag');
+    /** The per-fragment view with a phone's fp16 mediump emulated (compiled when first chosen). */
+    let phongHalf = /** @type {typeof phong|null} */ (null);
+    const programs = [gouraud, phong];
 
     const light = sphereLightParams(params, { segments: 32, maxSegments: 128 });
     ctx.declare(
@@ -79,6 +94,12 @@ export default {
           type: 'boolean',
           value: false,
           label: { pt: 'mostrar canais saturados', en: 'show clipped channels' },
+        },
+        {
+          key: 'mediump',
+          type: 'boolean',
+          value: false,
+          label: { pt: 'mediump em fp16, como num celular', en: 'mediump in fp16, as on a phone' },
         },
       ],
       { changed },
@@ -91,14 +112,19 @@ export default {
     const scene = createSphereScene(
       ctx,
       params,
-      [gouraud, phong],
+      programs,
       2,
       1,
       [
         { pt: 'por vértice (Gouraud)', en: 'per vertex (Gouraud)' },
         { pt: 'por fragmento (Phong)', en: 'per fragment (Phong)' },
       ],
-      () => light.sync(),
+      () => {
+        light.sync();
+        if (params.mediump)
+          phongHalf ??= ctx.scene.programFiles('phong.vert', 'phong.frag', { EMULATE_MEDIUMP: 1 });
+        programs[1] = params.mediump && phongHalf ? phongHalf : phong;
+      },
       () => params.clipped,
     );
     return {

@@ -133,29 +133,47 @@ const EYE_FALLBACK = [0, 0, 1];
  * @param {LightTerms} t
  * @param {number} shininess >= 0
  * @param {boolean} [ambientAttenuated] the ambient term attenuated too (ATTENUATE_AMBIENT)
+ * @param {(x: number) => number} [round]  applied to each step's result where the chunk's
+ *   EMULATE_MEDIUMP rounds to half (half.js's toHalf); none by default
  */
-export function addLight(out, N, L, E, w, t, shininess, ambientAttenuated = false) {
-  safeNormalize(e, f(E[0]), f(E[1]), f(E[2]), EYE_FALLBACK);
-  safeNormalize(n, f(N[0]), f(N[1]), f(N[2]), e);
+export function addLight(out, N, L, E, w, t, shininess, ambientAttenuated = false, round = same) {
+  const H = round;
+  safeNormalize(e, H(f(E[0])), H(f(E[1])), H(f(E[2])), EYE_FALLBACK);
+  roundAll(e, H);
+  safeNormalize(n, H(f(N[0])), H(f(N[1])), H(f(N[2])), e);
+  roundAll(n, H);
   const dist = safeNormalize(l, f(L[0]), f(L[1]), f(L[2]), n);
-  const nDotL = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
+  roundAll(l, H);
+  const nDotL = H(n[0] * l[0] + n[1] * l[1] + n[2] * l[2]);
   const kd = Math.max(nDotL, 0);
-  const hx = l[0] + e[0];
-  const hy = l[1] + e[1];
-  const hz = l[2] + e[2];
+  const hx = H(l[0] + e[0]);
+  const hy = H(l[1] + e[1]);
+  const hz = H(l[2] + e[2]);
   const hl = Math.hypot(hx, hy, hz);
-  const nDotH =
-    hl > EPSILON ? Math.min(Math.max((n[0] * hx + n[1] * hy + n[2] * hz) / hl, 0), 1) : 0;
+  const nDotH = H(
+    hl > EPSILON ? Math.min(Math.max((n[0] * hx + n[1] * hy + n[2] * hz) / hl, 0), 1) : 0,
+  );
   // No highlight where n·h <= 0 at any shininess above 0; shininess 0 is x^0 = 1 (same in the chunk).
   const s = f(shininess);
-  const ks = nDotL <= 0 ? 0 : s === 0 ? 1 : nDotH > 0 ? Math.pow(nDotH, s) : 0;
+  const ks = H(nDotL <= 0 ? 0 : s === 0 ? 1 : nDotH > 0 ? Math.pow(nDotH, s) : 0);
   const att = w === 0 ? 1 : attenuation(t.attenuation, dist > EPSILON ? dist : 0);
   const ambient = ambientAttenuated ? att : 1;
   for (let i = 0; i < 3; i++) {
-    out[i] +=
-      ambient * t.ambientProduct[i] + att * (kd * t.diffuseProduct[i] + ks * t.specularProduct[i]);
+    out[i] += H(
+      ambient * t.ambientProduct[i] + att * (kd * t.diffuseProduct[i] + ks * t.specularProduct[i]),
+    );
   }
   return out;
+}
+
+/** No rounding. @param {number} x */
+const same = (x) => x;
+/** @param {Float64Array} v @param {(x: number) => number} H */
+function roundAll(v, H) {
+  if (H === same) return;
+  v[0] = H(v[0]);
+  v[1] = H(v[1]);
+  v[2] = H(v[2]);
 }
 
 /**

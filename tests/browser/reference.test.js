@@ -6,6 +6,7 @@
  */
 import { describe, it, expect, afterAll, beforeAll } from 'vitest';
 import { addLight, createLightTerms } from '../../src/shading/blinnPhong.js';
+import { toHalf } from '../../src/shading/half.js';
 import { openPage } from '../support/pages.js';
 
 /** @type {import('puppeteer-core').Page} */
@@ -25,7 +26,7 @@ const BASE = {
   specularProduct: [0.35, 0.35, 0.45, 1],
 };
 
-/** @type {Record<string, { field: number[], shininess: number, light: any, ambientAttenuated?: boolean }>} */
+/** @type {Record<string, { field: number[], shininess: number, light: any, ambientAttenuated?: boolean, half?: boolean }>} */
 const CASES = {
   'point light with attenuation': {
     field: [0.5, 0, 0, 0, 0.3, 0, 0, 0, 1],
@@ -72,6 +73,20 @@ const CASES = {
     field: [3, 0, 0, 0, 3, 0, 0, 0, -1],
     shininess: 1e-3,
     light: { ...BASE, position: [0, 0, -1, 0], attenuation: [1, 0, 0] },
+  },
+  // A phone's fp16 mediump, emulated (EMULATE_MEDIUMP): every step rounded to half, in the
+  // shader's chunk and in the reference at the same steps (half.js).
+  'emulated mediump (fp16), point light, shininess 60': {
+    field: [0.6, 0.1, 0, -0.1, 0.5, 0, 0, 0, 1],
+    shininess: 60,
+    half: true,
+    light: { ...BASE, position: [0.3, 0.4, 0.6, 1], attenuation: [1, 0.2, 0.05] },
+  },
+  'emulated mediump (fp16), directional light, shininess 1000': {
+    field: [0.3, 0, 0, 0, 0.3, 0, 0, 0, 1],
+    shininess: 1000,
+    half: true,
+    light: { ...BASE, position: [0.1, 0.1, 1, 0], attenuation: [1, 0, 0] },
   },
   'a = b = c = 0': {
     field: [0.4, 0, 0, 0, 0.4, 0, 0, 0, 1],
@@ -124,6 +139,7 @@ function reference(/** @type {any} */ spec, /** @type {number} */ x, /** @type {
     t,
     spec.shininess,
     !!spec.ambientAttenuated,
+    spec.half ? toHalf : undefined,
   );
   return [...c].map((v) => Math.min(1, Math.max(0, v)) * 255);
 }

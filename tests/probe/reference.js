@@ -55,13 +55,13 @@ function gridMesh(field) {
 }
 
 /**
- * @param {{ shader: 'gouraud'|'phong', field: number[], shininess: number, ambientAttenuated?: boolean,
+ * @param {{ shader: 'gouraud'|'phong', field: number[], shininess: number, ambientAttenuated?: boolean, half?: boolean,
  *   light: { position: number[], ambientProduct: number[], diffuseProduct: number[],
  *   specularProduct: number[], attenuation: number[] } }} spec
  */
 window.runProbe = (spec) => {
   const info = requireProgram(gl, `${spec.shader}.vert`, `${spec.shader}.frag`, {
-    defines: { ATTENUATE_AMBIENT: !!spec.ambientAttenuated },
+    defines: { ATTENUATE_AMBIENT: !!spec.ambientAttenuated, EMULATE_MEDIUMP: !!spec.half },
   });
   const mesh = uploadMesh(gl, gridMesh(spec.field), { attributes: ['positions', 'normals'] });
   gl.viewport(0, 0, SIZE, SIZE);
