@@ -364,6 +364,18 @@ export const pages = [
     reading: true,
   },
   {
+    id: 'lab',
+    // Beyond the lecture, as the playground: the cost of every knob against its error.
+    slides: { pt: 'nenhum: um laboratório além da aula', en: 'none: a lab beyond the lecture' },
+    title: { pt: 'Laboratório: velocidade contra precisão', en: 'Lab: speed against accuracy' },
+    summary: {
+      pt: 'Tesselação e tonalização: tempo, bytes e erro contra uma referência superamostrada; a fronteira de Pareto e o padrão do site.',
+      en: "Tessellation and shading: time, bytes and error against a supersampled reference; the Pareto front and the site's default.",
+    },
+    load: () => import('./pages/lab.js'),
+    captures: [{ name: 'default' }, { name: 'gouraud-8', query: 'shading=gouraud&level=8' }],
+  },
+  {
     id: 'playground',
     // The lecture has no such slide: a lab beyond it, named as such.
     slides: { pt: 'nenhum: um laboratório além da aula', en: 'none: a lab beyond the lecture' },

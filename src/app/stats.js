@@ -108,3 +108,25 @@ export function crossover(xs, verdicts) {
   }
   return null;
 }
+
+/**
+ * The Pareto front of points by two costs to minimise (time and error): the indices of the
+ * points no other point beats on both (at most equal on both, lower on one), by ascending x.
+ * @param {{ x: number, y: number }[]} points @returns {number[]}
+ */
+export function paretoFront(points) {
+  const order = points
+    .map((p, i) => i)
+    .filter((i) => Number.isFinite(points[i].x) && Number.isFinite(points[i].y))
+    .sort((a, b) => points[a].x - points[b].x || points[a].y - points[b].y);
+  /** @type {number[]} */
+  const front = [];
+  let best = Infinity;
+  for (const i of order) {
+    if (points[i].y < best) {
+      front.push(i);
+      best = points[i].y;
+    }
+  }
+  return front;
+}

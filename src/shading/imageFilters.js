@@ -9,6 +9,7 @@
  * Extremes: σ is clamped to [0.5, 8] (radius ⌈3σ⌉ ≤ 24, the shader's array); a 1 × 1 image
  * blurs to itself; a flat image has no edges (0 everywhere, no NaN).
  */
+import { toHalf } from './half.js';
 
 /** The most taps either side the blur shader holds. */
 export const MAX_RADIUS = 24;
@@ -37,13 +38,8 @@ export const keep = (/** @type {number} */ v) => v;
 export const store8 = (/** @type {number} */ v) =>
   Math.round(Math.min(1, Math.max(0, v)) * 255) / 255;
 
-/** Round to the nearest half float (10-bit mantissa; normal range, as these values are). */
-export function storeHalf(/** @type {number} */ v) {
-  if (v === 0 || !Number.isFinite(v)) return v;
-  const e = Math.floor(Math.log2(Math.abs(v)));
-  const step = 2 ** (Math.max(e, -14) - 10);
-  return Math.round(v / step) * step;
-}
+/** Round to the nearest half float, as an RGBA16F target stores it (half.js: ties to even). */
+export const storeHalf = toHalf;
 
 /**
  * One pass of the separable blur along x (dx = 1) or y (dy = 1), each result through `store`.

@@ -26,9 +26,9 @@ describe('every slide of the lecture has its place in the index', () => {
       .filter((s) => s !== undefined)
       .map((s) => LECTURE_SLIDES.indexOf(/** @type {string} */ (s)));
     expect(firsts).toEqual([...firsts].sort((a, b) => a - b));
-    // Every entry but the playground (a lab beyond the lecture, said so) names a real slide.
+    // Every entry but the playground and the lab (beyond the lecture, said so) names a real slide.
     for (const p of pages)
-      if (p.id !== 'playground')
+      if (p.id !== 'playground' && p.id !== 'lab')
         expect(
           slidesOf(p).every((s) => LECTURE_SLIDES.includes(s)),
           p.id,

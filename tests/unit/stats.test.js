@@ -8,6 +8,7 @@ import {
   timersAgree,
   dearer,
   crossover,
+  paretoFront,
 } from '../../src/app/stats.js';
 
 describe('time statistics a page shows', () => {
@@ -56,5 +57,18 @@ describe('time statistics a page shows', () => {
     });
     expect(crossover([1, 2, 4], ['b', 'a', 'a'])).toBeNull();
     expect(crossover([1, 2], ['a', 'tie'])).toBeNull();
+  });
+
+  it('the Pareto front keeps the points nothing beats on both time and error', () => {
+    const pts = [
+      { x: 1, y: 10 },
+      { x: 2, y: 5 },
+      { x: 3, y: 6 }, // beaten by (2, 5)
+      { x: 4, y: 1 },
+      { x: 4, y: 2 }, // beaten by (4, 1)
+      { x: NaN, y: 0 },
+      { x: 0.5, y: 10 }, // beats (1, 10)
+    ];
+    expect(paretoFront(pts)).toEqual([6, 1, 3]);
   });
 });

@@ -1,0 +1,404 @@
+/**
+ * The speed/accuracy lab (issue 13): the lecture's sphere under one studio light, every setting
+ * of two knobs (tessellation level; flat, Gouraud or Phong) rendered at one size and compared
+ * with one reference, against what it costs: frame time (gl/frameTimer.js, interleaved rounds),
+ * CPU build time and GPU bytes. Error against the reference: per-fragment highp Blinn-Phong on a
+ * 512-segment sphere (its silhouette within 0.02 px of the true sphere's at these sizes),
+ * rendered 4 × 4 supersampled and box-filtered; reported as RMSE, max, PSNR and share of pixels
+ * over 1/255, over the whole image and over the interior (pixels the reference covers fully, away
+ * from the silhouette's aliasing). Plotted error against time with the Pareto front and the site's
+ * default (the Blinn-Phong page: Phong, 32 segments) marked.
+ */
+import { mat4 } from 'gl-matrix';
+import { createSphere } from '../geometry/sphere.js';
+import { flatShaded } from '../geometry/normals.js';
+import { createLitScene } from '../app/litScene.js';
+import { BACKGROUND } from '../app/scene.js';
+import { lightRig, material } from '../shading/materials.js';
+import { el, tableHead } from '../app/dom.js';
+import { measureLater } from '../app/measureLater.js';
+import { summarize, paretoFront } from '../app/stats.js';
+
+export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
+export const LAB_SHADINGS = Object.freeze(/** @type {const} */ (['flat', 'gouraud', 'phong']));
+/** The Blinn-Phong page's default view: per fragment, 32 segments. */
+export const SITE_DEFAULT = Object.freeze({ shading: 'phong', level: 32 });
+const SS = 4;
+/**
+ * "Within 1/255 of the reference" in the interior: at most 1 % of its pixels over one level (the
+ * reference averages 16 samples over each pixel, so a single point sample a pixel is off by more
+ * than a level somewhere on a steep highlight whatever the tessellation).
+ */
+export const WITHIN_SHARE = 0.01;
+const REFERENCE_SEGMENTS = 512;
+const BG = BACKGROUND.map((c) => Math.round(c * 255));
+
+/**
+ * @typedef {{ shading: string, level: number, triangles: number, bytes: number, buildMs: number,
+ *   ms: number, iqr: number, rmse: number, max: number, psnr: number, over: number,
+ *   interiorMax: number, interiorOver: number, front?: boolean, isDefault?: boolean }} Row
+ */
+
+/**
+ * Error of an RGBA8 read-back against the reference (levels, 0..255, float per channel) and its
+ * coverage (0..1 per pixel). Pure.
+ * @param {Uint8Array} px @param {Float64Array} ref @param {Float64Array} cover
+ */
+export function imageError(px, ref, cover) {
+  let sum = 0;
+  let n = 0;
+  let max = 0;
+  let over = 0;
+  let inner = 0;
+  let innerMax = 0;
+  let innerOver = 0;
+  for (let p = 0; p < cover.length; p++) {
+    const i = p * 4;
+    const bgHere = px[i] === BG[0] && px[i + 1] === BG[1] && px[i + 2] === BG[2];
+    if (cover[p] === 0 && bgHere) continue;
+    let d = 0;
+    for (let k = 0; k < 3; k++) {
+      const e = px[i + k] - ref[p * 3 + k];
+      sum += e * e;
+      d = Math.max(d, Math.abs(e));
+    }
+    n++;
+    max = Math.max(max, d);
+    if (d > 1) over++;
+    if (cover[p] === 1 && !bgHere) {
+      inner++;
+      innerMax = Math.max(innerMax, d);
+      if (d > 1) innerOver++;
+    }
+  }
+  const rmse = n ? Math.sqrt(sum / (3 * n)) : 0;
+  return {
+    rmse,
+    max,
+    psnr: rmse > 0 ? 20 * Math.log10(255 / rmse) : Infinity,
+    over: n ? over / n : 0,
+    interiorMax: innerMax,
+    interiorOver: inner ? innerOver / inner : 0,
+  };
+}
+
+/** @type {import('../app/page.js').PageModule} */
+export default {
+  // One fixed view: the one measured.
+  camera: false,
+  mount(ctx) {
+    const { values: params } = ctx.declare([
+      {
+        key: 'size',
+        type: 'choice',
+        value: 192,
+        options: [128, 192, 256].map((n) => ({ value: n, label: { pt: `${n}²`, en: `${n}²` } })),
+        label: { pt: 'tamanho medido (px)', en: 'measured size (px)' },
+      },
+      {
+        key: 'shading',
+        type: 'choice',
+        value: SITE_DEFAULT.shading,
+        options: [
+          { value: 'flat', label: { pt: 'plana (flat)', en: 'flat' } },
+          { value: 'gouraud', label: { pt: 'Gouraud', en: 'Gouraud' } },
+          { value: 'phong', label: { pt: 'Phong', en: 'Phong' } },
+        ],
+        label: { pt: 'tonalização (vista)', en: 'shading (view)' },
+      },
+      {
+        key: 'level',
+        type: 'number',
+        value: SITE_DEFAULT.level,
+        min: 4,
+        max: 128,
+        integer: true,
+        label: { pt: 'divisões (vista)', en: 'divisions (view)' },
+      },
+      {
+        key: 'run',
+        type: 'action',
+        run: () => void later.run(),
+        label: { pt: 'medir o laboratório', en: 'measure the lab' },
+      },
+    ]);
+    const scene = createLitScene(ctx);
+    const frame = ctx.scene;
+    const lights = lightRig('studio');
+    const surface = material('gold');
+    const model = mat4.create();
+    const opts = { model, doubleSided: false, target: null, label: 'sphere' };
+    /** @type {Map<string, import('../gl/buffers.js').Mesh>} */
+    const meshCache = new Map();
+    const meshFor = (/** @type {string} */ shading, /** @type {number} */ level) => {
+      const key = `${shading} ${level}`;
+      let m = meshCache.get(key);
+      if (!m) {
+        const s = createSphere({ segments: level, rings: Math.max(2, level >> 1) });
+        m = shading === 'flat' ? flatShaded(s) : s;
+        if (meshCache.size > 4) meshCache.clear();
+        meshCache.set(key, m);
+      }
+      return m;
+    };
+    const modeOf = (/** @type {string} */ s) =>
+      /** @type {'phong'|'gouraud'} */ (s === 'gouraud' ? 'gouraud' : 'phong');
+
+    ctx.bindText(el('p', {}, ctx.text), {
+      pt: 'Cada ajuste custa tempo e erra contra uma referência. Referência: Blinn-Phong por fragmento, highp, numa esfera de 512 divisões (silhueta a menos de 0,02 px da esfera verdadeira), com 4 × 4 amostras por pixel. Erro em níveis de 8 bits: RMSE, máximo, PSNR e fração de pixels acima de 1/255, na imagem toda e no interior (longe do serrilhado da silhueta, que a referência suaviza e nenhum ajuste sem antisserrilhamento alcança). Tempo: quadros intercalados e forçados a terminar, mediana.',
+      en: "Every setting costs time and errs against one reference. Reference: per-fragment highp Blinn-Phong on a 512-segment sphere (silhouette within 0.02 px of the true sphere's), 4 × 4 samples a pixel. Error in 8-bit levels: RMSE, max, PSNR and share of pixels over 1/255, over the whole image and over the interior (away from the silhouette's aliasing, which the reference smooths and no setting without antialiasing reaches). Time: interleaved frames forced to finish, median.",
+    });
+    const verdict = el('p', { 'data-testid': 'lab-verdict' }, ctx.text);
+    const plotBox = el('div', { class: 'plots' }, ctx.text);
+    const table = el('table', { 'data-testid': 'lab-table' }, ctx.text);
+    /** @type {Row[]} */
+    let rows = [];
+    /** @type {any} */
+    let chart = null;
+
+    /**
+     * @param {{ levels?: readonly number[], shadings?: readonly string[], rounds?: number }} [o]
+     * @returns {Promise<Row[]>}
+     */
+    async function measure({ levels = LAB_LEVELS, shadings = LAB_SHADINGS, rounds = 5 } = {}) {
+      const size = Number(params.size);
+      const big = size * SS;
+      // The reference, supersampled and box-filtered; its coverage from the background test.
+      const refTarget = frame.target('lab-reference', big, big);
+      const refMesh = createSphere({
+        segments: REFERENCE_SEGMENTS,
+        rings: REFERENCE_SEGMENTS >> 1,
+      });
+      frame.clear(refTarget);
+      scene.begin(lights, surface);
+      scene.draw(refMesh, [0, 0, big, big], 'phong', { ...opts, target: refTarget });
+      const hi = new Uint8Array(big * big * 4);
+      frame.read(refTarget, [0, 0, big, big], hi);
+      frame.dropTarget('lab-reference');
+      const ref = new Float64Array(size * size * 3);
+      const cover = new Float64Array(size * size);
+      for (let y = 0; y < big; y++)
+        for (let x = 0; x < big; x++) {
+          const i = (y * big + x) * 4;
+          const p = ((y / SS) | 0) * size + ((x / SS) | 0);
+          for (let k = 0; k < 3; k++) ref[p * 3 + k] += hi[i + k] / (SS * SS);
+          const bg = hi[i] === BG[0] && hi[i + 1] === BG[1] && hi[i + 2] === BG[2];
+          if (!bg) cover[p] += 1 / (SS * SS);
+        }
+      for (let p = 0; p < cover.length; p++) if (cover[p] > 1 - 1e-9) cover[p] = 1;
+
+      const target = frame.target('lab', size, size);
+      const rect = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, size, size]);
+      const px = new Uint8Array(size * size * 4);
+      const one = new Uint8Array(4);
+      /** @type {Row[]} */
+      const out = [];
+      /** @type {import('../gl/frameTimer.js').Variant[]} */
+      const variants = [];
+      for (const shading of shadings)
+        for (const level of levels) {
+          const t0 = performance.now();
+          const s = createSphere({ segments: level, rings: Math.max(2, level >> 1) });
+          const mesh = shading === 'flat' ? flatShaded(s) : s;
+          const buildMs = performance.now() - t0;
+          const draw = () => {
+            frame.clear(target);
+            scene.begin(lights, surface);
+            scene.draw(mesh, rect, modeOf(shading), { ...opts, target });
+          };
+          draw();
+          frame.read(target, rect, px);
+          const e = imageError(px, ref, cover);
+          const bytes =
+            mesh.positions.byteLength +
+            /** @type {Float32Array} */ (mesh.normals).byteLength +
+            /** @type {Uint16Array} */ (mesh.indices).byteLength;
+          out.push({
+            shading,
+            level,
+            triangles: /** @type {Uint16Array} */ (mesh.indices).length / 3,
+            bytes,
+            buildMs,
+            ms: NaN,
+            iqr: NaN,
+            ...e,
+          });
+          variants.push({
+            name: `${shading} ${level}`,
+            draw,
+            finish: () => frame.read(target, [0, 0, 1, 1], one),
+          });
+        }
+      const t = await frame.frameTimer().time(variants, { rounds });
+      if (ctx.signal.aborted) return rows;
+      frame.dropTarget('lab');
+      out.forEach((r, i) => {
+        const s = summarize(t.wall[variants[i].name]);
+        r.ms = s.median;
+        r.iqr = s.iqr;
+      });
+      for (const i of paretoFront(out.map((r) => ({ x: r.ms, y: r.rmse })))) out[i].front = true;
+      for (const r of out)
+        r.isDefault = r.shading === SITE_DEFAULT.shading && r.level === SITE_DEFAULT.level;
+      rows = out;
+      show();
+      return out;
+    }
+
+    const fmt = (/** @type {number} */ v, /** @type {number} */ d) =>
+      Number.isFinite(v) ? v.toFixed(d) : '∞';
+    function show() {
+      if (!rows.length) return;
+      const within = rows.filter((r) => r.interiorOver <= WITHIN_SHARE);
+      const cheapest = within.length ? within.reduce((a, b) => (b.ms < a.ms ? b : a)) : null;
+      const def = rows.find((r) => r.isDefault);
+      const name = (/** @type {Row} */ r, /** @type {'pt'|'en'} */ l) =>
+        `${r.shading === 'flat' ? (l === 'pt' ? 'plana' : 'flat') : r.shading === 'gouraud' ? 'Gouraud' : 'Phong'} ${r.level}`;
+      const msg = (/** @type {'pt'|'en'} */ l) => {
+        const anyWhole = rows.some((r) => r.max <= 1);
+        const whole = anyWhole
+          ? ''
+          : l === 'pt'
+            ? 'Nenhum ajuste fica a 1/255 da referência na imagem toda: o serrilhado da silhueta sozinho passa disso. '
+            : "No setting is within 1/255 of the reference over the whole image: the silhouette's aliasing alone exceeds it. ";
+        const c = cheapest
+          ? l === 'pt'
+            ? `No interior, o ajuste mais barato a 1/255 (no máximo 1 % dos pixels acima) é ${name(cheapest, l)} (${fmt(cheapest.ms, 2)} ms).`
+            : `In the interior, the cheapest setting within 1/255 (at most 1 % of the pixels over) is ${name(cheapest, l)} (${fmt(cheapest.ms, 2)} ms).`
+          : l === 'pt'
+            ? 'No interior, nenhum ajuste medido fica a 1/255.'
+            : 'In the interior, no measured setting is within 1/255.';
+        const d = def
+          ? l === 'pt'
+            ? ` O padrão do site (${name(def, l)}): ${fmt(def.interiorOver * 100, 1)} % do interior acima de 1/255, ${def.front ? 'na fronteira de Pareto' : 'fora da fronteira de Pareto'}${cheapest && cheapest !== def ? (cheapest.ms > def.ms ? `; mais grosso que ${name(cheapest, l)} de propósito: a página de Blinn-Phong ensina a deformação do brilho ao reduzir as divisões, e abre rápida` : `; ${name(cheapest, l)} bastaria aqui`) : ''}.`
+            : ` The site's default (${name(def, l)}): ${fmt(def.interiorOver * 100, 1)} % of the interior over 1/255, ${def.front ? 'on the Pareto front' : 'off the Pareto front'}${cheapest && cheapest !== def ? (cheapest.ms > def.ms ? `; coarser than ${name(cheapest, l)} on purpose: the Blinn-Phong page teaches how the highlight distorts as the divisions drop, and opens fast` : `; ${name(cheapest, l)} would do here`) : ''}.`
+          : '';
+        return whole + c + d;
+      };
+      ctx.bindText(verdict, { pt: msg('pt'), en: msg('en') });
+      tableHead(ctx, table, [
+        { pt: 'ajuste', en: 'setting' },
+        { pt: 'triângulos', en: 'triangles' },
+        { pt: 'bytes na GPU', en: 'GPU bytes' },
+        { pt: 'montagem (ms)', en: 'build (ms)' },
+        { pt: 'quadro (ms)', en: 'frame (ms)' },
+        { pt: 'RMSE', en: 'RMSE' },
+        { pt: 'máx', en: 'max' },
+        { pt: 'PSNR (dB)', en: 'PSNR (dB)' },
+        { pt: '> 1/255', en: '> 1/255' },
+        { pt: 'interior máx', en: 'interior max' },
+        { pt: 'Pareto', en: 'Pareto' },
+      ]);
+      for (const r of rows) {
+        const tr = el(
+          'tr',
+          {
+            'data-setting': `${r.shading} ${r.level}`,
+            class: r.isDefault ? 'current' : '',
+            ...(r.front ? { 'data-front': '' } : {}),
+          },
+          table,
+        );
+        ctx.bindText(el('td', {}, tr), { pt: name(r, 'pt'), en: name(r, 'en') });
+        for (const v of [
+          String(r.triangles),
+          String(r.bytes),
+          fmt(r.buildMs, 1),
+          `${fmt(r.ms, 2)} ± ${fmt(r.iqr / 2, 2)}`,
+          fmt(r.rmse, 2),
+          fmt(r.max, 0),
+          fmt(r.psnr, 1),
+          `${fmt(r.over * 100, 1)} %`,
+          fmt(r.interiorMax, 1),
+          r.front ? '●' : '',
+        ])
+          el('td', {}, tr).textContent = v;
+      }
+      plot();
+    }
+
+    /** Error against time, one series a shading, the Pareto front as a line, the default marked. */
+    function plot() {
+      const data = rows;
+      Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
+        ([{ default: UPlot }]) => {
+          if (ctx.signal.aborted || !data.length) return;
+          chart?.destroy();
+          const xs = [...new Set(data.map((r) => r.ms))].sort((a, b) => a - b);
+          const col = (/** @type {(r: Row) => boolean} */ keep) =>
+            xs.map((x) => {
+              const r = data.find((q) => q.ms === x && keep(q));
+              return r ? Math.max(r.rmse, 1e-3) : null;
+            });
+          const dots = (/** @type {string} */ color) => ({
+            stroke: color,
+            width: 0,
+            points: { show: true, size: 7, fill: color },
+          });
+          chart = new UPlot(
+            {
+              width: Math.min(560, ctx.text.clientWidth || 560),
+              height: 260,
+              scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
+              axes: [
+                { label: ctx.t({ pt: 'ms por quadro', en: 'ms a frame' }) },
+                { label: 'RMSE', size: 55 },
+              ],
+              series: [
+                { label: 'ms' },
+                { label: ctx.t({ pt: 'plana', en: 'flat' }), ...dots('#95a5a6') },
+                { label: 'Gouraud', ...dots('#3498db') },
+                { label: 'Phong', ...dots('#e67e22') },
+                {
+                  label: ctx.t({ pt: 'fronteira de Pareto', en: 'Pareto front' }),
+                  stroke: '#2ecc71',
+                  spanGaps: true,
+                  points: { show: false },
+                },
+                {
+                  label: ctx.t({ pt: 'padrão do site', en: "site's default" }),
+                  ...dots('#ffb347'),
+                  points: { show: true, size: 13, fill: 'transparent', stroke: '#ffb347' },
+                },
+              ],
+            },
+            /** @type {any} */ ([
+              xs,
+              col((r) => r.shading === 'flat'),
+              col((r) => r.shading === 'gouraud'),
+              col((r) => r.shading === 'phong'),
+              col((r) => !!r.front),
+              col((r) => !!r.isDefault),
+            ]),
+            plotBox,
+          );
+        },
+      );
+    }
+    ctx.onLang(() => plot());
+    const later = measureLater(ctx, measure);
+
+    return {
+      params,
+      measure,
+      get rows() {
+        return rows;
+      },
+      draw() {
+        later.schedule();
+        frame.clear();
+        const w = frame.width;
+        const h = frame.height;
+        const s = Math.min(w, h);
+        scene.begin(lights, surface);
+        const shading = String(params.shading);
+        scene.draw(
+          meshFor(shading, Math.round(params.level)),
+          [(w - s) >> 1, (h - s) >> 1, s, s],
+          modeOf(shading),
+          opts,
+        );
+      },
+    };
+  },
+};

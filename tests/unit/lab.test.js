@@ -1,0 +1,41 @@
+import { describe, it, expect } from 'vitest';
+import { imageError } from '../../src/pages/lab.js';
+import { BACKGROUND } from '../../src/app/scene.js';
+
+const BG = BACKGROUND.slice(0, 3).map((c) => Math.round(c * 255));
+
+/** A 3-pixel image: background, an edge pixel, an interior pixel. */
+function images() {
+  const px = new Uint8Array([...BG, 255, 100, 50, 0, 255, 200, 100, 50, 255]);
+  const ref = new Float64Array([...BG, 100, 50, 0, 200, 100, 50]);
+  const cover = new Float64Array([0, 0.5, 1]);
+  return { px, ref, cover };
+}
+
+describe("the lab's error against the reference", () => {
+  it('is zero against itself; background pixels on both sides do not count', () => {
+    const { px, ref, cover } = images();
+    const e = imageError(px, ref, cover);
+    expect(e).toEqual({
+      rmse: 0,
+      max: 0,
+      psnr: Infinity,
+      over: 0,
+      interiorMax: 0,
+      interiorOver: 0,
+    });
+  });
+
+  it('separates the interior from the edge, and reports RMSE, max, PSNR and the share over 1/255', () => {
+    const { px, ref, cover } = images();
+    px[4] += 9; // the edge pixel, red + 9
+    px[8] += 3; // the interior pixel, red + 3
+    const e = imageError(px, ref, cover);
+    expect(e.max).toBe(9);
+    expect(e.interiorMax).toBe(3);
+    expect(e.over).toBe(1);
+    expect(e.interiorOver).toBe(1);
+    expect(e.rmse).toBeCloseTo(Math.sqrt((81 + 9) / 6), 12);
+    expect(e.psnr).toBeCloseTo(20 * Math.log10(255 / e.rmse), 12);
+  });
+});
