@@ -7,7 +7,7 @@
 import { assemble, shaderSource, chunks } from '../gl/shaderLib.js';
 import { createProgram } from '../gl/program.js';
 import { formatDiagnostic } from '../gl/preprocess.js';
-import { guardLoops, DECLARATION } from '../gl/loopGuard.js';
+import { guardLoops, DECLARATION, loopBoundWarnings } from '../gl/loopGuard.js';
 import { createTarget } from '../gl/framebuffers.js';
 
 /**
@@ -276,6 +276,9 @@ export function applyEdits(gl, edits) {
     diagnostics.push(...result.diagnostics);
     compiled.push({ h, result, files, loops });
   }
+  // Beside the compiler's messages: what this renderer lets pass and a phone may not.
+  for (const [file, text] of Object.entries(edits))
+    if (text !== null) diagnostics.push(...loopBoundWarnings(file, text));
   const ok = compiled.every((c) => c.result.ok);
   if (!ok) {
     for (const c of compiled) if (c.result.ok) gl.deleteProgram(c.result.info.program);

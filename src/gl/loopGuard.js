@@ -198,3 +198,37 @@ export function capProbeMain(stage, es3, output) {
   }
   return `${es3 ? 'in' : 'varying'} highp float _lab_vcap;\nvoid main() { _lab_main(); ${output ?? 'gl_FragColor'} = vec4(${capped}, _lab_vcap > 0.5 ? 1.0 : 0.0, 0.0, 1.0); }`;
 }
+
+/** mediump int's guaranteed range in GLSL ES is (-2^10, 2^10); llvmpipe and many phones use 16 bits. */
+const MEDIUMP_INT_MAX = 1023;
+
+/**
+ * Warnings for a fragment shader's `for (int i = ...; i < N; ...)` whose bound N (a literal) a
+ * mediump int need not hold: the fragment language's default int precision is mediump, and where
+ * it is 16 bits (llvmpipe, many phones) such a loop may never run (measured on llvmpipe:
+ * `int i < 100000000` runs 0 times) or never end. Not when the index or the shader's default
+ * int precision is highp. Lines are the text's own, 1-based.
+ * @param {string} file @param {string} text
+ * @returns {import('./preprocess.js').Diagnostic[]}
+ */
+export function loopBoundWarnings(file, text) {
+  if (!/\.frag$/.test(file) || /precision\s+highp\s+int\s*;/.test(text)) return [];
+  /** @type {import('./preprocess.js').Diagnostic[]} */
+  const out = [];
+  const lines = text.split('\n');
+  const header =
+    /\bfor\s*\(\s*(?:(lowp|mediump)\s+)?int\s+(\w+)\s*=[^;]*;\s*(\w+)\s*(<=?|>=?|!=)\s*(\d+)/g;
+  lines.forEach((line, i) => {
+    for (const m of line.matchAll(header)) {
+      const [, , name, cmp, , bound] = m;
+      if (cmp !== name || Number(bound) <= MEDIUMP_INT_MAX) continue;
+      out.push({
+        file,
+        line: i + 1,
+        severity: 'warning',
+        message: `the loop index '${name}' is a mediump int (a fragment shader's default), which need only hold ±${MEDIUMP_INT_MAX} (16 bits on llvmpipe and many phones): with the bound ${bound} this loop may never run or never end there; declare it 'highp int ${name}'`,
+      });
+    }
+  });
+  return out;
+}

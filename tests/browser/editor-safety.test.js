@@ -5,7 +5,7 @@
  * load, a broken shader can be shared, and the editor offers only real files. (The report of a
  * frame still running after 2 s has no test yet: see the closing note of this session.)
  */
-import { describe, it, expect, afterEach, inject } from 'vitest';
+import { describe, it, expect, afterEach } from 'vitest';
 import { openPage } from '../support/pages.js';
 import { captureCanvas, diffImages } from '../support/images.js';
 
@@ -71,7 +71,7 @@ precision highp float;
 uniform vec2 u_resolution;
 void main() {
   float a = 0.0;
-  for (int i = 0; i < 100000000; i++) {
+  for (highp int i = 0; i < 100000000; i++) {
     a += 0.0001;
   }
   gl_FragColor = vec4(fract(a), gl_FragCoord.xy / u_resolution, 1.0);
@@ -90,49 +90,57 @@ const SHADERTOY_WHILE = `void mainImage(out vec4 fragColor, in vec2 fragCoord)
 `;
 
 describe('the loop guard', () => {
-  // KNOWN BUG on llvmpipe (ANGLE's GL backend): this GLSL ES 1.00 loop runs to its full count
-  // there (the picture shows a = 10000) and the probe finds no capped pixel, so the guard is not
-  // in effect; the ES 3.00 while loop below is capped on both renderers. it.fails keeps the test
-  // honest: it goes red on llvmpipe the day the guard holds there too.
-  const onLlvmpipe = inject('renderer').name === 'llvmpipe';
-  (onLlvmpipe ? it.fails : it)(
-    'a for loop of 10^8 iterations in the Book of Shaders file finishes, capped, and says so',
-    async () => {
-      const { page, errors } = await open('page.html?p=playground&lang=en&example=book');
-      await openEditor(page);
-      // The lesson's file opens first.
-      expect(
-        await page.$eval('[data-testid=file]', (s) => /** @type {HTMLSelectElement} */ (s).value),
-      ).toBe('playground/book.frag');
-      const verified = await page.evaluate(() => window.__lab.editsVerified ?? 0);
-      await paste(page, BOOK_LOOP);
-      expect(await page.evaluate(() => window.__lab.editor.lastResult.ok)).toBe(true);
-      await page.waitForFunction((n) => (window.__lab.editsVerified ?? 0) > n, {}, verified);
-      await page.waitForFunction(() => window.__lab.cappedPixels !== undefined);
-      // Every pixel of the canvas ran the loop to the cap.
-      expect(await page.evaluate(() => window.__lab.cappedPixels)).toBe(
-        await page.$eval(
-          'canvas',
-          (c) =>
-            /** @type {HTMLCanvasElement} */ (c).width *
-            /** @type {HTMLCanvasElement} */ (c).height,
-        ),
-      );
-      expect(await page.$eval('[data-testid=gpu-notice]', (e) => e.textContent)).toMatch(
-        /A loop in your shader stopped after 1000 iterations/,
-      );
-      expect(await page.$eval('.stage .status', (e) => e.textContent)).toMatch(
-        /stopped after 1000/,
-      );
-      // An error after the loop is reported at the student's own line (the guard adds no line).
-      await paste(page, BOOK_LOOP.replace('gl_FragColor = vec4(', 'gl_FragColor = Vec4('));
-      const line = BOOK_LOOP.split('\n').findIndex((l) => l.includes('gl_FragColor')) + 1;
-      expect(await page.$eval('[data-testid=messages]', (e) => e.textContent)).toContain(
-        `playground/book.frag:${line}: error`,
-      );
-      expect(errors).toEqual([]);
-    },
-  );
+  // The loop index is highp: a 10^8 bound does not fit a mediump int, and llvmpipe (like many
+  // phones) computes a fragment shader's mediump int in 16 bits, where `int i < 100000000` never
+  // runs at all (measured: a = 0). Sessions 4 to 6 read that as the guard failing there (it.fails);
+  // with the index able to reach the bound, the guard caps it on both renderers.
+  it('a for loop of 10^8 iterations in the Book of Shaders file finishes, capped, and says so', async () => {
+    const { page, errors } = await open('page.html?p=playground&lang=en&example=book');
+    await openEditor(page);
+    // The lesson's file opens first.
+    expect(
+      await page.$eval('[data-testid=file]', (s) => /** @type {HTMLSelectElement} */ (s).value),
+    ).toBe('playground/book.frag');
+    const verified = await page.evaluate(() => window.__lab.editsVerified ?? 0);
+    await paste(page, BOOK_LOOP);
+    expect(await page.evaluate(() => window.__lab.editor.lastResult.ok)).toBe(true);
+    await page.waitForFunction((n) => (window.__lab.editsVerified ?? 0) > n, {}, verified);
+    await page.waitForFunction(() => window.__lab.cappedPixels !== undefined);
+    // Every pixel of the canvas ran the loop to the cap.
+    expect(await page.evaluate(() => window.__lab.cappedPixels)).toBe(
+      await page.$eval(
+        'canvas',
+        (c) =>
+          /** @type {HTMLCanvasElement} */ (c).width * /** @type {HTMLCanvasElement} */ (c).height,
+      ),
+    );
+    expect(await page.$eval('[data-testid=gpu-notice]', (e) => e.textContent)).toMatch(
+      /A loop in your shader stopped after 1000 iterations/,
+    );
+    expect(await page.$eval('.stage .status', (e) => e.textContent)).toMatch(/stopped after 1000/);
+    // An error after the loop is reported at the student's own line (the guard adds no line).
+    await paste(page, BOOK_LOOP.replace('gl_FragColor = vec4(', 'gl_FragColor = Vec4('));
+    const line = BOOK_LOOP.split('\n').findIndex((l) => l.includes('gl_FragColor')) + 1;
+    expect(await page.$eval('[data-testid=messages]', (e) => e.textContent)).toContain(
+      `playground/book.frag:${line}: error`,
+    );
+    expect(errors).toEqual([]);
+  });
+
+  it('an int index with a bound past mediump int gets a warning at its line', async () => {
+    const { page, errors } = await open('page.html?p=playground&lang=en&example=book');
+    await openEditor(page);
+    await paste(page, BOOK_LOOP.replace('highp int i', 'int i'));
+    expect(await page.evaluate(() => window.__lab.editor.lastResult.ok)).toBe(true);
+    const line = BOOK_LOOP.split('\n').findIndex((l) => l.includes('for (')) + 1;
+    const warning = await page.$eval('[data-testid=messages] li.warning', (e) => [
+      e.getAttribute('data-line'),
+      e.textContent,
+    ]);
+    expect(warning[0]).toBe(String(line));
+    expect(warning[1]).toMatch(/mediump int.*declare it 'highp int i'/);
+    expect(errors).toEqual([]);
+  });
 
   it('while (true) with a uniform exit in the Shadertoy file finishes, capped, and says so', async () => {
     const { page, errors } = await open('page.html?p=playground&lang=en&example=shadertoy');

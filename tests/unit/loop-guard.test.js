@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { guardLoops, LOOP_CAP, COUNTER } from '../../src/gl/loopGuard.js';
+import { guardLoops, LOOP_CAP, COUNTER, loopBoundWarnings } from '../../src/gl/loopGuard.js';
 
 const GUARD = `if (++${COUNTER} > ${LOOP_CAP}) break;`;
 const lines = (/** @type {string} */ s) => s.split('\n');
@@ -82,5 +82,26 @@ describe('loop guard', () => {
     });
     expect(v.code).toContain('varying highp float _lab_vcap;');
     expect(v.code).toContain('_lab_vcap = (');
+  });
+});
+
+describe('loop bounds a mediump index cannot reach', () => {
+  it('warns on a fragment shader int index with a literal bound past ±1023, at its line', () => {
+    const text =
+      'void main() {\n  float a = 0.0;\n  for (int i = 0; i < 100000000; i++) a += 1.0;\n}\n';
+    const w = loopBoundWarnings('playground/book.frag', text);
+    expect(w).toHaveLength(1);
+    expect(w[0]).toMatchObject({ file: 'playground/book.frag', line: 3, severity: 'warning' });
+    expect(w[0].message).toMatch(/mediump int.*highp int i/);
+  });
+
+  it('says nothing for a highp index, a highp default, a small bound, or a vertex shader', () => {
+    const loop = (/** @type {string} */ decl, /** @type {number} */ n) =>
+      `void main() { for (${decl} i = 0; i < ${n}; i++) {} }`;
+    expect(loopBoundWarnings('a.frag', loop('highp int', 1e8))).toEqual([]);
+    expect(loopBoundWarnings('a.frag', `precision highp int;\n${loop('int', 1e8)}`)).toEqual([]);
+    expect(loopBoundWarnings('a.frag', loop('int', 1000))).toEqual([]);
+    expect(loopBoundWarnings('a.vert', loop('int', 1e8))).toEqual([]);
+    expect(loopBoundWarnings('a.frag', loop('mediump int', 50000))).toHaveLength(1);
   });
 });
