@@ -19,10 +19,11 @@ export const DENSE_TRIANGLES = 100000;
  * @typedef {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,
  *   label?: string, state?: import('../gl/renderer.js').DrawState, near?: number, far?: number,
  *   color?: ArrayLike<number>, map?: import('../gl/renderer.js').TextureLike,
- *   mapRepeat?: number }} DrawOptions
+ *   mapRepeat?: number, mediump?: boolean }} DrawOptions
  *   state: in place of the cull state doubleSided gives (a stencil pass); near, far: the
  *   clipping planes; color: the unlit colour; map: a texture on the ambient and diffuse colour
- *   (Phong only: USE_MAP), repeated mapRepeat times across the uvs
+ *   (Phong only: USE_MAP), repeated mapRepeat times across the uvs; mediump: a phone's fp16
+ *   mediump emulated (Phong only, not with a map: EMULATE_MEDIUMP)
  */
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
@@ -71,6 +72,7 @@ export function createLitScene(ctx) {
     doubleSided = false,
     dense = false,
     texture = false,
+    mediump = false,
   ) => {
     // The ambient term's attenuation matters only where there is attenuation.
     const ambientAttenuated = attenuated && ambientAttenuation;
@@ -81,7 +83,8 @@ export function createLitScene(ctx) {
       8 * (dense ? 1 : 0) +
       16 * (ambientAttenuated ? 1 : 0) +
       32 * n +
-      1024 * (texture ? 1 : 0);
+      1024 * (texture ? 1 : 0) +
+      2048 * (mediump ? 1 : 0);
     let f = featureRecords.get(key);
     if (!f) {
       f =
@@ -97,7 +100,17 @@ export function createLitScene(ctx) {
                 dense,
                 texture,
               }
-            : { shading: mode, lights: n, attenuated, ambientAttenuated, doubleSided, dense };
+            : mediump
+              ? {
+                  shading: mode,
+                  lights: n,
+                  attenuated,
+                  ambientAttenuated,
+                  doubleSided,
+                  dense,
+                  mediump,
+                }
+              : { shading: mode, lights: n, attenuated, ambientAttenuated, doubleSided, dense };
       featureRecords.set(key, f);
     }
     return f;
@@ -182,7 +195,14 @@ export function createLitScene(ctx) {
       // Per-vertex lighting cannot turn the normal per fragment: double-sided is the cull state
       // alone there.
       const textured = mode === 'phong' && !!opts.map;
-      item.features = features(mode, count, mode === 'phong' && doubleSided, dense, textured);
+      item.features = features(
+        mode,
+        count,
+        mode === 'phong' && doubleSided,
+        dense,
+        textured,
+        mode === 'phong' && !textured && !!opts.mediump,
+      );
       item.uniforms = values;
       if (textured) {
         mapTextures.map = /** @type {import('../gl/renderer.js').TextureLike} */ (opts.map);

@@ -20,7 +20,9 @@ import { measureLater } from '../app/measureLater.js';
 import { summarize, paretoFront } from '../app/stats.js';
 
 export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
-export const LAB_SHADINGS = Object.freeze(/** @type {const} */ (['flat', 'gouraud', 'phong']));
+export const LAB_SHADINGS = Object.freeze(
+  /** @type {const} */ (['flat', 'gouraud', 'phong', 'phong-fp16']),
+);
 /** The Blinn-Phong page's default view: per fragment, 32 segments. */
 export const SITE_DEFAULT = Object.freeze({ shading: 'phong', level: 32 });
 const SS = 4;
@@ -103,6 +105,10 @@ export default {
           { value: 'flat', label: { pt: 'plana (flat)', en: 'flat' } },
           { value: 'gouraud', label: { pt: 'Gouraud', en: 'Gouraud' } },
           { value: 'phong', label: { pt: 'Phong', en: 'Phong' } },
+          {
+            value: 'phong-fp16',
+            label: { pt: 'Phong, mediump fp16 (celular)', en: 'Phong, fp16 mediump (phone)' },
+          },
         ],
         label: { pt: 'tonalização (vista)', en: 'shading (view)' },
       },
@@ -143,10 +149,13 @@ export default {
     };
     const modeOf = (/** @type {string} */ s) =>
       /** @type {'phong'|'gouraud'} */ (s === 'gouraud' ? 'gouraud' : 'phong');
+    /** 'phong-fp16': per fragment with a phone's mediump emulated (EMULATE_MEDIUMP). */
+    const halfOpts = { ...opts, mediump: true };
+    const optsOf = (/** @type {string} */ s) => (s === 'phong-fp16' ? halfOpts : opts);
 
     ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Cada ajuste custa tempo e erra contra uma referência. Referência: Blinn-Phong por fragmento, highp, numa esfera de 512 divisões (silhueta a menos de 0,02 px da esfera verdadeira), com 4 × 4 amostras por pixel. Erro em níveis de 8 bits: RMSE, máximo, PSNR e fração de pixels acima de 1/255, na imagem toda e no interior (longe do serrilhado da silhueta, que a referência suaviza e nenhum ajuste sem antisserrilhamento alcança). Tempo: quadros intercalados e forçados a terminar, mediana.',
-      en: "Every setting costs time and errs against one reference. Reference: per-fragment highp Blinn-Phong on a 512-segment sphere (silhouette within 0.02 px of the true sphere's), 4 × 4 samples a pixel. Error in 8-bit levels: RMSE, max, PSNR and share of pixels over 1/255, over the whole image and over the interior (away from the silhouette's aliasing, which the reference smooths and no setting without antialiasing reaches). Time: interleaved frames forced to finish, median.",
+      pt: 'Cada ajuste custa tempo e erra contra uma referência. Referência: Blinn-Phong por fragmento, highp, numa esfera de 512 divisões (silhueta a menos de 0,02 px da esfera verdadeira), com 4 × 4 amostras por pixel. Erro em níveis de 8 bits: RMSE, máximo, PSNR e fração de pixels acima de 1/255, na imagem toda e no interior (longe do serrilhado da silhueta, que a referência suaviza e nenhum ajuste sem antisserrilhamento alcança). Tempo: quadros intercalados e forçados a terminar, mediana. “Phong fp16” mostra o erro de um shader mediump num celular (fp16 emulado passo a passo); o seu tempo é o custo da emulação aqui, não o de um celular.',
+      en: "Every setting costs time and errs against one reference. Reference: per-fragment highp Blinn-Phong on a 512-segment sphere (silhouette within 0.02 px of the true sphere's), 4 × 4 samples a pixel. Error in 8-bit levels: RMSE, max, PSNR and share of pixels over 1/255, over the whole image and over the interior (away from the silhouette's aliasing, which the reference smooths and no setting without antialiasing reaches). Time: interleaved frames forced to finish, median. “Phong fp16” shows the error of a mediump shader on a phone (fp16 emulated step by step); its time is the emulation's cost here, not a phone's.",
     });
     const verdict = el('p', { 'data-testid': 'lab-verdict' }, ctx.text);
     const plotBox = el('div', { class: 'plots' }, ctx.text);
@@ -204,7 +213,7 @@ export default {
           const draw = () => {
             frame.clear(target);
             scene.begin(lights, surface);
-            scene.draw(mesh, rect, modeOf(shading), { ...opts, target });
+            scene.draw(mesh, rect, modeOf(shading), { ...optsOf(shading), target });
           };
           draw();
           frame.read(target, rect, px);
@@ -253,7 +262,7 @@ export default {
       const cheapest = within.length ? within.reduce((a, b) => (b.ms < a.ms ? b : a)) : null;
       const def = rows.find((r) => r.isDefault);
       const name = (/** @type {Row} */ r, /** @type {'pt'|'en'} */ l) =>
-        `${r.shading === 'flat' ? (l === 'pt' ? 'plana' : 'flat') : r.shading === 'gouraud' ? 'Gouraud' : 'Phong'} ${r.level}`;
+        `${r.shading === 'flat' ? (l === 'pt' ? 'plana' : 'flat') : r.shading === 'gouraud' ? 'Gouraud' : r.shading === 'phong-fp16' ? 'Phong fp16' : 'Phong'} ${r.level}`;
       const msg = (/** @type {'pt'|'en'} */ l) => {
         const anyWhole = rows.some((r) => r.max <= 1);
         const whole = anyWhole
@@ -350,6 +359,10 @@ export default {
                 { label: 'Gouraud', ...dots('#3498db') },
                 { label: 'Phong', ...dots('#e67e22') },
                 {
+                  label: ctx.t({ pt: 'Phong fp16 (celular)', en: 'Phong fp16 (phone)' }),
+                  ...dots('#c0392b'),
+                },
+                {
                   label: ctx.t({ pt: 'fronteira de Pareto', en: 'Pareto front' }),
                   stroke: '#2ecc71',
                   spanGaps: true,
@@ -367,6 +380,7 @@ export default {
               col((r) => r.shading === 'flat'),
               col((r) => r.shading === 'gouraud'),
               col((r) => r.shading === 'phong'),
+              col((r) => r.shading === 'phong-fp16'),
               col((r) => !!r.front),
               col((r) => !!r.isDefault),
             ]),
@@ -396,7 +410,7 @@ export default {
           meshFor(shading, Math.round(params.level)),
           [(w - s) >> 1, (h - s) >> 1, s, s],
           modeOf(shading),
-          opts,
+          optsOf(shading),
         );
       },
     };

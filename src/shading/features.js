@@ -12,7 +12,7 @@
  *   surface: the geometry pages' one-light per-fragment program; unlit: one flat colour
  * @typedef {{ shading: Shading, lights?: number, attenuated?: boolean, doubleSided?: boolean,
  *   dense?: boolean, twoTone?: boolean, ambientAttenuated?: boolean, texture?: boolean,
- *   environment?: boolean, bump?: boolean }} Features
+ *   environment?: boolean, bump?: boolean, mediump?: boolean }} Features
  * @typedef {{ vertex: string, fragment: string, defines: Record<string, number|boolean>,
  *   attributes: string[], key: string }} ProgramSpec
  */
@@ -102,6 +102,16 @@ export const FEATURE_TABLE = Object.freeze([
     meaning: {
       pt: 'malha densa: posição recuperada por fragmento (menos varyings)',
       en: 'dense mesh: position recovered per fragment (fewer varyings)',
+    },
+  },
+  {
+    key: 'mediump',
+    define: 'EMULATE_MEDIUMP',
+    // Per fragment: where a phone's fragment shader computes mediump in fp16.
+    shadings: ['phong'],
+    meaning: {
+      pt: 'mediump de celular emulado: cada passo do modelo arredondado a fp16',
+      en: "a phone's mediump emulated: every step of the model rounded to fp16",
     },
   },
   {

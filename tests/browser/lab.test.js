@@ -64,6 +64,13 @@ describe('the speed/accuracy lab', () => {
         /The site's default \(Phong 32\): \d+\.\d % of the interior over 1\/255, (on|off) the Pareto front/,
       );
       await page.waitForFunction(() => document.querySelectorAll('.plots .uplot').length === 1);
+      // A phone's fp16 mediump (emulated) errs at least as much as highp, at the same level.
+      const half = await page.evaluate(() =>
+        window.__lab.view.measure({ levels: [96], shadings: ['phong', 'phong-fp16'], rounds: 1 }),
+      );
+      expect(half.map((/** @type {any} */ r) => r.shading)).toEqual(['phong', 'phong-fp16']);
+      expect(half[1].rmse).toBeGreaterThan(half[0].rmse);
+      expect(half[1].interiorOver).toBeGreaterThanOrEqual(half[0].interiorOver);
       expect(errors).toEqual([]);
     } finally {
       await page.close();

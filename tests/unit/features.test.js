@@ -19,9 +19,15 @@ describe('the feature table', () => {
       ATTENUATE_AMBIENT: false,
       DOUBLE_SIDED: false,
       FRAGMENT_POSITION: false,
+      EMULATE_MEDIUMP: false,
       USE_MAP: false,
     });
     expect(p.key).toBe('lit.vert|lit.frag|LIGHTS,NO_ATTENUATION,NUM_LIGHTS=1');
+    // A phone's mediump, emulated: per fragment only.
+    const h = programFor({ shading: 'phong', lights: 1, attenuated: false, mediump: true });
+    expect(h.defines.EMULATE_MEDIUMP).toBe(true);
+    expect(h.key).toBe('lit.vert|lit.frag|EMULATE_MEDIUMP,LIGHTS,NO_ATTENUATION,NUM_LIGHTS=1');
+    expect(() => programFor({ shading: 'gouraud', lights: 1, mediump: true })).toThrow();
     expect(programFor({ shading: 'phong', lights: 3, attenuated: true }).defines.NUM_LIGHTS).toBe(
       3,
     );
