@@ -28,6 +28,9 @@ export function createEditWatch({
   probeFrame,
   lab,
 }) {
+  /** Seconds as said: one decimal under 10 s (a late frame at 0.3 s is not "0 s"). */
+  const seconds = (/** @type {number} */ ms) =>
+    ms < 10_000 ? (ms / 1000).toFixed(1) : (ms / 1000).toFixed(0);
   const gpu = createGpuWatch(gl, {
     lateMs,
     slowMs: 200,
@@ -35,8 +38,8 @@ export function createEditWatch({
     late: (ms) =>
       status(
         {
-          pt: `O último quadro ainda não terminou após ${(ms / 1000).toFixed(0)} s: o shader editado faz trabalho demais (um laço muito longo?). Corrija o texto; se a aba travar, ao reabrir a página ela não roda esta edição sozinha.`,
-          en: `The last frame has not finished after ${(ms / 1000).toFixed(0)} s: the edited shader does too much work (a loop too long?). Fix the text; if the tab freezes, reopening the page will not run this edit by itself.`,
+          pt: `O último quadro ainda não terminou após ${seconds(ms).replace('.', ',')} s: o shader editado faz trabalho demais (um laço muito longo?). Corrija o texto; se a aba travar, ao reabrir a página ela não roda esta edição sozinha.`,
+          en: `The last frame has not finished after ${seconds(ms)} s: the edited shader does too much work (a loop too long?). Fix the text; if the tab freezes, reopening the page will not run this edit by itself.`,
         },
         'error',
       ),

@@ -2,8 +2,8 @@
  * No shader can lock a student out, tried through the real editor (typing and pasting): every loop
  * of the student's text is capped (and the cap reported), a frame that never finishes is reported
  * without blocking the page, an edit whose first frame never finished is not run again on the next
- * load, a broken shader can be shared, and the editor offers only real files. (The report of a
- * frame still running after 2 s has no test yet: see the closing note of this session.)
+ * load, a broken shader can be shared, and the editor offers only real files. A frame still
+ * running is said while it runs.
  */
 import { describe, it, expect, afterEach } from 'vitest';
 import { openPage } from '../support/pages.js';
@@ -78,6 +78,22 @@ void main() {
 }
 `;
 
+/** Heavy but finite: every pixel runs its loop to the cap, each iteration costly. */
+const HEAVY = `#ifdef GL_ES
+precision highp float;
+#endif
+uniform vec2 u_resolution;
+void main() {
+  vec2 p = gl_FragCoord.xy / u_resolution;
+  float a = 0.0;
+  for (highp int i = 0; i < 100000; i++) {
+    a += sin(a + p.x * float(i)) * cos(p.y + a) + pow(abs(a) + 1.0, 0.5);
+    a += sin(a * 1.1) * cos(a * 0.9 + p.x) + pow(abs(a) + 2.0, 0.3) + exp(-abs(a)) + log(abs(a) + 1.0);
+  }
+  gl_FragColor = vec4(fract(a), p, 1.0);
+}
+`;
+
 const SHADERTOY_WHILE = `void mainImage(out vec4 fragColor, in vec2 fragCoord)
 {
   float t = 0.0;
@@ -139,6 +155,55 @@ describe('the loop guard', () => {
     ]);
     expect(warning[0]).toBe(String(line));
     expect(warning[1]).toMatch(/mediump int.*declare it 'highp int i'/);
+    expect(errors).toEqual([]);
+  });
+
+  it('a frame still running is said while it runs, without blocking the page, and cleared when it ends', async () => {
+    // A heavy shader that finishes (every loop capped at 1000 iterations, each costly), on the
+    // desktop playground, which animates; a frame counts as late after 50 ms.
+    const r = await openPage('page.html?p=playground&lang=en&example=book&lateMs=50', {
+      width: 1280,
+      height: 800,
+    });
+    opened.push(r.page);
+    const { page, errors } = r;
+    await openEditor(page);
+    const verified = await page.evaluate(() => window.__lab.editsVerified ?? 0);
+    await paste(page, HEAVY);
+    expect(await page.evaluate(() => window.__lab.editor.lastResult.ok)).toBe(true);
+    // Said while the frame runs: the page answers (this evaluate returns) before it is verified.
+    const seen = await page.waitForFunction(
+      (n) => {
+        const notice = document.querySelector('[data-testid=gpu-notice]')?.textContent ?? '';
+        return /has not finished after \d+\.\d s/.test(notice)
+          ? {
+              notice,
+              verified: window.__lab.editsVerified ?? 0,
+              status: document.querySelector('.stage .status')?.textContent,
+            }
+          : (window.__lab.editsVerified ?? 0) > n
+            ? { notice: 'finished before it was said', verified: window.__lab.editsVerified }
+            : false;
+      },
+      { polling: 50, timeout: 60_000 },
+      verified,
+    );
+    const at = /** @type {any} */ (await seen.jsonValue());
+    expect(at.notice).toMatch(/has not finished after/);
+    expect(at.verified).toBe(verified);
+    expect(at.status).toMatch(/has not finished after/);
+    // When the frame finished, the edit is trusted and the message goes.
+    await page.waitForFunction(
+      (n) => (window.__lab.editsVerified ?? 0) > n,
+      { timeout: 120_000 },
+      verified,
+    );
+    await page.waitForFunction(
+      () =>
+        !/has not finished/.test(
+          document.querySelector('[data-testid=gpu-notice]')?.textContent ?? '',
+        ),
+    );
     expect(errors).toEqual([]);
   });
 
