@@ -18,6 +18,7 @@ import { lightRig, material } from '../shading/materials.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { summarize, paretoFront } from '../app/stats.js';
+import { EXTREMES } from './lab-extremes.js';
 
 export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
 export const LAB_SHADINGS = Object.freeze(
@@ -160,6 +161,24 @@ export default {
     const verdict = el('p', { 'data-testid': 'lab-verdict' }, ctx.text);
     const plotBox = el('div', { class: 'plots' }, ctx.text);
     const table = el('table', { 'data-testid': 'lab-table' }, ctx.text);
+    // The extremes suite: each family, what holds there, and the test that holds it.
+    ctx.bindText(el('h3', {}, ctx.text), {
+      pt: 'Extremos: o que é testado, e onde',
+      en: 'Extremes: what is tested, and where',
+    });
+    const extremes = el('table', { 'data-testid': 'lab-extremes' }, ctx.text);
+    tableHead(ctx, extremes, [
+      { pt: 'família', en: 'family' },
+      { pt: 'o que vale', en: 'what holds' },
+      { pt: 'teste', en: 'test' },
+    ]);
+    for (const x of EXTREMES) {
+      const tr = el('tr', {}, extremes);
+      ctx.bindText(el('td', {}, tr), x.family);
+      ctx.bindText(el('td', {}, tr), x.holds);
+      const code = el('code', {}, el('td', {}, tr));
+      code.textContent = `${x.file}: “${x.test}”`;
+    }
     /** @type {Row[]} */
     let rows = [];
     /** @type {any} */
@@ -284,7 +303,8 @@ export default {
           : '';
         return whole + c + d;
       };
-      ctx.bindText(verdict, { pt: msg('pt'), en: msg('en') });
+      // Portuguese decimals take a comma.
+      ctx.bindText(verdict, { pt: msg('pt').replace(/(\d)\.(\d)/g, '$1,$2'), en: msg('en') });
       tableHead(ctx, table, [
         { pt: 'ajuste', en: 'setting' },
         { pt: 'triângulos', en: 'triangles' },

@@ -39,3 +39,16 @@ describe("the lab's error against the reference", () => {
     expect(e.psnr).toBeCloseTo(20 * Math.log10(255 / e.rmse), 12);
   });
 });
+
+describe('the extremes the lab page lists', () => {
+  it('each names a test that exists, in the file it names', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { EXTREMES } = await import('../../src/pages/lab-extremes.js');
+    expect(EXTREMES.length).toBeGreaterThanOrEqual(15);
+    for (const e of EXTREMES) {
+      const text = readFileSync(new URL(`../../${e.file}`, import.meta.url), 'utf8');
+      expect(text.includes(e.test), `${e.file}: ${e.test}`).toBe(true);
+      expect(e.family.pt && e.family.en && e.holds.pt && e.holds.en).toBeTruthy();
+    }
+  });
+});
