@@ -87,30 +87,15 @@ export function createLitScene(ctx) {
       2048 * (mediump ? 1 : 0);
     let f = featureRecords.get(key);
     if (!f) {
-      f =
-        mode === 'gouraud'
-          ? { shading: mode, lights: n, attenuated, ambientAttenuated }
-          : texture
-            ? {
-                shading: mode,
-                lights: n,
-                attenuated,
-                ambientAttenuated,
-                doubleSided,
-                dense,
-                texture,
-              }
-            : mediump
-              ? {
-                  shading: mode,
-                  lights: n,
-                  attenuated,
-                  ambientAttenuated,
-                  doubleSided,
-                  dense,
-                  mediump,
-                }
-              : { shading: mode, lights: n, attenuated, ambientAttenuated, doubleSided, dense };
+      if (mode === 'gouraud') f = { shading: mode, lights: n, attenuated, ambientAttenuated };
+      else {
+        /** @type {import('../shading/features.js').Features} */
+        const r = { shading: mode, lights: n, attenuated, ambientAttenuated, doubleSided, dense };
+        // Only the features asked for are set on the record.
+        if (texture) r.texture = true;
+        if (mediump) r.mediump = true;
+        f = r;
+      }
       featureRecords.set(key, f);
     }
     return f;

@@ -258,6 +258,11 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
     );
   }
   ctx.onLang(() => draw());
+  // The charts hold listeners of their own: they go with the page.
+  ctx.signal.addEventListener('abort', () => {
+    for (const c of charts) c.destroy();
+    charts = [];
+  });
 
   return {
     measure,

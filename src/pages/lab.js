@@ -410,6 +410,8 @@ export default {
       );
     }
     ctx.onLang(() => plot());
+    // A chart holds listeners of its own: it goes with the page.
+    ctx.signal.addEventListener('abort', () => chart?.destroy());
     const later = measureLater(ctx, measure);
 
     return {

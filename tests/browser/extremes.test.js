@@ -5,7 +5,7 @@
  * with a message.
  */
 import { describe, it, expect } from 'vitest';
-import { openPage } from '../support/pages.js';
+import { viewLinkOf, openPage } from '../support/pages.js';
 import { captureCanvas } from '../support/images.js';
 import { decodeView, encodeView } from '../../src/app/viewLink.js';
 
@@ -72,11 +72,7 @@ describe('closed surfaces never show the background through them', () => {
 
   it('exponents 0.01 in a view link: clamped to the range with a message, and no crack', async () => {
     const a = await openPage(`${TOROID}&e1=0.05&e2=0.05`);
-    await a.page.click('[data-testid=view-link]');
-    const url = await a.page.$eval(
-      '[data-testid=view-url]',
-      (e) => /** @type {HTMLInputElement} */ (e).value,
-    );
+    const url = await viewLinkOf(a.page);
     await a.page.close();
     const decoded = decodeView(new URL(url).hash);
     if (!decoded.present || !decoded.ok) throw new Error('the page gave no view link');

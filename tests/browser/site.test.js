@@ -4,7 +4,7 @@
  * on demand.
  */
 import { describe, it, expect } from 'vitest';
-import { animationFrames, openPage, setControl } from '../support/pages.js';
+import { animationFrames, openPage, setControl, viewLinkOf } from '../support/pages.js';
 import { captureCanvas, diffImages } from '../support/images.js';
 import { pages, readyPages } from '../../src/course.js';
 import { decodeView } from '../../src/app/viewLink.js';
@@ -308,11 +308,7 @@ describe('view links', () => {
       return window.__lab.nextFrame();
     });
     const before = await captureCanvas(a.page);
-    await a.page.click('[data-testid=view-link]');
-    const url = await a.page.$eval(
-      '[data-testid=view-url]',
-      (e) => /** @type {HTMLInputElement} */ (e).value,
-    );
+    const url = await viewLinkOf(a.page);
     await a.page.close();
     expect(url).toMatch(/#view=/);
     const b = await openPage(url.slice(url.indexOf('page.html')));
@@ -335,11 +331,7 @@ describe('view links', () => {
         it(entry.id, async () => {
           // At a quarter of the pixels: the link and the status line are what is checked.
           const a = await openPage(`page.html?p=${entry.id}&capture&scale=0.25`);
-          await a.page.click('[data-testid=view-link]');
-          const url = await a.page.$eval(
-            '[data-testid=view-url]',
-            (e) => /** @type {HTMLInputElement} */ (e).value,
-          );
+          const url = await viewLinkOf(a.page);
           await a.page.close();
           const decoded = decodeView(new URL(url).hash);
           expect([entry.id, decoded.present && decoded.ok]).toEqual([entry.id, true]);

@@ -116,3 +116,12 @@ export function animationFrames(page, n) {
     n,
   );
 }
+
+/**
+ * "Link to this view" as a lecturer uses it: the button, then the link it shows.
+ * @param {import('puppeteer-core').Page} page @returns {Promise<string>}
+ */
+export async function viewLinkOf(page) {
+  await page.click('[data-testid=view-link]');
+  return page.$eval('[data-testid=view-url]', (e) => /** @type {HTMLInputElement} */ (e).value);
+}
