@@ -11,7 +11,8 @@
  */
 import { mat4 } from 'gl-matrix';
 import { createSphere } from '../geometry/sphere.js';
-import { flatShaded } from '../geometry/normals.js';
+import { flatShaded, vertexNormals } from '../geometry/normals.js';
+import { weldIndexed } from '../geometry/mesh.js';
 import { createLitScene } from '../app/litScene.js';
 import { BACKGROUND } from '../app/scene.js';
 import { lightRig, material } from '../shading/materials.js';
@@ -22,8 +23,24 @@ import { EXTREMES } from './lab-extremes.js';
 
 export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
 export const LAB_SHADINGS = Object.freeze(
-  /** @type {const} */ (['flat', 'gouraud', 'phong', 'phong-fp16']),
+  /** @type {const} */ (['flat', 'gouraud', 'phong', 'phong-averaged', 'phong-fp16']),
 );
+/**
+ * The sphere as a setting builds it: flat (face normals), analytic normals n = p (Gouraud, Phong,
+ * Phong fp16), or 'phong-averaged': the seam and pole copies welded, then Gouraud's unweighted
+ * average of the face normals, as the slide builds a mesh's normals (a normal method as a knob).
+ * @param {string} shading @param {number} level
+ * @returns {import('../gl/buffers.js').Mesh}
+ */
+export function labMesh(shading, level) {
+  const s = createSphere({ segments: level, rings: Math.max(2, level >> 1) });
+  if (shading === 'flat') return flatShaded(s);
+  if (shading !== 'phong-averaged') return s;
+  const w = weldIndexed(s.positions, s.indices, 1e-6);
+  const positions = Float32Array.from(w.positions);
+  return { positions, normals: vertexNormals(positions, w.indices), indices: w.indices };
+}
+
 /** The Blinn-Phong page's default view: per fragment, 32 segments. */
 export const SITE_DEFAULT = Object.freeze({ shading: 'phong', level: 32 });
 const SS = 4;
@@ -107,6 +124,10 @@ export default {
           { value: 'gouraud', label: { pt: 'Gouraud', en: 'Gouraud' } },
           { value: 'phong', label: { pt: 'Phong', en: 'Phong' } },
           {
+            value: 'phong-averaged',
+            label: { pt: 'Phong, normais médias', en: 'Phong, averaged normals' },
+          },
+          {
             value: 'phong-fp16',
             label: { pt: 'Phong, mediump fp16 (celular)', en: 'Phong, fp16 mediump (phone)' },
           },
@@ -141,8 +162,7 @@ export default {
       const key = `${shading} ${level}`;
       let m = meshCache.get(key);
       if (!m) {
-        const s = createSphere({ segments: level, rings: Math.max(2, level >> 1) });
-        m = shading === 'flat' ? flatShaded(s) : s;
+        m = labMesh(shading, level);
         if (meshCache.size > 4) meshCache.clear();
         meshCache.set(key, m);
       }
@@ -226,8 +246,7 @@ export default {
       for (const shading of shadings)
         for (const level of levels) {
           const t0 = performance.now();
-          const s = createSphere({ segments: level, rings: Math.max(2, level >> 1) });
-          const mesh = shading === 'flat' ? flatShaded(s) : s;
+          const mesh = labMesh(shading, level);
           const buildMs = performance.now() - t0;
           const draw = () => {
             frame.clear(target);
@@ -281,7 +300,7 @@ export default {
       const cheapest = within.length ? within.reduce((a, b) => (b.ms < a.ms ? b : a)) : null;
       const def = rows.find((r) => r.isDefault);
       const name = (/** @type {Row} */ r, /** @type {'pt'|'en'} */ l) =>
-        `${r.shading === 'flat' ? (l === 'pt' ? 'plana' : 'flat') : r.shading === 'gouraud' ? 'Gouraud' : r.shading === 'phong-fp16' ? 'Phong fp16' : 'Phong'} ${r.level}`;
+        `${r.shading === 'flat' ? (l === 'pt' ? 'plana' : 'flat') : r.shading === 'gouraud' ? 'Gouraud' : r.shading === 'phong-fp16' ? 'Phong fp16' : r.shading === 'phong-averaged' ? (l === 'pt' ? 'Phong médias' : 'Phong averaged') : 'Phong'} ${r.level}`;
       const msg = (/** @type {'pt'|'en'} */ l) => {
         const anyWhole = rows.some((r) => r.max <= 1);
         const whole = anyWhole
@@ -379,6 +398,10 @@ export default {
                 { label: 'Gouraud', ...dots('#3498db') },
                 { label: 'Phong', ...dots('#e67e22') },
                 {
+                  label: ctx.t({ pt: 'Phong, normais médias', en: 'Phong, averaged normals' }),
+                  ...dots('#9b59b6'),
+                },
+                {
                   label: ctx.t({ pt: 'Phong fp16 (celular)', en: 'Phong fp16 (phone)' }),
                   ...dots('#c0392b'),
                 },
@@ -400,6 +423,7 @@ export default {
               col((r) => r.shading === 'flat'),
               col((r) => r.shading === 'gouraud'),
               col((r) => r.shading === 'phong'),
+              col((r) => r.shading === 'phong-averaged'),
               col((r) => r.shading === 'phong-fp16'),
               col((r) => !!r.front),
               col((r) => !!r.isDefault),

@@ -71,6 +71,17 @@ describe('the speed/accuracy lab', () => {
       expect(half.map((/** @type {any} */ r) => r.shading)).toEqual(['phong', 'phong-fp16']);
       expect(half[1].rmse).toBeGreaterThan(half[0].rmse);
       expect(half[1].interiorOver).toBeGreaterThanOrEqual(half[0].interiorOver);
+      // Normals by the slide's average (welded, unweighted) err more than n = p on a coarse
+      // sphere, and take a build step n = p does not.
+      const avg = await page.evaluate(() =>
+        window.__lab.view.measure({
+          levels: [8],
+          shadings: ['phong', 'phong-averaged'],
+          rounds: 1,
+        }),
+      );
+      expect(avg[1].rmse).toBeGreaterThan(avg[0].rmse);
+      expect(avg[1].triangles).toBe(avg[0].triangles);
       expect(errors).toEqual([]);
     } finally {
       await page.close();
