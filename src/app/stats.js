@@ -82,6 +82,34 @@ export function timersAgree(gpu, wall, resolution) {
   return gpu.n > 0 && wall.n > 0 && gpu.median >= 0 && gpu.median <= wall.median + 2 * resolution;
 }
 
+/** The timer query's step as pages show it: nanoseconds, shown to the microsecond. */
+export const GPU_RESOLUTION = 1e-3;
+
+/**
+ * The times a page reports from one harness run (gl/frameTimer.js's Timings): the GPU's own
+ * where its timer query is consistent with the wall clock for every variant (timersAgree), else
+ * the wall clock; with the resolution that goes with them and the clock's name.
+ * @param {{ wall: Record<string, number[]>, gpu: Record<string, number[]>|null,
+ *   resolution: number }} t
+ */
+export function believedTimes(t) {
+  /** @param {Record<string, number[]>} r @returns {Record<string, Summary>} */
+  const each = (r) => Object.fromEntries(Object.entries(r).map(([k, v]) => [k, summarize(v)]));
+  const wall = each(t.wall);
+  const gpu = t.gpu ? each(t.gpu) : null;
+  const useGpu =
+    !!gpu && Object.keys(wall).every((k) => timersAgree(gpu[k], wall[k], t.resolution));
+  return {
+    /** Per variant, per round: what costs are taken from. */
+    samples: useGpu && t.gpu ? t.gpu : t.wall,
+    resolution: useGpu ? GPU_RESOLUTION : t.resolution,
+    method: useGpu ? 'timer query' : 'read-back',
+    useGpu,
+    wall,
+    gpu,
+  };
+}
+
 /**
  * Which of two paired timings costs more, beyond the noise: 'a', 'b', or 'tie'.
  * @param {ArrayLike<number>} a @param {ArrayLike<number>} b @param {number} resolution

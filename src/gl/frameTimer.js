@@ -7,15 +7,16 @@
  * - `EXT_disjoint_timer_query_webgl2`: the GPU's own elapsed time for the frame's commands,
  *   read asynchronously after the rounds; a round during which the GPU reported a disjoint
  *   event (its clock was interrupted) is dropped.
- * The first `warmup` rounds are not kept (shader compiles, first uploads). Time statistics are
- * app/stats.js's. The queries do not touch the renderer's bound state.
+ * The first `warmup` rounds are not kept (shader compiles, first uploads). Time statistics, and
+ * which clock to believe, are app/stats.js's (believedTimes). The queries do not touch the
+ * renderer's bound state.
  */
 
 /**
  * @typedef {{ name: string, draw: () => void, finish: () => void }} Variant
  *   draw: one frame; finish: forces it to complete (a read-back of one pixel)
  * @typedef {{ wall: Record<string, number[]>, gpu: Record<string, number[]>|null,
- *   disjoint: number, method: string, resolution: number }} Timings
+ *   disjoint: number, resolution: number }} Timings
  *   gpu: null without the extension; disjoint: rounds dropped for a disjoint event;
  *   resolution: of performance.now() here, in ms
  */
@@ -39,9 +40,6 @@ export function createFrameTimer(gl) {
   const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2');
   const resolution = clockResolution();
   return {
-    /** Which clocks are used. */
-    method: ext ? 'timer query + read-back' : 'read-back',
-    resolution,
     /**
      * @param {Variant[]} variants
      * @param {{ rounds?: number, warmup?: number, poll?: () => Promise<void> }} [opts]
@@ -77,7 +75,7 @@ export function createFrameTimer(gl) {
         }
         if (r >= warmup) roundDisjoint.push(ext ? !!gl.getParameter(ext.GPU_DISJOINT_EXT) : false);
       }
-      if (!ext) return { wall, gpu: null, disjoint: 0, method: 'read-back', resolution };
+      if (!ext) return { wall, gpu: null, disjoint: 0, resolution };
       const wait = poll ?? (() => new Promise((res) => setTimeout(res, 0)));
       const all = Object.values(queries).flat();
       for (let k = 0; k < 500; k++) {
@@ -105,13 +103,7 @@ export function createFrameTimer(gl) {
           if (q) gl.deleteQuery(q);
         });
       }
-      return {
-        wall,
-        gpu,
-        disjoint: dropped / variants.length,
-        method: 'timer query + read-back',
-        resolution,
-      };
+      return { wall, gpu, disjoint: dropped / variants.length, resolution };
     },
   };
 }

@@ -20,6 +20,7 @@ import { measureLater } from '../app/measureLater.js';
 import { createShowPass, SHOW } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 import { createPreserveDemo } from '../gl/preserveDemo.js';
+import { loadUPlot } from '../app/plot.js';
 
 /** @typedef {import('../gl/renderer.js').DrawState} DrawState */
 
@@ -407,55 +408,53 @@ export default {
       if (results.length) drawPlot();
     });
     function drawPlot() {
-      Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
-        ([{ default: UPlot }]) => {
-          if (ctx.signal.aborted) return;
-          const near = Number(params.plotNear);
-          const rows = results.filter((r) => r.near === near);
-          const xs = rows.map((r) => r.z);
-          /** @type {any[]} */
-          const data = [
-            xs,
-            rows.map((r) => r.formula),
-            ...PROBE_FORMATS.map((_, i) => rows.map((r) => r.measured[i]?.step ?? null)),
-          ];
-          const colors = ['#888', '#e67e22', '#3498db', '#2ecc71', '#e84393'];
-          const series = [
-            { label: 'z' },
-            {
-              label: ctx.t({ pt: 'Δz 24 bits (fórmula)', en: 'Δz 24 bits (formula)' }),
-              stroke: colors[0],
-              dash: [6, 4],
-            },
-            ...PROBE_FORMATS.map((f, i) => ({
-              label: ctx.t({ pt: f.label.replace('reversed', 'invertido'), en: f.label }),
-              stroke: colors[i + 1],
-              points: { show: true },
-            })),
-          ];
-          plot?.destroy();
-          plot = new UPlot(
-            {
-              width: Math.min(560, ctx.text.clientWidth || 560),
-              height: 260,
-              title: `near = ${near}`,
-              scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
-              axes: [
-                { label: 'z' },
-                {
-                  label: 'δ',
-                  size: 60,
-                  values: (/** @type {any} */ _u, /** @type {number[]} */ ticks) =>
-                    ticks.map((v) => (Number.isFinite(v) ? v.toExponential(0) : '')),
-                },
-              ],
-              series,
-            },
-            data,
-            plotBox,
-          );
-        },
-      );
+      loadUPlot(ctx).then((UPlot) => {
+        if (!UPlot) return;
+        const near = Number(params.plotNear);
+        const rows = results.filter((r) => r.near === near);
+        const xs = rows.map((r) => r.z);
+        /** @type {any[]} */
+        const data = [
+          xs,
+          rows.map((r) => r.formula),
+          ...PROBE_FORMATS.map((_, i) => rows.map((r) => r.measured[i]?.step ?? null)),
+        ];
+        const colors = ['#888', '#e67e22', '#3498db', '#2ecc71', '#e84393'];
+        const series = [
+          { label: 'z' },
+          {
+            label: ctx.t({ pt: 'Δz 24 bits (fórmula)', en: 'Δz 24 bits (formula)' }),
+            stroke: colors[0],
+            dash: [6, 4],
+          },
+          ...PROBE_FORMATS.map((f, i) => ({
+            label: ctx.t({ pt: f.label.replace('reversed', 'invertido'), en: f.label }),
+            stroke: colors[i + 1],
+            points: { show: true },
+          })),
+        ];
+        plot?.destroy();
+        plot = new UPlot(
+          {
+            width: Math.min(560, ctx.text.clientWidth || 560),
+            height: 260,
+            title: `near = ${near}`,
+            scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
+            axes: [
+              { label: 'z' },
+              {
+                label: 'δ',
+                size: 60,
+                values: (/** @type {any} */ _u, /** @type {number[]} */ ticks) =>
+                  ticks.map((v) => (Number.isFinite(v) ? v.toExponential(0) : '')),
+              },
+            ],
+            series,
+          },
+          data,
+          plotBox,
+        );
+      });
     }
 
     const later = measureLater(ctx, measure);

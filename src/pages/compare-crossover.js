@@ -8,7 +8,8 @@
  */
 import { createTeapot } from '../geometry/teapot.js';
 import { el, tableHead } from '../app/dom.js';
-import { summarize, timersAgree, dearer, crossover } from '../app/stats.js';
+import { summarize, believedTimes, dearer, crossover } from '../app/stats.js';
+import { loadUPlot } from '../app/plot.js';
 
 export const SWEEP_LEVELS = Object.freeze([1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64]);
 export const SWEEP_SIZES = Object.freeze([64, 128, 256, 512, 1024]);
@@ -65,21 +66,12 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
       finish: () => frame.read(target, onePixel, one),
     });
     const t = await frame.frameTimer().time([variant('gouraud'), variant('phong')], { rounds });
-    const useGpu =
-      !!t.gpu &&
-      ['gouraud', 'phong'].every((k) =>
-        timersAgree(
-          summarize(/** @type {Record<string, number[]>} */ (t.gpu)[k]),
-          summarize(t.wall[k]),
-          t.resolution,
-        ),
-      );
-    const s = useGpu && t.gpu ? t.gpu : t.wall;
+    const { samples: s, resolution, method } = believedTimes(t);
     return {
       gouraud: summarize(s.gouraud).median,
       phong: summarize(s.phong).median,
-      verdict: dearer(s.phong, s.gouraud, useGpu ? 1e-3 : t.resolution),
-      method: useGpu ? 'timer query' : 'read-back',
+      verdict: dearer(s.phong, s.gouraud, resolution),
+      method,
     };
   }
 
@@ -204,58 +196,56 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
   function draw() {
     if (!last) return;
     const data = last;
-    Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
-      ([{ default: UPlot }]) => {
-        if (ctx.signal.aborted) return;
-        for (const c of charts) c.destroy();
-        plots.replaceChildren();
-        const width = Math.min(520, ctx.text.clientWidth || 520);
-        const series = (/** @type {import('../app/i18n.js').Msg} */ xLabel) => [
-          { label: ctx.t(xLabel) },
-          { label: 'Gouraud', stroke: '#3498db', points: { show: true } },
-          { label: 'Phong', stroke: '#e67e22', points: { show: true } },
+    loadUPlot(ctx).then((UPlot) => {
+      if (!UPlot) return;
+      for (const c of charts) c.destroy();
+      plots.replaceChildren();
+      const width = Math.min(520, ctx.text.clientWidth || 520);
+      const series = (/** @type {import('../app/i18n.js').Msg} */ xLabel) => [
+        { label: ctx.t(xLabel) },
+        { label: 'Gouraud', stroke: '#3498db', points: { show: true } },
+        { label: 'Phong', stroke: '#e67e22', points: { show: true } },
+        {
+          label: ctx.t({ pt: 'vista atual', en: 'current view' }),
+          stroke: '#ffb347',
+          width: 0,
+          points: { show: true, size: 12, fill: '#ffb347' },
+        },
+      ];
+      const plot = (
+        /** @type {Point[]} */ pts,
+        /** @type {import('../app/i18n.js').Msg} */ xLabel,
+        /** @type {(p: Point) => boolean} */ isCurrent,
+      ) =>
+        new UPlot(
           {
-            label: ctx.t({ pt: 'vista atual', en: 'current view' }),
-            stroke: '#ffb347',
-            width: 0,
-            points: { show: true, size: 12, fill: '#ffb347' },
+            width,
+            height: 220,
+            scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
+            axes: [{ label: ctx.t(xLabel) }, { label: 'ms', size: 55 }],
+            series: series(xLabel),
           },
-        ];
-        const plot = (
-          /** @type {Point[]} */ pts,
-          /** @type {import('../app/i18n.js').Msg} */ xLabel,
-          /** @type {(p: Point) => boolean} */ isCurrent,
-        ) =>
-          new UPlot(
-            {
-              width,
-              height: 220,
-              scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
-              axes: [{ label: ctx.t(xLabel) }, { label: 'ms', size: 55 }],
-              series: series(xLabel),
-            },
-            /** @type {any} */ ([
-              pts.map((p) => p.x),
-              pts.map((p) => p.gouraud),
-              pts.map((p) => p.phong),
-              pts.map((p) => (isCurrent(p) ? Math.max(p.gouraud, p.phong) : null)),
-            ]),
-            el('div', {}, plots),
-          );
-        charts = [
-          plot(
-            data.byLevel,
-            { pt: `triângulos (${SWEEP_SIZE}² px)`, en: `triangles (${SWEEP_SIZE}² px)` },
-            (p) => p.level === data.level,
-          ),
-          plot(
-            data.bySize,
-            { pt: `pixels (nível ${data.level})`, en: `pixels (level ${data.level})` },
-            (p) => p.size === SWEEP_SIZE,
-          ),
-        ];
-      },
-    );
+          /** @type {any} */ ([
+            pts.map((p) => p.x),
+            pts.map((p) => p.gouraud),
+            pts.map((p) => p.phong),
+            pts.map((p) => (isCurrent(p) ? Math.max(p.gouraud, p.phong) : null)),
+          ]),
+          el('div', {}, plots),
+        );
+      charts = [
+        plot(
+          data.byLevel,
+          { pt: `triângulos (${SWEEP_SIZE}² px)`, en: `triangles (${SWEEP_SIZE}² px)` },
+          (p) => p.level === data.level,
+        ),
+        plot(
+          data.bySize,
+          { pt: `pixels (nível ${data.level})`, en: `pixels (level ${data.level})` },
+          (p) => p.size === SWEEP_SIZE,
+        ),
+      ];
+    });
   }
   ctx.onLang(() => draw());
   // The charts hold listeners of their own: they go with the page.

@@ -20,7 +20,7 @@ import { createViews } from '../app/viewports.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { createCrossover } from './compare-crossover.js';
-import { summarize, costAbove, formatTime, formatCost, timersAgree } from '../app/stats.js';
+import { believedTimes, costAbove, formatTime, formatCost } from '../app/stats.js';
 
 const MEASURE_SIZE = 256;
 /** The table's names of the three shadings. */
@@ -239,15 +239,8 @@ export default {
       ]);
       if (run !== runs || ctx.signal.aborted) return lab.measurements;
       frame.dropTarget('measure');
-      const wall = Object.fromEntries(Object.entries(t.wall).map(([k, v]) => [k, summarize(v)]));
-      const gpu = t.gpu
-        ? Object.fromEntries(Object.entries(t.gpu).map(([k, v]) => [k, summarize(v)]))
-        : null;
       // The GPU's own time is believed only where it is consistent with the wall clock.
-      const useGpu =
-        !!gpu && Object.keys(wall).every((k) => timersAgree(gpu[k], wall[k], t.resolution));
-      const primary = useGpu && t.gpu ? t.gpu : t.wall;
-      const resolution = useGpu ? 1e-3 : t.resolution;
+      const { wall, gpu, useGpu, samples: primary, resolution, method } = believedTimes(t);
 
       tableHead(ctx, results, [
         { pt: 'vista', en: 'view' },
@@ -318,7 +311,7 @@ export default {
         pt: `${size}×${size} px, nível ${level}, ${rounds} rodadas intercaladas, mediana ± meio intervalo interquartil; tempos só com as faces da frente; ${clocks.pt}; erro em níveis de 8 bits contra Phong no nível 32. Phong/Gouraud: ${whole.replace('.', ',')}× o tempo do quadro, ${shading.pt}. Com mais vértices que pixels (nível alto), Gouraud passa a custar mais: ilumina cada vértice, Phong só os pixels visíveis.`,
         en: `${size}×${size} px, level ${level}, ${rounds} interleaved rounds, median ± half the interquartile range; times with front faces only; ${clocks.en}; error in 8-bit levels against Phong at level 32. Phong/Gouraud: ${whole}× the frame time, ${shading.en}. With more vertices than pixels (high levels) Gouraud costs more: it lights every vertex, Phong only the visible pixels.`,
       });
-      out.method = useGpu ? 'timer query' : 'read-back';
+      out.method = method;
       measuredKey = key;
       markStale();
       lab.measurements = out;

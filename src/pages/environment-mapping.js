@@ -18,6 +18,7 @@ import { fresnelCurves } from '../shading/fresnel.js';
 import { FULL_SCREEN, DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
 import { el } from '../app/dom.js';
 import { teapotModelMatrix } from './teapot.js';
+import { loadUPlot } from '../app/plot.js';
 
 /** The cube maps' size (texels a face). */
 export const CUBE_SIZE = 128;
@@ -362,43 +363,41 @@ export default {
         pt: `Pior erro de Schlick contra as equações exatas: ${worst.toFixed(3)} a ${at.toFixed(1)}°.${n1 > n2 ? ` Schlick com o ângulo de incidência (sem reflexão interna total): erro de até ${naiveWorst.toFixed(2)}.` : ''}`,
         en: `Schlick's worst error against the exact equations: ${worst.toFixed(3)} at ${at.toFixed(1)}°.${n1 > n2 ? ` Schlick with the incidence angle (no total internal reflection): off by up to ${naiveWorst.toFixed(2)}.` : ''}`,
       });
-      Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
-        ([{ default: UPlot }]) => {
-          if (ctx.signal.aborted) return;
-          plot?.destroy();
-          const series = [
-            { label: 'θi (°)' },
-            { label: ctx.t({ pt: 'exato', en: 'exact' }), stroke: '#2c3e50', width: 2 },
-            { label: 'Schlick', stroke: '#e67e22' },
-            {
-              label: ctx.t({ pt: '|exato − Schlick|', en: '|exact − Schlick|' }),
-              stroke: '#c0392b',
-              dash: [4, 3],
-            },
-          ];
-          /** @type {any[]} */
-          const data = [c.angle, c.exact, c.schlick, diff];
-          if (n1 > n2) {
-            series.push({
-              label: ctx.t({ pt: 'Schlick, ângulo de incidência', en: 'Schlick, incidence angle' }),
-              stroke: '#8e44ad',
-              dash: [2, 2],
-            });
-            data.push(c.naive);
-          }
-          plot = new UPlot(
-            {
-              width: Math.min(560, ctx.text.clientWidth || 560),
-              height: 240,
-              scales: { x: { time: false }, y: { range: [0, 1] } },
-              axes: [{ label: 'θi (°)' }, { label: 'R' }],
-              series,
-            },
-            data,
-            plotBox,
-          );
-        },
-      );
+      loadUPlot(ctx).then((UPlot) => {
+        if (!UPlot) return;
+        plot?.destroy();
+        const series = [
+          { label: 'θi (°)' },
+          { label: ctx.t({ pt: 'exato', en: 'exact' }), stroke: '#2c3e50', width: 2 },
+          { label: 'Schlick', stroke: '#e67e22' },
+          {
+            label: ctx.t({ pt: '|exato − Schlick|', en: '|exact − Schlick|' }),
+            stroke: '#c0392b',
+            dash: [4, 3],
+          },
+        ];
+        /** @type {any[]} */
+        const data = [c.angle, c.exact, c.schlick, diff];
+        if (n1 > n2) {
+          series.push({
+            label: ctx.t({ pt: 'Schlick, ângulo de incidência', en: 'Schlick, incidence angle' }),
+            stroke: '#8e44ad',
+            dash: [2, 2],
+          });
+          data.push(c.naive);
+        }
+        plot = new UPlot(
+          {
+            width: Math.min(560, ctx.text.clientWidth || 560),
+            height: 240,
+            scales: { x: { time: false }, y: { range: [0, 1] } },
+            axes: [{ label: 'θi (°)' }, { label: 'R' }],
+            series,
+          },
+          data,
+          plotBox,
+        );
+      });
     }
 
     return {

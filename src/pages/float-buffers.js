@@ -22,6 +22,7 @@ import {
   renderSphere,
   imageError,
 } from '../shading/analyticSphere.js';
+import { loadUPlot } from '../app/plot.js';
 
 /** The three colour formats, in the order of the views. */
 export const FORMATS = /** @type {const} */ (['rgba8', 'rgba16f', 'rgba32f']);
@@ -296,39 +297,37 @@ export default {
       drawPlot();
     }
     function drawPlot() {
-      Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
-        ([{ default: UPlot }]) => {
-          if (ctx.signal.aborted) return;
-          const colors = ['#e67e22', '#3498db', '#2ecc71'];
-          plot?.destroy();
-          plot = new UPlot(
-            {
-              width: Math.min(560, ctx.text.clientWidth || 560),
-              height: 240,
-              scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
-              axes: [
-                { label: 'N' },
-                {
-                  label: 'RMS',
-                  size: 60,
-                  values: (/** @type {any} */ _u, /** @type {number[]} */ ticks) =>
-                    ticks.map((v) => (Number.isFinite(v) ? v.toExponential(0) : '')),
-                },
-              ],
-              series: [
-                { label: 'N' },
-                ...curve.map((c, i) => ({
-                  label: c.format,
-                  stroke: colors[i],
-                  points: { show: true },
-                })),
-              ],
-            },
-            /** @type {any} */ ([CURVE_FRAMES, ...curve.map((c) => c.errors)]),
-            plotBox,
-          );
-        },
-      );
+      loadUPlot(ctx).then((UPlot) => {
+        if (!UPlot) return;
+        const colors = ['#e67e22', '#3498db', '#2ecc71'];
+        plot?.destroy();
+        plot = new UPlot(
+          {
+            width: Math.min(560, ctx.text.clientWidth || 560),
+            height: 240,
+            scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
+            axes: [
+              { label: 'N' },
+              {
+                label: 'RMS',
+                size: 60,
+                values: (/** @type {any} */ _u, /** @type {number[]} */ ticks) =>
+                  ticks.map((v) => (Number.isFinite(v) ? v.toExponential(0) : '')),
+              },
+            ],
+            series: [
+              { label: 'N' },
+              ...curve.map((c, i) => ({
+                label: c.format,
+                stroke: colors[i],
+                points: { show: true },
+              })),
+            ],
+          },
+          /** @type {any} */ ([CURVE_FRAMES, ...curve.map((c) => c.errors)]),
+          plotBox,
+        );
+      });
     }
 
     /** The targets holding each format's mean of N (kept while N stays). */

@@ -20,11 +20,50 @@ import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { summarize, paretoFront } from '../app/stats.js';
 import { EXTREMES } from './lab-extremes.js';
+import { loadUPlot } from '../app/plot.js';
 
 export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
-export const LAB_SHADINGS = Object.freeze(
-  /** @type {const} */ (['flat', 'gouraud', 'phong', 'phong-averaged', 'phong-fp16']),
-);
+/**
+ * The lab's shadings, each once: its panel label (also the plot's legend), its short name (table
+ * and verdict), its colour in the plot, the program mode it draws with, and whether a phone's fp16
+ * mediump is emulated (EMULATE_MEDIUMP).
+ * @type {Readonly<Record<string, { label: import('../app/i18n.js').Msg,
+ *   short: import('../app/i18n.js').Msg, color: string, mode: 'phong'|'gouraud', mediump?: boolean }>>}
+ */
+export const SHADINGS = Object.freeze({
+  flat: {
+    label: { pt: 'plana (flat)', en: 'flat' },
+    short: { pt: 'plana', en: 'flat' },
+    color: '#95a5a6',
+    mode: 'phong',
+  },
+  gouraud: {
+    label: { pt: 'Gouraud', en: 'Gouraud' },
+    short: { pt: 'Gouraud', en: 'Gouraud' },
+    color: '#3498db',
+    mode: 'gouraud',
+  },
+  phong: {
+    label: { pt: 'Phong', en: 'Phong' },
+    short: { pt: 'Phong', en: 'Phong' },
+    color: '#e67e22',
+    mode: 'phong',
+  },
+  'phong-averaged': {
+    label: { pt: 'Phong, normais médias', en: 'Phong, averaged normals' },
+    short: { pt: 'Phong médias', en: 'Phong averaged' },
+    color: '#9b59b6',
+    mode: 'phong',
+  },
+  'phong-fp16': {
+    label: { pt: 'Phong, mediump fp16 (celular)', en: 'Phong, fp16 mediump (phone)' },
+    short: { pt: 'Phong fp16', en: 'Phong fp16' },
+    color: '#c0392b',
+    mode: 'phong',
+    mediump: true,
+  },
+});
+export const LAB_SHADINGS = Object.freeze(Object.keys(SHADINGS));
 /**
  * The sphere as a setting builds it: flat (face normals), analytic normals n = p (Gouraud, Phong,
  * Phong fp16), or 'phong-averaged': the seam and pole copies welded, then Gouraud's unweighted
@@ -119,19 +158,7 @@ export default {
         key: 'shading',
         type: 'choice',
         value: SITE_DEFAULT.shading,
-        options: [
-          { value: 'flat', label: { pt: 'plana (flat)', en: 'flat' } },
-          { value: 'gouraud', label: { pt: 'Gouraud', en: 'Gouraud' } },
-          { value: 'phong', label: { pt: 'Phong', en: 'Phong' } },
-          {
-            value: 'phong-averaged',
-            label: { pt: 'Phong, normais médias', en: 'Phong, averaged normals' },
-          },
-          {
-            value: 'phong-fp16',
-            label: { pt: 'Phong, mediump fp16 (celular)', en: 'Phong, fp16 mediump (phone)' },
-          },
-        ],
+        options: Object.entries(SHADINGS).map(([value, s]) => ({ value, label: s.label })),
         label: { pt: 'tonalização (vista)', en: 'shading (view)' },
       },
       {
@@ -168,11 +195,9 @@ export default {
       }
       return m;
     };
-    const modeOf = (/** @type {string} */ s) =>
-      /** @type {'phong'|'gouraud'} */ (s === 'gouraud' ? 'gouraud' : 'phong');
-    /** 'phong-fp16': per fragment with a phone's mediump emulated (EMULATE_MEDIUMP). */
+    const modeOf = (/** @type {string} */ s) => SHADINGS[s].mode;
     const halfOpts = { ...opts, mediump: true };
-    const optsOf = (/** @type {string} */ s) => (s === 'phong-fp16' ? halfOpts : opts);
+    const optsOf = (/** @type {string} */ s) => (SHADINGS[s].mediump ? halfOpts : opts);
 
     ctx.bindText(el('p', {}, ctx.text), {
       pt: 'Cada ajuste custa tempo e erra contra uma referência. Referência: Blinn-Phong por fragmento, highp, numa esfera de 512 divisões (silhueta a menos de 0,02 px da esfera verdadeira), com 4 × 4 amostras por pixel. Erro em níveis de 8 bits: RMSE, máximo, PSNR e fração de pixels acima de 1/255, na imagem toda e no interior (longe do serrilhado da silhueta, que a referência suaviza e nenhum ajuste sem antisserrilhamento alcança). Tempo: quadros intercalados e forçados a terminar, mediana. “Phong fp16” mostra o erro de um shader mediump num celular (fp16 emulado passo a passo); o seu tempo é o custo da emulação aqui, não o de um celular.',
@@ -300,7 +325,7 @@ export default {
       const cheapest = within.length ? within.reduce((a, b) => (b.ms < a.ms ? b : a)) : null;
       const def = rows.find((r) => r.isDefault);
       const name = (/** @type {Row} */ r, /** @type {'pt'|'en'} */ l) =>
-        `${r.shading === 'flat' ? (l === 'pt' ? 'plana' : 'flat') : r.shading === 'gouraud' ? 'Gouraud' : r.shading === 'phong-fp16' ? 'Phong fp16' : r.shading === 'phong-averaged' ? (l === 'pt' ? 'Phong médias' : 'Phong averaged') : 'Phong'} ${r.level}`;
+        `${SHADINGS[r.shading].short[l]} ${r.level}`;
       const msg = (/** @type {'pt'|'en'} */ l) => {
         const anyWhole = rows.some((r) => r.max <= 1);
         const whole = anyWhole
@@ -368,70 +393,57 @@ export default {
     /** Error against time, one series a shading, the Pareto front as a line, the default marked. */
     function plot() {
       const data = rows;
-      Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
-        ([{ default: UPlot }]) => {
-          if (ctx.signal.aborted || !data.length) return;
-          chart?.destroy();
-          const xs = [...new Set(data.map((r) => r.ms))].sort((a, b) => a - b);
-          const col = (/** @type {(r: Row) => boolean} */ keep) =>
-            xs.map((x) => {
-              const r = data.find((q) => q.ms === x && keep(q));
-              return r ? Math.max(r.rmse, 1e-3) : null;
-            });
-          const dots = (/** @type {string} */ color) => ({
-            stroke: color,
-            width: 0,
-            points: { show: true, size: 7, fill: color },
+      loadUPlot(ctx).then((UPlot) => {
+        if (!UPlot || !data.length) return;
+        chart?.destroy();
+        const xs = [...new Set(data.map((r) => r.ms))].sort((a, b) => a - b);
+        const col = (/** @type {(r: Row) => boolean} */ keep) =>
+          xs.map((x) => {
+            const r = data.find((q) => q.ms === x && keep(q));
+            return r ? Math.max(r.rmse, 1e-3) : null;
           });
-          chart = new UPlot(
-            {
-              width: Math.min(560, ctx.text.clientWidth || 560),
-              height: 260,
-              scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
-              axes: [
-                { label: ctx.t({ pt: 'ms por quadro', en: 'ms a frame' }) },
-                { label: 'RMSE', size: 55 },
-              ],
-              series: [
-                { label: 'ms' },
-                { label: ctx.t({ pt: 'plana', en: 'flat' }), ...dots('#95a5a6') },
-                { label: 'Gouraud', ...dots('#3498db') },
-                { label: 'Phong', ...dots('#e67e22') },
-                {
-                  label: ctx.t({ pt: 'Phong, normais médias', en: 'Phong, averaged normals' }),
-                  ...dots('#9b59b6'),
-                },
-                {
-                  label: ctx.t({ pt: 'Phong fp16 (celular)', en: 'Phong fp16 (phone)' }),
-                  ...dots('#c0392b'),
-                },
-                {
-                  label: ctx.t({ pt: 'fronteira de Pareto', en: 'Pareto front' }),
-                  stroke: '#2ecc71',
-                  spanGaps: true,
-                  points: { show: false },
-                },
-                {
-                  label: ctx.t({ pt: 'padrão do site', en: "site's default" }),
-                  ...dots('#ffb347'),
-                  points: { show: true, size: 13, fill: 'transparent', stroke: '#ffb347' },
-                },
-              ],
-            },
-            /** @type {any} */ ([
-              xs,
-              col((r) => r.shading === 'flat'),
-              col((r) => r.shading === 'gouraud'),
-              col((r) => r.shading === 'phong'),
-              col((r) => r.shading === 'phong-averaged'),
-              col((r) => r.shading === 'phong-fp16'),
-              col((r) => !!r.front),
-              col((r) => !!r.isDefault),
-            ]),
-            plotBox,
-          );
-        },
-      );
+        const dots = (/** @type {string} */ color) => ({
+          stroke: color,
+          width: 0,
+          points: { show: true, size: 7, fill: color },
+        });
+        chart = new UPlot(
+          {
+            width: Math.min(560, ctx.text.clientWidth || 560),
+            height: 260,
+            scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
+            axes: [
+              { label: ctx.t({ pt: 'ms por quadro', en: 'ms a frame' }) },
+              { label: 'RMSE', size: 55 },
+            ],
+            series: [
+              { label: 'ms' },
+              ...Object.values(SHADINGS).map((x) => ({
+                label: ctx.t(x.label),
+                ...dots(x.color),
+              })),
+              {
+                label: ctx.t({ pt: 'fronteira de Pareto', en: 'Pareto front' }),
+                stroke: '#2ecc71',
+                spanGaps: true,
+                points: { show: false },
+              },
+              {
+                label: ctx.t({ pt: 'padrão do site', en: "site's default" }),
+                ...dots('#ffb347'),
+                points: { show: true, size: 13, fill: 'transparent', stroke: '#ffb347' },
+              },
+            ],
+          },
+          /** @type {any} */ ([
+            xs,
+            ...Object.keys(SHADINGS).map((k) => col((r) => r.shading === k)),
+            col((r) => !!r.front),
+            col((r) => !!r.isDefault),
+          ]),
+          plotBox,
+        );
+      });
     }
     ctx.onLang(() => plot());
     // A chart holds listeners of its own: it goes with the page.

@@ -17,6 +17,7 @@ import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { timeFrames } from '../app/frameTimes.js';
 import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
+import { loadUPlot } from '../app/plot.js';
 
 /** The baked field's size, and the measurements' fixed image size. */
 export const FIELD_SIZE = [512, 256];
@@ -353,45 +354,43 @@ export default {
         for (const v of [r.fragments, r.covered, r.vertices])
           el('td', {}, tr).textContent = v.toLocaleString('en-US');
       }
-      Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
-        ([{ default: UPlot }]) => {
-          if (ctx.signal.aborted) return;
-          plot?.destroy();
-          plot = new UPlot(
-            {
-              width: Math.min(560, ctx.text.clientWidth || 560),
-              height: 240,
-              scales: { x: { time: false, distr: 3 }, err: { auto: true }, ms: { auto: true } },
-              axes: [
-                { label: 'triangles' },
-                { scale: 'err', label: 'RMS (levels)' },
-                { scale: 'ms', side: 1, label: 'ms', grid: { show: false } },
-              ],
-              series: [
-                { label: ctx.t({ pt: 'triângulos', en: 'triangles' }) },
-                {
-                  label: ctx.t({ pt: 'erro RMS', en: 'RMS error' }),
-                  scale: 'err',
-                  stroke: '#e67e22',
-                  points: { show: true },
-                },
-                {
-                  label: ctx.t({ pt: 'ms por quadro', en: 'ms a frame' }),
-                  scale: 'ms',
-                  stroke: '#3498db',
-                  points: { show: true },
-                },
-              ],
-            },
-            /** @type {any} */ ([
-              curve.map((r) => r.triangles),
-              curve.map((r) => r.rms),
-              curve.map((r) => r.ms),
-            ]),
-            plotBox,
-          );
-        },
-      );
+      loadUPlot(ctx).then((UPlot) => {
+        if (!UPlot) return;
+        plot?.destroy();
+        plot = new UPlot(
+          {
+            width: Math.min(560, ctx.text.clientWidth || 560),
+            height: 240,
+            scales: { x: { time: false, distr: 3 }, err: { auto: true }, ms: { auto: true } },
+            axes: [
+              { label: 'triangles' },
+              { scale: 'err', label: 'RMS (levels)' },
+              { scale: 'ms', side: 1, label: 'ms', grid: { show: false } },
+            ],
+            series: [
+              { label: ctx.t({ pt: 'triângulos', en: 'triangles' }) },
+              {
+                label: ctx.t({ pt: 'erro RMS', en: 'RMS error' }),
+                scale: 'err',
+                stroke: '#e67e22',
+                points: { show: true },
+              },
+              {
+                label: ctx.t({ pt: 'ms por quadro', en: 'ms a frame' }),
+                scale: 'ms',
+                stroke: '#3498db',
+                points: { show: true },
+              },
+            ],
+          },
+          /** @type {any} */ ([
+            curve.map((r) => r.triangles),
+            curve.map((r) => r.rms),
+            curve.map((r) => r.ms),
+          ]),
+          plotBox,
+        );
+      });
     }
 
     const later = measureLater(ctx, measure);

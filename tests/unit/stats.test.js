@@ -6,6 +6,8 @@ import {
   formatCost,
   formatTime,
   timersAgree,
+  believedTimes,
+  GPU_RESOLUTION,
   dearer,
   crossover,
   paretoFront,
@@ -70,5 +72,19 @@ describe('time statistics a page shows', () => {
       { x: 0.5, y: 10 }, // beats (1, 10)
     ];
     expect(paretoFront(pts)).toEqual([6, 1, 3]);
+  });
+
+  it('believes the timer query only when every variant is under its wall clock', () => {
+    const wall = { a: [2, 2.1, 2.2], b: [3, 3.1, 3.2] };
+    const ok = believedTimes({ wall, gpu: { a: [1, 1, 1], b: [2, 2, 2] }, resolution: 0.1 });
+    expect([ok.method, ok.useGpu, ok.resolution, ok.samples.a]).toEqual([
+      'timer query',
+      true,
+      GPU_RESOLUTION,
+      [1, 1, 1],
+    ]);
+    const off = believedTimes({ wall, gpu: { a: [1, 1, 1], b: [9, 9, 9] }, resolution: 0.1 });
+    expect([off.method, off.resolution, off.samples]).toEqual(['read-back', 0.1, wall]);
+    expect(believedTimes({ wall, gpu: null, resolution: 0.1 }).method).toBe('read-back');
   });
 });
