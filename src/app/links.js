@@ -47,14 +47,21 @@ export function addLinks({ header, canvas, page, view, askFrame, status, saved }
 
   const viewButton = el(
     'button',
-    { type: 'button', class: 'view-link', 'data-testid': 'view-link' },
+    { type: 'button', class: 'view-link', id: 'view-link', 'data-testid': 'view-link' },
     header,
   );
   bindText(viewButton, { pt: 'Link para esta vista', en: 'Link to this view' });
   const viewOut = /** @type {HTMLInputElement} */ (
     el(
       'input',
-      { type: 'text', readonly: '', class: 'view-url', 'data-testid': 'view-url' },
+      // Named by the button beside it, in the language shown.
+      {
+        type: 'text',
+        readonly: '',
+        class: 'view-url',
+        'aria-labelledby': 'view-link',
+        'data-testid': 'view-url',
+      },
       header,
     )
   );

@@ -229,11 +229,25 @@ export default {
     /** @type {any} */
     let chart = null;
 
+    /** @type {Promise<Row[]>|null} */
+    let running = null;
+    /** A second press while a measurement runs waits for that one (they share targets). */
+    function measure(/** @type {Parameters<typeof measureOnce>[0]} */ o = {}) {
+      running ??= measureOnce(o).finally(() => {
+        running = null;
+      });
+      return running;
+    }
+    // Between settings the page gets its turn (a frame, a click): the lab's read-backs take
+    // seconds in all, and a page that stops answering for that long looks broken.
+    const yieldToPage = () => new Promise((resolve) => setTimeout(resolve, 0));
+    const gone = () => ctx.signal.aborted || frame.lost;
+
     /**
      * @param {{ levels?: readonly number[], shadings?: readonly string[], rounds?: number }} [o]
      * @returns {Promise<Row[]>}
      */
-    async function measure({ levels = LAB_LEVELS, shadings = LAB_SHADINGS, rounds = 5 } = {}) {
+    async function measureOnce({ levels = LAB_LEVELS, shadings = LAB_SHADINGS, rounds = 5 } = {}) {
       const size = Number(params.size);
       const big = size * SS;
       // The reference, supersampled and box-filtered; its coverage from the background test.
@@ -270,6 +284,8 @@ export default {
       const variants = [];
       for (const shading of shadings)
         for (const level of levels) {
+          await yieldToPage();
+          if (gone()) return rows;
           const t0 = performance.now();
           const mesh = labMesh(shading, level);
           const buildMs = performance.now() - t0;

@@ -161,26 +161,8 @@ describe('presenting', () => {
       await page.close();
     }
   });
-
-  it('every page can be reached in place, and each draws with no error', async () => {
-    const { page, errors } = await openPage(`page.html?p=${order[0]}&lang=en&scale=0.25`);
-    try {
-      for (const id of order.slice(1)) {
-        const frames = await page.evaluate(() => window.__lab.frames);
-        await page.evaluate((p) => window.__lab.switchTo(p), id);
-        await page.waitForFunction(
-          (want, n) => window.__lab.page === want && window.__lab.frames > n,
-          {},
-          id,
-          frames,
-        );
-        expect([id, await page.evaluate(() => window.__lab.error)]).toEqual([id, null]);
-      }
-      expect(errors).toEqual([]);
-    } finally {
-      await page.close();
-    }
-  });
+  // Every page reached in place draws with no error: scene.test.js's tour checks that, with the
+  // editor open, on the same switch the keys use.
 });
 
 describe('reduced motion', () => {

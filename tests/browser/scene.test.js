@@ -149,7 +149,7 @@ async function domListeners(/** @type {import('puppeteer-core').Page} */ page) {
 const ONCE_PER_DOCUMENT = ['window:dppxchange', 'window:resize', 'window:scroll'];
 
 describe('mount and unmount', () => {
-  it('visiting every page in place and back, editor open (context lost and restored each time), returns GL objects and listeners to where they started', async () => {
+  it('visiting every page in place and back, editor open (context lost and restored each time): each draws with no error, and GL objects and listeners return to where they started', async () => {
     const first = PAGES[0];
     const { page, errors } = await openPage(`page.html?p=${first}&scale=0.25`, { trace: true });
     try {
@@ -158,17 +158,25 @@ describe('mount and unmount', () => {
         lang: await page.evaluate(() => window.__lab.langListeners()),
         dom: await domListeners(page),
       });
-      const visit = (/** @type {string} */ id) =>
-        page.evaluate(async (to) => {
-          const lab = /** @type {any} */ (window).__lab;
-          lab.switchTo(to);
-          // Mounted when the page shown is `to` and a frame has been drawn since.
-          while (lab.page !== to || lab.contextLost) await new Promise((r) => setTimeout(r, 20));
-          await lab.nextFrame();
-          // The editor open too: what it binds goes with its page.
-          /** @type {HTMLButtonElement} */ (document.querySelector('[data-testid=edit]')).click();
-          while (!lab.editor) await new Promise((r) => setTimeout(r, 20));
-        }, id);
+      // Each page reached in place draws a frame with no error, as the lecture's order (and
+      // the presentation keys, keyboard.test.js) reach them.
+      const visit = async (/** @type {string} */ id) =>
+        expect(
+          await page.evaluate(async (to) => {
+            const lab = /** @type {any} */ (window).__lab;
+            const frames = lab.frames;
+            lab.switchTo(to);
+            // Mounted when the page shown is `to` and a frame has been drawn since.
+            while (lab.page !== to || lab.contextLost || !(lab.frames > frames))
+              await new Promise((r) => setTimeout(r, 20));
+            await lab.nextFrame();
+            const error = lab.error;
+            // The editor open too: what it binds goes with its page.
+            /** @type {HTMLButtonElement} */ (document.querySelector('[data-testid=edit]')).click();
+            while (!lab.editor) await new Promise((r) => setTimeout(r, 20));
+            return [to, error];
+          }, id),
+        ).toEqual([id, null]);
       await page.click('[data-testid=edit]');
       await page.waitForFunction(() => window.__lab.editor, { polling: 100 });
       const start = await count();

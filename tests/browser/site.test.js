@@ -6,8 +6,7 @@
 import { describe, it, expect } from 'vitest';
 import { animationFrames, openPage, setControl, viewLinkOf } from '../support/pages.js';
 import { captureCanvas, diffImages } from '../support/images.js';
-import { pages, readyPages } from '../../src/course.js';
-import { decodeView } from '../../src/app/viewLink.js';
+import { pages } from '../../src/course.js';
 
 describe('the course index', () => {
   it('lists every section in the lecture order; built ones link, the reading is listed, others say "coming"', async () => {
@@ -323,29 +322,7 @@ describe('view links', () => {
     }
   });
 
-  // One test a page, run concurrently: each page's link is independent of the others'.
-  describe.concurrent(
-    'every page gives a view link that decodes and opens without a message',
-    () => {
-      for (const entry of readyPages()) {
-        it(entry.id, async () => {
-          // At a quarter of the pixels: the link and the status line are what is checked.
-          const a = await openPage(`page.html?p=${entry.id}&capture&scale=0.25`);
-          const url = await viewLinkOf(a.page);
-          await a.page.close();
-          const decoded = decodeView(new URL(url).hash);
-          expect([entry.id, decoded.present && decoded.ok]).toEqual([entry.id, true]);
-          const b = await openPage(url.slice(url.indexOf('page.html')));
-          try {
-            const status = await b.page.$eval('.status', (e) => e.textContent ?? '');
-            expect([entry.id, status, b.errors]).toEqual([entry.id, '', []]);
-          } finally {
-            await b.page.close();
-          }
-        });
-      }
-    },
-  );
+  // Every page's own link: tests/browser/every-page.test.js (one load a page, with axe).
 
   it('a damaged view link says so, and the page opens with its own settings', async () => {
     const a = await openPage('page.html?p=teapot&capture#view=not-a-view');

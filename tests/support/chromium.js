@@ -115,6 +115,12 @@ export function chromiumArgs(renderer = selectedRenderer()) {
     '--disable-background-networking',
     '--disable-component-update',
     '--disable-sync',
+    // The page's text and panels are rasterised on the CPU; WebGL still draws on the renderer
+    // named above, and layers are still composited on it (software compositing would read each
+    // WebGL frame back and block the page while a long frame runs, which the editor's "frame
+    // still running" notice must not). Rasterising pages through the software GPU cost the GPU
+    // process about 0.2 s of CPU a capture (955 ms against 755 ms).
+    '--disable-gpu-rasterization',
     '--no-first-run',
     '--hide-scrollbars',
     '--force-color-profile=srgb',

@@ -4,6 +4,14 @@
  * Test files run in parallel against one shared browser; each file gets its own browser context
  * (its own localStorage, cookies and cache), so one file's stored edits or language choice never
  * reach another's pages, while pages opened by the same file share storage as one user's tabs do.
+ *
+ * Tabs are reused: a page's `close()` leaves its document for about:blank and puts the tab back
+ * in its file's pool, and the next `openPage` navigates it. A new tab costs the browser and a new
+ * renderer process about 0.4 s of CPU on these machines (measured: a capture 1.33 s sequential in
+ * new tabs, 0.89 s in one tab), the largest share of a page load after the scene itself. Nothing
+ * of a test stays in a reused tab: the document is new, the listeners, the WebGL witness and the
+ * emulated media are removed or reset. A page opened with `before` (request interception, scripts
+ * of its own) gets a tab of its own, closed for good.
  */
 import puppeteer from 'puppeteer-core';
 import { inject } from 'vitest';
@@ -13,6 +21,8 @@ import { installGlTrace } from './glTrace.js';
 let browser = null;
 /** @type {import('puppeteer-core').BrowserContext|null} */
 let context = null;
+/** @type {import('puppeteer-core').Page[]} */
+let idle = [];
 
 /** This test file's browser context in the shared browser (made on first use). */
 export async function getContext() {
@@ -20,8 +30,26 @@ export async function getContext() {
     browser = await puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint') });
     context = null;
   }
-  if (!context || context.closed) context = await browser.createBrowserContext();
+  if (!context || context.closed) {
+    context = await browser.createBrowserContext();
+    idle = [];
+  }
   return context;
+}
+
+/**
+ * A tab in a window of its own: tabs sharing a window are hidden behind the front one and get no
+ * animation frames, so pages opened at once (concurrent tests) would wait for ever.
+ */
+export async function newTab() {
+  return (await getContext()).newPage({ type: 'window' });
+}
+
+/** A tab of this file's context: an idle one when there is one, else a new one. */
+async function takeTab() {
+  await getContext();
+  for (let p = idle.pop(); p; p = idle.pop()) if (!p.isClosed()) return { page: p, reused: true };
+  return { page: await newTab(), reused: false };
 }
 
 /**
@@ -30,7 +58,8 @@ export async function getContext() {
  *   trace?: boolean, before?: (page: import('puppeteer-core').Page) => Promise<void> }} [opts]
  *   reducedMotion: the system asks for reduced motion (the playground starts paused);
  *   trace: WebGL calls witnessed from outside the site (glTrace.js), as window.__glTrace;
- *   before: run before the page loads (a request intercepted: a missing file)
+ *   before: run before the page loads (a request intercepted: a missing file); the tab is new
+ *   and is closed for good by `close()`
  */
 export async function openPage(
   path,
@@ -43,20 +72,41 @@ export async function openPage(
     before,
   } = {},
 ) {
-  const page = await (await getContext()).newPage();
+  const { page, reused } = before ? { page: await newTab(), reused: false } : await takeTab();
   if (before) await before(page);
-  if (trace) await page.evaluateOnNewDocument(installGlTrace);
+  const traceScript = trace ? await page.evaluateOnNewDocument(installGlTrace) : null;
   await page.setViewport({ width, height, deviceScaleFactor: 1 });
-  if (reducedMotion) {
-    await page.emulateMediaFeatures([{ name: 'prefers-reduced-motion', value: 'reduce' }]);
+  if (reducedMotion || reused) {
+    await page.emulateMediaFeatures([
+      { name: 'prefers-reduced-motion', value: reducedMotion ? 'reduce' : '' },
+    ]);
   }
   /** @type {string[]} */
   const errors = [];
-  page.on('console', (m) => {
+  const onConsole = (/** @type {import('puppeteer-core').ConsoleMessage} */ m) => {
     if (m.type() === 'error') errors.push(m.text());
-  });
-  page.on('pageerror', (e) => errors.push(String(e)));
-  page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
+  };
+  const onError = (/** @type {unknown} */ e) => errors.push(String(e));
+  const onFailed = (/** @type {import('puppeteer-core').HTTPRequest} */ r) =>
+    errors.push(`request failed: ${r.url()}`);
+  page.on('console', onConsole);
+  page.on('pageerror', onError);
+  page.on('requestfailed', onFailed);
+  const closeForGood = page.close.bind(page);
+  // Back to the pool: the test's document goes (its loops stop), and so do its hooks.
+  page.close = async () => {
+    page.off('console', onConsole);
+    page.off('pageerror', onError);
+    page.off('requestfailed', onFailed);
+    if (before || page.isClosed()) return page.isClosed() ? undefined : closeForGood();
+    try {
+      if (traceScript) await page.removeScriptToEvaluateOnNewDocument(traceScript.identifier);
+      await page.goto('about:blank', { waitUntil: 'load' });
+      idle.push(page);
+    } catch {
+      if (!page.isClosed()) await closeForGood().catch(() => {});
+    }
+  };
   await page.goto(new URL(path, inject('baseUrl')).href, { waitUntil: 'load' });
   if (waitReady) {
     await page.waitForFunction('window.__lab && (window.__lab.ready || window.__lab.error)', {

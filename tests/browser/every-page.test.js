@@ -1,12 +1,16 @@
 /**
- * Accessibility of the index and every page, in both languages: axe-core (injected into the page) finds no
- * serious or critical violation of WCAG 2 A/AA.
+ * Every page, once each (one load a page shares every check that needs only the page as it
+ * opens):
+ * - accessibility in both languages: axe-core (injected into the page) finds no serious or
+ *   critical violation of WCAG 2 A/AA;
+ * - "link to this view" gives a link that decodes, and the link opens the page without a message.
  */
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { describe, it, expect } from 'vitest';
-import { openPage } from '../support/pages.js';
+import { openPage, viewLinkOf } from '../support/pages.js';
 import { readyPages } from '../../src/course.js';
+import { decodeView } from '../../src/app/viewLink.js';
 
 const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
@@ -38,26 +42,41 @@ async function seriousViolations(page) {
 
 const PAGES = ['index.html', ...readyPages().map((p) => `page.html?p=${p.id}`)];
 
-// One page load a page: axe runs in Portuguese, then again after the language switch (the
-// header's button, as a student would), in English.
-describe.concurrent('accessibility (axe-core): no serious or critical violation', () => {
+// One page load a page: axe runs in Portuguese; the view link is taken; axe runs again after the
+// language switch (the header's button, as a student would), in English. Then the link opens.
+describe.concurrent('every page: accessible in both languages, and its view link opens it', () => {
   for (const path of PAGES) {
     it(path, async () => {
       const sep = path.includes('?') ? '&' : '?';
+      const index = path === 'index.html';
       // At a quarter of the pixels: axe reads the page, not the picture.
       const { page, errors } = await openPage(`${path}${sep}lang=pt&scale=0.25`, {
         width: 1280,
         height: 800,
-        waitReady: path !== 'index.html',
+        waitReady: !index,
       });
+      let link = '';
       try {
         expect(['pt', ...(await seriousViolations(page))]).toEqual(['pt']);
+        if (!index) {
+          link = await viewLinkOf(page);
+          const decoded = decodeView(new URL(link).hash);
+          expect([path, decoded.present && decoded.ok]).toEqual([path, true]);
+        }
         await page.click('header button.lang');
         await page.waitForFunction(() => document.documentElement.lang === 'en');
         expect(['en', ...(await seriousViolations(page))]).toEqual(['en']);
         expect(errors).toEqual([]);
       } finally {
         await page.close();
+      }
+      if (index) return;
+      const b = await openPage(link.slice(link.indexOf('page.html')));
+      try {
+        const status = await b.page.$eval('.status', (e) => e.textContent ?? '');
+        expect([path, status, b.errors]).toEqual([path, '', []]);
+      } finally {
+        await b.page.close();
       }
     });
   }
