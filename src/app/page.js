@@ -27,6 +27,7 @@ import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, t, bindText, onLang } from './i18n.js';
 import { findPage } from '../course.js';
 import { el } from './dom.js';
+import { claimOf, defaultNote } from './defaults.js';
 import { takeFallbackMessage, forgetContext, currentEdits } from './programs.js';
 import { markUnverified } from './edits.js';
 
@@ -286,6 +287,14 @@ async function main() {
       },
     );
     view = await mod.default.mount(ctx);
+    // Whether the page opens on the cheapest setting within 1/255, or why not (app/defaults.js).
+    const claim = claimOf(entry.id);
+    if (claim) {
+      ctx.bindText(
+        el('p', { class: 'default-note', 'data-testid': 'default-note' }, text),
+        defaultNote(claim),
+      );
+    }
     const fallback = takeFallbackMessage();
     if (fallback) {
       status(HOST.fallback(sharedEdits, fallback), 'warn');

@@ -21,6 +21,7 @@ import { measureLater } from '../app/measureLater.js';
 import { summarize, paretoFront } from '../app/stats.js';
 import { EXTREMES } from './lab-extremes.js';
 import { loadUPlot } from '../app/plot.js';
+import { WITHIN_SHARE, DEFAULT_CLAIMS, defaultNote } from '../app/defaults.js';
 
 export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
 /**
@@ -86,9 +87,10 @@ const SS = 4;
 /**
  * "Within 1/255 of the reference" in the interior: at most 1 % of its pixels over one level (the
  * reference averages 16 samples over each pixel, so a single point sample a pixel is off by more
- * than a level somewhere on a steep highlight whatever the tessellation).
+ * than a level somewhere on a steep highlight whatever the tessellation). One rule for the lab and
+ * for every page's default (app/defaults.js).
  */
-export const WITHIN_SHARE = 0.01;
+export { WITHIN_SHARE };
 const REFERENCE_SEGMENTS = 512;
 const BG = BACKGROUND.map((c) => Math.round(c * 255));
 
@@ -223,6 +225,21 @@ export default {
       ctx.bindText(el('td', {}, tr), x.holds);
       const code = el('code', {}, el('td', {}, tr));
       code.textContent = `${x.file}: “${x.test}”`;
+    }
+    // Every page's default against the same rule, measured by tests/browser/defaults.test.js.
+    ctx.bindText(el('h3', {}, ctx.text), {
+      pt: 'O padrão de cada página',
+      en: "Each page's default",
+    });
+    const defaults = el('table', { 'data-testid': 'lab-defaults' }, ctx.text);
+    tableHead(ctx, defaults, [
+      { pt: 'página', en: 'page' },
+      { pt: 'o padrão', en: 'the default' },
+    ]);
+    for (const c of DEFAULT_CLAIMS) {
+      const tr = el('tr', { 'data-page': c.page }, defaults);
+      el('td', {}, tr).textContent = c.page;
+      ctx.bindText(el('td', {}, tr), defaultNote(c));
     }
     /** @type {Row[]} */
     let rows = [];
