@@ -1,6 +1,7 @@
 /**
  * The speed/accuracy lab (issue 13): the lecture's sphere under one studio light, every setting
- * of two knobs (tessellation level; flat, Gouraud or Phong) rendered at one size and compared
+ * of its knobs (tessellation level; flat, Gouraud or Phong; the normal method: analytic, or
+ * averaged from the faces unweighted, by area or by angle; fp16 mediump) rendered at one size and compared
  * with one reference, against what it costs: frame time (gl/frameTimer.js, interleaved rounds),
  * CPU build time and GPU bytes. Error against the reference: per-fragment highp Blinn-Phong on a
  * 512-segment sphere (its silhouette within 0.02 px of the true sphere's at these sizes),
@@ -26,10 +27,12 @@ import { WITHIN_SHARE, DEFAULT_CLAIMS, defaultNote } from '../app/defaults.js';
 export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
 /**
  * The lab's shadings, each once: its panel label (also the plot's legend), its short name (table
- * and verdict), its colour in the plot, the program mode it draws with, and whether a phone's fp16
- * mediump is emulated (EMULATE_MEDIUMP).
+ * and verdict), its colour in the plot, the program mode it draws with, whether a phone's fp16
+ * mediump is emulated (EMULATE_MEDIUMP), and, for normals averaged from the faces (the normal
+ * method as a knob), their weighting (geometry/normals.js).
  * @type {Readonly<Record<string, { label: import('../app/i18n.js').Msg,
- *   short: import('../app/i18n.js').Msg, color: string, mode: 'phong'|'gouraud', mediump?: boolean }>>}
+ *   short: import('../app/i18n.js').Msg, color: string, mode: 'phong'|'gouraud', mediump?: boolean,
+ *   weighting?: import('../geometry/normals.js').Weighting }>>}
  */
 export const SHADINGS = Object.freeze({
   flat: {
@@ -55,6 +58,21 @@ export const SHADINGS = Object.freeze({
     short: { pt: 'Phong médias', en: 'Phong averaged' },
     color: '#9b59b6',
     mode: 'phong',
+    weighting: 'unweighted',
+  },
+  'phong-area': {
+    label: { pt: 'Phong, normais por área', en: 'Phong, area-weighted normals' },
+    short: { pt: 'Phong área', en: 'Phong area' },
+    color: '#1abc9c',
+    mode: 'phong',
+    weighting: 'area',
+  },
+  'phong-angle': {
+    label: { pt: 'Phong, normais por ângulo', en: 'Phong, angle-weighted normals' },
+    short: { pt: 'Phong ângulo', en: 'Phong angle' },
+    color: '#f1c40f',
+    mode: 'phong',
+    weighting: 'angle',
   },
   'phong-fp16': {
     label: { pt: 'Phong, mediump fp16 (celular)', en: 'Phong, fp16 mediump (phone)' },
@@ -67,18 +85,24 @@ export const SHADINGS = Object.freeze({
 export const LAB_SHADINGS = Object.freeze(Object.keys(SHADINGS));
 /**
  * The sphere as a setting builds it: flat (face normals), analytic normals n = p (Gouraud, Phong,
- * Phong fp16), or 'phong-averaged': the seam and pole copies welded, then Gouraud's unweighted
- * average of the face normals, as the slide builds a mesh's normals (a normal method as a knob).
+ * Phong fp16), or averaged from the faces: the seam and pole copies welded, then the faces'
+ * normals averaged at each vertex, unweighted as the slide does ('phong-averaged'), by area or by
+ * the angle at the vertex (the normal method as a knob).
  * @param {string} shading @param {number} level
  * @returns {import('../gl/buffers.js').Mesh}
  */
 export function labMesh(shading, level) {
   const s = createSphere({ segments: level, rings: Math.max(2, level >> 1) });
   if (shading === 'flat') return flatShaded(s);
-  if (shading !== 'phong-averaged') return s;
+  const weighting = SHADINGS[shading]?.weighting;
+  if (!weighting) return s;
   const w = weldIndexed(s.positions, s.indices, 1e-6);
   const positions = Float32Array.from(w.positions);
-  return { positions, normals: vertexNormals(positions, w.indices), indices: w.indices };
+  return {
+    positions,
+    normals: vertexNormals(positions, w.indices, { weighting }),
+    indices: w.indices,
+  };
 }
 
 /** The Blinn-Phong page's default view: per fragment, 32 segments. */

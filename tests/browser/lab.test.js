@@ -82,6 +82,17 @@ describe('the speed/accuracy lab', () => {
       );
       expect(avg[1].rmse).toBeGreaterThan(avg[0].rmse);
       expect(avg[1].triangles).toBe(avg[0].triangles);
+      // The weightings, in the image: angle-weighted normals err least, area-weighted most (their
+      // normals' own order against n = p, tests/unit/lab.test.js).
+      const weighted = await page.evaluate(() =>
+        window.__lab.view.measure({
+          levels: [8],
+          shadings: ['phong-angle', 'phong-averaged', 'phong-area'],
+          rounds: 1,
+        }),
+      );
+      const rmse = weighted.map((/** @type {any} */ r) => r.rmse);
+      expect(rmse).toEqual([...rmse].sort((a, b) => a - b));
       expect(errors).toEqual([]);
     } finally {
       await page.close();

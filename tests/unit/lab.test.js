@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
-import { imageError } from '../../src/pages/lab.js';
+import { imageError, labMesh, LAB_SHADINGS } from '../../src/pages/lab.js';
+import { angularError } from '../../src/geometry/normals.js';
 import { BACKGROUND } from '../../src/app/scene.js';
 
 const BG = BACKGROUND.slice(0, 3).map((c) => Math.round(c * 255));
@@ -49,6 +50,28 @@ describe('the extremes the lab page lists', () => {
       const text = readFileSync(new URL(`../../${e.file}`, import.meta.url), 'utf8');
       expect(text.includes(e.test), `${e.file}: ${e.test}`).toBe(true);
       expect(e.family.pt && e.family.en && e.holds.pt && e.holds.en).toBeTruthy();
+    }
+  });
+});
+
+describe("the lab's normal method knob", () => {
+  it('on the UV sphere, angle weighting lands nearest n = p and area weighting farthest', () => {
+    expect(LAB_SHADINGS).toEqual(
+      expect.arrayContaining(['phong-averaged', 'phong-area', 'phong-angle']),
+    );
+    for (const level of [8, 16, 32]) {
+      /** Mean angle to the analytic normal (the unit position), in degrees. */
+      const err = (/** @type {string} */ s) => {
+        const m = labMesh(s, level);
+        const n = /** @type {Float32Array} */ (m.normals);
+        expect(n.every(Number.isFinite)).toBe(true);
+        return angularError(n, m.positions).mean;
+      };
+      const [avg, area, angle] = ['phong-averaged', 'phong-area', 'phong-angle'].map(err);
+      expect(angle, `level ${level}`).toBeLessThan(avg);
+      expect(avg, `level ${level}`).toBeLessThan(area);
+      // n = p itself: no error to speak of.
+      expect(err('phong')).toBeLessThan(1e-4);
     }
   });
 });
