@@ -3,18 +3,22 @@
  * classic materials: Newell's patches tessellated at a chosen level, normals from the patches'
  * partial derivatives (limit at the collapsed corners) or Gouraud's average.
  */
-import { mat4 } from 'gl-matrix';
-import { createTeapot } from '../geometry/teapot.js';
+import { mat4, vec3 } from 'gl-matrix';
+import { createTeapot, PATCH_COUNT } from '../geometry/teapot.js';
+import { createAdaptiveTeapot, patchLevels } from '../geometry/adaptiveTeapot.js';
 import { createLitScene } from '../app/litScene.js';
 import { material, lightRig, MATERIAL_LABELS, RIG_LABELS } from '../shading/materials.js';
 import { lightParams, materialParams, clampModel, assignInPlace } from '../app/controls.js';
 import { el } from '../app/dom.js';
 import { bindLightDragging } from '../app/lightDrag.js';
 
+/** The table's units to the scene's. */
+const TEAPOT_SCALE = 0.55;
+
 /** z-up table coordinates to y-up, scaled to about 2 units wide and centred. */
 export function teapotModelMatrix(/** @type {mat4} */ out) {
   mat4.identity(out);
-  mat4.scale(out, out, [0.55, 0.55, 0.55]);
+  mat4.scale(out, out, [TEAPOT_SCALE, TEAPOT_SCALE, TEAPOT_SCALE]);
   mat4.rotateX(out, out, -Math.PI / 2);
   mat4.translate(out, out, [-0.2, 0, -1.55]);
   return out;
@@ -44,6 +48,20 @@ export default {
           integer: true,
           rebuild: true,
           label: { pt: 'nível de tesselação', en: 'tessellation level' },
+        },
+        {
+          key: 'tessellation',
+          type: 'choice',
+          value: 'uniform',
+          rebuild: true,
+          options: [
+            { value: 'uniform', label: { pt: 'uniforme (o nível)', en: 'uniform (the level)' } },
+            {
+              value: 'adaptive',
+              label: { pt: 'pela vista (½ px na tela)', en: 'by the view (½ px on screen)' },
+            },
+          ],
+          label: { pt: 'tesselação', en: 'tessellation' },
         },
         {
           key: 'normals',
@@ -164,13 +182,44 @@ export default {
       },
       () => params.markers,
     );
+    // "By the view": each patch's level from its distance, so that no triangle strays more than
+    // half a pixel from its patch on screen (geometry/adaptiveTeapot.js); rebuilt only when a
+    // level changes. Averaged normals stay uniform (they average over one welded mesh).
+    const levels = new Uint8Array(PATCH_COUNT);
+    const built = new Uint8Array(PATCH_COUNT);
+    const inverse = /** @type {mat4} */ (mat4.invert(mat4.create(), model));
+    const eye = vec3.create();
+    const viewMatrix = mat4.create();
+    const adaptive = () => params.tessellation === 'adaptive' && params.normals === 'patch';
+    const viewLevels = () => {
+      ctx.orbit.viewMatrix(viewMatrix);
+      vec3.transformMat4(eye, ctx.orbit.eye, inverse);
+      // Pixels a teapot unit spans at unit distance: the canvas height over the field of view
+      // (π/4, shading/frame.js), times the model's scale.
+      const f = ((ctx.scene.height || 1) / 2 / Math.tan(Math.PI / 8)) * TEAPOT_SCALE;
+      return patchLevels({ eye, pixelsPerUnit: f }, levels);
+    };
     function build() {
-      const t = createTeapot({ level: params.level, normals: /** @type {any} */ (params.normals) });
+      const t = adaptive()
+        ? createAdaptiveTeapot(viewLevels())
+        : createTeapot({ level: params.level, normals: /** @type {any} */ (params.normals) });
+      if (adaptive()) built.set(levels);
+      else built.fill(0);
       teapot = t;
-      ctx.bindText(count, {
-        pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (nível ${params.level}).`,
-        en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (level ${params.level}).`,
-      });
+      const lo = Math.min(...built);
+      const hi = Math.max(...built);
+      ctx.bindText(
+        count,
+        adaptive()
+          ? {
+              pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (pela vista: níveis ${lo} a ${hi}).`,
+              en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (by the view: levels ${lo} to ${hi}).`,
+            }
+          : {
+              pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (nível ${params.level}).`,
+              en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (level ${params.level}).`,
+            },
+      );
     }
     build();
     /** @type {import('../app/viewports.js').Rect} */
@@ -181,6 +230,12 @@ export default {
       /** Where light i's marker is on screen (for tests). */
       lightOnScreen: dragging.project,
       draw() {
+        if (adaptive()) {
+          viewLevels();
+          let same = true;
+          for (let k = 0; k < PATCH_COUNT; k++) same &&= levels[k] === built[k];
+          if (!same) build();
+        }
         ctx.status(clampModel(lights, params.surface), 'warn');
         ctx.scene.clear();
         full[2] = ctx.scene.width;

@@ -1,0 +1,136 @@
+/**
+ * The teapot tessellated by the view (geometry/adaptiveTeapot.js): levels from a screen-space
+ * tolerance that really bounds the deviation, and no crack where levels differ.
+ */
+import { describe, it, expect } from 'vitest';
+import {
+  createAdaptiveTeapot,
+  patchLevels,
+  secondDerivativeBound,
+  MIN_LEVEL,
+  MAX_LEVEL,
+} from '../../src/geometry/adaptiveTeapot.js';
+import { PATCH_COUNT } from '../../src/geometry/teapot.js';
+import { PATCHES, VERTICES } from '../../src/geometry/teapot-data.js';
+import { evalPatch } from '../../src/geometry/bezier.js';
+
+/** Edges used by exactly one triangle, vertices matched by exact position. */
+function openEdges(/** @type {{ positions: Float32Array, indices: ArrayLike<number> }} */ m) {
+  /** @type {Map<string, number>} */
+  const id = new Map();
+  const of = (/** @type {number} */ v) => {
+    const k = `${m.positions[v * 3]},${m.positions[v * 3 + 1]},${m.positions[v * 3 + 2]}`;
+    if (!id.has(k)) id.set(k, id.size);
+    return /** @type {number} */ (id.get(k));
+  };
+  /** @type {Map<string, number>} */
+  const uses = new Map();
+  for (let t = 0; t < m.indices.length; t += 3) {
+    const c = [of(m.indices[t]), of(m.indices[t + 1]), of(m.indices[t + 2])];
+    for (let e = 0; e < 3; e++) {
+      const a = c[e];
+      const b = c[(e + 1) % 3];
+      const k = a < b ? `${a} ${b}` : `${b} ${a}`;
+      uses.set(k, (uses.get(k) ?? 0) + 1);
+    }
+  }
+  return [...uses.values()].filter((n) => n === 1).length;
+}
+
+/** Segments the mesh's open boundary must have: the patch edges only one patch has, not collapsed. */
+function expectedOpen(/** @type {Map<string, number>} */ edgeLevels) {
+  /** @type {Map<string, number>} */
+  const count = new Map();
+  for (let k = 0; k < PATCH_COUNT; k++) {
+    const c = (/** @type {number} */ i, /** @type {number} */ j) => PATCHES[k * 16 + i * 4 + j];
+    for (const q of [
+      [c(0, 0), c(0, 1), c(0, 2), c(0, 3)],
+      [c(0, 3), c(1, 3), c(2, 3), c(3, 3)],
+      [c(3, 3), c(3, 2), c(3, 1), c(3, 0)],
+      [c(3, 0), c(2, 0), c(1, 0), c(0, 0)],
+    ]) {
+      const f = q[0] > q[3] || (q[0] === q[3] && q[1] > q[2]) ? [...q].reverse() : q;
+      count.set(f.join(' '), (count.get(f.join(' ')) ?? 0) + 1);
+    }
+  }
+  let open = 0;
+  for (const [key, n] of count) {
+    const q = key.split(' ').map(Number);
+    if (n === 1 && !q.every((x) => x === q[0])) open += /** @type {number} */ (edgeLevels.get(key));
+  }
+  return open;
+}
+
+describe('the adaptive teapot', () => {
+  it('has no crack where patches of different levels meet: its only open edges are the open patch edges', () => {
+    let seed = 7;
+    const random = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
+    for (const levels of [
+      new Array(PATCH_COUNT).fill(8),
+      Array.from({ length: PATCH_COUNT }, () => 2 + Math.floor(random() * 30)),
+      Array.from({ length: PATCH_COUNT }, (_, k) => (k % 2 ? 3 : 17)),
+    ]) {
+      const m = createAdaptiveTeapot(levels);
+      expect(openEdges(m)).toBe(expectedOpen(m.edgeLevels));
+      expect(m.positions.every(Number.isFinite) && m.normals.every(Number.isFinite)).toBe(true);
+      for (let v = 0; v < m.normals.length / 3; v++) {
+        const l = Math.hypot(m.normals[v * 3], m.normals[v * 3 + 1], m.normals[v * 3 + 2]);
+        expect(Math.abs(l - 1)).toBeLessThan(1e-6);
+      }
+      expect(m.stats.fallback).toBe(0);
+    }
+  });
+
+  it('the second-derivative bound holds: no triangle strays from its patch further than it says', () => {
+    const P = new Float64Array(3);
+    const Q = new Float64Array(3);
+    for (let k = 0; k < PATCH_COUNT; k++) {
+      const patch = PATCHES.subarray(k * 16, k * 16 + 16);
+      for (const n of [2, 5, 12]) {
+        const bound = secondDerivativeBound(k) / (8 * n * n);
+        let worst = 0;
+        // The centre of each grid triangle (i, j), (i + 1, j), (i + 1, j + 1): the surface there
+        // against the plane through its three corners' average.
+        for (let j = 0; j < n; j++)
+          for (let i = 0; i < n; i++) {
+            const corner = [
+              [i / n, j / n],
+              [(i + 1) / n, j / n],
+              [(i + 1) / n, (j + 1) / n],
+            ];
+            const avg = [0, 0, 0];
+            for (const [u, v] of corner) {
+              evalPatch(VERTICES, patch, u, v, Q);
+              for (let x = 0; x < 3; x++) avg[x] += Q[x] / 3;
+            }
+            evalPatch(VERTICES, patch, (3 * i + 2) / (3 * n), (3 * j + 1) / (3 * n), P);
+            worst = Math.max(worst, Math.hypot(P[0] - avg[0], P[1] - avg[1], P[2] - avg[2]));
+          }
+        expect(worst, `patch ${k}, level ${n}`).toBeLessThanOrEqual(bound * (1 + 1e-9));
+      }
+    }
+  });
+
+  it('levels follow the view: nearer or stricter is finer, far is coarse, bad input says so', () => {
+    const view = { eye: [0, -12, 3], pixelsPerUnit: 450 / 2 / Math.tan(Math.PI / 8) };
+    const base = patchLevels(view);
+    const near = patchLevels({ ...view, eye: [0, -6, 3] });
+    const strict = patchLevels({ ...view, tolerancePx: 0.125 });
+    const far = patchLevels({ ...view, eye: [0, -1e5, 0] });
+    for (let k = 0; k < PATCH_COUNT; k++) {
+      expect(near[k]).toBeGreaterThanOrEqual(base[k]);
+      expect(strict[k]).toBeGreaterThanOrEqual(base[k]);
+      expect(far[k]).toBe(MIN_LEVEL);
+    }
+    // A quarter of the tolerance: twice the divisions, where the limits allow.
+    const k = base.findIndex((n) => n > 4 && n < 30);
+    expect(strict[k] / base[k]).toBeGreaterThan(1.7);
+    expect(Math.max(...base)).toBeLessThanOrEqual(MAX_LEVEL);
+    // A view that differs across the teapot gives it different levels.
+    expect(new Set(base).size).toBeGreaterThan(1);
+    expect(() => patchLevels({ ...view, eye: [NaN, 0, 0] })).toThrow(/finite eye/);
+    expect(() => patchLevels({ ...view, pixelsPerUnit: 0 })).toThrow(/above 0/);
+    const inside = patchLevels({ ...view, eye: [0, 0, 1] });
+    expect(inside.every((n) => n >= MIN_LEVEL && n <= MAX_LEVEL)).toBe(true);
+  });
+});
