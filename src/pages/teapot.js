@@ -171,6 +171,11 @@ export default {
       en: "Newell's 32 bicubic Bézier patches, each divided into level × level quads. The normal comes from dP/du × dP/dv; at the lid and the bottom a patch edge collapses to a point and the cross product vanishes: the limit direction is used, no NaN. The shader is compiled with NUM_LIGHTS equal to the number of lights on. The lecture's text attenuates only diffuse and specular (as Angel does); classic OpenGL also attenuated each light's ambient term: “distance attenuation” offers both, seen with a point light whose b or c is not 0 (the light's folder, attenuation).",
     });
 
+    ctx.bindText(el('p', {}, ctx.text), {
+      pt: '“Tesselação pela vista” divide cada retalho conforme a sua distância ao olho, para que nenhum triângulo se afaste mais de meio pixel do retalho na tela (limite de Filip, Magedson e Markot pela segunda derivada da rede de controle); uma aresta entre dois retalhos toma o nível maior e é calculada igual dos dois lados, sem fendas. Aproxime e afaste a câmera: a contagem muda. A normal interpolada não entra nesse limite: o brilho pode ainda diferir de uma malha fina.',
+      en: '“Tessellation by the view” divides each patch by its distance to the eye, so that no triangle strays more than half a pixel from its patch on screen (Filip, Magedson and Markot’s bound from the control net’s second differences); an edge between two patches takes the finer level and is computed alike from both sides, with no cracks. Zoom in and out: the count changes. The interpolated normal is not in that bound: the highlight can still differ from a fine mesh.',
+    });
+
     const lights = params.lights;
     const dragging = bindLightDragging(
       ctx,
