@@ -100,6 +100,22 @@ export function patchLevels(
 }
 
 /**
+ * The largest on-screen deviation the bound allows for `levels` at `view` (pixels): the measure
+ * patchLevels keeps under its tolerance, for comparing tessellations at equal error.
+ * @param {ArrayLike<number>} levels
+ * @param {{ eye: ArrayLike<number>, pixelsPerUnit: number, near?: number }} view
+ */
+export function maxDeviationPx(levels, { eye, pixelsPerUnit, near = 1e-3 }) {
+  let worst = 0;
+  for (let k = 0; k < PATCH_COUNT; k++) {
+    const [x, y, z, r] = SPHERES[k];
+    const d = Math.max(near, Math.hypot(eye[0] - x, eye[1] - y, eye[2] - z) - r);
+    worst = Math.max(worst, (BOUNDS[k] * pixelsPerUnit) / (8 * levels[k] * levels[k] * d));
+  }
+  return worst;
+}
+
+/**
  * The four edges of patch k as control-point index quadruples in the direction the patch walks
  * them counter-clockwise in (u, v): v = 0 (u up), u = 1 (v up), v = 1 (u down), u = 0 (v down).
  * @param {number} k @returns {number[][]}

@@ -66,6 +66,31 @@ export async function runBrowserBenches(report) {
         ],
       );
     }
+    {
+      // Adaptive tessellation against the uniform one of equal maximum error, along a camera
+      // path, and against three.js's own teapot at that level.
+      const page = await browser.newPage();
+      await page.goto(new URL('tests/probe/bench.html', site.url).href);
+      await page.waitForFunction('window.benchReady === true', { timeout: 60_000 });
+      const r = await page.evaluate(() => window.runAdaptiveBench());
+      await page.close();
+      const { rows, ...summary } = r;
+      /** @type {Record<string, any>} */
+      const flat = { ...summary };
+      for (const row of rows)
+        flat[`d=${row.distance}`] =
+          `${row.adaptiveTriangles} tri (levels ${row.levels}), ${row.adaptiveMs.toFixed(2)} ms; uniform ${row.uniformMs.toFixed(2)} ms; three.js ${row.threeMs.toFixed(2)} ms`;
+      report('Teapot by the view (1/2 px) along a camera path, 512x512', flat, [
+        [
+          'equal maximum error: both <= 0.5 px, uniform one level coarser > 0.5 px',
+          r.maxAdaptiveDeviationPx <= 0.5 &&
+            r.maxUniformDeviationPx <= 0.5 &&
+            r.oneCoarserUniformDeviationPx > 0.5,
+        ],
+        ['<= 0.5x the frame time of uniform of equal error', r.adaptiveOverUniform <= 0.5],
+        ['<= 0.5x the frame time of three.js at that level', r.adaptiveOverThree <= 0.5],
+      ]);
+    }
     for (const [level, target] of /** @type {[number, number][]} */ ([
       [10, 0.85],
       [60, 0.95],
@@ -76,9 +101,10 @@ export async function runBrowserBenches(report) {
       const r = await page.evaluate((l) => window.runBench({ level: l }), level);
       await page.close();
       const ratio = r.oursOverThree;
+      // Gouraud against Phong is reported, not a target: which is cheaper depends on triangles
+      // against pixels (the compare page's "Phong costs more, when" sweep measures where).
       report(`Phong teapot 512x512, level ${level}`, r, [
         [`Phong frame time <= ${target}x three.js MeshPhongMaterial`, ratio <= target],
-        ['Gouraud cheaper than Phong', r.gouraudOverPhong < 1],
       ]);
     }
   } finally {

@@ -5,10 +5,12 @@
  * one-pixel readPixels (gl.finish() returns at once on SwiftShader); the median of `frames` is kept.
  */
 import * as THREE from 'three';
+import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js';
 import { mat4 } from 'gl-matrix';
 import { createContext } from '/src/gl/context.js';
 import { createScene } from '/src/app/scene.js';
 import { createTeapot } from '/src/geometry/teapot.js';
+import { createAdaptiveTeapot, patchLevels, maxDeviationPx } from '/src/geometry/adaptiveTeapot.js';
 import { vertexShaderRuns } from '/src/geometry/vertexCache.js';
 import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
 import { material } from '/src/shading/materials.js';
@@ -209,5 +211,168 @@ window.renderTeapot = ({ level, dense }) => {
   const px = new Uint8Array(SIZE * SIZE * 4);
   gl.readPixels(0, 0, SIZE, SIZE, gl.RGBA, gl.UNSIGNED_BYTE, px);
   return Array.from(px);
+};
+/**
+ * Adaptive tessellation against uniform, along a camera path (issue 13): at each distance the
+ * teapot by the view (each patch's level for half a pixel, geometry/adaptiveTeapot.js) against
+ * the one uniform level that keeps every patch within the same half pixel at every view of the
+ * path (the finest level the adaptive one uses anywhere: the uniform tessellation of equal
+ * maximum error), drawn by this site, and three.js's own TeapotGeometry at that level with
+ * MeshPhongMaterial. Rounds interleave the three; each frame forced by a one-pixel read-back.
+ * @param {{ distances?: number[], frames?: number, tolerancePx?: number }} [opts]
+ */
+window.runAdaptiveBench = ({
+  distances = [3, 5, 8, 13, 21],
+  frames = 31,
+  tolerancePx = 0.5,
+} = {}) => {
+  const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('ours'));
+  const gl = createContext(canvas, { preserveDrawingBuffer: true });
+  const scene = createScene(gl);
+  const u = createFrameUniforms(1);
+  const model = modelMatrix();
+  const inverse = mat4.invert(mat4.create(), model);
+  const scale = 0.55;
+  const f = SIZE / 2 / Math.tan(Math.PI / 8);
+  const dir = [0, 0.3, 1];
+  const len = Math.hypot(...dir);
+  const eyes = distances.map((d) => dir.map((x) => (x / len) * d));
+  const views = eyes.map((eye) => {
+    const local = [0, 0, 0];
+    for (let i = 0; i < 3; i++)
+      local[i] =
+        inverse[i] * eye[0] + inverse[4 + i] * eye[1] + inverse[8 + i] * eye[2] + inverse[12 + i];
+    return { eye: local, pixelsPerUnit: f * scale };
+  });
+  const levels = views.map((v) => patchLevels({ ...v, tolerancePx }));
+  const uniformLevel = Math.max(...levels.map((l) => Math.max(...l)));
+  const adaptive = levels.map((l) => createAdaptiveTeapot(l));
+  const uniform = createTeapot({ level: uniformLevel });
+  /** @type {Record<string, any>} */
+  const values = {
+    viewport: [0, 0, SIZE, SIZE],
+    shininess: MAT.shininess,
+    color: [0.8, 0.6, 0.2, 1],
+  };
+  const setEye = (/** @type {number[]} */ eye) => {
+    mat4.lookAt(u.view, eye, [0, 0, 0], [0, 1, 0]);
+    mat4.copy(u.model, model);
+    updateMatrices(u, 1);
+    const t = updateLight(u, 0, LIGHT, MAT);
+    Object.assign(values, {
+      modelViewMatrix: u.modelViewMatrix,
+      projectionMatrix: u.projectionMatrix,
+      modelViewProjectionMatrix: u.modelViewProjectionMatrix,
+      inverseProjectionMatrix: mat4.invert(mat4.create(), u.projectionMatrix),
+      normalMatrix: u.normalMatrix,
+      lightPosition: t.position,
+      ambientProduct: t.ambientProduct,
+      diffuseProduct: t.diffuseProduct,
+      specularProduct: t.specularProduct,
+      attenuation: t.attenuation,
+    });
+  };
+  const one = new Uint8Array(4);
+  const pixel = /** @type {[number, number, number, number]} */ ([0, 0, 1, 1]);
+  const ours = (/** @type {any} */ mesh) => {
+    /** @type {import('/src/app/scene.js').Item} */
+    const item = {
+      mesh,
+      features: {
+        shading: 'phong',
+        lights: 1,
+        attenuated: false,
+        dense: mesh.indices.length / 3 > DENSE_TRIANGLES,
+      },
+      uniforms: values,
+      viewport: [0, 0, SIZE, SIZE],
+    };
+    return () => {
+      scene.begin();
+      scene.clear();
+      scene.draw(item);
+      scene.read(null, pixel, one);
+      scene.end();
+    };
+  };
+  // three.js: its own teapot, at the uniform level, the size and place of the site's.
+  const renderer = new THREE.WebGLRenderer({
+    canvas: /** @type {HTMLCanvasElement} */ (document.getElementById('three')),
+    antialias: false,
+  });
+  renderer.setPixelRatio(1);
+  renderer.setSize(SIZE, SIZE, false);
+  const geometry = new TeapotGeometry(scale * (3.15 / 2), uniformLevel, true, true, true, false);
+  const m = MAT;
+  const threeMesh = new THREE.Mesh(
+    geometry,
+    new THREE.MeshPhongMaterial({
+      color: new THREE.Color(m.diffuse[0], m.diffuse[1], m.diffuse[2]),
+      specular: new THREE.Color(m.specular[0], m.specular[1], m.specular[2]),
+      shininess: m.shininess,
+    }),
+  );
+  const threeScene = new THREE.Scene();
+  threeScene.add(threeMesh);
+  const light = new THREE.PointLight(0xffffff, 1, 0, 0);
+  light.position.set(3, 4, 5);
+  threeScene.add(light, new THREE.AmbientLight(0x262626));
+  const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 100);
+  const tgl = renderer.getContext();
+  const three = () => {
+    renderer.render(threeScene, camera);
+    tgl.readPixels(0, 0, 1, 1, tgl.RGBA, tgl.UNSIGNED_BYTE, one);
+  };
+  const time = (/** @type {() => void} */ fn) => {
+    const t0 = performance.now();
+    fn();
+    return performance.now() - t0;
+  };
+  const rows = views.map((view, i) => {
+    setEye(eyes[i]);
+    camera.position.set(eyes[i][0], eyes[i][1], eyes[i][2]);
+    camera.lookAt(0, 0, 0);
+    const a = ours(adaptive[i]);
+    const un = ours(uniform);
+    for (let w = 0; w < 3; w++) {
+      a();
+      un();
+      three();
+    }
+    const ta = [];
+    const tu = [];
+    const tt = [];
+    for (let r = 0; r < frames; r++) {
+      ta.push(time(a));
+      tu.push(time(un));
+      tt.push(time(three));
+    }
+    return {
+      distance: distances[i],
+      adaptiveTriangles: adaptive[i].indices.length / 3,
+      levels: `${Math.min(...levels[i])}..${Math.max(...levels[i])}`,
+      adaptiveDeviationPx: maxDeviationPx(levels[i], view),
+      uniformDeviationPx: maxDeviationPx(new Array(levels[i].length).fill(uniformLevel), view),
+      adaptiveMs: median(ta),
+      uniformMs: median(tu),
+      threeMs: median(tt),
+    };
+  });
+  const sum = (/** @type {string} */ k) => rows.reduce((s, r) => s + r[k], 0);
+  return {
+    rows,
+    uniformLevel,
+    uniformTriangles: uniform.indices.length / 3,
+    threeTriangles: (geometry.index?.count ?? 0) / 3,
+    maxAdaptiveDeviationPx: Math.max(...rows.map((r) => r.adaptiveDeviationPx)),
+    maxUniformDeviationPx: Math.max(...rows.map((r) => r.uniformDeviationPx)),
+    // One level coarser, the uniform tessellation is past the half pixel somewhere on the path:
+    // uniformLevel is the coarsest uniform level of that maximum error.
+    oneCoarserUniformDeviationPx: Math.max(
+      ...views.map((v) => maxDeviationPx(new Array(levels[0].length).fill(uniformLevel - 1), v)),
+    ),
+    adaptiveOverUniform: sum('adaptiveMs') / sum('uniformMs'),
+    adaptiveOverThree: sum('adaptiveMs') / sum('threeMs'),
+  };
 };
 window.benchReady = true;

@@ -13,6 +13,7 @@ declare global {
     runProbe: any;
     probeReady: boolean;
     runBench: any;
+    runAdaptiveBench: any;
     benchReady: boolean;
     runGpgpu: any;
     gpgpuReady: boolean;

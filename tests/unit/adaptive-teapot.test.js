@@ -9,6 +9,7 @@ import {
   secondDerivativeBound,
   MIN_LEVEL,
   MAX_LEVEL,
+  maxDeviationPx,
 } from '../../src/geometry/adaptiveTeapot.js';
 import { PATCH_COUNT } from '../../src/geometry/teapot.js';
 import { PATCHES, VERTICES } from '../../src/geometry/teapot-data.js';
@@ -132,5 +133,17 @@ describe('the adaptive teapot', () => {
     expect(() => patchLevels({ ...view, pixelsPerUnit: 0 })).toThrow(/above 0/);
     const inside = patchLevels({ ...view, eye: [0, 0, 1] });
     expect(inside.every((n) => n >= MIN_LEVEL && n <= MAX_LEVEL)).toBe(true);
+  });
+});
+
+describe('the deviation a tessellation allows', () => {
+  it('is under the tolerance at the levels patchLevels chose, and over it a level coarser somewhere', () => {
+    const view = { eye: [2, -9, 4], pixelsPerUnit: 300 };
+    const levels = patchLevels({ ...view, tolerancePx: 0.5 });
+    expect(maxDeviationPx(levels, view)).toBeLessThanOrEqual(0.5);
+    const coarser = levels.map((n) => Math.max(1, n - 1));
+    const inRange = levels.some((n) => n > MIN_LEVEL && n < MAX_LEVEL);
+    expect(inRange).toBe(true);
+    expect(maxDeviationPx(coarser, view)).toBeGreaterThan(0.5);
   });
 });
