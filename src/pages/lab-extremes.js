@@ -37,10 +37,13 @@ export const EXTREMES = Object.freeze([
     test: 'every normal is finite and unit, also at the branch switch u = pi and the wrap',
   },
   {
-    family: { pt: 'expoentes de supertoróides 0,05 a 10', en: 'supertoroid exponents 0.05 to 10' },
+    family: {
+      pt: 'expoentes de superquádricas 0,01 a 20 (o painel: 0,05 a 10)',
+      en: 'superquadric exponents 0.01 to 20 (the panel: 0.05 to 10)',
+    },
     holds: {
-      pt: 'normais finitas onde cos w = 0 e sin w = 0 exatamente',
-      en: 'finite normals where cos w = 0 and sin w = 0 exactly',
+      pt: 'normais finitas e unitárias de supertoróides e superelipsoides, também onde cos w = 0 e sin w = 0 exatamente',
+      en: 'finite unit normals of supertoroids and superellipsoids, also where cos w = 0 and sin w = 0 exactly',
     },
     file: 'tests/unit/surfaces.test.js',
     test: 'finite unit normals on grids that hit cos w = 0 and sin w = 0 exactly',

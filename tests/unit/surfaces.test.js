@@ -130,13 +130,14 @@ describe("Klein bottle (the slide's code)", () => {
   });
 });
 
-describe('supertoroids and superellipsoids (Barr), exponents 0.05 to 10', () => {
-  const exps = [0.05, 0.1, 0.5, 1, 2, 3, 5, 10];
+describe('supertoroids and superellipsoids (Barr), exponents 0.01 to 20 (the panels: 0.05 to 10)', () => {
+  const exps = [0.01, 0.05, 0.1, 0.5, 1, 2, 3, 5, 10, 20];
   it('finite unit normals on grids that hit cos w = 0 and sin w = 0 exactly', () => {
     for (const e1 of exps) {
       for (const e2 of exps) {
         for (const s of [supertoroid({ e1, e2 }), superellipsoid({ e1, e2 })]) {
-          const m = tessellate(s, { nu: 24, nv: 24 });
+          // 16 divisions hit the quarter turns exactly, as 24 did, at two thirds of the work.
+          const m = tessellate(s, { nu: 16, nv: 16 });
           expect(allUnit(m.normals), `e1=${e1} e2=${e2}`).toBe(0);
           for (let i = 0; i < m.positions.length; i++)
             expect(Number.isFinite(m.positions[i])).toBe(true);
@@ -215,13 +216,15 @@ describe('implicit surfaces: normal = gradient', () => {
 
 describe('supertoroid seams and the glyph field', () => {
   it('the seam at w = +-pi closes for tiny exponents (sin pi is snapped to 0)', () => {
-    const s = supertoroid({ e1: 0.05, e2: 0.05 });
-    const a = new Float64Array(3);
-    const b = new Float64Array(3);
-    for (const eta of [-2, 0.3, 1.7]) {
-      s.position(a, -Math.PI, eta);
-      s.position(b, Math.PI, eta);
-      expect(Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2])).toBeLessThan(1e-9);
+    for (const e of [0.05, 0.01]) {
+      const s = supertoroid({ e1: e, e2: e });
+      const a = new Float64Array(3);
+      const b = new Float64Array(3);
+      for (const eta of [-2, 0.3, 1.7]) {
+        s.position(a, -Math.PI, eta);
+        s.position(b, Math.PI, eta);
+        expect(Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), `e=${e}`).toBeLessThan(1e-9);
+      }
     }
   });
 
