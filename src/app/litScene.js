@@ -19,11 +19,13 @@ export const DENSE_TRIANGLES = 100000;
  * @typedef {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,
  *   label?: string, state?: import('../gl/renderer.js').DrawState, near?: number, far?: number,
  *   color?: ArrayLike<number>, map?: import('../gl/renderer.js').TextureLike,
- *   mapRepeat?: number, mediump?: boolean }} DrawOptions
+ *   mapRepeat?: number, mediump?: boolean, exact?: boolean }} DrawOptions
  *   state: in place of the cull state doubleSided gives (a stencil pass); near, far: the
  *   clipping planes; color: the unlit colour; map: a texture on the ambient and diffuse colour
  *   (Phong only: USE_MAP), repeated mapRepeat times across the uvs; mediump: a phone's fp16
- *   mediump emulated (Phong only, not with a map: EMULATE_MEDIUMP)
+ *   mediump emulated (Phong only, not with a map: EMULATE_MEDIUMP); exact: a reference, never
+ *   the dense shortcut (the position interpolated, not recovered from the depth buffer, whose
+ *   precision costs up to 2 levels on llvmpipe)
  */
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
@@ -167,7 +169,7 @@ export function createLitScene(ctx) {
         scene.keep(mesh); // no light: nothing but the background, and the mesh stays uploaded
         return;
       }
-      const dense = mode === 'phong' && meshTriangles(mesh) > DENSE_TRIANGLES;
+      const dense = mode === 'phong' && !opts.exact && meshTriangles(mesh) > DENSE_TRIANGLES;
       const doubleSided = !!opts.doubleSided;
       if (dense) {
         mat4.invert(inverseProjection, u.projectionMatrix);

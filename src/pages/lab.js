@@ -299,7 +299,8 @@ export default {
       });
       frame.clear(refTarget);
       scene.begin(lights, surface);
-      scene.draw(refMesh, [0, 0, big, big], 'phong', { ...opts, target: refTarget });
+      // Exact: no depth-recovered position (the dense shortcut) in the reference.
+      scene.draw(refMesh, [0, 0, big, big], 'phong', { ...opts, target: refTarget, exact: true });
       const hi = new Uint8Array(big * big * 4);
       frame.read(refTarget, [0, 0, big, big], hi);
       frame.dropTarget('lab-reference');
@@ -379,7 +380,18 @@ export default {
     function show() {
       if (!rows.length) return;
       const within = rows.filter((r) => r.interiorOver <= WITHIN_SHARE);
-      const cheapest = within.length ? within.reduce((a, b) => (b.ms < a.ms ? b : a)) : null;
+      // The cheapest within: the fastest, or a setting timed within the noise of it (their
+      // interquartile ranges) that has fewer triangles or a simpler shading (the panel's order).
+      const fastest = within.length ? within.reduce((a, b) => (b.ms < a.ms ? b : a)) : null;
+      const cheapest = fastest
+        ? within
+            .filter((r) => r.ms <= fastest.ms + Math.max(fastest.iqr, r.iqr))
+            .sort(
+              (a, b) =>
+                a.level - b.level ||
+                LAB_SHADINGS.indexOf(a.shading) - LAB_SHADINGS.indexOf(b.shading),
+            )[0]
+        : null;
       const def = rows.find((r) => r.isDefault);
       const name = (/** @type {Row} */ r, /** @type {'pt'|'en'} */ l) =>
         `${SHADINGS[r.shading].short[l]} ${r.level}`;
@@ -392,8 +404,8 @@ export default {
             : "No setting is within 1/255 of the reference over the whole image: the silhouette's aliasing alone exceeds it. ";
         const c = cheapest
           ? l === 'pt'
-            ? `No interior, o ajuste mais barato a 1/255 (no máximo 1 % dos pixels acima) é ${name(cheapest, l)} (${fmt(cheapest.ms, 2)} ms).`
-            : `In the interior, the cheapest setting within 1/255 (at most 1 % of the pixels over) is ${name(cheapest, l)} (${fmt(cheapest.ms, 2)} ms).`
+            ? `No interior, o ajuste mais barato a 1/255 (no máximo 1 % dos pixels acima; um empate dentro do ruído da medida vai para menos triângulos, depois para a tonalização mais simples) é ${name(cheapest, l)} (${fmt(cheapest.ms, 2)} ms).`
+            : `In the interior, the cheapest setting within 1/255 (at most 1 % of the pixels over; a tie within the timing noise goes to fewer triangles, then the simpler shading) is ${name(cheapest, l)} (${fmt(cheapest.ms, 2)} ms).`
           : l === 'pt'
             ? 'No interior, nenhum ajuste medido fica a 1/255.'
             : 'In the interior, no measured setting is within 1/255.';

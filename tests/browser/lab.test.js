@@ -18,6 +18,13 @@ describe('the speed/accuracy lab', () => {
         }),
       );
       expect(rows).toHaveLength(8);
+      // The reference (262 144 triangles) is drawn exact: never the dense shortcut, whose
+      // depth-recovered position costs up to 2 levels on llvmpipe.
+      const programs = await page.evaluate(() =>
+        JSON.stringify(window.__lab.sceneReport().programs),
+      );
+      expect(programs).toMatch(/NUM_LIGHTS/);
+      expect(programs).not.toMatch(/"FRAGMENT_POSITION":true/);
       for (const r of rows) {
         for (const k of ['ms', 'rmse', 'max', 'psnr', 'over', 'buildMs'])
           expect(Number.isFinite(r[k]) && r[k] >= 0, `${r.shading} ${r.level} ${k}`).toBe(true);
