@@ -83,7 +83,10 @@ export function createTeapot({ level = 8, normals = 'patch' } = {}) {
 }
 
 /** Drop triangles two of whose corners coincide in position. */
-export function dropCollapsed(/** @type {Float32Array} */ p, /** @type {Uint16Array|Uint32Array} */ idx) {
+export function dropCollapsed(
+  /** @type {Float32Array} */ p,
+  /** @type {Uint16Array|Uint32Array} */ idx,
+) {
   const { indices: map } = weld(p, { tolerance: 1e-5 });
   const keep = [];
   for (let t = 0; t < idx.length; t += 3) {

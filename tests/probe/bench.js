@@ -96,7 +96,21 @@ function oursRenderer(/** @type {any} */ teapot, forceDense = /** @type {boolean
   };
 }
 
-function threeRenderer(/** @type {any} */ teapot) {
+/** Our mesh as a three.js geometry (the same positions, normals and indices). */
+function threeGeometry(/** @type {any} */ teapot) {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(teapot.positions, 3));
+  geometry.setAttribute('normal', new THREE.BufferAttribute(teapot.normals, 3));
+  geometry.setIndex(new THREE.BufferAttribute(teapot.indices, 1));
+  return geometry;
+}
+
+/**
+ * three.js drawing `geometry` with MeshPhongMaterial under the bench's light, each frame forced
+ * by a one-pixel read-back; `matrix` places it (none: three.js's own placement).
+ * @param {THREE.BufferGeometry} geometry @param {mat4|null} matrix
+ */
+function threeRenderer(geometry, matrix) {
   const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('three'));
   const renderer = new THREE.WebGLRenderer({
     canvas,
@@ -105,10 +119,6 @@ function threeRenderer(/** @type {any} */ teapot) {
   });
   renderer.setPixelRatio(1);
   renderer.setSize(SIZE, SIZE, false);
-  const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.BufferAttribute(teapot.positions, 3));
-  geometry.setAttribute('normal', new THREE.BufferAttribute(teapot.normals, 3));
-  geometry.setIndex(new THREE.BufferAttribute(teapot.indices, 1));
   const m = MAT;
   const mat = new THREE.MeshPhongMaterial({
     color: new THREE.Color(m.diffuse[0], m.diffuse[1], m.diffuse[2]),
@@ -116,8 +126,10 @@ function threeRenderer(/** @type {any} */ teapot) {
     shininess: m.shininess,
   });
   const mesh = new THREE.Mesh(geometry, mat);
-  mesh.matrixAutoUpdate = false;
-  mesh.matrix.fromArray(modelMatrix());
+  if (matrix) {
+    mesh.matrixAutoUpdate = false;
+    mesh.matrix.fromArray(matrix);
+  }
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0.06, 0.07, 0.08);
   scene.add(mesh);
@@ -130,10 +142,20 @@ function threeRenderer(/** @type {any} */ teapot) {
   camera.lookAt(0, 0, 0);
   const gl = renderer.getContext();
   const one = new Uint8Array(4);
-  return () => {
-    renderer.render(scene, camera);
-    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
+  return {
+    camera,
+    frame() {
+      renderer.render(scene, camera);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
+    },
   };
+}
+
+/** Milliseconds `fn` takes (it forces its frame to finish). */
+function time(/** @type {() => void} */ fn) {
+  const t0 = performance.now();
+  fn();
+  return performance.now() - t0;
 }
 
 /**
@@ -144,12 +166,7 @@ function threeRenderer(/** @type {any} */ teapot) {
 window.runBench = ({ level, frames = 61 }) => {
   const teapot = createTeapot({ level });
   const ours = oursRenderer(teapot);
-  const three = threeRenderer(teapot);
-  const time = (/** @type {() => void} */ f) => {
-    const t0 = performance.now();
-    f();
-    return performance.now() - t0;
-  };
+  const three = threeRenderer(threeGeometry(teapot), modelMatrix()).frame;
   const phongFrame = () => ours('phong');
   const gouraudFrame = () => ours('gouraud');
   const floorFrame = () => ours('floor');
@@ -295,39 +312,9 @@ window.runAdaptiveBench = ({
       scene.end();
     };
   };
-  // three.js: its own teapot, at the uniform level, the size and place of the site's.
-  const renderer = new THREE.WebGLRenderer({
-    canvas: /** @type {HTMLCanvasElement} */ (document.getElementById('three')),
-    antialias: false,
-  });
-  renderer.setPixelRatio(1);
-  renderer.setSize(SIZE, SIZE, false);
+  // three.js: its own teapot, at the uniform level, at the site's size (its own placement).
   const geometry = new TeapotGeometry(scale * (3.15 / 2), uniformLevel, true, true, true, false);
-  const m = MAT;
-  const threeMesh = new THREE.Mesh(
-    geometry,
-    new THREE.MeshPhongMaterial({
-      color: new THREE.Color(m.diffuse[0], m.diffuse[1], m.diffuse[2]),
-      specular: new THREE.Color(m.specular[0], m.specular[1], m.specular[2]),
-      shininess: m.shininess,
-    }),
-  );
-  const threeScene = new THREE.Scene();
-  threeScene.add(threeMesh);
-  const light = new THREE.PointLight(0xffffff, 1, 0, 0);
-  light.position.set(3, 4, 5);
-  threeScene.add(light, new THREE.AmbientLight(0x262626));
-  const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 100);
-  const tgl = renderer.getContext();
-  const three = () => {
-    renderer.render(threeScene, camera);
-    tgl.readPixels(0, 0, 1, 1, tgl.RGBA, tgl.UNSIGNED_BYTE, one);
-  };
-  const time = (/** @type {() => void} */ fn) => {
-    const t0 = performance.now();
-    fn();
-    return performance.now() - t0;
-  };
+  const { frame: three, camera } = threeRenderer(geometry, null);
   const rows = views.map((view, i) => {
     setEye(eyes[i]);
     camera.position.set(eyes[i][0], eyes[i][1], eyes[i][2]);
