@@ -23,6 +23,8 @@ let browser = null;
 let context = null;
 /** @type {import('puppeteer-core').Page[]} */
 let idle = [];
+/** @type {WeakMap<import('puppeteer-core').Page, () => Promise<void>>} */
+const realClose = new WeakMap();
 
 /** This test file's browser context in the shared browser (made on first use). */
 export async function getContext() {
@@ -92,7 +94,9 @@ export async function openPage(
   page.on('console', onConsole);
   page.on('pageerror', onError);
   page.on('requestfailed', onFailed);
-  const closeForGood = page.close.bind(page);
+  // The tab's own close, kept once: a reused tab's close() is this file's override.
+  if (!realClose.has(page)) realClose.set(page, page.close.bind(page));
+  const closeForGood = /** @type {() => Promise<void>} */ (realClose.get(page));
   // Back to the pool: the test's document goes (its loops stop), and so do its hooks.
   page.close = async () => {
     page.off('console', onConsole);
