@@ -195,5 +195,7 @@ describe('mount and unmount', () => {
     } finally {
       await page.close();
     }
-  });
+    // Forty page switches with the editor opened each time: about 48 s on a quiet 2-CPU machine,
+    // past the default 120 s with a second suite running beside it (seen). Sized for that.
+  }, 360_000);
 });
