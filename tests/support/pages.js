@@ -113,9 +113,25 @@ export async function openPage(
   };
   await page.goto(new URL(path, inject('baseUrl')).href, { waitUntil: 'load' });
   if (waitReady) {
-    await page.waitForFunction('window.__lab && (window.__lab.ready || window.__lab.error)', {
-      timeout: 60_000,
-    });
+    // Two minutes: a heavy page beside a second test run (issue 16's load check) was seen to
+    // take more than one. On a timeout, what the page says is in the error.
+    try {
+      await page.waitForFunction('window.__lab && (window.__lab.ready || window.__lab.error)', {
+        timeout: 120_000,
+      });
+    } catch (e) {
+      const said = await page
+        .evaluate(() => ({
+          status: document.querySelector('.stage .status')?.textContent ?? null,
+          frames: window.__lab?.frames ?? null,
+          lost: window.__lab?.contextLost ?? null,
+          visibility: document.visibilityState,
+        }))
+        .catch(() => null);
+      throw new Error(`${path} was not ready: ${String(e)}; the page: ${JSON.stringify(said)}`, {
+        cause: e,
+      });
+    }
   }
   return { page, errors };
 }
