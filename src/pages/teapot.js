@@ -220,10 +220,15 @@ export default {
               pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (pela vista: níveis ${lo} a ${hi}).`,
               en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (by the view: levels ${lo} to ${hi}).`,
             }
-          : {
-              pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (nível ${params.level}).`,
-              en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (level ${params.level}).`,
-            },
+          : params.tessellation === 'adaptive'
+            ? {
+                pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (nível ${params.level}: a tesselação pela vista usa as normais dos retalhos; as médias de Gouraud pedem uma malha uniforme).`,
+                en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (level ${params.level}: tessellation by the view takes the patch normals; Gouraud's averages need one uniform mesh).`,
+              }
+            : {
+                pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (nível ${params.level}).`,
+                en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (level ${params.level}).`,
+              },
       );
     }
     build();

@@ -67,6 +67,11 @@ describe('the teapot by the view', () => {
     expect(near.triangles).toBeGreaterThan(far.triangles);
     // Far away, fewer triangles than the page's uniform default.
     expect(far.triangles).toBeLessThan(uniform.triangles);
+    // Gouraud's averaged normals need one welded uniform mesh: the page says it stays uniform.
+    const averaged = await shot('tessellation=adaptive&normals=averaged&level=12', 1);
+    expect(averaged.text).toMatch(
+      /^[\d,]+ triangles \(level 12: tessellation by the view takes the patch normals/,
+    );
     const ref = await shot('level=64', 0.5);
     const coarse = await shot('level=10', 0.5);
     const a = strays(near.img, ref.img);
