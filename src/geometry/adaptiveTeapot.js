@@ -24,7 +24,7 @@
  * uniform teapot's (teapot.js).
  */
 import { PATCHES, VERTICES } from './teapot-data.js';
-import { evalPatch } from './bezier.js';
+import { evalPatch, bernstein3 } from './bezier.js';
 import { surfaceNormal } from './parametric.js';
 import { PATCH_COUNT, teapotPatch, dropCollapsed } from './teapot.js';
 
@@ -74,6 +74,15 @@ const SPHERES = Array.from({ length: PATCH_COUNT }, (_, k) => {
 });
 
 /**
+ * Patch k's nearest distance to the eye (to its control points' bounding sphere), at least `near`.
+ * @param {number} k @param {ArrayLike<number>} eye @param {number} near
+ */
+function patchDistance(k, eye, near) {
+  const [x, y, z, r] = SPHERES[k];
+  return Math.max(near, Math.hypot(eye[0] - x, eye[1] - y, eye[2] - z) - r);
+}
+
+/**
  * The level each patch needs for a view, in the teapot's own coordinates (the table's units).
  * @param {{ eye: ArrayLike<number>, pixelsPerUnit: number, tolerancePx?: number,
  *   near?: number }} view
@@ -91,8 +100,7 @@ export function patchLevels(
     throw new Error('patchLevels: a finite eye, and pixelsPerUnit and tolerancePx above 0');
   }
   for (let k = 0; k < PATCH_COUNT; k++) {
-    const [x, y, z, r] = SPHERES[k];
-    const d = Math.max(near, Math.hypot(eye[0] - x, eye[1] - y, eye[2] - z) - r);
+    const d = patchDistance(k, eye, near);
     const n = Math.ceil(Math.sqrt((BOUNDS[k] * pixelsPerUnit) / (8 * d * tolerancePx)));
     out[k] = Math.max(MIN_LEVEL, Math.min(MAX_LEVEL, Number.isFinite(n) ? n : MAX_LEVEL));
   }
@@ -108,8 +116,7 @@ export function patchLevels(
 export function maxDeviationPx(levels, { eye, pixelsPerUnit, near = 1e-3 }) {
   let worst = 0;
   for (let k = 0; k < PATCH_COUNT; k++) {
-    const [x, y, z, r] = SPHERES[k];
-    const d = Math.max(near, Math.hypot(eye[0] - x, eye[1] - y, eye[2] - z) - r);
+    const d = patchDistance(k, eye, near);
     worst = Math.max(worst, (BOUNDS[k] * pixelsPerUnit) / (8 * levels[k] * levels[k] * d));
   }
   return worst;
@@ -146,17 +153,14 @@ const TO_UV = [
 ];
 
 const B = new Float64Array(4);
-/** A point of the cubic with control points `q` at t, into out (Bernstein, as evalPatch). */
+const DB = new Float64Array(4);
+/** A point of the cubic with control points `q` at t, into out (the Bernstein basis evalPatch uses). */
 function curvePoint(
   /** @type {number[]} */ q,
   /** @type {number} */ t,
   /** @type {Float64Array} */ out,
 ) {
-  const s = 1 - t;
-  B[0] = s * s * s;
-  B[1] = 3 * t * s * s;
-  B[2] = 3 * t * t * s;
-  B[3] = t * t * t;
+  bernstein3(B, DB, t);
   for (let x = 0; x < 3; x++) {
     let p = 0;
     for (let i = 0; i < 4; i++) p += B[i] * VERTICES[q[i] * 3 + x];

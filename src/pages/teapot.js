@@ -204,30 +204,31 @@ export default {
       const f = ((ctx.scene.height || 1) / 2 / Math.tan(Math.PI / 8)) * TEAPOT_SCALE;
       return patchLevels({ eye, pixelsPerUnit: f }, levels);
     };
-    function build() {
+    /** @param {boolean} [fresh]  false: `levels` were just computed for this frame (draw) */
+    function build(fresh = true) {
       const t = adaptive()
-        ? createAdaptiveTeapot(viewLevels())
+        ? createAdaptiveTeapot(fresh ? viewLevels() : levels)
         : createTeapot({ level: params.level, normals: /** @type {any} */ (params.normals) });
       if (adaptive()) built.set(levels);
       else built.fill(0);
       teapot = t;
-      const lo = Math.min(...built);
-      const hi = Math.max(...built);
+      const tri = (/** @type {'pt-BR'|'en-US'} */ locale) =>
+        (t.indices.length / 3).toLocaleString(locale);
       ctx.bindText(
         count,
         adaptive()
           ? {
-              pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (pela vista: níveis ${lo} a ${hi}).`,
-              en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (by the view: levels ${lo} to ${hi}).`,
+              pt: `${tri('pt-BR')} triângulos (pela vista: níveis ${Math.min(...built)} a ${Math.max(...built)}).`,
+              en: `${tri('en-US')} triangles (by the view: levels ${Math.min(...built)} to ${Math.max(...built)}).`,
             }
           : params.tessellation === 'adaptive'
             ? {
-                pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (nível ${params.level}: a tesselação pela vista usa as normais dos retalhos; as médias de Gouraud pedem uma malha uniforme).`,
-                en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (level ${params.level}: tessellation by the view takes the patch normals; Gouraud's averages need one uniform mesh).`,
+                pt: `${tri('pt-BR')} triângulos (nível ${params.level}: a tesselação pela vista usa as normais dos retalhos; as médias de Gouraud pedem uma malha uniforme).`,
+                en: `${tri('en-US')} triangles (level ${params.level}: tessellation by the view takes the patch normals; Gouraud's averages need one uniform mesh).`,
               }
             : {
-                pt: `${(t.indices.length / 3).toLocaleString('pt-BR')} triângulos (nível ${params.level}).`,
-                en: `${(t.indices.length / 3).toLocaleString('en-US')} triangles (level ${params.level}).`,
+                pt: `${tri('pt-BR')} triângulos (nível ${params.level}).`,
+                en: `${tri('en-US')} triangles (level ${params.level}).`,
               },
       );
     }
@@ -244,7 +245,7 @@ export default {
           viewLevels();
           let same = true;
           for (let k = 0; k < PATCH_COUNT; k++) same &&= levels[k] === built[k];
-          if (!same) build();
+          if (!same) build(false);
         }
         ctx.status(clampModel(lights, params.surface), 'warn');
         ctx.scene.clear();

@@ -159,6 +159,19 @@ function time(/** @type {() => void} */ fn) {
 }
 
 /**
+ * Each frame function timed once a round, in turn, for `frames` rounds after `warm` untimed
+ * ones, so that drift and load hit all alike: one array of times a function, rounds aligned.
+ * @param {(() => void)[]} fns @param {number} frames @param {number} warm
+ * @returns {number[][]}
+ */
+function rounds(fns, frames, warm) {
+  for (let i = 0; i < warm; i++) for (const f of fns) f();
+  const out = fns.map(() => /** @type {number[]} */ ([]));
+  for (let i = 0; i < frames; i++) fns.forEach((f, k) => out[k].push(time(f)));
+  return out;
+}
+
+/**
  * Frames are timed in rounds (ours Phong, three.js, ours Gouraud, ours unlit) one after the other,
  * so that drift and load hit all alike; the ratios are medians of the per-round ratios.
  * @param {{ level: number, frames?: number }} opts
@@ -167,35 +180,16 @@ window.runBench = ({ level, frames = 61 }) => {
   const teapot = createTeapot({ level });
   const ours = oursRenderer(teapot);
   const three = threeRenderer(threeGeometry(teapot), modelMatrix()).frame;
-  const phongFrame = () => ours('phong');
-  const gouraudFrame = () => ours('gouraud');
-  const floorFrame = () => ours('floor');
-  for (let i = 0; i < 5; i++) {
-    phongFrame();
-    three();
-    gouraudFrame();
-    floorFrame();
-  }
-  const phong = [];
-  const threeT = [];
-  const gouraud = [];
-  const ratio = [];
-  const gRatio = [];
-  const phongShading = [];
-  const gouraudShading = [];
-  for (let i = 0; i < frames; i++) {
-    const p = time(phongFrame);
-    const t = time(three);
-    const g = time(gouraudFrame);
-    const f = time(floorFrame);
-    phongShading.push(p - f);
-    gouraudShading.push(g - f);
-    phong.push(p);
-    threeT.push(t);
-    gouraud.push(g);
-    ratio.push(p / t);
-    gRatio.push(g / p);
-  }
+  const [phong, threeT, gouraud, floor] = rounds(
+    [() => ours('phong'), three, () => ours('gouraud'), () => ours('floor')],
+    frames,
+    5,
+  );
+  // Per round: the ratios, and what shading adds above the unlit floor.
+  const ratio = phong.map((p, i) => p / threeT[i]);
+  const gRatio = gouraud.map((g, i) => g / phong[i]);
+  const phongShading = phong.map((p, i) => p - floor[i]);
+  const gouraudShading = gouraud.map((g, i) => g - floor[i]);
   const cache = vertexShaderRuns(teapot.indices);
   const carried = vertexShaderRuns(teapot.indices, { batch: Infinity });
   return {
@@ -319,21 +313,7 @@ window.runAdaptiveBench = ({
     setEye(eyes[i]);
     camera.position.set(eyes[i][0], eyes[i][1], eyes[i][2]);
     camera.lookAt(0, 0, 0);
-    const a = ours(adaptive[i]);
-    const un = ours(uniform);
-    for (let w = 0; w < 3; w++) {
-      a();
-      un();
-      three();
-    }
-    const ta = [];
-    const tu = [];
-    const tt = [];
-    for (let r = 0; r < frames; r++) {
-      ta.push(time(a));
-      tu.push(time(un));
-      tt.push(time(three));
-    }
+    const [ta, tu, tt] = rounds([ours(adaptive[i]), ours(uniform), three], frames, 3);
     return {
       distance: distances[i],
       adaptiveTriangles: adaptive[i].indices.length / 3,
