@@ -10,7 +10,7 @@
  * @param {import('./page.js').PageContext} ctx
  * @param {() => unknown} measure  a promise it returns is awaited for its failure
  * @param {Promise<unknown>} [after]  what the measurement also waits for (a library loading)
- * @returns {{ started: () => boolean, run: () => void, schedule: () => void }}  run: now, as the
+ * @returns {{ started: () => boolean, run: () => Promise<unknown>, schedule: () => void }}  run: now, as the
  *   panel's button does; schedule: from the page's draw, once
  */
 export function measureLater(ctx, measure, after = Promise.resolve()) {
@@ -26,12 +26,13 @@ export function measureLater(ctx, measure, after = Promise.resolve()) {
     );
   };
   const safely = () => {
-    if (ctx.signal.aborted || ctx.scene.lost) return;
+    if (ctx.signal.aborted || ctx.scene.lost) return Promise.resolve();
     try {
       // An asynchronous measurement (timer queries read later) fails the same way.
-      Promise.resolve(measure()).catch(fail);
+      return Promise.resolve(measure()).catch(fail);
     } catch (e) {
       fail(e);
+      return Promise.resolve();
     }
   };
   return {
@@ -42,9 +43,10 @@ export function measureLater(ctx, measure, after = Promise.resolve()) {
       started = true;
       after.then(() => setTimeout(safely, 0));
     },
+    /** Now, as the panel's button does; a failure is said in the status line too. */
     run() {
       started = true;
-      measure();
+      return safely();
     },
   };
 }

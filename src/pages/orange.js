@@ -15,7 +15,7 @@ import { byteError } from '../shading/imageFilters.js';
 import { NO_CULL, DEFAULT_STATE, BACKGROUND } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
-import { timeFrames } from '../app/frameTimes.js';
+import { summarize } from '../app/stats.js';
 import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
 import { loadUPlot } from '../app/plot.js';
 
@@ -111,7 +111,7 @@ export default {
           key: 'measure',
           type: 'action',
           url: false,
-          run: () => measure(),
+          run: () => void later.run(),
           label: { pt: 'medir', en: 'measure' },
         },
       ],
@@ -188,7 +188,7 @@ export default {
     };
     const setCamera = (/** @type {number} */ aspect) => sphere.setCamera(aspect);
 
-    /** @type {{ divisions: number, triangles: number, rms: number, over: number, ms: number }[]} */
+    /** @type {{ divisions: number, triangles: number, rms: number, over: number, ms: number, iqr: number }[]} */
     let curve = [];
     /** @type {{ view: string, fragments: number, covered: number, vertices: number }[]} */
     let pipeline = [];
@@ -196,7 +196,16 @@ export default {
     let plot = null;
     ctx.signal.addEventListener('abort', () => plot?.destroy());
 
+    /** @type {Promise<{ curve: typeof curve, pipeline: typeof pipeline }>|null} */
+    let running = null;
+    /** A second press while a measurement runs waits for that one (they share the targets). */
     function measure() {
+      running ??= measureOnce().finally(() => {
+        running = null;
+      });
+      return running;
+    }
+    async function measureOnce() {
       const t = scene.target('orange measure', MEASURE_SIZE, MEASURE_SIZE);
       const rect = /** @type {[number, number, number, number]} */ ([
         0,
@@ -204,16 +213,18 @@ export default {
         MEASURE_SIZE,
         MEASURE_SIZE,
       ]);
-      mat4.lookAt(view, [0, 0.8, 3.2], [0, 0, 0], [0, 1, 0]);
-      setCamera(1);
-      values.amplitude = params.amplitude;
-      item.target = t;
-      item.viewport = rect;
-      item.state = DEFAULT_STATE;
+      // Every frame of the measurement sets the view, the target and the state it needs: the
+      // page's own draws run while the timer's queries are read, and set theirs back.
       const render = (
         /** @type {string} */ way,
         /** @type {import('../gl/buffers.js').Mesh} */ m,
       ) => {
+        mat4.lookAt(view, [0, 0.8, 3.2], [0, 0, 0], [0, 1, 0]);
+        setCamera(1);
+        values.amplitude = params.amplitude;
+        item.target = t;
+        item.viewport = rect;
+        item.state = DEFAULT_STATE;
         scene.clear(t);
         item.program = program(way);
         item.mesh = m;
@@ -229,7 +240,7 @@ export default {
       const one = new Uint8Array(4);
       /** @type {[number, number, number, number]} */
       const pixel = [0, 0, 1, 1];
-      curve = DIVISIONS.map((n) => {
+      const measured = DIVISIONS.map((n) => {
         const m = sphereOf(n);
         render('displace', m);
         const got = image();
@@ -250,17 +261,14 @@ export default {
           );
           if (d > 1) over++;
         }
-        const time = timeFrames(() => {
-          render('displace', m);
-          scene.read(t, pixel, one);
-        }, 7);
         return {
           divisions: n,
           triangles: /** @type {Uint32Array} */ (m.indices).length / 3,
           // byteError averages over every pixel; the masked-out ones add 0: rescaled to the inside.
           rms: e.rmse * Math.sqrt((MEASURE_SIZE * MEASURE_SIZE) / Math.max(1, count)),
           over: over / Math.max(1, count),
-          ms: time.median,
+          ms: NaN,
+          mesh: m,
         };
       });
       // Fragments that ran: 1 each, added into a float target (no depth test: every fragment).
@@ -269,7 +277,8 @@ export default {
         depth: 'none',
       });
       const px = new Float32Array(MEASURE_SIZE * MEASURE_SIZE * 4);
-      pipeline = [];
+      /** @type {typeof pipeline} */
+      const counted = [];
       for (const [name, eye] of /** @type {[string, [number, number, number]][]} */ ([
         ['whole', [0, 0.8, 3.2]],
         ['close', [0, 0.35, 1.45]],
@@ -289,7 +298,7 @@ export default {
           fragments += px[i];
           if (px[i] > 0) covered++;
         }
-        pipeline.push({
+        counted.push({
           view: name,
           fragments,
           covered,
@@ -298,10 +307,26 @@ export default {
       }
       item.state = DEFAULT_STATE;
       item.target = null;
-      scene.dropTarget('orange measure');
       scene.dropTarget('fragment count');
+      // Frame time: the one harness (gl/frameTimer.js), every tessellation once a round.
+      const timed = await scene.frameTimer().time(
+        measured.map((r) => ({
+          name: String(r.divisions),
+          draw: () => render('displace', r.mesh),
+          finish: () => scene.read(t, pixel, one),
+        })),
+        { rounds: 7 },
+      );
+      if (ctx.signal.aborted || scene.lost) return { curve, pipeline };
+      scene.dropTarget('orange measure');
+      curve = measured.map(({ mesh: _, ...r }) => {
+        const s = summarize(timed.wall[String(r.divisions)]);
+        return { ...r, ms: s.median, iqr: s.iqr };
+      });
+      pipeline = counted;
       show();
       ctx.invalidate();
+      return { curve, pipeline };
     }
     // The plot's legend in the page's language.
     ctx.onLang(() => {
@@ -313,7 +338,7 @@ export default {
         { pt: 'triângulos', en: 'triangles' },
         { pt: 'erro RMS por dentro (níveis)', en: 'RMS error inside (levels)' },
         { pt: 'pixels por dentro > 1/255', en: 'pixels inside > 1/255' },
-        { pt: 'ms por quadro', en: 'ms a frame' },
+        { pt: 'ms por quadro (mediana ± ½ IQR)', en: 'ms a frame (median ± ½ IQR)' },
       ]);
       for (const r of curve) {
         const tr = el('tr', {}, curveTable);
@@ -322,7 +347,7 @@ export default {
           r.triangles.toLocaleString('en-US'),
           r.rms.toFixed(2),
           `${(100 * r.over).toFixed(1)} %`,
-          r.ms.toFixed(1),
+          `${r.ms.toFixed(1)} ± ${(r.iqr / 2).toFixed(1)}`,
         ])
           el('td', {}, tr).textContent = v;
       }
@@ -402,8 +427,7 @@ export default {
       },
       /** Measure now (the panel's button does the same). */
       measureNow() {
-        later.run();
-        return { curve, pipeline };
+        return measure();
       },
       draw() {
         // After the first frame is shown; a capture measures only when asked.

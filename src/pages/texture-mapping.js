@@ -3,8 +3,8 @@
  * textures on a sphere, an ellipsoid, the teapot (its patch parameters) and a cube, lit per
  * fragment (the feature table's USE_MAP); and on a fixed oblique ground plane, the filter and the
  * wrapping chosen live, a mip-level overlay, and each filter's error against a 16 × 16
- * supersampled reference (PSNR, SSIM by ssim.js) and its frame time (median and interquartile
- * range of read-back-forced frames).
+ * supersampled reference (PSNR, SSIM by ssim.js) and its frame time (gl/frameTimer.js: the
+ * filters in interleaved rounds of read-back-forced frames, median and interquartile range).
  */
 import { mat4 } from 'gl-matrix';
 import { ssim } from 'ssim.js';
@@ -23,7 +23,7 @@ import { byteError } from '../shading/imageFilters.js';
 import { textureBitmap } from '../app/imageCodec.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
-import { timeFrames } from '../app/frameTimes.js';
+import { summarize } from '../app/stats.js';
 import { teapotModelMatrix } from './teapot.js';
 
 /** The filters, in the order the table lists them. */
@@ -38,7 +38,8 @@ export const FILTERS = /** @type {const} */ ([
 ]);
 /** The measurement's fixed size and its frames per filter. */
 export const MEASURE_SIZE = 256;
-const TIMED_FRAMES = 9;
+/** Interleaved timing rounds (gl/frameTimer.js): every filter once a round. */
+const TIMED_ROUNDS = 9;
 const TEXTURE_SIZE = 256;
 /** A white material: the texture gives the colour. @type {import('../shading/blinnPhong.js').Material} */
 const WHITE = {
@@ -140,7 +141,7 @@ export default {
           key: 'measure',
           type: 'action',
           url: false,
-          run: () => measure(),
+          run: () => void later.run(),
           label: { pt: 'medir os filtros', en: 'measure the filters' },
         },
       ],
@@ -280,7 +281,16 @@ export default {
 
     /** @type {{ filter: string, psnr: number, ssim: number, ms: number, iqr: number }[]} */
     let results = [];
+    /** @type {Promise<typeof results>|null} */
+    let running = null;
+    /** A second press while a measurement runs waits for that one (they share the target). */
     function measure() {
+      running ??= measureOnce().finally(() => {
+        running = null;
+      });
+      return running;
+    }
+    async function measureOnce() {
       const t = scene.target('filter measure', MEASURE_SIZE, MEASURE_SIZE, { depth: 'none' });
       const rect = /** @type {[number, number, number, number]} */ ([
         0,
@@ -288,20 +298,21 @@ export default {
         MEASURE_SIZE,
         MEASURE_SIZE,
       ]);
+      // The measurement's own item: the page's draws may run while the timer's queries are read.
+      /** @type {import('../app/scene.js').Item} */
+      const item = { ...planeItem, target: t, viewport: rect, program: planeProgram({}) };
       const draw = () => {
+        updateMatrices(pu, 1);
         scene.clear(t);
-        scene.draw(planeItem);
+        scene.draw(item);
       };
-      updateMatrices(pu, 1);
-      planeItem.target = t;
-      planeItem.viewport = rect;
       // The reference: level 0, bilinear, 16 × 16 samples over each pixel's footprint.
       sample('trilinear', 'repeat');
-      planeItem.program = planeProgram({ REFERENCE: true });
+      item.program = planeProgram({ REFERENCE: true });
       draw();
       const ref = new Uint8Array(MEASURE_SIZE * MEASURE_SIZE * 4);
       scene.read(t, rect, ref);
-      planeItem.program = planeProgram({});
+      item.program = planeProgram({});
       const img = (/** @type {Uint8Array} */ d) => ({
         data: new Uint8ClampedArray(d.buffer, d.byteOffset, d.byteLength),
         width: MEASURE_SIZE,
@@ -310,7 +321,8 @@ export default {
       const one = new Uint8Array(4);
       /** @type {[number, number, number, number]} */
       const pixel = [0, 0, 1, 1];
-      results = [];
+      /** @type {{ filter: string, psnr: number, ssim: number }[]} */
+      const errors = [];
       const maxAniso = scene.maxAnisotropy;
       for (const f of FILTERS) {
         if (f.startsWith('aniso') && Number(f.slice(5)) > maxAniso) continue;
@@ -319,24 +331,30 @@ export default {
         const got = new Uint8Array(MEASURE_SIZE * MEASURE_SIZE * 4);
         scene.read(t, rect, got);
         const e = byteError(ref, got);
-        // Frame time: each frame forced to finish by a one-pixel read-back.
-        const time = timeFrames(() => {
-          draw();
-          scene.read(t, pixel, one);
-        }, TIMED_FRAMES);
-        results.push({
-          filter: f,
-          psnr: e.psnr,
-          ssim: ssim(img(ref), img(got)).mssim,
-          ms: time.median,
-          iqr: time.iqr,
-        });
+        errors.push({ filter: f, psnr: e.psnr, ssim: ssim(img(ref), img(got)).mssim });
       }
+      // Frame time: the one harness (gl/frameTimer.js), every filter once a round, interleaved;
+      // each frame sets its filter (the page's sampling is restored by its next draw).
+      const timed = await scene.frameTimer().time(
+        errors.map(({ filter }) => ({
+          name: filter,
+          draw: () => {
+            sample(/** @type {import('../gl/textures.js').Filter} */ (filter), 'repeat');
+            draw();
+          },
+          finish: () => scene.read(t, pixel, one),
+        })),
+        { rounds: TIMED_ROUNDS },
+      );
+      if (ctx.signal.aborted || scene.lost) return results;
       scene.dropTarget('filter measure');
-      planeItem.target = null;
-      sampled = '';
+      results = errors.map((e) => {
+        const s = summarize(timed.wall[e.filter]);
+        return { ...e, ms: s.median, iqr: s.iqr };
+      });
       showTable();
       ctx.invalidate();
+      return results;
     }
     function showTable() {
       tableHead(ctx, table, [
@@ -369,8 +387,7 @@ export default {
       },
       /** Measure now (the panel's button does the same). */
       measureFilters() {
-        later.run();
-        return results;
+        return measure();
       },
       draw() {
         // After the first frame is shown (a capture measures only when asked).

@@ -13,6 +13,10 @@ describe.concurrent('orange', () => {
     try {
       expect(await page.evaluate(() => window.__lab.view.measurements.curve.length)).toBe(0);
       const { curve, pipeline } = await page.evaluate(() => window.__lab.view.measureNow());
+      for (const r of curve) {
+        expect(r.ms, `${r.divisions}`).toBeGreaterThan(0);
+        expect(r.iqr, `${r.divisions}`).toBeGreaterThanOrEqual(0);
+      }
       const rms = curve.map((/** @type {any} */ r) => r.rms);
       expect(rms[0]).toBeGreaterThan(2 * rms[3]); // 256 triangles against 16 384
       for (let i = 1; i < 4; i++) expect(rms[i]).toBeLessThan(rms[i - 1]);

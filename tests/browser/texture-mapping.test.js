@@ -14,14 +14,22 @@ describe.concurrent('texture mapping', () => {
     const { page, errors } = await openPage('page.html?p=texture-mapping&capture&scale=0.25');
     try {
       expect(await page.evaluate(() => window.__lab.view.filters.length)).toBe(0); // a capture waits to be asked
-      const rows = await page.evaluate(() => window.__lab.view.measureFilters());
+      // Two presses at once: the second waits for the first (one target, one set of rows).
+      const [rows, again] = await page.evaluate(() =>
+        Promise.all([window.__lab.view.measureFilters(), window.__lab.view.measureFilters()]),
+      );
+      expect(again).toEqual(rows);
       const by = Object.fromEntries(rows.map((/** @type {any} */ r) => [r.filter, r]));
       expect(by.trilinear.psnr - by.bilinear.psnr).toBeGreaterThan(5);
       expect(by.bilinear.psnr).toBeGreaterThanOrEqual(by.nearest.psnr - 0.5);
       expect(by.aniso16.psnr - by.trilinear.psnr).toBeGreaterThan(1.5);
       expect(by.aniso16.ssim).toBeGreaterThan(by.trilinear.ssim);
       expect(by.trilinear.ssim).toBeGreaterThan(by.bilinear.ssim);
-      for (const r of rows) expect(r.ms, r.filter).toBeGreaterThanOrEqual(0);
+      // The one harness's median and spread (gl/frameTimer.js): never negative, never missing.
+      for (const r of rows) {
+        expect(r.ms, r.filter).toBeGreaterThan(0);
+        expect(r.iqr, r.filter).toBeGreaterThanOrEqual(0);
+      }
       const cells = await page.$$eval('[data-testid=filters] tr', (trs) => trs.length);
       expect(cells).toBe(rows.length + 1);
       expect(errors).toEqual([]);
