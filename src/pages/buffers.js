@@ -28,6 +28,8 @@ import { loadUPlot } from '../app/plot.js';
 export const PROBE_NEARS = [0.01, 0.1, 1];
 export const PROBE_FAR = 100;
 export const PROBE_DISTANCES = [2, 5, 10, 50];
+/** The view the depth format knob is measured at (the lab's table). */
+export const KNOB_DEPTH = Object.freeze({ near: 0.1, z: 10 });
 /** The formats probed: fixed point 16 and 24 bits, float 32, and float 32 reversed. */
 export const PROBE_FORMATS = /** @type {const} */ ([
   { depth: 'd16', reversed: false, label: '16' },
@@ -475,6 +477,32 @@ export default {
       measureDepth() {
         later.run();
         return results;
+      },
+      /**
+       * The depth format as a knob (the lab's table, `npm run lab`): each format's bytes a pixel
+       * on the GPU (24 bits are stored in 32, beside the stencil's 8) against the smallest depth
+       * difference it resolves at z = KNOB_DEPTH.z with near = KNOB_DEPTH.near (the probe's
+       * measured step, in world units). Not timed: the probe draws two planes, not a scene.
+       * @returns {Promise<import('./lab-knobs.js').KnobRow[]>}
+       */
+      async knobRows() {
+        measure();
+        const row = results.find((r) => r.near === KNOB_DEPTH.near && r.z === KNOB_DEPTH.z);
+        /** @type {import('./lab-knobs.js').KnobRow[]} */
+        const out = [];
+        PROBE_FORMATS.forEach((f, i) => {
+          const m = row?.measured[i];
+          if (!m) return;
+          out.push({
+            setting: f.label,
+            label: { pt: f.label.replace('reversed', 'invertido'), en: f.label },
+            ms: null,
+            iqr: null,
+            bytes: f.depth === 'd16' ? 2 : 4,
+            error: m.step,
+          });
+        });
+        return out;
       },
       draw() {
         // After the first frame is shown (a capture measures only when asked).

@@ -16,6 +16,7 @@ import { mikkTangents } from '../geometry/mikk.js';
 import { NO_CULL } from '../gl/renderer.js';
 import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
+import { summarize } from '../app/stats.js';
 import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
 
 /** The height texture's size (texels over u and v). */
@@ -23,6 +24,8 @@ export const HEIGHT_SIZE = [1024, 512];
 /** The measurement's fixed size and the polar caps reported apart (within 20° of a pole). */
 export const MEASURE_SIZE = 256;
 const POLE = Math.sin((20 * Math.PI) / 180);
+/** The finite-difference steps (texels) the bump step knob is measured at. */
+export const KNOB_STEPS = Object.freeze([0.25, 0.5, 1, 2, 4, 8]);
 const WAYS = /** @type {const} */ (['tangent', 'screen', 'normalmap', 'displace']);
 /** The normal map's size (baked again when the height changes). */
 export const NORMAL_MAP_SIZE = [512, 256];
@@ -197,9 +200,16 @@ export default {
     };
     const setCamera = (/** @type {number} */ aspect) => sphere.setCamera(aspect);
 
-    /** @type {{ way: string, rms: number, max: number, polesRms: number, pixels: number, polePixels: number }[]} */
+    /** @typedef {{ way: string, step: number, rms: number, max: number, polesRms: number, pixels: number, polePixels: number }} WayError */
+    /** @type {WayError[]} */
     let results = [];
-    function measure() {
+    /**
+     * Each way's angular error against the analytic perturbed normal at each finite-difference
+     * step (texels), read back from a float target: RMS and maximum away from the poles, the
+     * polar caps apart. A fixed camera that sees the north pole: it does not follow the orbit.
+     * @param {readonly number[]} steps @param {readonly string[]} ways @returns {WayError[]}
+     */
+    function angularErrors(steps, ways) {
       const t = scene.target('normals', MEASURE_SIZE, MEASURE_SIZE, { color: 'rgba32f' });
       const rect = /** @type {[number, number, number, number]} */ ([
         0,
@@ -207,11 +217,9 @@ export default {
         MEASURE_SIZE,
         MEASURE_SIZE,
       ]);
-      // A fixed camera that sees the north pole: the measurement does not follow the orbit.
       mat4.lookAt(view, [0, 1.7, 2.6], [0, 0, 0], [0, 1, 0]);
       setCamera(1);
       values.amplitude = params.amplitude;
-      values.fdStep = params.fdStep;
       item.target = t;
       item.viewport = rect;
       normalMapFor(params.amplitude);
@@ -223,44 +231,114 @@ export default {
         return scene.read(t, rect, new Float32Array(MEASURE_SIZE * MEASURE_SIZE * 4));
       };
       const ref = render('reference');
-      results = [];
-      for (const way of ['tangent', 'screen', 'normalmap']) {
-        if (way === 'normalmap' && !mikkMesh) continue;
-        const got = render(way);
-        let sum = 0;
-        let n = 0;
-        let max = 0;
-        let poleSum = 0;
-        let poles = 0;
-        for (let i = 0; i < ref.length; i += 4) {
-          if (ref[i] === 0 && ref[i + 1] === 0 && ref[i + 2] === 0) continue; // background
-          const d = Math.min(
-            1,
-            Math.max(-1, ref[i] * got[i] + ref[i + 1] * got[i + 1] + ref[i + 2] * got[i + 2]),
-          );
-          const a = (Math.acos(d) * 180) / Math.PI;
-          if (Math.sin(Math.PI * ref[i + 3]) < POLE) {
-            poleSum += a * a;
-            poles++;
-          } else {
-            sum += a * a;
-            n++;
-            max = Math.max(max, a);
+      /** @type {WayError[]} */
+      const out = [];
+      for (const step of steps) {
+        values.fdStep = step;
+        for (const way of ways) {
+          if (way === 'normalmap' && !mikkMesh) continue;
+          const got = render(way);
+          let sum = 0;
+          let n = 0;
+          let max = 0;
+          let poleSum = 0;
+          let poles = 0;
+          for (let i = 0; i < ref.length; i += 4) {
+            if (ref[i] === 0 && ref[i + 1] === 0 && ref[i + 2] === 0) continue; // background
+            const d = Math.min(
+              1,
+              Math.max(-1, ref[i] * got[i] + ref[i + 1] * got[i + 1] + ref[i + 2] * got[i + 2]),
+            );
+            const a = (Math.acos(d) * 180) / Math.PI;
+            if (Math.sin(Math.PI * ref[i + 3]) < POLE) {
+              poleSum += a * a;
+              poles++;
+            } else {
+              sum += a * a;
+              n++;
+              max = Math.max(max, a);
+            }
           }
+          out.push({
+            way,
+            step,
+            rms: Math.sqrt(sum / Math.max(1, n)),
+            max,
+            polesRms: Math.sqrt(poleSum / Math.max(1, poles)),
+            pixels: n,
+            polePixels: poles,
+          });
         }
-        results.push({
-          way,
-          rms: Math.sqrt(sum / Math.max(1, n)),
-          max,
-          polesRms: Math.sqrt(poleSum / Math.max(1, poles)),
-          pixels: n,
-          polePixels: poles,
-        });
       }
+      values.fdStep = params.fdStep;
       scene.dropTarget('normals');
       item.target = null;
+      return out;
+    }
+    function measure() {
+      results = angularErrors([params.fdStep], ['tangent', 'screen', 'normalmap']);
       showTable();
       ctx.invalidate();
+    }
+    /**
+     * The bump step as a knob (the lab's table, `npm run lab`): the error of way (1) at each step
+     * of KNOB_STEPS and of way (2), which has no step, and what a frame of each way costs (gl/frameTimer.js, interleaved
+     * rounds into an 8-bit target: the step changes where the texture is read, not how often).
+     * @returns {Promise<import('./lab-knobs.js').KnobRow[]>}
+     */
+    async function knobRows() {
+      // Way (2) takes its differences from the screen's pixels, not the step: measured once.
+      const errors = [
+        ...angularErrors(KNOB_STEPS, ['tangent']),
+        ...angularErrors([params.fdStep], ['screen']),
+      ];
+      const t = scene.target('bump time', MEASURE_SIZE, MEASURE_SIZE);
+      /** @type {[number, number, number, number]} */
+      const rect = [0, 0, MEASURE_SIZE, MEASURE_SIZE];
+      const one = new Uint8Array(4);
+      const timed = await scene.frameTimer().time(
+        ['tangent', 'screen'].map((way) => ({
+          name: way,
+          // Every frame sets what it needs: the page's own draws run while queries are read.
+          draw: () => {
+            mat4.lookAt(view, [0, 1.7, 2.6], [0, 0, 0], [0, 1, 0]);
+            setCamera(1);
+            values.amplitude = params.amplitude;
+            values.fdStep = params.fdStep;
+            item.target = t;
+            item.viewport = rect;
+            item.program = program(way, false);
+            prepare(way);
+            scene.clear(t);
+            scene.draw(item);
+          },
+          finish: () => scene.read(t, [0, 0, 1, 1], one),
+        })),
+        { rounds: 7 },
+      );
+      item.target = null;
+      if (ctx.signal.aborted || scene.lost) return [];
+      scene.dropTarget('bump time');
+      ctx.invalidate();
+      return errors.map((e) => {
+        const s = summarize(timed.wall[e.way]);
+        const name = WAY_NAMES[/** @type {'tangent'} */ (e.way)];
+        return {
+          setting: e.way === 'screen' ? 'screen' : `${e.way} ${e.step}`,
+          label:
+            e.way === 'screen'
+              ? { pt: `${name.pt} (sem passo)`, en: `${name.en} (no step)` }
+              : {
+                  pt: `${name.pt}, passo ${String(e.step).replace('.', ',')}`,
+                  en: `${name.en}, step ${e.step}`,
+                },
+          ms: s.median,
+          iqr: s.iqr,
+          // What the way reads: the height texture (float, one channel used of four).
+          bytes: hw * hh * 16,
+          error: e.rms,
+        };
+      });
     }
     function showTable() {
       ctx.bindText(title, {
@@ -294,6 +372,7 @@ export default {
         later.run();
         return results;
       },
+      knobRows,
       draw() {
         // After the first frame is shown, and once MikkTSpace is there (way 3 needs its tangents); a capture measures only when asked.
         later.schedule();

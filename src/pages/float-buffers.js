@@ -23,6 +23,7 @@ import {
   imageError,
 } from '../shading/analyticSphere.js';
 import { loadUPlot } from '../app/plot.js';
+import { summarize } from '../app/stats.js';
 
 /** The three colour formats, in the order of the views. */
 export const FORMATS = /** @type {const} */ (['rgba8', 'rgba16f', 'rgba32f']);
@@ -341,6 +342,63 @@ export default {
       /** The last measurements (tests read them). */
       get measurements() {
         return { banding, curve, formats: scene.formatSupport() };
+      },
+      /**
+       * Buffer precision as a knob (the lab's table, `npm run lab`): the dim sphere drawn into
+       * each format this browser renders to, its frame time (gl/frameTimer.js, interleaved
+       * rounds), the target's colour bytes and its RMS error against the float64 reference, in
+       * 8-bit levels.
+       * @returns {Promise<import('./lab-knobs.js').KnobRow[]>}
+       */
+      async knobRows() {
+        measure();
+        const bpp = { rgba8: 4, rgba16f: 8, rgba32f: 16 };
+        const kept = FORMATS.filter((f) => banding.some((b) => b.format === f.toUpperCase()));
+        const one8 = new Uint8Array(4);
+        const one32 = new Float32Array(4);
+        /** @type {[number, number, number, number]} */
+        const pixel = [0, 0, 1, 1];
+        const timed = await scene.frameTimer().time(
+          kept.map((f) => {
+            const name = `${f} timed`;
+            return {
+              name: f,
+              draw: () => {
+                const t = /** @type {import('../gl/renderer.js').Target} */ (
+                  target(name, BANDING_SIZE, BANDING_SIZE, f)
+                );
+                scene.clear(t);
+                drawSphere(t, 0, null);
+              },
+              finish: () =>
+                scene.read(
+                  /** @type {import('../gl/renderer.js').Target} */ (
+                    target(name, BANDING_SIZE, BANDING_SIZE, f)
+                  ),
+                  pixel,
+                  f === 'rgba8' ? one8 : one32,
+                ),
+            };
+          }),
+          { rounds: 7 },
+        );
+        if (ctx.signal.aborted || scene.lost) return [];
+        for (const f of kept) scene.dropTarget(`${f} timed`);
+        ctx.invalidate();
+        return kept.map((f) => {
+          const b = /** @type {(typeof banding)[number]} */ (
+            banding.find((x) => x.format === f.toUpperCase())
+          );
+          const s = summarize(timed.wall[f]);
+          return {
+            setting: f,
+            label: { pt: f.toUpperCase(), en: f.toUpperCase() },
+            ms: s.median,
+            iqr: s.iqr,
+            bytes: BANDING_SIZE * BANDING_SIZE * bpp[f],
+            error: b.rmse * 255,
+          };
+        });
       },
       draw() {
         if (!measured) {

@@ -21,6 +21,8 @@ import { el, tableHead } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { summarize, paretoFront } from '../app/stats.js';
 import { EXTREMES } from './lab-extremes.js';
+import { KNOBS } from './lab-knobs.js';
+import { findPage } from '../course.js';
 import { loadUPlot } from '../app/plot.js';
 import { WITHIN_SHARE, DEFAULT_CLAIMS, defaultNote } from '../app/defaults.js';
 
@@ -249,6 +251,29 @@ export default {
       ctx.bindText(el('td', {}, tr), x.holds);
       const code = el('code', {}, el('td', {}, tr));
       code.textContent = `${x.file}: “${x.test}”`;
+    }
+    // The knobs measured on the scenes that teach them (one hook each, collected by npm run lab).
+    ctx.bindText(el('h3', {}, ctx.text), {
+      pt: 'Os outros botões, cada um na sua cena',
+      en: 'The other knobs, each on its own scene',
+    });
+    ctx.bindText(el('p', {}, ctx.text), {
+      pt: 'Cada um é medido pela página que o ensina (tempo de quadro, mediana e IQR, e bytes na GPU, contra o erro), e o comando npm run lab junta todos num só JSON e CSV.',
+      en: 'Each one is measured by the page that teaches it (frame time, median and IQR, and GPU bytes, against the error), and the command npm run lab gathers them all into one JSON and CSV.',
+    });
+    const knobs = el('table', { 'data-testid': 'lab-knobs' }, ctx.text);
+    tableHead(ctx, knobs, [
+      { pt: 'botão', en: 'knob' },
+      { pt: 'cena', en: 'scene' },
+      { pt: 'bytes na GPU', en: 'GPU bytes' },
+      { pt: 'erro', en: 'error' },
+      { pt: 'medido em', en: 'measured on' },
+    ]);
+    for (const k of KNOBS) {
+      const tr = el('tr', { 'data-knob': k.id }, knobs);
+      for (const m of [k.knob, k.scene, k.bytes, k.error]) ctx.bindText(el('td', {}, tr), m);
+      const a = el('a', { href: `page.html?p=${encodeURIComponent(k.page)}` }, el('td', {}, tr));
+      ctx.bindText(a, findPage(k.page)?.title ?? { pt: k.page, en: k.page });
     }
     // Every page's default against the same rule, measured by tests/browser/defaults.test.js.
     ctx.bindText(el('h3', {}, ctx.text), {

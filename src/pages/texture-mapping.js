@@ -49,6 +49,19 @@ const WHITE = {
   shininess: 40,
 };
 
+/**
+ * An RGBA8 square texture's bytes, with its mip chain (down to 1 × 1) or without.
+ * @param {number} size @param {boolean} mips
+ */
+export function textureBytes(size, mips) {
+  let bytes = 0;
+  for (let s = size; s >= 1; s >>= 1) {
+    bytes += s * s * 4;
+    if (!mips) break;
+  }
+  return bytes;
+}
+
 const FILTER_LABELS = {
   nearest: { pt: 'mais próximo', en: 'nearest' },
   bilinear: { pt: 'bilinear (sem mipmaps)', en: 'bilinear (no mipmaps)' },
@@ -279,7 +292,7 @@ export default {
       }
     }
 
-    /** @type {{ filter: string, psnr: number, ssim: number, ms: number, iqr: number }[]} */
+    /** @type {{ filter: string, rmse: number, psnr: number, ssim: number, ms: number, iqr: number }[]} */
     let results = [];
     /** @type {Promise<typeof results>|null} */
     let running = null;
@@ -321,7 +334,7 @@ export default {
       const one = new Uint8Array(4);
       /** @type {[number, number, number, number]} */
       const pixel = [0, 0, 1, 1];
-      /** @type {{ filter: string, psnr: number, ssim: number }[]} */
+      /** @type {{ filter: string, rmse: number, psnr: number, ssim: number }[]} */
       const errors = [];
       const maxAniso = scene.maxAnisotropy;
       for (const f of FILTERS) {
@@ -331,7 +344,12 @@ export default {
         const got = new Uint8Array(MEASURE_SIZE * MEASURE_SIZE * 4);
         scene.read(t, rect, got);
         const e = byteError(ref, got);
-        errors.push({ filter: f, psnr: e.psnr, ssim: ssim(img(ref), img(got)).mssim });
+        errors.push({
+          filter: f,
+          rmse: e.rmse,
+          psnr: e.psnr,
+          ssim: ssim(img(ref), img(got)).mssim,
+        });
       }
       // Frame time: the one harness (gl/frameTimer.js), every filter once a round, interleaved;
       // each frame sets its filter (the page's sampling is restored by its next draw).
@@ -388,6 +406,23 @@ export default {
       /** Measure now (the panel's button does the same). */
       measureFilters() {
         return measure();
+      },
+      /**
+       * The texture filter as a knob (the lab's table, `npm run lab`): each filter's frame time,
+       * the plane texture's bytes on the GPU (its mip chain where the filter reads one) and its
+       * RMSE in 8-bit levels against the supersampled reference.
+       * @returns {Promise<import('./lab-knobs.js').KnobRow[]>}
+       */
+      async knobRows() {
+        const rows = await measure();
+        return rows.map((r) => ({
+          setting: r.filter,
+          label: FILTER_LABELS[/** @type {keyof typeof FILTER_LABELS} */ (r.filter)],
+          ms: r.ms,
+          iqr: r.iqr,
+          bytes: textureBytes(TEXTURE_SIZE, r.filter !== 'nearest' && r.filter !== 'bilinear'),
+          error: r.rmse,
+        }));
       },
       draw() {
         // After the first frame is shown (a capture measures only when asked).

@@ -2,13 +2,17 @@
  * `npm run lab`: the speed/accuracy lab page's full measurement (src/pages/lab.js) in headless
  * Chromium on LAB_RENDERER's renderer, written to lab-results/lab-<renderer>.json and .csv, and
  * its plot to public/lab/lab-<renderer>.png (the README shows it), with the renderer string and
- * the machine named. Reports; never a test.
+ * the machine named; then the knobs measured on their own pages (src/pages/lab-knobs.js: texture
+ * filter, bump step, buffer precision, depth format), each through its page's knobRows(), to
+ * lab-results/knobs-<renderer>.json and .csv. Reports; never a test.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import puppeteer from 'puppeteer-core';
 import { ensureChromium, chromiumArgs, selectedRenderer } from '../support/chromium.js';
 import { startSite } from '../support/server.js';
+import { KNOBS } from '../../src/pages/lab-knobs.js';
+import { paretoFront } from '../../src/app/stats.js';
 
 const ROOT = new URL('../../', import.meta.url).pathname;
 const renderer = selectedRenderer();
@@ -56,6 +60,66 @@ try {
     console.log(
       `  ${`${r.shading} ${r.level}`.padEnd(12)} ${r.ms.toFixed(2).padStart(7)} ms  RMSE ${r.rmse.toFixed(2).padStart(6)}  ${r.front ? 'front' : ''}`,
     );
+  await page.close();
+
+  // The knobs measured on their own pages (src/pages/lab-knobs.js), through each one's hook.
+  /** @type {any[]} */
+  const knobRows = [];
+  for (const k of KNOBS) {
+    const p = await browser.newPage();
+    await p.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
+    await p.goto(new URL(`page.html?p=${k.page}&capture&lang=en`, site.url).href);
+    await p.waitForFunction('window.__lab && (window.__lab.ready || window.__lab.error)', {
+      timeout: 60_000,
+    });
+    /** @type {import('../../src/pages/lab-knobs.js').KnobRow[]} */
+    const got = await p.evaluate(async () => {
+      const view = /** @type {any} */ (window).__lab.view;
+      await view.settled;
+      return view.knobRows();
+    });
+    await p.close();
+    // The front by time where the knob is timed, by bytes where it is not.
+    const front = new Set(
+      paretoFront(got.map((r) => ({ x: r.ms ?? r.bytes, y: r.error }))).map((i) => got[i]),
+    );
+    console.log(`${k.knob.en} (${k.page}): error is ${k.error.en}`);
+    for (const r of got) {
+      knobRows.push({
+        knob: k.id,
+        page: k.page,
+        setting: r.setting,
+        ms: r.ms,
+        iqr: r.iqr,
+        bytes: r.bytes,
+        error: r.error,
+        front: front.has(r),
+        isDefault: r.setting === k.default,
+      });
+      const time = r.ms === null ? '      —   ' : `${r.ms.toFixed(2).padStart(7)} ms`;
+      console.log(
+        `  ${r.setting.padEnd(14)} ${time}  ${String(r.bytes).padStart(9)} B  error ${r.error.toPrecision(3).padStart(9)}  ${front.has(r) ? 'front' : ''}${r.setting === k.default ? ' (default)' : ''}`,
+      );
+    }
+  }
+  writeFileSync(
+    `${ROOT}lab-results/knobs-${renderer.name}.json`,
+    JSON.stringify(
+      { renderer: rendererString, machine, date: new Date().toISOString(), rows: knobRows },
+      null,
+      1,
+    ),
+  );
+  const knobKeys = Object.keys(knobRows[0]);
+  writeFileSync(
+    `${ROOT}lab-results/knobs-${renderer.name}.csv`,
+    [knobKeys.join(','), ...knobRows.map((r) => knobKeys.map((k) => r[k] ?? '').join(','))].join(
+      '\n',
+    ) + '\n',
+  );
+  console.log(
+    `wrote lab-results/knobs-${renderer.name}.json, lab-results/knobs-${renderer.name}.csv`,
+  );
 } finally {
   await browser.close();
   await site.close();

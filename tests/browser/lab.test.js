@@ -100,6 +100,19 @@ describe('the speed/accuracy lab', () => {
       );
       const rmse = weighted.map((/** @type {any} */ r) => r.rmse);
       expect(rmse).toEqual([...rmse].sort((a, b) => a - b));
+      // The other knobs: one row each, linked to the page that measures it (tests/browser/knobs).
+      const knobs = await page.$$eval('[data-testid=lab-knobs] tr[data-knob]', (trs) =>
+        trs.map((tr) => [
+          tr.getAttribute('data-knob'),
+          tr.querySelector('a')?.getAttribute('href'),
+        ]),
+      );
+      expect(knobs).toEqual([
+        ['texture-filter', 'page.html?p=texture-mapping'],
+        ['bump-step', 'page.html?p=bump-mapping'],
+        ['buffer-precision', 'page.html?p=float-buffers'],
+        ['depth-format', 'page.html?p=buffers'],
+      ]);
       expect(errors).toEqual([]);
     } finally {
       await page.close();

@@ -54,6 +54,26 @@ describe('the extremes the lab page lists', () => {
   });
 });
 
+describe('the knobs the lab page lists, each on its own page', () => {
+  it('names ready pages, whose modules give knobRows() and measure the default setting', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { KNOBS } = await import('../../src/pages/lab-knobs.js');
+    const { findPage } = await import('../../src/course.js');
+    expect(KNOBS.map((k) => k.id)).toEqual([
+      'texture-filter',
+      'bump-step',
+      'buffer-precision',
+      'depth-format',
+    ]);
+    for (const k of KNOBS) {
+      expect(findPage(k.page)?.load, k.page).toBeTypeOf('function');
+      const text = readFileSync(new URL(`../../src/pages/${k.page}.js`, import.meta.url), 'utf8');
+      expect(text.includes('knobRows'), `${k.page} has the hook`).toBe(true);
+      for (const m of [k.knob, k.scene, k.bytes, k.error]) expect(m.pt && m.en).toBeTruthy();
+    }
+  });
+});
+
 describe("the lab's normal method knob", () => {
   it('on the UV sphere, angle weighting lands nearest n = p and area weighting farthest', () => {
     expect(LAB_SHADINGS).toEqual(
