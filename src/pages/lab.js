@@ -8,7 +8,9 @@
  * rendered 4 × 4 supersampled and box-filtered; reported as RMSE, max, PSNR and share of pixels
  * over 1/255, over the whole image and over the interior (pixels the reference covers fully, away
  * from the silhouette's aliasing). Plotted error against time with the Pareto front and the site's
- * default (the Blinn-Phong page: Phong, 32 segments) marked.
+ * default (the Blinn-Phong page: Phong, 32 segments) marked. The knobs that belong to other
+ * scenes (texture filter, bump step, buffer precision, depth format) are measured by their own
+ * pages; this page lists them (lab-knobs.js).
  */
 import { mat4 } from 'gl-matrix';
 import { createSphere } from '../geometry/sphere.js';
