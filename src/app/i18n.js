@@ -86,3 +86,13 @@ export function bindText(el, m, { html = false, signal } = {}) {
 }
 /** Each bound element's release (a rebinding drops the last one). @type {WeakMap<HTMLElement, () => boolean>} */
 const bound = new WeakMap();
+
+/**
+ * Numbers in text, in each language: written once in the English form ("1,234.5 ms ± 0.05"),
+ * Portuguese takes the decimal comma and the thousands point ("1.234,5 ms ± 0,05"). Only a
+ * separator between two digits is swapped, so words, lists ("1, 2") and code are left alone.
+ * @param {string} en @returns {Msg}
+ */
+export function numbers(en) {
+  return { pt: en.replace(/(\d)([.,])(?=\d)/g, (_, d, c) => d + (c === '.' ? ',' : '.')), en };
+}

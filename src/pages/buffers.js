@@ -15,7 +15,8 @@ import { createLitScene } from '../app/litScene.js';
 import { createViews } from '../app/viewports.js';
 import { material, lightRig } from '../shading/materials.js';
 import { depthResolution } from '../shading/depth.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
+import { numbers } from '../app/i18n.js';
 import { measureLater } from '../app/measureLater.js';
 import { createShowPass, SHOW } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
@@ -135,7 +136,7 @@ export default {
           key: 'plotNear',
           type: 'choice',
           value: 0.1,
-          options: PROBE_NEARS.map((n) => ({ value: n, label: { pt: String(n), en: String(n) } })),
+          options: PROBE_NEARS.map((n) => ({ value: n, label: numbers(String(n)) })),
           change: () => drawPlot(),
           label: { pt: 'gráfico: near', en: 'plot: near' },
         },
@@ -338,7 +339,9 @@ export default {
       for (const [name, value] of rows) {
         const tr = el('tr', {}, factsTable);
         ctx.bindText(el('td', {}, tr), name);
-        el('td', {}, tr).textContent = value;
+        // The renderer's string is a name, not a number ("Vulkan 1.3.0"): kept as it reads.
+        if (value === b.renderer) el('code', {}, el('td', {}, tr)).textContent = value;
+        else numberCell(ctx, tr, value);
       }
     }
 
@@ -387,9 +390,9 @@ export default {
       for (const r of results) {
         const tr = el('tr', {}, probeTable);
         for (const v of [String(r.near), String(r.z), fmt(r.formula), ...r.measured.map(pair)])
-          el('td', {}, tr).textContent = v;
+          numberCell(ctx, tr, v);
         const m24 = r.measured[1];
-        el('td', {}, tr).textContent = m24 ? (m24.step / r.formula).toFixed(2) : '—';
+        numberCell(ctx, tr, m24 ? (m24.step / r.formula).toFixed(2) : '—');
       }
       ctx.bindText(
         probeNote,
@@ -440,7 +443,7 @@ export default {
           {
             width: Math.min(560, ctx.text.clientWidth || 560),
             height: 260,
-            title: `near = ${near}`,
+            title: ctx.t(numbers(`near = ${near}`)),
             scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
             axes: [
               { label: 'z' },

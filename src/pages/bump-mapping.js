@@ -14,9 +14,10 @@ import { createViews } from '../app/viewports.js';
 import { bakeDimples, bakeNormalMap } from '../shading/dimples.js';
 import { mikkTangents } from '../geometry/mikk.js';
 import { NO_CULL } from '../gl/renderer.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { summarize } from '../app/stats.js';
+import { numbers } from '../app/i18n.js';
 import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
 
 /** The height texture's size (texels over u and v). */
@@ -329,7 +330,7 @@ export default {
             e.way === 'screen'
               ? { pt: `${name.pt} (sem passo)`, en: `${name.en} (no step)` }
               : {
-                  pt: `${name.pt}, passo ${String(e.step).replace('.', ',')}`,
+                  pt: numbers(`${name.pt}, passo ${e.step}`).pt,
                   en: `${name.en}, step ${e.step}`,
                 },
           ms: s.median,
@@ -342,7 +343,9 @@ export default {
     }
     function showTable() {
       ctx.bindText(title, {
-        pt: `Erro angular contra a normal perturbada analítica (${MEASURE_SIZE} × ${MEASURE_SIZE}, altura ${params.amplitude}, passo ${params.fdStep} texel; textura ${hw} × ${hh})`,
+        pt: numbers(
+          `Erro angular contra a normal perturbada analítica (${MEASURE_SIZE} × ${MEASURE_SIZE}, altura ${params.amplitude}, passo ${params.fdStep} texel; textura ${hw} × ${hh})`,
+        ).pt,
         en: `Angular error against the analytic perturbed normal (${MEASURE_SIZE} × ${MEASURE_SIZE}, height ${params.amplitude}, step ${params.fdStep} texel; texture ${hw} × ${hh})`,
       });
       tableHead(ctx, table, [
@@ -355,7 +358,7 @@ export default {
         const tr = el('tr', {}, table);
         ctx.bindText(el('td', {}, tr), WAY_NAMES[/** @type {'tangent'} */ (r.way)]);
         for (const v of [r.rms.toFixed(3), r.max.toFixed(2), r.polesRms.toFixed(3)])
-          el('td', {}, tr).textContent = v;
+          numberCell(ctx, tr, v);
       }
     }
 

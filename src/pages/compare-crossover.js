@@ -7,7 +7,7 @@
  * more beyond the noise, app/stats.js) gives the crossover, and the current view is marked.
  */
 import { createTeapot } from '../geometry/teapot.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
 import { summarize, believedTimes, dearer, crossover } from '../app/stats.js';
 import { loadUPlot } from '../app/plot.js';
 
@@ -185,8 +185,8 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
       );
       for (const v of [p.level, `${p.size}²`, p.triangles, p.vertices])
         el('td', {}, tr).textContent = String(v);
-      el('td', {}, tr).textContent = p.gouraud.toFixed(3);
-      el('td', {}, tr).textContent = p.phong.toFixed(3);
+      numberCell(ctx, tr, p.gouraud.toFixed(3));
+      numberCell(ctx, tr, p.phong.toFixed(3));
       ctx.bindText(el('td', {}, tr), VERDICT[p.verdict]);
     }
     draw();

@@ -17,7 +17,7 @@ import { BACKGROUND, FULL_SCREEN } from '../app/scene.js';
 import { lightRig, material } from '../shading/materials.js';
 import { teapotModelMatrix } from './teapot.js';
 import { createViews } from '../app/viewports.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { createCrossover } from './compare-crossover.js';
 import { believedTimes, costAbove, formatTime, formatCost } from '../app/stats.js';
@@ -269,13 +269,13 @@ export default {
             ? { pt: 'sem luz (piso)', en: 'unlit (floor)' }
             : MODE_NAMES[/** @type {'flat'} */ (mode)],
         );
-        el('td', {}, tr).textContent = formatTime(wall[mode]);
-        el('td', {}, tr).textContent = gpu ? formatTime(gpu[mode], 3) : '—';
+        numberCell(ctx, tr, formatTime(wall[mode]));
+        numberCell(ctx, tr, gpu ? formatTime(gpu[mode], 3) : '—');
         const above = el('td', { 'data-testid': `above-${mode}` }, tr);
         if (mode === 'unlit') above.textContent = '—';
         else ctx.bindText(above, formatCost(cost, useGpu ? 3 : 2));
-        el('td', {}, tr).textContent = mode === 'unlit' ? '—' : out[mode].mean.toFixed(2);
-        el('td', {}, tr).textContent = mode === 'unlit' ? '—' : out[mode].max.toFixed(0);
+        numberCell(ctx, tr, mode === 'unlit' ? '—' : out[mode].mean.toFixed(2));
+        numberCell(ctx, tr, mode === 'unlit' ? '—' : out[mode].max.toFixed(0));
       }
       const note = el('tr', {}, results);
       const td = el('td', { colspan: '6' }, note);

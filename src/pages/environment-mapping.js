@@ -17,6 +17,7 @@ import { skyCubeFaces } from '../shading/envmap.js';
 import { fresnelCurves } from '../shading/fresnel.js';
 import { FULL_SCREEN, DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
 import { el } from '../app/dom.js';
+import { numbers } from '../app/i18n.js';
 import { teapotModelMatrix } from './teapot.js';
 import { loadUPlot } from '../app/plot.js';
 
@@ -355,12 +356,14 @@ export default {
         }
       });
       ctx.bindText(fresnelTitle, {
-        pt: `Fresnel de n1 = ${n1} para n2 = ${n2}`,
+        pt: numbers(`Fresnel de n1 = ${n1} para n2 = ${n2}`).pt,
         en: `Fresnel from n1 = ${n1} into n2 = ${n2}`,
       });
       const naiveWorst = Math.max(...c.exact.map((e, i) => Math.abs(e - c.naive[i])));
       ctx.bindText(worstLine, {
-        pt: `Pior erro de Schlick contra as equações exatas: ${worst.toFixed(3)} a ${at.toFixed(1)}°.${n1 > n2 ? ` Schlick com o ângulo de incidência (sem reflexão interna total): erro de até ${naiveWorst.toFixed(2)}.` : ''}`,
+        pt: numbers(
+          `Pior erro de Schlick contra as equações exatas: ${worst.toFixed(3)} a ${at.toFixed(1)}°.${n1 > n2 ? ` Schlick com o ângulo de incidência (sem reflexão interna total): erro de até ${naiveWorst.toFixed(2)}.` : ''}`,
+        ).pt,
         en: `Schlick's worst error against the exact equations: ${worst.toFixed(3)} at ${at.toFixed(1)}°.${n1 > n2 ? ` Schlick with the incidence angle (no total internal reflection): off by up to ${naiveWorst.toFixed(2)}.` : ''}`,
       });
       loadUPlot(ctx).then((UPlot) => {

@@ -12,7 +12,7 @@
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { FULL_SCREEN } from '../gl/renderer.js';
 import { createViews, fitRect } from '../app/viewports.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
 import { createShowPass, SHOW } from '../app/showPass.js';
 import {
   DIM_SPHERE,
@@ -265,7 +265,7 @@ export default {
       for (const b of banding) {
         const tr = el('tr', {}, bandingTable);
         for (const v of [b.format, e(b.rmse), e(b.max), `${(b.over * 100).toFixed(1)} %`])
-          el('td', {}, tr).textContent = v;
+          numberCell(ctx, tr, v);
       }
       tableHead(ctx, curveTable, [
         { pt: 'N', en: 'N' },
@@ -274,7 +274,7 @@ export default {
       CURVE_FRAMES.forEach((n, i) => {
         const tr = el('tr', {}, curveTable);
         el('td', {}, tr).textContent = String(n);
-        for (const c of curve) el('td', {}, tr).textContent = e(c.errors[i]);
+        for (const c of curve) numberCell(ctx, tr, e(c.errors[i]));
       });
       tableHead(ctx, formatsTable, [
         { pt: 'formato', en: 'format' },

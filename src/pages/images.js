@@ -16,7 +16,7 @@ import { material, lightRig } from '../shading/materials.js';
 import { uvChecker } from '../shading/patterns.js';
 import { byteError } from '../shading/imageFilters.js';
 import { bytesToCanvas, encode, decode, textureBitmap } from '../app/imageCodec.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
 import { createShowPass, SHOW } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 
@@ -218,7 +218,7 @@ export default {
                   ? `${/** @type {number} */ (r.psnr).toFixed(1)} dB`
                   : '∞ (lossless)',
               ];
-        for (const v of cells) el('td', {}, tr).textContent = v;
+        for (const v of cells) numberCell(ctx, tr, v);
       }
     }
 

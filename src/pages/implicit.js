@@ -25,7 +25,7 @@ import {
   oneLightValues,
 } from '../shading/frame.js';
 import { createViews } from '../app/viewports.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
 import { modelOptions } from '../app/names.js';
 
 const AXES = [1.2, 0.8, 0.6];
@@ -172,10 +172,13 @@ export default {
       );
       for (const r of rows) {
         const tr = el('tr', r === best ? { class: 'best' } : {}, table);
-        el('td', {}, tr).textContent =
-          r.h === DEFAULT_STEP ? `2^-8 ≈ ${r.h.toFixed(4)}` : r.h.toExponential(0);
-        el('td', {}, tr).textContent = `${r.mean.toExponential(2)}°`;
-        el('td', {}, tr).textContent = `${r.max.toExponential(2)}°`;
+        numberCell(
+          ctx,
+          tr,
+          r.h === DEFAULT_STEP ? `2^-8 ≈ ${r.h.toFixed(4)}` : r.h.toExponential(0),
+        );
+        numberCell(ctx, tr, `${r.mean.toExponential(2)}°`);
+        numberCell(ctx, tr, `${r.max.toExponential(2)}°`);
       }
       ctx.invalidate();
     };

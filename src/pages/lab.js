@@ -19,7 +19,7 @@ import { weldIndexed } from '../geometry/mesh.js';
 import { createLitScene } from '../app/litScene.js';
 import { BACKGROUND } from '../app/scene.js';
 import { lightRig, material } from '../shading/materials.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { summarize, paretoFront } from '../app/stats.js';
 import { EXTREMES } from './lab-extremes.js';
@@ -481,7 +481,7 @@ export default {
           fmt(r.interiorMax, 1),
           r.front ? '●' : '',
         ])
-          el('td', {}, tr).textContent = v;
+          numberCell(ctx, tr, v);
       }
       plot();
     }

@@ -14,7 +14,7 @@ import { ellipsoid, torus } from '../geometry/surfaces.js';
 import { faceNormalSegments, normalSegments, normalLength } from '../geometry/normalLines.js';
 import { createMeshScene, NORMAL_COLOURS, lines } from '../app/meshScene.js';
 import { createViews } from '../app/viewports.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
 import { modelOptions } from '../app/names.js';
 
 /**
@@ -194,8 +194,8 @@ export default {
           continue;
         }
         const e = angularError(vertexNormals(m.positions, m.indices, { weighting: w }), m.analytic);
-        el('td', {}, tr).textContent = `${e.mean.toFixed(3)}°`;
-        el('td', {}, tr).textContent = `${e.max.toFixed(3)}°`;
+        numberCell(ctx, tr, `${e.mean.toFixed(3)}°`);
+        numberCell(ctx, tr, `${e.max.toFixed(3)}°`);
       }
       ctx.invalidate();
     };

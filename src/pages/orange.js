@@ -13,7 +13,7 @@ import { createViews } from '../app/viewports.js';
 import { orangeField, bakeOrange } from '../shading/orangeField.js';
 import { byteError } from '../shading/imageFilters.js';
 import { NO_CULL, DEFAULT_STATE, BACKGROUND } from '../gl/renderer.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { summarize } from '../app/stats.js';
 import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
@@ -349,7 +349,7 @@ export default {
           `${(100 * r.over).toFixed(1)} %`,
           `${r.ms.toFixed(1)} ± ${(r.iqr / 2).toFixed(1)}`,
         ])
-          el('td', {}, tr).textContent = v;
+          numberCell(ctx, tr, v);
       }
       const enough = curve.find((r) => r.rms < 1);
       ctx.bindText(
@@ -360,7 +360,7 @@ export default {
               en: `Displacement needs ${enough.triangles.toLocaleString('en-US')} triangles to come, on average, within 1/255 of the bump-mapped orange (${(2 * BASE_DIVISIONS * (BASE_DIVISIONS >> 1)).toLocaleString('en-US')} triangles); the silhouette, which bump mapping does not change, stays different.`,
             }
           : {
-              pt: `Até ${curve.at(-1)?.triangles.toLocaleString('pt-BR')} triângulos o deslocamento não chega a 1/255 (RMS, por dentro) da laranja com rugosidade: a curva se achata em ${curve.at(-1)?.rms.toFixed(1)} níveis, o que a rugosidade deixa de fora (a superfície de fato se move: posições e silhueta), não o que mais triângulos acrescentariam; essa diferença cresce com a altura (com altura 0,001 os dois concordam a partir de uns 16 mil triângulos). Com poucos triângulos, o deslocamento perde as covinhas.`,
+              pt: `Até ${curve.at(-1)?.triangles.toLocaleString('pt-BR')} triângulos o deslocamento não chega a 1/255 (RMS, por dentro) da laranja com rugosidade: a curva se achata em ${curve.at(-1)?.rms.toFixed(1).replace('.', ',')} níveis, o que a rugosidade deixa de fora (a superfície de fato se move: posições e silhueta), não o que mais triângulos acrescentariam; essa diferença cresce com a altura (com altura 0,001 os dois concordam a partir de uns 16 mil triângulos). Com poucos triângulos, o deslocamento perde as covinhas.`,
               en: `Up to ${curve.at(-1)?.triangles.toLocaleString('en-US')} triangles displacement does not come within 1/255 (RMS, inside) of the bump-mapped orange: the curve flattens at ${curve.at(-1)?.rms.toFixed(1)} levels, what bump mapping leaves out (the surface really moves: positions and silhouette), not what more triangles would add; that difference grows with the height (at height 0.001 the two agree from about 16 thousand triangles). With few triangles, displacement loses the dimples.`,
             },
       );
@@ -377,7 +377,7 @@ export default {
           r.view === 'whole' ? { pt: 'inteira', en: 'whole' } : { pt: 'de perto', en: 'up close' },
         );
         for (const v of [r.fragments, r.covered, r.vertices])
-          el('td', {}, tr).textContent = v.toLocaleString('en-US');
+          numberCell(ctx, tr, v.toLocaleString('en-US'));
       }
       loadUPlot(ctx).then((UPlot) => {
         if (!UPlot) return;

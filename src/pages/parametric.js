@@ -16,6 +16,7 @@ import { glyphField } from '../geometry/glyphs.js';
 import { normalSegments, normalLength } from '../geometry/normalLines.js';
 import { createMeshScene, NORMAL_COLOURS, lines } from '../app/meshScene.js';
 import { el } from '../app/dom.js';
+import { numbers } from '../app/i18n.js';
 import { modelOptions, NAMES } from '../app/names.js';
 
 const DOUBLE = Object.freeze({ doubleSided: true });
@@ -146,7 +147,9 @@ export default {
         const e = angularError(/** @type {Float32Array} */ (m.normals), ref);
         mesh = m;
         msg = {
-          pt: `Pu × Pv aponta para dentro nesta ordem de parâmetros (usamos −Pu × Pv) e se anula nos polos, onde usamos o limite (${m.stats.limit} vértices). Erro contra o gradiente (x/a², y/b², z/c²): máximo ${e.max.toExponential(2)}°.`,
+          pt: numbers(
+            `Pu × Pv aponta para dentro nesta ordem de parâmetros (usamos −Pu × Pv) e se anula nos polos, onde usamos o limite (${m.stats.limit} vértices). Erro contra o gradiente (x/a², y/b², z/c²): máximo ${e.max.toExponential(2)}°.`,
+          ).pt,
           en: `Pu × Pv points inwards in this parameter order (we use −Pu × Pv) and vanishes at the poles, where the limit is used (${m.stats.limit} vertices). Error against the gradient (x/a², y/b², z/c²): max ${e.max.toExponential(2)}°.`,
         };
       } else if (params.surface === 'klein') {

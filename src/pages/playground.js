@@ -9,6 +9,7 @@
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { registerConvention } from '../app/programs.js';
 import { el } from '../app/dom.js';
+import { numbers } from '../app/i18n.js';
 import { textureBitmap } from '../app/imageCodec.js';
 import { uvChecker } from '../shading/patterns.js';
 import { LOOP_CAP } from '../gl/loopGuard.js';
@@ -282,11 +283,15 @@ export default {
         scene.draw(item);
         fpsFrames++;
         if (now - fpsStart > 1000) {
-          fpsEl.textContent = `${((fpsFrames * 1000) / (now - fpsStart)).toFixed(1)} fps, t = ${clock.time.toFixed(2)} s`;
+          fpsEl.textContent = t(
+            numbers(
+              `${((fpsFrames * 1000) / (now - fpsStart)).toFixed(1)} fps, t = ${clock.time.toFixed(2)} s`,
+            ),
+          );
           fpsFrames = 0;
           fpsStart = now;
         } else if (!clock.playing) {
-          fpsEl.textContent = `t = ${clock.time.toFixed(2)} s (${t({ pt: 'pausado', en: 'paused' })})`;
+          fpsEl.textContent = `${t(numbers(`t = ${clock.time.toFixed(2)} s`))} (${t({ pt: 'pausado', en: 'paused' })})`;
         }
         if (clock.playing) ctx.invalidate();
       },

@@ -26,7 +26,8 @@ import {
 import { gpgpuReference } from '../shading/gpgpu.js';
 import { createGpgpuPass } from '../app/gpgpuPass.js';
 import { FULL_SCREEN } from '../gl/renderer.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
+import { numbers } from '../app/i18n.js';
 import { createShowPass } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 
@@ -289,7 +290,7 @@ export default {
           c.bound.toExponential(2),
           c.max <= c.bound ? '✓' : '✗',
         ])
-          el('td', {}, tr).textContent = v;
+          numberCell(ctx, tr, v);
       }
       if (!gpgpu) return;
       const p = Math.floor(gpgpu.at / 4);
@@ -299,7 +300,9 @@ export default {
       const beta = (2 ** ((10 * block) / 15)).toFixed(0);
       const { max, nonFinite } = gpgpu;
       ctx.bindText(gpgpuLine, {
-        pt: `GPGPU: ${GPGPU_SIZE * GPGPU_SIZE} avaliações; máx |GPU − JS| = ${max.toExponential(2)} (no bloco de β = ${beta}: o erro de float32 cresce com β); ${nonFinite} valores não finitos.`,
+        pt: numbers(
+          `GPGPU: ${GPGPU_SIZE * GPGPU_SIZE} avaliações; máx |GPU − JS| = ${max.toExponential(2)} (no bloco de β = ${beta}: o erro de float32 cresce com β); ${nonFinite} valores não finitos.`,
+        ).pt,
         en: `GPGPU: ${GPGPU_SIZE * GPGPU_SIZE} evaluations; max |GPU − JS| = ${max.toExponential(2)} (in the block with β = ${beta}: float32 error grows with β); ${nonFinite} non-finite values.`,
       });
     }

@@ -21,7 +21,7 @@ import { lightRig } from '../shading/materials.js';
 import { checker, uvGridNumbers, noiseTexture, orangePeel } from '../shading/patterns.js';
 import { byteError } from '../shading/imageFilters.js';
 import { textureBitmap } from '../app/imageCodec.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead, numberCell } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { summarize } from '../app/stats.js';
 import { teapotModelMatrix } from './teapot.js';
@@ -392,7 +392,7 @@ export default {
           r.ssim.toFixed(3),
           `${r.ms.toFixed(2)} ± ${r.iqr.toFixed(2)}`,
         ])
-          el('td', {}, tr).textContent = v;
+          numberCell(ctx, tr, v);
       }
     }
 

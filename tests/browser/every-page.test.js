@@ -3,6 +3,7 @@
  * opens):
  * - accessibility in both languages: axe-core (injected into the page) finds no serious or
  *   critical violation of WCAG 2 A/AA;
+ * - in Portuguese, no decimal written with a point;
  * - "link to this view" gives a link that decodes, and the link opens the page without a message.
  */
 import { readFileSync } from 'node:fs';
@@ -40,6 +41,28 @@ async function seriousViolations(page) {
     );
 }
 
+/**
+ * Text in Portuguese that writes a decimal with a point: "0.5", "2.25" (a point followed by
+ * exactly three digits, after a digit other than a lone 0, is the thousands separator, as in
+ * "65.536"). Code, the editor and the panel's inputs are not prose. Whatever has been written by
+ * the time it runs (a measurement may not have come yet): it finds, it does not prove absent.
+ * @param {import('puppeteer-core').Page} page
+ */
+function pointDecimals(page) {
+  return page.evaluate(() => {
+    /** @type {string[]} */
+    const out = [];
+    const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      const e = n.parentElement;
+      if (!e || e.closest('code, pre, textarea, script, style, .cm-editor, td.code')) continue;
+      const m = (n.textContent ?? '').match(/(?<![\d.])0\.\d|\d\.(?!\d{3}(?!\d))\d/);
+      if (m) out.push(`${e.tagName.toLowerCase()}: “${(n.textContent ?? '').trim().slice(0, 80)}”`);
+    }
+    return out;
+  });
+}
+
 const PAGES = ['index.html', ...readyPages().map((p) => `page.html?p=${p.id}`)];
 
 // One page load a page: axe runs in Portuguese; the view link is taken; axe runs again after the
@@ -58,6 +81,7 @@ describe.concurrent('every page: accessible in both languages, and its view link
       let link = '';
       try {
         expect(['pt', ...(await seriousViolations(page))]).toEqual(['pt']);
+        expect(['pt', ...(await pointDecimals(page))]).toEqual(['pt']);
         if (!index) {
           link = await viewLinkOf(page);
           const decoded = decodeView(new URL(link).hash);

@@ -11,7 +11,9 @@ import { openPage } from '../support/pages.js';
 
 describe.concurrent('texture mapping', () => {
   it('filters in the measured order: nearest ≤ bilinear < trilinear < anisotropic', async () => {
-    const { page, errors } = await openPage('page.html?p=texture-mapping&capture&scale=0.25');
+    const { page, errors } = await openPage(
+      'page.html?p=texture-mapping&capture&scale=0.25&lang=pt',
+    );
     try {
       expect(await page.evaluate(() => window.__lab.view.filters.length)).toBe(0); // a capture waits to be asked
       // Two presses at once: the second waits for the first (one target, one set of rows).
@@ -32,6 +34,14 @@ describe.concurrent('texture mapping', () => {
       }
       const cells = await page.$$eval('[data-testid=filters] tr', (trs) => trs.length);
       expect(cells).toBe(rows.length + 1);
+      // Numbers in the page's language: a decimal comma in Portuguese, a point in English, and
+      // the table follows a switch.
+      const psnr = () =>
+        page.$eval('[data-testid=filters] tr:nth-child(2) td:nth-child(2)', (e) => e.textContent);
+      expect(await psnr()).toMatch(/^\d+,\d dB$/);
+      await page.click('header button.lang');
+      await page.waitForFunction(() => document.documentElement.lang === 'en');
+      expect(await psnr()).toMatch(/^\d+\.\d dB$/);
       expect(errors).toEqual([]);
     } finally {
       await page.close();
