@@ -1,8 +1,9 @@
 /**
  * Frame time of the per-fragment (Phong) teapot at 512x512 with one point light: this site's
  * renderer against three.js MeshPhongMaterial drawing the same mesh (same positions, normals and
- * indices), and the site's Gouraud against its Phong. Each frame is forced to completion by a
- * one-pixel readPixels (gl.finish() returns at once on SwiftShader); the median of `frames` is kept.
+ * indices), and the site's Gouraud against its Phong. Timed by the site's one harness
+ * (gl/frameTimer.js, interleaved rounds), each frame forced to completion by a one-pixel
+ * readPixels (gl.finish() returns at once on SwiftShader); the median of `frames` is kept.
  */
 import * as THREE from 'three';
 import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js';
@@ -15,6 +16,7 @@ import { vertexShaderRuns } from '/src/geometry/vertexCache.js';
 import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
 import { material } from '/src/shading/materials.js';
 import { DENSE_TRIANGLES } from '/src/app/litScene.js';
+import { createFrameTimer } from '/src/gl/frameTimer.js';
 
 const SIZE = 512;
 /** @type {import('/src/shading/blinnPhong.js').Light} */
@@ -151,24 +153,21 @@ function threeRenderer(geometry, matrix) {
   };
 }
 
-/** Milliseconds `fn` takes (it forces its frame to finish). */
-function time(/** @type {() => void} */ fn) {
-  const t0 = performance.now();
-  fn();
-  return performance.now() - t0;
-}
-
 /**
  * Each frame function timed once a round, in turn, for `frames` rounds after `warm` untimed
- * ones, so that drift and load hit all alike: one array of times a function, rounds aligned.
- * @param {(() => void)[]} fns @param {number} frames @param {number} warm
- * @returns {number[][]}
+ * ones, by the site's one harness (gl/frameTimer.js: interleaved rounds, so that drift and load
+ * hit all alike): one array of wall-clock times a function, rounds aligned. Each function forces
+ * its own frame to finish (a one-pixel read-back on its own context). Wall clock only: three.js
+ * draws on a context of its own, which the site's timer queries do not see.
+ * @param {WebGL2RenderingContext} gl @param {(() => void)[]} fns @param {number} frames
+ * @param {number} warm @returns {Promise<number[][]>}
  */
-function rounds(fns, frames, warm) {
-  for (let i = 0; i < warm; i++) for (const f of fns) f();
-  const out = fns.map(() => /** @type {number[]} */ ([]));
-  for (let i = 0; i < frames; i++) fns.forEach((f, k) => out[k].push(time(f)));
-  return out;
+async function rounds(gl, fns, frames, warm) {
+  const t = await createFrameTimer(gl).time(
+    fns.map((draw, i) => ({ name: String(i), draw, finish: () => {} })),
+    { rounds: frames, warmup: warm },
+  );
+  return fns.map((_, i) => t.wall[String(i)]);
 }
 
 /**
@@ -176,11 +175,12 @@ function rounds(fns, frames, warm) {
  * so that drift and load hit all alike; the ratios are medians of the per-round ratios.
  * @param {{ level: number, frames?: number }} opts
  */
-window.runBench = ({ level, frames = 61 }) => {
+window.runBench = async ({ level, frames = 61 }) => {
   const teapot = createTeapot({ level });
   const ours = oursRenderer(teapot);
   const three = threeRenderer(threeGeometry(teapot), modelMatrix()).frame;
-  const [phong, threeT, gouraud, floor] = rounds(
+  const [phong, threeT, gouraud, floor] = await rounds(
+    oursContext(),
     [() => ours('phong'), three, () => ours('gouraud'), () => ours('floor')],
     frames,
     5,
@@ -213,12 +213,16 @@ window.runBench = ({ level, frames = 61 }) => {
  * (FRAGMENT_POSITION), for the test that the two agree.
  * @param {{ level: number, dense: boolean }} opts
  */
+/** The site's context on the bench's canvas (the one oursRenderer made). */
+function oursContext() {
+  return /** @type {WebGL2RenderingContext} */ (
+    /** @type {HTMLCanvasElement} */ (document.getElementById('ours')).getContext('webgl2')
+  );
+}
 window.renderTeapot = ({ level, dense }) => {
   const draw = oursRenderer(createTeapot({ level }), dense);
   draw('phong');
-  const gl = /** @type {WebGL2RenderingContext} */ (
-    /** @type {HTMLCanvasElement} */ (document.getElementById('ours')).getContext('webgl2')
-  );
+  const gl = oursContext();
   const px = new Uint8Array(SIZE * SIZE * 4);
   gl.readPixels(0, 0, SIZE, SIZE, gl.RGBA, gl.UNSIGNED_BYTE, px);
   return Array.from(px);
@@ -232,7 +236,7 @@ window.renderTeapot = ({ level, dense }) => {
  * MeshPhongMaterial. Rounds interleave the three; each frame forced by a one-pixel read-back.
  * @param {{ distances?: number[], frames?: number, tolerancePx?: number }} [opts]
  */
-window.runAdaptiveBench = ({
+window.runAdaptiveBench = async ({
   distances = [3, 5, 8, 13, 21],
   frames = 31,
   tolerancePx = 0.5,
@@ -309,12 +313,15 @@ window.runAdaptiveBench = ({
   // three.js: its own teapot, at the uniform level, at the site's size (its own placement).
   const geometry = new TeapotGeometry(scale * (3.15 / 2), uniformLevel, true, true, true, false);
   const { frame: three, camera } = threeRenderer(geometry, null);
-  const rows = views.map((view, i) => {
+  /** @type {Record<string, any>[]} */
+  const rows = [];
+  for (let i = 0; i < views.length; i++) {
+    const view = views[i];
     setEye(eyes[i]);
     camera.position.set(eyes[i][0], eyes[i][1], eyes[i][2]);
     camera.lookAt(0, 0, 0);
-    const [ta, tu, tt] = rounds([ours(adaptive[i]), ours(uniform), three], frames, 3);
-    return {
+    const [ta, tu, tt] = await rounds(gl, [ours(adaptive[i]), ours(uniform), three], frames, 3);
+    rows.push({
       distance: distances[i],
       adaptiveTriangles: adaptive[i].indices.length / 3,
       levels: `${Math.min(...levels[i])}..${Math.max(...levels[i])}`,
@@ -323,8 +330,8 @@ window.runAdaptiveBench = ({
       adaptiveMs: median(ta),
       uniformMs: median(tu),
       threeMs: median(tt),
-    };
-  });
+    });
+  }
   const sum = (/** @type {string} */ k) => rows.reduce((s, r) => s + r[k], 0);
   return {
     rows,
