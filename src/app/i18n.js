@@ -96,3 +96,11 @@ const bound = new WeakMap();
 export function numbers(en) {
   return { pt: en.replace(/(\d)([.,])(?=\d)/g, (_, d, c) => d + (c === '.' ? ',' : '.')), en };
 }
+
+/**
+ * A message whose Portuguese side writes its numbers in the English form: given the decimal
+ * comma and the thousands point (numbers). @param {Msg} m @returns {Msg}
+ */
+export function numbersIn(m) {
+  return { pt: numbers(m.pt).pt, en: m.en };
+}

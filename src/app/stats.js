@@ -8,6 +8,7 @@
  *   the differences' interquartile range and the clock's resolution. Such a cost is shown as
  *   "below noise", never as a number, so a negative cost cannot be printed.
  */
+import { numbers, numbersIn } from './i18n.js';
 
 /** @typedef {{ n: number, median: number, q1: number, q3: number, iqr: number }} Summary */
 /** @typedef {Summary & { belowNoise: boolean, noise: number }} Cost */
@@ -66,10 +67,9 @@ export function formatCost(c, digits = 2) {
   if (!(c.n > 0)) return { pt: '—', en: '—' };
   if (c.belowNoise) {
     const n = c.noise.toFixed(digits);
-    return { pt: `abaixo do ruído (< ${n} ms)`, en: `below noise (< ${n} ms)` };
+    return numbersIn({ pt: `abaixo do ruído (< ${n} ms)`, en: `below noise (< ${n} ms)` });
   }
-  const t = formatTime(c, digits);
-  return { pt: `+${t.replace(/\./g, ',')}`, en: `+${t}` };
+  return numbers(`+${formatTime(c, digits)}`);
 }
 
 /**

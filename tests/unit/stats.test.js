@@ -31,12 +31,13 @@ describe('time statistics a page shows', () => {
     expect(c.median).toBeCloseTo(0.5, 12);
     expect(c.belowNoise).toBe(false);
     expect(formatCost(c).en).toBe('+0.50 ms ± 0.00');
+    expect(formatCost(c).pt).toBe('+0,50 ms ± 0,00');
     // Gouraud "−2.00 ms above unlit" on a busy machine: now "below noise".
     const noisy = costAbove([3, 1, 9, 2], [5, 4, 3, 6], 0.1);
     expect(noisy.median).toBeLessThan(0);
     expect(noisy.belowNoise).toBe(true);
     expect(formatCost(noisy).en).toMatch(/^below noise \(< \d+\.\d+ ms\)$/);
-    expect(formatCost(noisy).pt).toMatch(/^abaixo do ruído/);
+    expect(formatCost(noisy).pt).toMatch(/^abaixo do ruído \(< \d+,\d+ ms\)$/);
     // Under the clock's resolution: below noise even without spread.
     expect(costAbove([1.05, 1.05], [1, 1], 0.1).belowNoise).toBe(true);
     expect(formatTime(summarize([]))).toBe('—');
