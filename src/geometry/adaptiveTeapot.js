@@ -122,6 +122,85 @@ export function maxDeviationPx(levels, { eye, pixelsPerUnit, near = 1e-3 }) {
   return worst;
 }
 
+/** The grid the normal field's second differences are taken on, a side. */
+export const NORMAL_GRID = 64;
+/** @type {Float64Array|null} */
+let normalBounds = null;
+/**
+ * An estimate of M_uu + 2 M_uv + M_vv for patch k's unit normal field n(u, v) (the exact normal,
+ * with the limit where an edge collapses, as the meshes carry): the largest second differences
+ * of n on a NORMAL_GRID² grid of the patch, times 1.25 for what falls between the grid's points.
+ * An estimate, not a bound: the control net bounds P's derivatives, but n = P_u × P_v / |…| has
+ * no such hull (tests/unit/adaptive-teapot.test.js measures it against the interpolation error
+ * it predicts, on every patch). Computed once, on first use.
+ * @param {number} k
+ */
+export function normalSecondDerivativeEstimate(k) {
+  if (!normalBounds) {
+    normalBounds = new Float64Array(PATCH_COUNT);
+    const G = NORMAL_GRID;
+    const h = 1 / G;
+    const grid = new Float64Array((G + 1) * (G + 1) * 3);
+    const nrm = new Float64Array(3);
+    for (let q = 0; q < PATCH_COUNT; q++) {
+      const surface = teapotPatch(q);
+      for (let i = 0; i <= G; i++)
+        for (let j = 0; j <= G; j++) {
+          surfaceNormal(nrm, surface, i * h, j * h);
+          grid.set(nrm, (i * (G + 1) + j) * 3);
+        }
+      const at = (/** @type {number} */ i, /** @type {number} */ j, /** @type {number} */ c) =>
+        grid[(i * (G + 1) + j) * 3 + c];
+      let uu = 0;
+      let uv = 0;
+      let vv = 0;
+      for (let i = 1; i < G; i++)
+        for (let j = 1; j < G; j++) {
+          let a = 0;
+          let b = 0;
+          let c = 0;
+          for (let x = 0; x < 3; x++) {
+            a += (at(i + 1, j, x) - 2 * at(i, j, x) + at(i - 1, j, x)) ** 2;
+            c += (at(i, j + 1, x) - 2 * at(i, j, x) + at(i, j - 1, x)) ** 2;
+            b +=
+              ((at(i + 1, j + 1, x) -
+                at(i + 1, j - 1, x) -
+                at(i - 1, j + 1, x) +
+                at(i - 1, j - 1, x)) /
+                4) **
+              2;
+          }
+          uu = Math.max(uu, Math.sqrt(a));
+          uv = Math.max(uv, Math.sqrt(b));
+          vv = Math.max(vv, Math.sqrt(c));
+        }
+      normalBounds[q] = (1.25 * (uu + 2 * uv + vv)) / (h * h);
+    }
+  }
+  return normalBounds[k];
+}
+
+/**
+ * The level each patch needs for its interpolated normals (Phong shading: the vertices' exact
+ * normals, interpolated and normalised) to stay within `tolerance` radians of the exact normal:
+ * n >= sqrt(M / (8 tolerance)), M the normal field's estimate above (the same bound as for the
+ * positions, on n instead of P). Not clamped: where it passes MAX_LEVEL, no tessellation of this
+ * mesh shades within the tolerance with interpolated normals. Infinity where the tolerance is 0.
+ * View-independent: a normal's error shades a pixel the same at any distance.
+ * @param {number} tolerance  radians (shading/blinnPhong.js normalTolerance)
+ * @param {Float64Array} [out]  written in place
+ */
+export function shadingLevels(tolerance, out = new Float64Array(PATCH_COUNT)) {
+  if (!(tolerance >= 0) || Number.isNaN(tolerance))
+    throw new Error('shadingLevels: a tolerance of 0 or more radians');
+  for (let k = 0; k < PATCH_COUNT; k++)
+    out[k] =
+      tolerance === Infinity
+        ? MIN_LEVEL
+        : Math.ceil(Math.sqrt(normalSecondDerivativeEstimate(k) / (8 * tolerance)));
+  return out;
+}
+
 /**
  * The four edges of patch k as control-point index quadruples in the direction the patch walks
  * them counter-clockwise in (u, v): v = 0 (u up), u = 1 (v up), v = 1 (u down), u = 0 (v down).

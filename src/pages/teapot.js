@@ -5,7 +5,13 @@
  */
 import { mat4, vec3 } from 'gl-matrix';
 import { createTeapot, PATCH_COUNT } from '../geometry/teapot.js';
-import { createAdaptiveTeapot, patchLevels } from '../geometry/adaptiveTeapot.js';
+import {
+  createAdaptiveTeapot,
+  patchLevels,
+  shadingLevels,
+  MAX_LEVEL,
+} from '../geometry/adaptiveTeapot.js';
+import { normalTolerance } from '../shading/blinnPhong.js';
 import { createLitScene } from '../app/litScene.js';
 import { material, lightRig, MATERIAL_LABELS, RIG_LABELS } from '../shading/materials.js';
 import { lightParams, materialParams, clampModel, assignInPlace } from '../app/controls.js';
@@ -59,6 +65,13 @@ export default {
             {
               value: 'adaptive',
               label: { pt: 'pela vista (½ px na tela)', en: 'by the view (½ px on screen)' },
+            },
+            {
+              value: 'adaptive-shading',
+              label: {
+                pt: 'pela vista e pelo brilho (½ px, 1/255)',
+                en: 'by the view and the shading (½ px, 1/255)',
+              },
             },
           ],
           label: { pt: 'tesselação', en: 'tessellation' },
@@ -195,14 +208,28 @@ export default {
     const inverse = /** @type {mat4} */ (mat4.invert(mat4.create(), model));
     const eye = vec3.create();
     const viewMatrix = mat4.create();
-    const adaptive = () => params.tessellation === 'adaptive' && params.normals === 'patch';
+    const adaptive = () => params.tessellation !== 'uniform' && params.normals === 'patch';
+    // "By the view and the shading": also the level each patch's interpolated normals need for
+    // the colour to stay within 1/255 under these lights and this material (view-independent;
+    // past MAX_LEVEL no level of this mesh gets there, and the page says for how many patches).
+    const needs = new Float64Array(PATCH_COUNT);
+    let overMax = 0;
     const viewLevels = () => {
       ctx.orbit.viewMatrix(viewMatrix);
       vec3.transformMat4(eye, ctx.orbit.eye, inverse);
       // Pixels a teapot unit spans at unit distance: the canvas height over the field of view
       // (π/4, shading/frame.js), times the model's scale.
       const f = ((ctx.scene.height || 1) / 2 / Math.tan(Math.PI / 8)) * TEAPOT_SCALE;
-      return patchLevels({ eye, pixelsPerUnit: f }, levels);
+      patchLevels({ eye, pixelsPerUnit: f }, levels);
+      overMax = 0;
+      if (params.tessellation === 'adaptive-shading') {
+        shadingLevels(normalTolerance(lights, params.surface), needs);
+        for (let k = 0; k < PATCH_COUNT; k++) {
+          if (needs[k] > MAX_LEVEL) overMax++;
+          levels[k] = Math.max(levels[k], Math.min(MAX_LEVEL, needs[k]));
+        }
+      }
+      return levels;
     };
     /** @param {boolean} [fresh]  false: `levels` were just computed for this frame (draw) */
     function build(fresh = true) {
@@ -212,24 +239,36 @@ export default {
       if (adaptive()) built.set(levels);
       else built.fill(0);
       teapot = t;
+      describe(t);
+    }
+    /** The triangle count and what chose it (again when the patches over MAX_LEVEL change). */
+    let described = -1;
+    /** @param {import("../gl/buffers.js").Mesh} t */
+    function describe(t) {
+      described = overMax;
       const tri = (/** @type {'pt-BR'|'en-US'} */ locale) =>
-        (t.indices.length / 3).toLocaleString(locale);
+        ((t.indices?.length ?? 0) / 3).toLocaleString(locale);
       ctx.bindText(
         count,
-        adaptive()
+        adaptive() && params.tessellation === 'adaptive'
           ? {
               pt: `${tri('pt-BR')} triângulos (pela vista: níveis ${Math.min(...built)} a ${Math.max(...built)}).`,
               en: `${tri('en-US')} triangles (by the view: levels ${Math.min(...built)} to ${Math.max(...built)}).`,
             }
-          : params.tessellation === 'adaptive'
+          : adaptive()
             ? {
-                pt: `${tri('pt-BR')} triângulos (nível ${params.level}: a tesselação pela vista usa as normais dos retalhos; as médias de Gouraud pedem uma malha uniforme).`,
-                en: `${tri('en-US')} triangles (level ${params.level}: tessellation by the view takes the patch normals; Gouraud's averages need one uniform mesh).`,
+                pt: `${tri('pt-BR')} triângulos (pela vista e pelo brilho: níveis ${Math.min(...built)} a ${Math.max(...built)}${overMax ? `; ${overMax} dos ${PATCH_COUNT} retalhos pediriam mais que ${MAX_LEVEL} para ficar a 1/255 com normais interpoladas, e ficam em ${MAX_LEVEL}` : ''}).`,
+                en: `${tri('en-US')} triangles (by the view and the shading: levels ${Math.min(...built)} to ${Math.max(...built)}${overMax ? `; ${overMax} of the ${PATCH_COUNT} patches would need more than ${MAX_LEVEL} to stay within 1/255 with interpolated normals, and stay at ${MAX_LEVEL}` : ''}).`,
               }
-            : {
-                pt: `${tri('pt-BR')} triângulos (nível ${params.level}).`,
-                en: `${tri('en-US')} triangles (level ${params.level}).`,
-              },
+            : params.tessellation !== 'uniform'
+              ? {
+                  pt: `${tri('pt-BR')} triângulos (nível ${params.level}: a tesselação pela vista usa as normais dos retalhos; as médias de Gouraud pedem uma malha uniforme).`,
+                  en: `${tri('en-US')} triangles (level ${params.level}: tessellation by the view takes the patch normals; Gouraud's averages need one uniform mesh).`,
+                }
+              : {
+                  pt: `${tri('pt-BR')} triângulos (nível ${params.level}).`,
+                  en: `${tri('en-US')} triangles (level ${params.level}).`,
+                },
       );
     }
     build();
@@ -246,6 +285,7 @@ export default {
           let same = true;
           for (let k = 0; k < PATCH_COUNT; k++) same &&= levels[k] === built[k];
           if (!same) build(false);
+          else if (overMax !== described && teapot) describe(teapot);
         }
         ctx.status(clampModel(lights, params.surface), 'warn');
         ctx.scene.clear();

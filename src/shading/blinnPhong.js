@@ -90,6 +90,46 @@ export function attenuation(abc, d) {
   return 1 / Math.max(denom, MIN_ATTENUATION_DENOMINATOR);
 }
 
+/**
+ * The steepest slope of the specular factor cos^s α against the angle α between n and h:
+ * max over α of s sin α cos^(s-1) α, reached at tan² α = 1 / (s - 1): √s (1 - 1/s)^((s-1)/2),
+ * which is 1 at s = 1 and tends to √(s / e) as s grows. Extremes: s = 0 gives a constant factor
+ * (slope 0); 0 < s < 1 has an infinite slope at α = 90° (Infinity); s = 1e6 gives about 607.
+ * @param {number} s  shininess, >= 0
+ */
+export function specularSlope(s) {
+  if (!(s > 0)) return 0;
+  if (s < 1) return Infinity;
+  if (s === 1) return 1;
+  return Math.sqrt(s) * Math.exp(((s - 1) / 2) * Math.log1p(-1 / s));
+}
+
+/**
+ * The largest angle (radians) by which a unit normal may be off with every channel of the
+ * colour within `levels` / 255 of the exact normal's, for these lights and this material: the
+ * colour's slope against the normal's angle is at most, per channel, the sum over the lights of
+ * the largest attenuation (1 / a, b and c >= 0 at d >= 0) times (Ld Kd + Ls Ks slope(s)), the
+ * diffuse n·l having slope at most 1 and the specular (n·h)^s specularSlope(s) (the ambient
+ * term does not depend on the normal; a light switched off, `enabled: false`, adds nothing). 0
+ * where a slope is infinite (shininess under 1); Infinity where nothing depends on the normal.
+ * @param {ReadonlyArray<Light>} lights @param {Material} material @param {number} [levels]
+ */
+export function normalTolerance(lights, material, levels = 1) {
+  const slope = specularSlope(material.shininess);
+  let worst = 0;
+  for (let c = 0; c < 3; c++) {
+    let sum = 0;
+    for (const light of lights) {
+      if (/** @type {{ enabled?: boolean }} */ (light).enabled === false) continue;
+      const att = 1 / Math.max(light.attenuation[0], MIN_ATTENUATION_DENOMINATOR);
+      const spec = light.specular[c] * material.specular[c];
+      sum += att * (light.diffuse[c] * material.diffuse[c] + (spec > 0 ? spec * slope : 0));
+    }
+    worst = Math.max(worst, sum);
+  }
+  return worst > 0 ? levels / 255 / worst : Infinity;
+}
+
 // Scratch vectors (no allocation per call).
 const n = new Float64Array(3);
 const l = new Float64Array(3);

@@ -2,7 +2,8 @@
  * The teapot tessellated by the view (geometry/adaptiveTeapot.js, the teapot page's "by the
  * view"): its triangles follow the camera's distance, and its silhouette keeps to the half pixel
  * it promises: every pixel it covers differently from level 64 lies on level 64's own silhouette,
- * where level 10 strays off it.
+ * where level 10 strays off it. "By the view and the shading" adds the level the interpolated
+ * normals need, and says for how many patches no level of the mesh is enough.
  */
 import { describe, it, expect } from 'vitest';
 import { openPage } from '../support/pages.js';
@@ -72,6 +73,17 @@ describe('the teapot by the view', () => {
     expect(averaged.text).toMatch(
       /^[\d,]+ triangles \(level 12: tessellation by the view takes the patch normals/,
     );
+    // "By the view and the shading": the levels the interpolated normals need for 1/255 under
+    // the page's lights and material too, view-independent, so far away it keeps more triangles;
+    // most patches would need more than 64 at this shininess, and the page says how many.
+    const shaded = await shot('tessellation=adaptive-shading', 3);
+    expect(shaded.text).toMatch(
+      /by the view and the shading: levels \d+ to 64; (\d+) of the 32 patches would need more than 64 to stay within 1\/255 with interpolated normals/,
+    );
+    const over = Number(shaded.text.match(/; (\d+) of the 32/)?.[1]);
+    expect(over).toBeGreaterThan(0);
+    expect(over).toBeLessThan(32);
+    expect(shaded.triangles).toBeGreaterThan(far.triangles);
     const ref = await shot('level=64', 0.5);
     const coarse = await shot('level=10', 0.5);
     const a = strays(near.img, ref.img);

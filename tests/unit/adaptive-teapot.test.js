@@ -10,8 +10,12 @@ import {
   MIN_LEVEL,
   MAX_LEVEL,
   maxDeviationPx,
+  normalSecondDerivativeEstimate,
+  shadingLevels,
 } from '../../src/geometry/adaptiveTeapot.js';
-import { PATCH_COUNT } from '../../src/geometry/teapot.js';
+import { PATCH_COUNT, teapotPatch } from '../../src/geometry/teapot.js';
+import { surfaceNormal } from '../../src/geometry/parametric.js';
+import { normalTolerance, specularSlope } from '../../src/shading/blinnPhong.js';
 import { PATCHES, VERTICES } from '../../src/geometry/teapot-data.js';
 import { evalPatch } from '../../src/geometry/bezier.js';
 
@@ -145,5 +149,101 @@ describe('the deviation a tessellation allows', () => {
     const inRange = levels.some((n) => n > MIN_LEVEL && n < MAX_LEVEL);
     expect(inRange).toBe(true);
     expect(maxDeviationPx(coarser, view)).toBeGreaterThan(0.5);
+  });
+});
+
+describe('levels for the shading: interpolated normals within a tolerance', () => {
+  it("each patch's estimate holds: interpolated normals at the predicted level stay within it", () => {
+    const at = new Float64Array(3);
+    /** Angle between normalize(a w0 + b w1 + c w2) and the exact normal at the same (u, v). */
+    const LEVEL = 24;
+    let worstRatio = 0;
+    for (let k = 0; k < PATCH_COUNT; k++) {
+      const s = teapotPatch(k);
+      const predicted = normalSecondDerivativeEstimate(k) / (8 * LEVEL * LEVEL);
+      expect(Number.isFinite(predicted) && predicted > 0, `patch ${k}`).toBe(true);
+      const grid = [];
+      for (let i = 0; i <= LEVEL; i++)
+        for (let j = 0; j <= LEVEL; j++)
+          grid.push(Array.from(surfaceNormal(new Float64Array(3), s, i / LEVEL, j / LEVEL)));
+      const n = (/** @type {number} */ i, /** @type {number} */ j) => grid[i * (LEVEL + 1) + j];
+      let worst = 0;
+      for (let i = 0; i < LEVEL; i++)
+        for (let j = 0; j < LEVEL; j++) {
+          // Both triangles of the cell (split on its (i, j)–(i+1, j+1) diagonal), sampled at
+          // the edge midpoints and the centroid.
+          for (const tri of [
+            [
+              [i, j],
+              [i + 1, j],
+              [i + 1, j + 1],
+            ],
+            [
+              [i, j],
+              [i + 1, j + 1],
+              [i, j + 1],
+            ],
+          ])
+            for (const w of [
+              [0.5, 0.5, 0],
+              [0, 0.5, 0.5],
+              [0.5, 0, 0.5],
+              [1 / 3, 1 / 3, 1 / 3],
+            ]) {
+              const v = [0, 0, 0];
+              let u0 = 0;
+              let v0 = 0;
+              tri.forEach(([a, b], q) => {
+                const nn = n(a, b);
+                for (let x = 0; x < 3; x++) v[x] += w[q] * nn[x];
+                u0 += (w[q] * a) / LEVEL;
+                v0 += (w[q] * b) / LEVEL;
+              });
+              const len = Math.hypot(...v);
+              surfaceNormal(at, s, u0, v0);
+              const c = (v[0] * at[0] + v[1] * at[1] + v[2] * at[2]) / len;
+              worst = Math.max(worst, Math.acos(Math.min(1, c)));
+            }
+        }
+      worstRatio = Math.max(worstRatio, worst / predicted);
+      expect(worst, `patch ${k}: measured against predicted`).toBeLessThanOrEqual(predicted);
+    }
+    // Not vacuous: the estimate is within a small factor of what it bounds somewhere.
+    expect(worstRatio).toBeGreaterThan(0.3);
+  }, 60_000);
+
+  it('the tolerance of a shading, and the levels it asks for', () => {
+    const white = /** @type {[number, number, number, number]} */ ([1, 1, 1, 1]);
+    const none = /** @type {[number, number, number, number]} */ ([0, 0, 0, 1]);
+    /** @type {import('../../src/shading/blinnPhong.js').Light} */
+    const light = {
+      position: [0, 0, 1, 0],
+      ambient: none,
+      diffuse: white,
+      specular: white,
+      attenuation: [1, 0, 0],
+    };
+    const matte = { ambient: none, diffuse: white, specular: none, shininess: 10 };
+    expect(normalTolerance([light], matte)).toBeCloseTo(1 / 255, 12);
+    expect(normalTolerance([light, light], matte)).toBeCloseTo(1 / 510, 12);
+    const shiny = { ...matte, specular: white, shininess: 80 };
+    expect(normalTolerance([light], shiny)).toBeCloseTo(1 / 255 / (1 + specularSlope(80)), 12);
+    // The slope's extremes: none at s = 0, infinite under 1, √(s/e) for large s.
+    expect(specularSlope(0)).toBe(0);
+    expect(specularSlope(0.5)).toBe(Infinity);
+    expect(specularSlope(1e6) / Math.sqrt(1e6 / Math.E)).toBeCloseTo(1, 5);
+    expect(normalTolerance([light], { ...shiny, shininess: 0.5 })).toBe(0);
+    expect(normalTolerance([], shiny)).toBe(Infinity);
+    // Levels: finer for a tighter tolerance, view-independent, infinite at 0.
+    const loose = shadingLevels(1e-2);
+    const tight = shadingLevels(1e-3);
+    for (let k = 0; k < PATCH_COUNT; k++) {
+      expect(tight[k]).toBeGreaterThanOrEqual(loose[k]);
+      expect(tight[k] / loose[k]).toBeCloseTo(Math.sqrt(10), 0);
+    }
+    expect(shadingLevels(0)[0]).toBe(Infinity);
+    expect(shadingLevels(Infinity)[0]).toBe(MIN_LEVEL);
+    expect(() => shadingLevels(NaN)).toThrow(/tolerance/);
+    expect(() => shadingLevels(-1)).toThrow(/tolerance/);
   });
 });
