@@ -239,6 +239,9 @@ export default {
       if (adaptive()) built.set(levels);
       else built.fill(0);
       teapot = t;
+      // By the view, the patches choose their levels: the level slider is not used, and says so.
+      for (const c of ctx.gui.controllersRecursive())
+        if (c.property === 'level') c.enable(!adaptive());
       describe(t);
     }
     /** The triangle count and what chose it (again when the patches over MAX_LEVEL change). */

@@ -48,12 +48,22 @@ describe('the teapot by the view', () => {
         await page.evaluate(() => window.__lab.nextFrame());
         const text = await page.$eval('[data-testid=triangles]', (e) => e.textContent ?? '');
         expect(await page.evaluate(() => window.__lab.nonFinitePixels())).toBe(0);
+        // The level slider is unused by the view: its field is disabled (lil-gui's disable()).
+        const levelOff = await page.evaluate(() => {
+          const name = [...document.querySelectorAll('.lil-gui [id]')].find(
+            (e) => e.textContent === 'tessellation level',
+          );
+          const input = document.querySelector(`input[aria-labelledby="${name?.id}"]`);
+          if (!input) throw new Error('no tessellation level field');
+          return /** @type {HTMLInputElement} */ (input).disabled;
+        });
         const img = await captureCanvas(page);
         expect([await page.evaluate(() => window.__lab.error), errors]).toEqual([null, []]);
         return {
           img,
           triangles: Number(text.replace(/[^\d].*$/, '').replace(/,/g, '') || NaN),
           text,
+          levelOff,
         };
       } finally {
         await page.close();
@@ -66,6 +76,7 @@ describe('the teapot by the view', () => {
     const [, lo, hi] = /** @type {RegExpMatchArray} */ (near.text.match(/levels (\d+) to (\d+)/));
     expect(Number(lo)).toBeLessThan(Number(hi));
     expect(near.triangles).toBeGreaterThan(far.triangles);
+    expect([near.levelOff, far.levelOff, uniform.levelOff]).toEqual([true, true, false]);
     // Far away, fewer triangles than the page's uniform default.
     expect(far.triangles).toBeLessThan(uniform.triangles);
     // Gouraud's averaged normals need one welded uniform mesh: the page says it stays uniform.
@@ -73,6 +84,7 @@ describe('the teapot by the view', () => {
     expect(averaged.text).toMatch(
       /^[\d,]+ triangles \(level 12: tessellation by the view takes the patch normals/,
     );
+    expect(averaged.levelOff).toBe(false);
     // "By the view and the shading": the levels the interpolated normals need for 1/255 under
     // the page's lights and material too, view-independent, so far away it keeps more triangles;
     // most patches would need more than 64 at this shininess, and the page says how many.
