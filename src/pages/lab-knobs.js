@@ -52,8 +52,8 @@ export const KNOBS = Object.freeze([
       en: 'the height texture (float); the step changes where it is read, not how often',
     },
     error: {
-      pt: 'erro angular RMS (°) contra a normal perturbada analítica, fora dos polos',
-      en: 'RMS angular error (°) against the analytic perturbed normal, away from the poles',
+      pt: 'ângulo RMS (°) contra a normal perturbada analítica, fora dos polos',
+      en: 'RMS angle (°) against the analytic perturbed normal, away from the poles',
     },
   },
   {

@@ -263,19 +263,18 @@ export default {
       pt: 'Cada um é medido pela página que o ensina (tempo de quadro, mediana e IQR, e bytes na GPU, contra o erro), e o comando npm run lab junta todos num só JSON e CSV.',
       en: 'Each one is measured by the page that teaches it (frame time, median and IQR, and GPU bytes, against the error), and the command npm run lab gathers them all into one JSON and CSV.',
     });
-    const knobs = el('table', { 'data-testid': 'lab-knobs' }, ctx.text);
-    tableHead(ctx, knobs, [
-      { pt: 'botão', en: 'knob' },
-      { pt: 'cena', en: 'scene' },
-      { pt: 'bytes na GPU', en: 'GPU bytes' },
-      { pt: 'erro', en: 'error' },
-      { pt: 'medido em', en: 'measured on' },
-    ]);
+    // A list, not a table: four columns of sentences do not fit a phone.
+    const knobs = el('ul', { 'data-testid': 'lab-knobs', class: 'knobs' }, ctx.text);
     for (const k of KNOBS) {
-      const tr = el('tr', { 'data-knob': k.id }, knobs);
-      for (const m of [k.knob, k.scene, k.bytes, k.error]) ctx.bindText(el('td', {}, tr), m);
-      const a = el('a', { href: `page.html?p=${encodeURIComponent(k.page)}` }, el('td', {}, tr));
+      const li = el('li', { 'data-knob': k.id }, knobs);
+      ctx.bindText(el('b', {}, li), k.knob);
+      ctx.bindText(el('span', {}, li), {
+        pt: `: ${k.scene.pt}. Bytes na GPU: ${k.bytes.pt}. Erro: ${k.error.pt}. Medido em `,
+        en: `: ${k.scene.en}. GPU bytes: ${k.bytes.en}. Error: ${k.error.en}. Measured on `,
+      });
+      const a = el('a', { href: `page.html?p=${encodeURIComponent(k.page)}` }, li);
       ctx.bindText(a, findPage(k.page)?.title ?? { pt: k.page, en: k.page });
+      li.append('.');
     }
     // Every page's default against the same rule, measured by tests/browser/defaults.test.js.
     ctx.bindText(el('h3', {}, ctx.text), {

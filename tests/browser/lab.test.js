@@ -101,10 +101,10 @@ describe('the speed/accuracy lab', () => {
       const rmse = weighted.map((/** @type {any} */ r) => r.rmse);
       expect(rmse).toEqual([...rmse].sort((a, b) => a - b));
       // The other knobs: one row each, linked to the page that measures it (tests/browser/knobs).
-      const knobs = await page.$$eval('[data-testid=lab-knobs] tr[data-knob]', (trs) =>
-        trs.map((tr) => [
-          tr.getAttribute('data-knob'),
-          tr.querySelector('a')?.getAttribute('href'),
+      const knobs = await page.$$eval('[data-testid=lab-knobs] li[data-knob]', (lis) =>
+        lis.map((li) => [
+          li.getAttribute('data-knob'),
+          li.querySelector('a')?.getAttribute('href'),
         ]),
       );
       expect(knobs).toEqual([
