@@ -15,16 +15,19 @@
  */
 
 /**
- * @typedef {{ id: string, page: string, default: string,
+ * @typedef {{ id: string, page: string, default: string, cost: 'ms'|'bytes',
  *   knob: import('../app/i18n.js').Msg, scene: import('../app/i18n.js').Msg,
  *   bytes: import('../app/i18n.js').Msg, error: import('../app/i18n.js').Msg }} Knob
- *   default: the setting the page opens with
+ *   default: the setting the page opens with; cost: what the Pareto front is taken against (the
+ *   frame time, or the bytes where the settings' times differ by less than the noise: a float
+ *   target costs memory and bandwidth, which a 128 × 128 frame does not show)
  */
 
 /** @type {ReadonlyArray<Knob>} */
 export const KNOBS = Object.freeze([
   {
     id: 'texture-filter',
+    cost: 'ms',
     page: 'texture-mapping',
     default: 'trilinear',
     knob: { pt: 'filtro de textura', en: 'texture filter' },
@@ -40,6 +43,7 @@ export const KNOBS = Object.freeze([
   },
   {
     id: 'bump-step',
+    cost: 'ms',
     page: 'bump-mapping',
     default: 'tangent 1',
     knob: { pt: 'passo da rugosidade', en: 'bump step' },
@@ -58,6 +62,7 @@ export const KNOBS = Object.freeze([
   },
   {
     id: 'buffer-precision',
+    cost: 'bytes',
     page: 'float-buffers',
     default: 'rgba8',
     knob: { pt: 'precisão do buffer', en: 'buffer precision' },
@@ -73,6 +78,7 @@ export const KNOBS = Object.freeze([
   },
   {
     id: 'depth-format',
+    cost: 'bytes',
     page: 'buffers',
     default: '24',
     knob: { pt: 'formato de profundidade', en: 'depth format' },

@@ -79,9 +79,11 @@ try {
       return view.knobRows();
     });
     await p.close();
-    // The front by time where the knob is timed, by bytes where it is not.
+    // The front against the knob's cost: the frame time, or the bytes (src/pages/lab-knobs.js).
     const front = new Set(
-      paretoFront(got.map((r) => ({ x: r.ms ?? r.bytes, y: r.error }))).map((i) => got[i]),
+      paretoFront(
+        got.map((r) => ({ x: k.cost === 'ms' ? (r.ms ?? NaN) : r.bytes, y: r.error })),
+      ).map((i) => got[i]),
     );
     console.log(`${k.knob.en} (${k.page}): error is ${k.error.en}`);
     for (const r of got) {
