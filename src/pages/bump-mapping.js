@@ -17,7 +17,8 @@ import { NO_CULL } from '../gl/renderer.js';
 import { el, tableHead, numberCell } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { summarize } from '../app/stats.js';
-import { numbers } from '../app/i18n.js';
+import { numbers, numbersIn } from '../app/i18n.js';
+import { staleMark } from '../app/staleMark.js';
 import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
 
 /** The height texture's size (texels over u and v). */
@@ -108,6 +109,12 @@ export default {
     ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
     const title = el('h3', {}, ctx.text);
     const table = el('table', { 'data-testid': 'bump-errors', class: 'numbers' }, ctx.text);
+    const stale = staleMark(ctx, table, params, ['amplitude', 'fdStep', 'divisions'], (m) =>
+      numbersIn({
+        pt: `A tabela foi medida com altura ${m[0]}, passo ${m[1]} texel e ${m[2]} divisões; os ajustes mudaram desde então: "medir o erro" mede de novo.`,
+        en: `The table was measured at height ${m[0]}, step ${m[1]} texel and ${m[2]} divisions; the settings have changed since: "measure the error" measures again.`,
+      }),
+    );
 
     const views = createViews(ctx, 2, 2, [
       { pt: '(1) referencial tangente', en: '(1) tangent frame' },
@@ -279,6 +286,7 @@ export default {
     function measure() {
       results = angularErrors([params.fdStep], ['tangent', 'screen', 'normalmap']);
       showTable();
+      stale.measured();
       ctx.invalidate();
     }
     /**
@@ -379,6 +387,7 @@ export default {
       draw() {
         // After the first frame is shown, and once MikkTSpace is there (way 3 needs its tangents); a capture measures only when asked.
         later.schedule();
+        stale.check();
         const rects = views.layout();
         scene.clear();
         ctx.orbit.viewMatrix(view);

@@ -19,6 +19,8 @@ import { teapotModelMatrix } from './teapot.js';
 import { createViews } from '../app/viewports.js';
 import { el, tableHead, numberCell } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
+import { staleMark } from '../app/staleMark.js';
+import { numbersIn } from '../app/i18n.js';
 import { createCrossover } from './compare-crossover.js';
 import { believedTimes, costAbove, formatTime, formatCost } from '../app/stats.js';
 
@@ -160,11 +162,13 @@ export default {
       );
     };
 
-    /** The settings a measurement was made at (the table is stale once they change). */
-    let measuredKey = '';
-    const settingsKey = () => `${params.level} ${params.shininess}`;
-    const stale = el('p', { class: 'stale-note', 'data-testid': 'stale', hidden: '' });
-    results.after(stale);
+    // The settings a measurement depends on: the table is stale once they change.
+    const stale = staleMark(ctx, results, params, ['level', 'shininess'], (m) =>
+      numbersIn({
+        pt: `A tabela foi medida no nível ${m[0]}, brilho ${m[1]}; a vista mudou desde então: "medir tempo e erro" mede de novo.`,
+        en: `The table was measured at level ${m[0]}, shininess ${m[1]}; the view has changed since: "measure time and error" measures again.`,
+      }),
+    );
     /** Run count, so that an older run finishing late does not overwrite a newer one. */
     let runs = 0;
 
@@ -176,7 +180,7 @@ export default {
     async function measure() {
       if (!meshes) build();
       const run = ++runs;
-      const key = settingsKey();
+      const at = stale.snapshot();
       const level = builtLevel;
       const size = MEASURE_SIZE;
       const target = frame.target('measure', size, size);
@@ -312,26 +316,11 @@ export default {
         en: `${size}×${size} px, level ${level}, ${rounds} interleaved rounds, median ± half the interquartile range; times with front faces only; ${clocks.en}; error in 8-bit levels against Phong at level 32. Phong/Gouraud: ${whole}× the frame time, ${shading.en}. With more vertices than pixels (high levels) Gouraud costs more: it lights every vertex, Phong only the visible pixels.`,
       });
       out.method = method;
-      measuredKey = key;
-      markStale();
+      stale.measured(at);
       lab.measurements = out;
       ctx.invalidate();
       return out;
     }
-    /** After a change of what is measured: the table says which settings it is for. */
-    const markStale = () => {
-      const isStale = measuredKey !== '' && measuredKey !== settingsKey();
-      results.classList.toggle('stale', isStale);
-      if (isStale === !stale.hidden) return;
-      stale.hidden = !isStale;
-      if (isStale) {
-        const [lv, sh] = measuredKey.split(' ');
-        ctx.bindText(stale, {
-          pt: `A tabela foi medida no nível ${lv}, brilho ${sh}; a vista mudou desde então: "medir tempo e erro" mede de novo.`,
-          en: `The table was measured at level ${lv}, shininess ${sh}; the view has changed since: "measure time and error" measures again.`,
-        });
-      }
-    };
     const later = measureLater(ctx, measure);
     const crossing = createCrossover(ctx, {
       litScene: scene,
@@ -354,7 +343,7 @@ export default {
       crossover: crossing,
       draw() {
         later.schedule();
-        markStale();
+        stale.check();
         frame.clear();
         const vps = views.layout();
         scene.begin(params.lights, params.surface);

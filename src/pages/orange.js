@@ -16,6 +16,8 @@ import { NO_CULL, DEFAULT_STATE, BACKGROUND } from '../gl/renderer.js';
 import { el, tableHead, numberCell } from '../app/dom.js';
 import { measureLater } from '../app/measureLater.js';
 import { summarize } from '../app/stats.js';
+import { numbersIn } from '../app/i18n.js';
+import { staleMark } from '../app/staleMark.js';
 import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
 import { loadUPlot } from '../app/plot.js';
 
@@ -127,6 +129,12 @@ export default {
     });
     const plotBox = el('div', { class: 'plot', 'data-testid': 'orange-plot' }, ctx.text);
     const curveTable = el('table', { 'data-testid': 'triangles', class: 'numbers' }, ctx.text);
+    const stale = staleMark(ctx, curveTable, params, ['amplitude'], (m) =>
+      numbersIn({
+        pt: `A curva foi medida com altura ${m[0]}; a altura mudou desde então: "medir" mede de novo.`,
+        en: `The curve was measured at height ${m[0]}; the height has changed since: "measure" measures again.`,
+      }),
+    );
     const verdict = el('p', { 'data-testid': 'verdict' }, ctx.text);
     const pipelineTitle = el('h3', {}, ctx.text);
     ctx.bindText(pipelineTitle, { pt: 'Mapeamento no pipeline', en: 'Mapping in the pipeline' });
@@ -206,6 +214,7 @@ export default {
       return running;
     }
     async function measureOnce() {
+      const at = stale.snapshot();
       const t = scene.target('orange measure', MEASURE_SIZE, MEASURE_SIZE);
       const rect = /** @type {[number, number, number, number]} */ ([
         0,
@@ -325,6 +334,7 @@ export default {
       });
       pipeline = counted;
       show();
+      stale.measured(at);
       ctx.invalidate();
       return { curve, pipeline };
     }
@@ -432,6 +442,7 @@ export default {
       draw() {
         // After the first frame is shown; a capture measures only when asked.
         later.schedule();
+        stale.check();
         const rects = views.layout();
         scene.clear();
         ctx.orbit.viewMatrix(view);

@@ -24,11 +24,18 @@ describe.concurrent('bump mapping', () => {
       expect(tangent.rms).toBeLessThan(1);
       expect(tangent.polesRms).toBeLessThan(1);
       expect(screen.rms).toBeGreaterThan(tangent.rms * 4);
-      const coarse = await page.evaluate(async () => {
-        await window.__lab.update((p) => (p.fdStep = 8));
-        return window.__lab.view.measureErrors()[0];
-      });
+      // The table, once the step changes, says which settings it was measured at.
+      const note = () =>
+        page.$eval('[data-testid=stale]', (e) =>
+          /** @type {HTMLElement} */ (e).hidden ? null : e.textContent,
+        );
+      expect(await note()).toBeNull();
+      await page.evaluate(() => window.__lab.update((p) => (p.fdStep = 8)));
+      expect(await note()).toMatch(/measured at height 0\.02, step 1 texel and 128 divisions/);
+      expect(await page.$eval('[data-testid=bump-errors]', (e) => e.className)).toMatch(/stale/);
+      const coarse = await page.evaluate(() => window.__lab.view.measureErrors()[0]);
       expect(coarse.rms).toBeGreaterThan(tangent.rms * 2);
+      expect(await note()).toBeNull();
       expect(errors).toEqual([]);
     } finally {
       await page.close();

@@ -20,6 +20,16 @@ describe.concurrent('orange', () => {
       const rms = curve.map((/** @type {any} */ r) => r.rms);
       expect(rms[0]).toBeGreaterThan(2 * rms[3]); // 256 triangles against 16 384
       for (let i = 1; i < 4; i++) expect(rms[i]).toBeLessThan(rms[i - 1]);
+      // Measured at one height: a new height marks the curve stale, a measurement clears it.
+      const note = () =>
+        page.$eval('[data-testid=stale]', (e) =>
+          /** @type {HTMLElement} */ (e).hidden ? null : e.textContent,
+        );
+      expect(await note()).toBeNull();
+      await page.evaluate(() => window.__lab.update((p) => (p.amplitude = 0.01)));
+      expect(await note()).toMatch(
+        /^The curve was measured at height 0\.\d+; the height has changed/,
+      );
       const [whole, close] = pipeline;
       expect(whole.fragments).toBeGreaterThanOrEqual(whole.covered);
       expect(whole.fragments).toBeLessThan(whole.covered * 1.05);
