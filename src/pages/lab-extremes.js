@@ -91,6 +91,18 @@ export const EXTREMES = Object.freeze([
     test: 'shininess 10^4: 1 in the mirror direction, 0 (not NaN) off it',
   },
   {
+    family: {
+      pt: 'tolerância da normal, brilho 0 a 10⁶',
+      en: "the normal's tolerance, shininess 0 to 1e6",
+    },
+    holds: {
+      pt: 'inclinação 0 em s = 0, infinita abaixo de 1 (tolerância 0), √(s/e) em 10⁶; sem luzes, infinita',
+      en: 'slope 0 at s = 0, infinite under 1 (tolerance 0), √(s/e) at 1e6; no lights, infinite',
+    },
+    file: 'tests/unit/adaptive-teapot.test.js',
+    test: 'the tolerance of a shading, and the levels it asks for',
+  },
+  {
     family: { pt: 'n·h ≤ 0 com brilho minúsculo', en: 'n·h ≤ 0 at a tiny shininess' },
     holds: { pt: 'sem brilho especular ali (antes: 0,93)', en: 'no highlight there (it was 0.93)' },
     file: 'tests/unit/blinnPhong.test.js',
