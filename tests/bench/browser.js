@@ -91,6 +91,25 @@ export async function runBrowserBenches(report) {
         ['<= 0.5x the frame time of three.js at that level', r.adaptiveOverThree <= 0.5],
       ]);
     }
+    {
+      // Where the dense path (the position recovered from depth) starts to pay: reported, and
+      // set against litScene's DENSE_TRIANGLES.
+      const page = await browser.newPage();
+      await page.goto(new URL('tests/probe/bench.html', site.url).href);
+      await page.waitForFunction('window.benchReady === true', { timeout: 60_000 });
+      const d = await page.evaluate(() => window.runDenseBench());
+      await page.close();
+      /** @type {Record<string, any>} */
+      const r = { DENSE_TRIANGLES: d.denseTriangles };
+      for (const x of d.rows)
+        r[`level ${x.level}`] =
+          `${x.triangles} tri: interpolated ${x.interpolatedMs.toFixed(1)} ms, recovered ${x.recoveredMs.toFixed(1)} ms (${x.recoveredOverInterpolated.toFixed(2)}x)`;
+      const first = d.rows.find((/** @type {any} */ x, /** @type {number} */ i) =>
+        d.rows.slice(i).every((/** @type {any} */ y) => y.recoveredOverInterpolated < 1),
+      );
+      r.recoveredCheaperFrom = first ? `${first.triangles} triangles` : 'never, up to level 64';
+      report('Phong teapot 512x512: position interpolated or recovered from depth', r, []);
+    }
     for (const [level, target] of /** @type {[number, number][]} */ ([
       [10, 0.85],
       [60, 0.95],

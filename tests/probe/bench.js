@@ -213,6 +213,35 @@ window.runBench = async ({ level, frames = 61 }) => {
  * (FRAGMENT_POSITION), for the test that the two agree.
  * @param {{ level: number, dense: boolean }} opts
  */
+/**
+ * Where the dense path pays (litScene's DENSE_TRIANGLES): the Phong teapot at each level with
+ * the eye-space position interpolated as a varying, against recovered per fragment from the depth
+ * buffer (FRAGMENT_POSITION), in interleaved rounds on the one harness.
+ * @param {{ levels?: number[], frames?: number }} [opts]
+ */
+window.runDenseBench = async ({ levels = [16, 24, 32, 40, 48, 56, 64], frames = 21 } = {}) => {
+  const rows = [];
+  for (const level of levels) {
+    const teapot = createTeapot({ level });
+    const interpolated = oursRenderer(teapot, false);
+    const recovered = oursRenderer(teapot, true);
+    const [a, b] = await rounds(
+      oursContext(),
+      [() => interpolated('phong'), () => recovered('phong')],
+      frames,
+      3,
+    );
+    const ratio = b.map((x, i) => x / a[i]);
+    rows.push({
+      level,
+      triangles: teapot.indices.length / 3,
+      interpolatedMs: median(a),
+      recoveredMs: median(b),
+      recoveredOverInterpolated: median(ratio),
+    });
+  }
+  return { rows, denseTriangles: DENSE_TRIANGLES };
+};
 /** The site's context on the bench's canvas (the one oursRenderer made). */
 function oursContext() {
   return /** @type {WebGL2RenderingContext} */ (

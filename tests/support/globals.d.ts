@@ -14,6 +14,7 @@ declare global {
     probeReady: boolean;
     runBench: any;
     runAdaptiveBench: any;
+    runDenseBench: any;
     benchReady: boolean;
     runGpgpu: any;
     gpgpuReady: boolean;
