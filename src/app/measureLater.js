@@ -10,8 +10,8 @@
  * @param {import('./page.js').PageContext} ctx
  * @param {() => unknown} measure  a promise it returns is awaited for its failure
  * @param {Promise<unknown>} [after]  what the measurement also waits for (a library loading)
- * @returns {{ started: () => boolean, run: () => Promise<unknown>, schedule: () => void }}  run: now, as the
- *   panel's button does; schedule: from the page's draw, once
+ * @returns {{ started: () => boolean, run: () => Promise<unknown>, schedule: () => void }}
+ *   run: now, as the panel's button does; schedule: from the page's draw, once
  */
 export function measureLater(ctx, measure, after = Promise.resolve()) {
   let started = false;

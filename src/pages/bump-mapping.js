@@ -291,8 +291,9 @@ export default {
     }
     /**
      * The bump step as a knob (the lab's table, `npm run lab`): the error of way (1) at each step
-     * of KNOB_STEPS and of way (2), which has no step, and what a frame of each way costs (gl/frameTimer.js, interleaved
-     * rounds into an 8-bit target: the step changes where the texture is read, not how often).
+     * of KNOB_STEPS and of way (2), which has no step, and what a frame of each way costs
+     * (gl/frameTimer.js, interleaved rounds into an 8-bit target: the step changes where the
+     * texture is read, not how often).
      * @returns {Promise<import('./lab-knobs.js').KnobRow[]>}
      */
     async function knobRows() {

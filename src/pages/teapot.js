@@ -185,8 +185,8 @@ export default {
     });
 
     ctx.bindText(el('p', {}, ctx.text), {
-      pt: '“Tesselação pela vista” divide cada retalho conforme a sua distância ao olho, para que nenhum triângulo se afaste mais de meio pixel do retalho na tela (limite de Filip, Magedson e Markot pela segunda derivada da rede de controle); uma aresta entre dois retalhos toma o nível maior e é calculada igual dos dois lados, sem fendas. Aproxime e afaste a câmera: a contagem muda. A normal interpolada não entra nesse limite: o brilho pode ainda diferir de uma malha fina.',
-      en: '“Tessellation by the view” divides each patch by its distance to the eye, so that no triangle strays more than half a pixel from its patch on screen (Filip, Magedson and Markot’s bound from the control net’s second differences); an edge between two patches takes the finer level and is computed alike from both sides, with no cracks. Zoom in and out: the count changes. The interpolated normal is not in that bound: the highlight can still differ from a fine mesh.',
+      pt: '“Tesselação pela vista” divide cada retalho conforme a sua distância ao olho, para que nenhum triângulo se afaste mais de meio pixel do retalho na tela (limite de Filip, Magedson e Markot pela segunda derivada da rede de controle); uma aresta entre dois retalhos toma o nível maior e é calculada igual dos dois lados, sem fendas. Aproxime e afaste a câmera: a contagem muda. A normal interpolada não entra nesse limite: o brilho pode ainda diferir de uma malha fina. “Pela vista e pelo brilho” soma o nível de que as normais interpoladas precisam para a cor ficar a 1/255 com estas luzes e este material; no ouro, a maioria dos retalhos pediria mais que 64, e a contagem diz quantos.',
+      en: '“Tessellation by the view” divides each patch by its distance to the eye, so that no triangle strays more than half a pixel from its patch on screen (Filip, Magedson and Markot’s bound from the control net’s second differences); an edge between two patches takes the finer level and is computed alike from both sides, with no cracks. Zoom in and out: the count changes. The interpolated normal is not in that bound: the highlight can still differ from a fine mesh. “By the view and the shading” adds the level the interpolated normals need for the colour to stay within 1/255 under these lights and this material; on gold most patches would need more than 64, and the count says how many.',
     });
 
     const lights = params.lights;
@@ -246,7 +246,7 @@ export default {
     }
     /** The triangle count and what chose it (again when the patches over MAX_LEVEL change). */
     let described = -1;
-    /** @param {import("../gl/buffers.js").Mesh} t */
+    /** @param {import('../gl/buffers.js').Mesh} t */
     function describe(t) {
       described = overMax;
       const tri = (/** @type {'pt-BR'|'en-US'} */ locale) =>
