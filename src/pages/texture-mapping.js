@@ -379,7 +379,7 @@ export default {
         { pt: 'filtro', en: 'filter' },
         { pt: 'PSNR', en: 'PSNR' },
         { pt: 'SSIM', en: 'SSIM' },
-        { pt: 'ms por quadro (mediana ± IQR)', en: 'ms a frame (median ± IQR)' },
+        { pt: 'ms por quadro (mediana ± ½ IQR)', en: 'ms a frame (median ± ½ IQR)' },
       ]);
       for (const r of results) {
         const tr = el('tr', {}, table);
@@ -390,7 +390,7 @@ export default {
         for (const v of [
           `${r.psnr.toFixed(1)} dB`,
           r.ssim.toFixed(3),
-          `${r.ms.toFixed(2)} ± ${r.iqr.toFixed(2)}`,
+          `${r.ms.toFixed(2)} ± ${(r.iqr / 2).toFixed(2)}`,
         ])
           numberCell(ctx, tr, v);
       }
