@@ -44,18 +44,18 @@ function modelMatrix() {
   return m;
 }
 
-function oursRenderer(/** @type {any} */ teapot, forceDense = /** @type {boolean|null} */ (null)) {
-  const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('ours'));
-  const gl = createContext(canvas, { preserveDrawingBuffer: true });
-  // The site's own path: one scene, items with features, the renderer's state record.
-  const scene = createScene(gl);
-  const u = createFrameUniforms(1);
-  mat4.lookAt(u.view, EYE, [0, 0, 0], [0, 1, 0]);
-  mat4.copy(u.model, modelMatrix());
+/**
+ * The lit programs' uniforms for the bench's light and material, the camera at `eye` looking at
+ * the origin and the teapot placed by `model`: `u` (shading/frame.js) updated, `out` filled.
+ * @param {ReturnType<typeof createFrameUniforms>} u @param {ArrayLike<number>} eye
+ * @param {mat4} model @param {Record<string, any>} [out]
+ */
+function litValues(u, eye, model, out = {}) {
+  mat4.lookAt(u.view, /** @type {any} */ (eye), [0, 0, 0], [0, 1, 0]);
+  mat4.copy(u.model, model);
   updateMatrices(u, 1);
   const t = updateLight(u, 0, LIGHT, MAT);
-  /** @type {Record<string, any>} */
-  const values = {
+  return Object.assign(out, {
     modelViewMatrix: u.modelViewMatrix,
     projectionMatrix: u.projectionMatrix,
     modelViewProjectionMatrix: u.modelViewProjectionMatrix,
@@ -69,7 +69,16 @@ function oursRenderer(/** @type {any} */ teapot, forceDense = /** @type {boolean
     attenuation: t.attenuation,
     shininess: MAT.shininess,
     color: [0.8, 0.6, 0.2, 1],
-  };
+  });
+}
+
+function oursRenderer(/** @type {any} */ teapot, forceDense = /** @type {boolean|null} */ (null)) {
+  const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('ours'));
+  const gl = createContext(canvas, { preserveDrawingBuffer: true });
+  // The site's own path: one scene, items with features, the renderer's state record.
+  const scene = createScene(gl);
+  const u = createFrameUniforms(1);
+  const values = litValues(u, EYE, modelMatrix());
   // The features the teapot page builds for this light and mesh (litScene's rule).
   const dense = forceDense ?? teapot.indices.length / 3 > DENSE_TRIANGLES;
   /** @type {Record<string, import('/src/shading/features.js').Features>} */
@@ -293,29 +302,8 @@ window.runAdaptiveBench = async ({
   const adaptive = levels.map((l) => createAdaptiveTeapot(l));
   const uniform = createTeapot({ level: uniformLevel });
   /** @type {Record<string, any>} */
-  const values = {
-    viewport: [0, 0, SIZE, SIZE],
-    shininess: MAT.shininess,
-    color: [0.8, 0.6, 0.2, 1],
-  };
-  const setEye = (/** @type {number[]} */ eye) => {
-    mat4.lookAt(u.view, eye, [0, 0, 0], [0, 1, 0]);
-    mat4.copy(u.model, model);
-    updateMatrices(u, 1);
-    const t = updateLight(u, 0, LIGHT, MAT);
-    Object.assign(values, {
-      modelViewMatrix: u.modelViewMatrix,
-      projectionMatrix: u.projectionMatrix,
-      modelViewProjectionMatrix: u.modelViewProjectionMatrix,
-      inverseProjectionMatrix: mat4.invert(mat4.create(), u.projectionMatrix),
-      normalMatrix: u.normalMatrix,
-      lightPosition: t.position,
-      ambientProduct: t.ambientProduct,
-      diffuseProduct: t.diffuseProduct,
-      specularProduct: t.specularProduct,
-      attenuation: t.attenuation,
-    });
-  };
+  const values = {};
+  const setEye = (/** @type {number[]} */ eye) => litValues(u, eye, model, values);
   const one = new Uint8Array(4);
   const pixel = /** @type {[number, number, number, number]} */ ([0, 0, 1, 1]);
   const ours = (/** @type {any} */ mesh) => {
