@@ -1,7 +1,10 @@
 // The app's lit shaders, fragment side (the variants are described in lit.vert).
 //   DOUBLE_SIDED  back faces are lit with the normal turned towards the viewer (the teapot shows
 //                 the inside of its spout and lid gap; the Klein bottle has no outside);
-//   TWO_TONE      (one light) back faces get their own colour (gl_FrontFacing), to show orientation.
+//   TWO_TONE      (one light) back faces get their own colour (gl_FrontFacing), to show orientation;
+//   PATCH_NORMALS (Phong) the normal is dP/du x dP/dv of the fragment's bicubic Bézier patch at its
+//                 interpolated (u, v), from the control points in a texture: a normal that is not
+//                 interpolated, so the highlight does not depend on the tessellation.
 precision highp float;
 
 #ifdef LIGHTS
@@ -14,6 +17,57 @@ varying vec3 N;
 uniform sampler2D map;
 uniform vec2 mapRepeat;  // uv scale: the texture repeats this many times across the surface
 varying vec2 uv;
+#endif
+#ifdef PATCH_NORMALS
+// Control point (row i, column j) of patch k is texel (4 i + j, k), xyz in the mesh's model space;
+// sampled nearest at texel centres (exact values). Rows go along v, columns along u.
+uniform sampler2D patchControl;
+uniform float patchCount;
+uniform mat3 normalMatrix;
+varying vec3 patchUv;  // (u, v, k): k is the same at a triangle's three corners
+// Below this |dP/du x dP/dv|^2 (model units^4) the fragment takes the interpolated normal: where a
+// patch edge collapses to a point (the lid's knob, the bottom's centre) the product vanishes, and
+// next to it fp32 cancellation in dP/du turns its direction; the vertices there carry the limit.
+const float PATCH_NORMAL_MIN = 1e-4;
+
+vec3 controlPoint(float k, float c)
+{
+  return texture2D(patchControl, vec2((c + 0.5) / 16.0, (k + 0.5) / patchCount)).xyz;
+}
+
+vec4 bernstein3(float t)
+{
+  float s = 1.0 - t;
+  return vec4(s * s * s, 3.0 * t * s * s, 3.0 * t * t * s, t * t * t);
+}
+
+vec4 bernstein3Derivative(float t)
+{
+  float s = 1.0 - t;
+  return vec4(-3.0 * s * s, 3.0 * s * s - 6.0 * t * s, 6.0 * t * s - 3.0 * t * t, 3.0 * t * t);
+}
+
+// dP/du x dP/dv of patch k at (u, v) (geometry/bezier.js's evalPatch, the same sums).
+vec3 patchNormal(vec3 t)
+{
+  float k = floor(t.z + 0.5);
+  float u = clamp(t.x, 0.0, 1.0);
+  float v = clamp(t.y, 0.0, 1.0);
+  vec4 bu = bernstein3(u);
+  vec4 dbu = bernstein3Derivative(u);
+  vec4 bv = bernstein3(v);
+  vec4 dbv = bernstein3Derivative(v);
+  vec3 su = vec3(0.0);
+  vec3 sv = vec3(0.0);
+  for (int i = 0; i < 4; i++) {
+    for (int j = 0; j < 4; j++) {
+      vec3 p = controlPoint(k, float(i * 4 + j));
+      su += (bv[i] * dbu[j]) * p;
+      sv += (dbv[i] * bu[j]) * p;
+    }
+  }
+  return cross(su, sv);
+}
 #endif
 #ifdef FRAGMENT_POSITION
 uniform mat4 inverseProjectionMatrix;
@@ -55,6 +109,10 @@ void main()
   vec3 P = eye.xyz / eye.w;
 #endif
   vec3 n = N;
+#ifdef PATCH_NORMALS
+  vec3 c = patchNormal(patchUv);
+  if (dot(c, c) > PATCH_NORMAL_MIN) n = normalMatrix * c;
+#endif
 #ifdef DOUBLE_SIDED
   if (!gl_FrontFacing) n = -n;
 #endif

@@ -8,6 +8,8 @@
 //                 but recovered per fragment from the window position and depth: fewer varyings
 //                 to set up per triangle, which is where SwiftShader spends its time on such meshes;
 //     USE_MAP    (Phong) the uv coordinates passed on for a texture (lit.frag);
+//     PATCH_NORMALS  (Phong) each vertex's (u, v, patch) passed on: the fragment evaluates the
+//                 normal of its Bézier patch there (lit.frag) instead of interpolating one;
 //   otherwise   the geometry pages' one light: N, L and E passed unnormalised, as the lecture's
 //               corrected per-fragment shader does (lecture/... and phong.vert).
 attribute vec4 vPosition;
@@ -30,6 +32,10 @@ varying vec3 N;
 #ifdef USE_MAP
 attribute vec2 vTexCoord;
 varying vec2 uv;
+#endif
+#ifdef PATCH_NORMALS
+attribute vec3 vPatch;
+varying vec3 patchUv;
 #endif
 #endif
 #else
@@ -57,6 +63,9 @@ void main()
   N = normalMatrix * vNormal;
 #ifdef USE_MAP
   uv = vTexCoord;
+#endif
+#ifdef PATCH_NORMALS
+  patchUv = vPatch;
 #endif
 #endif
   gl_Position = modelViewProjectionMatrix * vPosition;

@@ -19,13 +19,16 @@ export const DENSE_TRIANGLES = 100000;
  * @typedef {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,
  *   label?: string, state?: import('../gl/renderer.js').DrawState, near?: number, far?: number,
  *   color?: ArrayLike<number>, map?: import('../gl/renderer.js').TextureLike,
- *   mapRepeat?: number, mediump?: boolean, exact?: boolean }} DrawOptions
+ *   mapRepeat?: number, mediump?: boolean, exact?: boolean,
+ *   patchNormals?: import('../gl/renderer.js').TextureLike & { height: number } }} DrawOptions
  *   state: in place of the cull state doubleSided gives (a stencil pass); near, far: the
  *   clipping planes; color: the unlit colour; map: a texture on the ambient and diffuse colour
  *   (Phong only: USE_MAP), repeated mapRepeat times across the uvs; mediump: a phone's fp16
  *   mediump emulated (Phong only, not with a map: EMULATE_MEDIUMP); exact: a reference, never
  *   the dense shortcut (the position interpolated, not recovered from the depth buffer, whose
- *   precision costs up to 2 levels on llvmpipe)
+ *   precision costs up to 2 levels on llvmpipe); patchNormals: the mesh's patches' control points
+ *   (teapot.js patchControlTexels), the normal evaluated per fragment from them (Phong only, not
+ *   with a map or mediump: PATCH_NORMALS; the mesh carries patchCoords)
  */
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
@@ -55,10 +58,17 @@ export function createLitScene(ctx) {
     inverseProjectionMatrix: mat4.create(),
     viewport: new Float32Array(4),
     mapRepeat: new Float32Array([1, 1]),
+    patchCount: 1,
   };
   /** The texture record of a textured draw (updated in place). */
   const mapTextures = {
     map: /** @type {import('../gl/renderer.js').TextureLike} */ (/** @type {unknown} */ (null)),
+  };
+  /** The texture record of a draw with per-fragment patch normals (updated in place). */
+  const patchTextures = {
+    patchControl: /** @type {import('../gl/renderer.js').TextureLike} */ (
+      /** @type {unknown} */ (null)
+    ),
   };
   const inverseProjection = values.inverseProjectionMatrix;
   const viewport = values.viewport;
@@ -75,6 +85,7 @@ export function createLitScene(ctx) {
     dense = false,
     texture = false,
     mediump = false,
+    patchNormals = false,
   ) => {
     // The ambient term's attenuation matters only where there is attenuation.
     const ambientAttenuated = attenuated && ambientAttenuation;
@@ -86,7 +97,8 @@ export function createLitScene(ctx) {
       16 * (ambientAttenuated ? 1 : 0) +
       32 * n +
       1024 * (texture ? 1 : 0) +
-      2048 * (mediump ? 1 : 0);
+      2048 * (mediump ? 1 : 0) +
+      4096 * (patchNormals ? 1 : 0);
     let f = featureRecords.get(key);
     if (!f) {
       if (mode === 'gouraud') f = { shading: mode, lights: n, attenuated, ambientAttenuated };
@@ -96,6 +108,7 @@ export function createLitScene(ctx) {
         // Only the features asked for are set on the record.
         if (texture) r.texture = true;
         if (mediump) r.mediump = true;
+        if (patchNormals) r.patchNormals = true;
         f = r;
       }
       featureRecords.set(key, f);
@@ -182,20 +195,27 @@ export function createLitScene(ctx) {
       // Per-vertex lighting cannot turn the normal per fragment: double-sided is the cull state
       // alone there.
       const textured = mode === 'phong' && !!opts.map;
+      const mediump = mode === 'phong' && !textured && !!opts.mediump;
+      const patched = mode === 'phong' && !textured && !mediump && !!opts.patchNormals;
       item.features = features(
         mode,
         count,
         mode === 'phong' && doubleSided,
         dense,
         textured,
-        mode === 'phong' && !textured && !!opts.mediump,
+        mediump,
+        patched,
       );
       item.uniforms = values;
       if (textured) {
         mapTextures.map = /** @type {import('../gl/renderer.js').TextureLike} */ (opts.map);
         values.mapRepeat[0] = values.mapRepeat[1] = opts.mapRepeat ?? 1;
       }
-      item.textures = textured ? mapTextures : null;
+      if (patched && opts.patchNormals) {
+        patchTextures.patchControl = opts.patchNormals;
+        values.patchCount = opts.patchNormals.height;
+      }
+      item.textures = textured ? mapTextures : patched ? patchTextures : null;
       item.state = opts.state ?? (doubleSided ? UNCULLED : CULLED);
       item.viewport = rect;
       item.target = opts.target ?? null;

@@ -249,11 +249,14 @@ function curvePoint(
 
 /**
  * @param {ArrayLike<number>} levels  one a patch (rounded, held to MIN_LEVEL..MAX_LEVEL)
+ * @param {{ patchCoords?: boolean }} [opts]  patchCoords: each vertex's (u, v, patch), for
+ *   normals evaluated per fragment (only built when asked for)
  * @returns {{ positions: Float32Array, normals: Float32Array, uvs: Float32Array,
+ *   patchCoords?: Float32Array,
  *   indices: Uint16Array|Uint32Array, levels: Uint8Array, edgeLevels: Map<string, number>,
  *   stats: { limit: number, fallback: number } }}
  */
-export function createAdaptiveTeapot(levels) {
+export function createAdaptiveTeapot(levels, { patchCoords = false } = {}) {
   if (levels.length !== PATCH_COUNT) throw new Error(`createAdaptiveTeapot: ${PATCH_COUNT} levels`);
   const lv = Uint8Array.from(levels, (n) =>
     Math.max(MIN_LEVEL, Math.min(MAX_LEVEL, Math.round(Number.isFinite(n) ? n : MAX_LEVEL))),
@@ -272,6 +275,8 @@ export function createAdaptiveTeapot(levels) {
   /** @type {number[]} */
   const uv = [];
   /** @type {number[]} */
+  const coords = [];
+  /** @type {number[]} */
   const idx = [];
   const stats = { limit: 0, fallback: 0 };
   const P = new Float64Array(3);
@@ -289,6 +294,7 @@ export function createAdaptiveTeapot(levels) {
       pos.push(P[0], P[1], P[2]);
       nrm.push(N[0], N[1], N[2]);
       uv.push(u, v);
+      if (patchCoords) coords.push(u, v, k);
       return pos.length / 3 - 1;
     };
     const n = lv[k];
@@ -348,6 +354,7 @@ export function createAdaptiveTeapot(levels) {
     positions,
     normals: Float32Array.from(nrm),
     uvs: Float32Array.from(uv),
+    ...(patchCoords ? { patchCoords: Float32Array.from(coords) } : {}),
     // Collapsed edges (the lid's knob, the bottom's centre) leave zero-area triangles.
     indices: dropCollapsed(positions, all),
     levels: lv,

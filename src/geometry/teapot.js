@@ -36,11 +36,27 @@ export function teapotPatch(k) {
 }
 
 /**
- * @param {{ level?: number, normals?: 'patch'|'averaged' }} [opts]
- *   level: divisions of each patch edge (1..64); 'averaged' replaces the patch normals by
- *   Gouraud's average over the welded mesh.
+ * The control points as an RGBA32F texture's texels, for normals evaluated per fragment
+ * (lit.frag's PATCH_NORMALS): 16 texels a row, one row a patch; texel 4 i + j of row k is patch
+ * k's control point (row i, column j) in the table's coordinates, w = 1.
  */
-export function createTeapot({ level = 8, normals = 'patch' } = {}) {
+export function patchControlTexels() {
+  const data = new Float32Array(16 * PATCH_COUNT * 4);
+  for (let k = 0; k < PATCH_COUNT; k++)
+    for (let c = 0; c < 16; c++) {
+      const p = PATCHES[k * 16 + c];
+      data.set([VERTICES[p * 3], VERTICES[p * 3 + 1], VERTICES[p * 3 + 2], 1], (k * 16 + c) * 4);
+    }
+  return { width: 16, height: PATCH_COUNT, data };
+}
+
+/**
+ * @param {{ level?: number, normals?: 'patch'|'averaged', patchCoords?: boolean }} [opts]
+ *   level: divisions of each patch edge (1..64); 'averaged' replaces the patch normals by
+ *   Gouraud's average over the welded mesh; patchCoords: each vertex's (u, v, patch), for
+ *   normals evaluated per fragment (only built when asked for).
+ */
+export function createTeapot({ level = 8, normals = 'patch', patchCoords = false } = {}) {
   const n = Math.max(1, Math.min(64, Math.round(level)));
   const parts = [];
   let nv = 0;
@@ -57,13 +73,17 @@ export function createTeapot({ level = 8, normals = 'patch' } = {}) {
   const positions = new Float32Array(nv * 3);
   const nrm = new Float32Array(nv * 3);
   const uvs = new Float32Array(nv * 2);
+  const coords = patchCoords ? new Float32Array(nv * 3) : null;
   const all = nv <= 65536 ? new Uint16Array(ni) : new Uint32Array(ni);
   let vo = 0;
   let io = 0;
-  for (const m of parts) {
+  for (const [k, m] of parts.entries()) {
     positions.set(m.positions, vo * 3);
     nrm.set(/** @type {Float32Array} */ (m.normals), vo * 3);
     uvs.set(m.uvs, vo * 2);
+    if (coords)
+      for (let i = 0; i < m.uvs.length / 2; i++)
+        coords.set([m.uvs[i * 2], m.uvs[i * 2 + 1], k], (vo + i) * 3);
     for (let i = 0; i < m.indices.length; i++) all[io + i] = m.indices[i] + vo;
     vo += m.positions.length / 3;
     io += m.indices.length;
@@ -72,7 +92,10 @@ export function createTeapot({ level = 8, normals = 'patch' } = {}) {
   const indices = dropCollapsed(positions, all);
   // Each patch comes numbered by first use (tessellate) and the patches are concatenated in
   // order, so the whole teapot already is: no second renumbering pass.
+  /** @type {{ positions: Float32Array, normals: Float32Array, uvs: Float32Array,
+   *   indices: Uint16Array|Uint32Array, stats: typeof stats, patchCoords?: Float32Array }} */
   const mesh = { positions, normals: nrm, uvs, indices, stats };
+  if (coords) mesh.patchCoords = coords;
   if (normals === 'averaged') {
     // Average over the welded mesh so that patch seams share one normal.
     const w = weldIndexed(positions, indices);

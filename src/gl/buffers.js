@@ -9,8 +9,10 @@ import { ATTRIBUTE_LOCATIONS } from './program.js';
 
 /**
  * @typedef {{ positions: Float32Array, normals?: Float32Array, uvs?: Float32Array,
- *   tangents?: Float32Array, colors?: Float32Array, indices?: Uint16Array|Uint32Array, primitive?: 'triangles'|'lines' }} Mesh
- *   primitive: how the vertices (or indices) are read, triangles by default
+ *   tangents?: Float32Array, colors?: Float32Array, patchCoords?: Float32Array,
+ *   indices?: Uint16Array|Uint32Array, primitive?: 'triangles'|'lines' }} Mesh
+ *   primitive: how the vertices (or indices) are read, triangles by default; patchCoords: (u, v,
+ *   patch index) a vertex, for normals evaluated per fragment from a Bézier patch (PATCH_NORMALS)
  * @typedef {{ vao: WebGLVertexArrayObject, count: number, offset: number }} GpuPart  offset in bytes
  * @typedef {{ parts: GpuPart[], vao: WebGLVertexArrayObject, buffers: WebGLBuffer[], count: number,
  *   indexType: number|null, mode: number, bytes: number, attributes: string[],
@@ -23,6 +25,7 @@ const LAYOUT = /** @type {const} */ ([
   ['uvs', 2, ATTRIBUTE_LOCATIONS.vTexCoord],
   ['tangents', 4, ATTRIBUTE_LOCATIONS.vTangent],
   ['colors', 4, ATTRIBUTE_LOCATIONS.vColor],
+  ['patchCoords', 3, ATTRIBUTE_LOCATIONS.vPatch],
 ]);
 
 /**

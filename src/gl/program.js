@@ -49,6 +49,7 @@ export const ATTRIBUTE_LOCATIONS = Object.freeze({
   vTexCoord: 2,
   vTangent: 3,
   vColor: 4,
+  vPatch: 5,
 });
 
 /**

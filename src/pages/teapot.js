@@ -4,7 +4,7 @@
  * partial derivatives (limit at the collapsed corners) or Gouraud's average.
  */
 import { mat4, vec3 } from 'gl-matrix';
-import { createTeapot, PATCH_COUNT } from '../geometry/teapot.js';
+import { createTeapot, patchControlTexels, PATCH_COUNT } from '../geometry/teapot.js';
 import {
   createAdaptiveTeapot,
   patchLevels,
@@ -85,6 +85,13 @@ export default {
             {
               value: 'patch',
               label: { pt: 'dos retalhos (dP/du × dP/dv)', en: 'patch (dP/du × dP/dv)' },
+            },
+            {
+              value: 'fragment',
+              label: {
+                pt: 'dos retalhos, em cada fragmento',
+                en: 'patch, at each fragment',
+              },
             },
             { value: 'averaged', label: { pt: 'médias (Gouraud)', en: 'averaged (Gouraud)' } },
           ],
@@ -185,8 +192,8 @@ export default {
     });
 
     ctx.bindText(el('p', {}, ctx.text), {
-      pt: '“Tesselação pela vista” divide cada retalho conforme a sua distância ao olho, para que nenhum triângulo se afaste mais de meio pixel do retalho na tela (limite de Filip, Magedson e Markot pela segunda derivada da rede de controle); uma aresta entre dois retalhos toma o nível maior e é calculada igual dos dois lados, sem fendas. Aproxime e afaste a câmera: a contagem muda. A normal interpolada não entra nesse limite: o brilho pode ainda diferir de uma malha fina. “Pela vista e pelo brilho” soma o nível de que as normais interpoladas precisam para a cor ficar a 1/255 com estas luzes e este material; no ouro, a maioria dos retalhos pediria mais que 64, e a contagem diz quantos.',
-      en: '“Tessellation by the view” divides each patch by its distance to the eye, so that no triangle strays more than half a pixel from its patch on screen (Filip, Magedson and Markot’s bound from the control net’s second differences); an edge between two patches takes the finer level and is computed alike from both sides, with no cracks. Zoom in and out: the count changes. The interpolated normal is not in that bound: the highlight can still differ from a fine mesh. “By the view and the shading” adds the level the interpolated normals need for the colour to stay within 1/255 under these lights and this material; on gold most patches would need more than 64, and the count says how many.',
+      pt: '“Tesselação pela vista” divide cada retalho conforme a sua distância ao olho, para que nenhum triângulo se afaste mais de meio pixel do retalho na tela (limite de Filip, Magedson e Markot pela segunda derivada da rede de controle); uma aresta entre dois retalhos toma o nível maior e é calculada igual dos dois lados, sem fendas. Aproxime e afaste a câmera: a contagem muda. A normal interpolada não entra nesse limite: o brilho pode ainda diferir de uma malha fina. “Pela vista e pelo brilho” soma o nível de que as normais interpoladas precisam para a cor ficar a 1/255 com estas luzes e este material; no ouro, a maioria dos retalhos pediria mais que 64, e a contagem diz quantos (é um limite, não uma medida: nesta vista, no nível 48 quase todos os pixels já ficam a 1/255 da normal exata). “Dos retalhos, em cada fragmento” calcula dP/du × dP/dv no shader de fragmentos, a partir dos pontos de controle (uma textura float de 16 × 32) no (u, v) interpolado: a normal deixa de depender da tesselação, e só o contorno e a posição dependem dela; a malha de meio pixel basta.',
+      en: '“Tessellation by the view” divides each patch by its distance to the eye, so that no triangle strays more than half a pixel from its patch on screen (Filip, Magedson and Markot’s bound from the control net’s second differences); an edge between two patches takes the finer level and is computed alike from both sides, with no cracks. Zoom in and out: the count changes. The interpolated normal is not in that bound: the highlight can still differ from a fine mesh. “By the view and the shading” adds the level the interpolated normals need for the colour to stay within 1/255 under these lights and this material; on gold most patches would need more than 64, and the count says how many (a bound, not a measurement: at this view, at level 48 all but a few pixels are already within 1/255 of the exact normal). “Patch, at each fragment” evaluates dP/du × dP/dv in the fragment shader, from the control points (a 16 × 32 float texture) at the interpolated (u, v): the normal no longer depends on the tessellation, only the outline and the position do, and the half-pixel mesh is enough.',
     });
 
     const lights = params.lights;
@@ -208,7 +215,21 @@ export default {
     const inverse = /** @type {mat4} */ (mat4.invert(mat4.create(), model));
     const eye = vec3.create();
     const viewMatrix = mat4.create();
-    const adaptive = () => params.tessellation !== 'uniform' && params.normals === 'patch';
+    const adaptive = () => params.tessellation !== 'uniform' && params.normals !== 'averaged';
+    // "At each fragment": the normal is each patch's dP/du × dP/dv evaluated per fragment from the
+    // control points (lit.frag's PATCH_NORMALS), not interpolated; per vertex (Gouraud) the
+    // vertices' own patch normals light the mesh. The control points' texture is made when first
+    // asked for.
+    const perFragment = () => params.normals === 'fragment';
+    /** @type {ReturnType<typeof ctx.scene.floatTexture>|null} */
+    let control = null;
+    const controlPoints = () => {
+      if (!control) {
+        control = ctx.scene.floatTexture(patchControlTexels(), 'teapot control points');
+        ctx.scene.setSampling(control, { filter: 'nearest', wrap: 'clamp' });
+      }
+      return control;
+    };
     // "By the view and the shading": also the level each patch's interpolated normals need for
     // the colour to stay within 1/255 under these lights and this material (view-independent;
     // past MAX_LEVEL no level of this mesh gets there, and the page says for how many patches).
@@ -222,7 +243,8 @@ export default {
       const f = ((ctx.scene.height || 1) / 2 / Math.tan(Math.PI / 8)) * TEAPOT_SCALE;
       patchLevels({ eye, pixelsPerUnit: f }, levels);
       overMax = 0;
-      if (params.tessellation === 'adaptive-shading') {
+      // The interpolated normals' own need; a normal evaluated per fragment has none of it.
+      if (params.tessellation === 'adaptive-shading' && !perFragment()) {
         shadingLevels(normalTolerance(lights, params.surface), needs);
         for (let k = 0; k < PATCH_COUNT; k++) {
           if (needs[k] > MAX_LEVEL) overMax++;
@@ -233,9 +255,14 @@ export default {
     };
     /** @param {boolean} [fresh]  false: `levels` were just computed for this frame (draw) */
     function build(fresh = true) {
+      const patchCoords = perFragment();
       const t = adaptive()
-        ? createAdaptiveTeapot(fresh ? viewLevels() : levels)
-        : createTeapot({ level: params.level, normals: /** @type {any} */ (params.normals) });
+        ? createAdaptiveTeapot(fresh ? viewLevels() : levels, { patchCoords })
+        : createTeapot({
+            level: params.level,
+            normals: params.normals === 'averaged' ? 'averaged' : 'patch',
+            patchCoords,
+          });
       if (adaptive()) built.set(levels);
       else built.fill(0);
       teapot = t;
@@ -246,38 +273,56 @@ export default {
     }
     /** The triangle count and what chose it (again when the patches over MAX_LEVEL change). */
     let described = -1;
+    /** The shading the count line was written for (its note on per-vertex lighting). */
+    let describedShading = '';
     /** @param {import('../gl/buffers.js').Mesh} t */
     function describe(t) {
       described = overMax;
+      describedShading = String(params.shading);
       const tri = (/** @type {'pt-BR'|'en-US'} */ locale) =>
         ((t.indices?.length ?? 0) / 3).toLocaleString(locale);
+      const line =
+        adaptive() && params.tessellation === 'adaptive-shading' && perFragment()
+          ? {
+              pt: `${tri('pt-BR')} triângulos (pela vista e pelo brilho: níveis ${Math.min(...built)} a ${Math.max(...built)}; a normal é calculada em cada fragmento, e o meio pixel basta).`,
+              en: `${tri('en-US')} triangles (by the view and the shading: levels ${Math.min(...built)} to ${Math.max(...built)}; the normal is evaluated at each fragment, and the half pixel is enough).`,
+            }
+          : adaptive() && params.tessellation === 'adaptive'
+            ? {
+                pt: `${tri('pt-BR')} triângulos (pela vista: níveis ${Math.min(...built)} a ${Math.max(...built)}).`,
+                en: `${tri('en-US')} triangles (by the view: levels ${Math.min(...built)} to ${Math.max(...built)}).`,
+              }
+            : adaptive()
+              ? {
+                  pt: `${tri('pt-BR')} triângulos (pela vista e pelo brilho: níveis ${Math.min(...built)} a ${Math.max(...built)}${overMax ? `; ${overMax} dos ${PATCH_COUNT} retalhos pediriam mais que ${MAX_LEVEL} para ficar a 1/255 com normais interpoladas, e ficam em ${MAX_LEVEL}` : ''}).`,
+                  en: `${tri('en-US')} triangles (by the view and the shading: levels ${Math.min(...built)} to ${Math.max(...built)}${overMax ? `; ${overMax} of the ${PATCH_COUNT} patches would need more than ${MAX_LEVEL} to stay within 1/255 with interpolated normals, and stay at ${MAX_LEVEL}` : ''}).`,
+                }
+              : params.tessellation !== 'uniform'
+                ? {
+                    pt: `${tri('pt-BR')} triângulos (nível ${params.level}: a tesselação pela vista usa as normais dos retalhos; as médias de Gouraud pedem uma malha uniforme).`,
+                    en: `${tri('en-US')} triangles (level ${params.level}: tessellation by the view takes the patch normals; Gouraud's averages need one uniform mesh).`,
+                  }
+                : {
+                    pt: `${tri('pt-BR')} triângulos (nível ${params.level}).`,
+                    en: `${tri('en-US')} triangles (level ${params.level}).`,
+                  };
+      // Per vertex there is no fragment to evaluate the normal at: the vertices' own light it.
+      const gouraud = perFragment() && params.shading === 'gouraud';
       ctx.bindText(
         count,
-        adaptive() && params.tessellation === 'adaptive'
+        gouraud
           ? {
-              pt: `${tri('pt-BR')} triângulos (pela vista: níveis ${Math.min(...built)} a ${Math.max(...built)}).`,
-              en: `${tri('en-US')} triangles (by the view: levels ${Math.min(...built)} to ${Math.max(...built)}).`,
+              pt: `${line.pt} Gouraud ilumina os vértices: a normal por fragmento pede Phong, e aqui valem as normais dos retalhos nos vértices.`,
+              en: `${line.en} Gouraud lights the vertices: the per-fragment normal needs Phong, and the patch normals at the vertices are used here.`,
             }
-          : adaptive()
-            ? {
-                pt: `${tri('pt-BR')} triângulos (pela vista e pelo brilho: níveis ${Math.min(...built)} a ${Math.max(...built)}${overMax ? `; ${overMax} dos ${PATCH_COUNT} retalhos pediriam mais que ${MAX_LEVEL} para ficar a 1/255 com normais interpoladas, e ficam em ${MAX_LEVEL}` : ''}).`,
-                en: `${tri('en-US')} triangles (by the view and the shading: levels ${Math.min(...built)} to ${Math.max(...built)}${overMax ? `; ${overMax} of the ${PATCH_COUNT} patches would need more than ${MAX_LEVEL} to stay within 1/255 with interpolated normals, and stay at ${MAX_LEVEL}` : ''}).`,
-              }
-            : params.tessellation !== 'uniform'
-              ? {
-                  pt: `${tri('pt-BR')} triângulos (nível ${params.level}: a tesselação pela vista usa as normais dos retalhos; as médias de Gouraud pedem uma malha uniforme).`,
-                  en: `${tri('en-US')} triangles (level ${params.level}: tessellation by the view takes the patch normals; Gouraud's averages need one uniform mesh).`,
-                }
-              : {
-                  pt: `${tri('pt-BR')} triângulos (nível ${params.level}).`,
-                  en: `${tri('en-US')} triangles (level ${params.level}).`,
-                },
+          : line,
       );
     }
     build();
     /** @type {import('../app/viewports.js').Rect} */
     const full = [0, 0, 0, 0];
-    const drawOptions = { model, doubleSided: true, label: 'teapot' };
+    /** @type {import('../app/litScene.js').DrawOptions} */
+    const drawOptions = { model, doubleSided: true, label: 'teapot', patchNormals: undefined };
     return {
       params,
       /** Where light i's marker is on screen (for tests). */
@@ -290,12 +335,14 @@ export default {
           if (!same) build(false);
           else if (overMax !== described && teapot) describe(teapot);
         }
+        if (teapot && describedShading !== params.shading) describe(teapot);
         ctx.status(clampModel(lights, params.surface), 'warn');
         ctx.scene.clear();
         full[2] = ctx.scene.width;
         full[3] = ctx.scene.height;
         scene.ambientAttenuated = params.ambient === 'attenuated';
         scene.begin(lights, params.surface);
+        drawOptions.patchNormals = perFragment() ? controlPoints() : undefined;
         scene.draw(
           /** @type {any} */ (teapot),
           full,

@@ -12,7 +12,8 @@
  *   surface: the geometry pages' one-light per-fragment program; unlit: one flat colour
  * @typedef {{ shading: Shading, lights?: number, attenuated?: boolean, doubleSided?: boolean,
  *   dense?: boolean, twoTone?: boolean, ambientAttenuated?: boolean, texture?: boolean,
- *   environment?: boolean, bump?: boolean, mediump?: boolean }} Features
+ *   environment?: boolean, bump?: boolean, mediump?: boolean,
+ *   patchNormals?: boolean }} Features
  * @typedef {{ vertex: string, fragment: string, defines: Record<string, number|boolean>,
  *   attributes: string[], key: string }} ProgramSpec
  */
@@ -115,6 +116,17 @@ export const FEATURE_TABLE = Object.freeze([
     },
   },
   {
+    key: 'patchNormals',
+    define: 'PATCH_NORMALS',
+    // Per fragment only: the normal evaluated where the model is, from the patch's control points.
+    shadings: ['phong'],
+    attributes: ['patchCoords'],
+    meaning: {
+      pt: 'normal de cada fragmento pelo seu retalho de Bézier (dP/du × dP/dv), não interpolada',
+      en: "each fragment's normal from its Bézier patch (dP/du × dP/dv), not interpolated",
+    },
+  },
+  {
     key: 'twoTone',
     define: 'TWO_TONE',
     shadings: ['surface'],
@@ -176,7 +188,7 @@ export function programFor(f) {
     } else {
       defines[row.define] = row.inverted ? !v : !!v;
     }
-    for (const a of row.attributes ?? []) if (!attributes.includes(a)) attributes.push(a);
+    if (v) for (const a of row.attributes ?? []) if (!attributes.includes(a)) attributes.push(a);
   }
   return {
     vertex: shading.vertex,
@@ -207,6 +219,7 @@ export const MESH_ATTRIBUTE = Object.freeze({
   vTexCoord: 'uvs',
   vTangent: 'tangents',
   vColor: 'colors',
+  vPatch: 'patchCoords',
 });
 
 /**
@@ -220,7 +233,7 @@ export function meshAttributes(activeAttributes) {
     const m = /** @type {Record<string, string>} */ (MESH_ATTRIBUTE)[a];
     if (m) names.add(m);
   }
-  return ['positions', 'normals', 'uvs', 'tangents', 'colors'].filter(
+  return ['positions', 'normals', 'uvs', 'tangents', 'colors', 'patchCoords'].filter(
     (n) => n === 'positions' || names.has(n),
   );
 }

@@ -20,9 +20,18 @@ describe('the feature table', () => {
       DOUBLE_SIDED: false,
       FRAGMENT_POSITION: false,
       EMULATE_MEDIUMP: false,
+      PATCH_NORMALS: false,
       USE_MAP: false,
     });
     expect(p.key).toBe('lit.vert|lit.frag|LIGHTS,NO_ATTENUATION,NUM_LIGHTS=1');
+    // The patch's own normal per fragment: per fragment only, and it reads (u, v, patch).
+    const pn = programFor({ shading: 'phong', lights: 1, attenuated: false, patchNormals: true });
+    expect([pn.defines.PATCH_NORMALS, pn.attributes]).toEqual([
+      true,
+      ['positions', 'normals', 'patchCoords'],
+    ]);
+    expect(() => programFor({ shading: 'gouraud', lights: 1, patchNormals: true })).toThrow();
+    expect(meshAttributes(['vPosition', 'vPatch'])).toEqual(['positions', 'patchCoords']);
     // A phone's mediump, emulated: per fragment only.
     const h = programFor({ shading: 'phong', lights: 1, attenuated: false, mediump: true });
     expect(h.defines.EMULATE_MEDIUMP).toBe(true);

@@ -1,7 +1,13 @@
 import { describe, it, expect } from 'vitest';
 import { angle } from '../support/angles.js';
 import { bernstein3, evalPatch } from '../../src/geometry/bezier.js';
-import { createTeapot, teapotPatch, PATCH_COUNT } from '../../src/geometry/teapot.js';
+import {
+  createTeapot,
+  teapotPatch,
+  patchControlTexels,
+  PATCH_COUNT,
+} from '../../src/geometry/teapot.js';
+import { createAdaptiveTeapot } from '../../src/geometry/adaptiveTeapot.js';
 import { weldIndexed } from '../../src/geometry/mesh.js';
 import { PATCHES, VERTICES } from '../../src/geometry/teapot-data.js';
 import { checkOrientation, signedVolume } from '../../src/geometry/orientation.js';
@@ -109,5 +115,79 @@ describe('the Utah teapot', () => {
       }
     }
     expect(found).toBeGreaterThanOrEqual(8); // 4 lid patches and 4 bottom patches
+  });
+});
+
+describe('normals per fragment (lit.frag PATCH_NORMALS): what the shader is given', () => {
+  /**
+   * The shader's sums over the texels (row k, texel 4 i + j), in JS: dP/du x dP/dv.
+   * @param {Float32Array} texels @param {number} k @param {number} u @param {number} v
+   */
+  const fromTexels = (texels, k, u, v) => {
+    const bu = new Float64Array(4);
+    const dbu = new Float64Array(4);
+    const bv = new Float64Array(4);
+    const dbv = new Float64Array(4);
+    bernstein3(bu, dbu, u);
+    bernstein3(bv, dbv, v);
+    const su = [0, 0, 0];
+    const sv = [0, 0, 0];
+    for (let i = 0; i < 4; i++)
+      for (let j = 0; j < 4; j++)
+        for (let x = 0; x < 3; x++) {
+          const p = texels[(k * 16 + i * 4 + j) * 4 + x];
+          su[x] += bv[i] * dbu[j] * p;
+          sv[x] += dbv[i] * bu[j] * p;
+        }
+    return [
+      su[1] * sv[2] - su[2] * sv[1],
+      su[2] * sv[0] - su[0] * sv[2],
+      su[0] * sv[1] - su[1] * sv[0],
+    ];
+  };
+
+  it('the control-point texels give the patch normals the meshes carry', () => {
+    const { width, height, data } = patchControlTexels();
+    expect([width, height, data.length]).toEqual([16, PATCH_COUNT, 16 * PATCH_COUNT * 4]);
+    const n = new Float64Array(3);
+    let worst = 0;
+    for (let k = 0; k < PATCH_COUNT; k++)
+      for (const [u, v] of [
+        [0.3, 0.6],
+        [0.5, 0.5],
+        [0.9, 0.15],
+      ]) {
+        surfaceNormal(n, teapotPatch(k), u, v);
+        worst = Math.max(worst, angle(fromTexels(data, k, u, v), Array.from(n)));
+      }
+    // Float32 control points against the table's doubles: far under the 0.037° the page needs.
+    expect(worst).toBeLessThan(1e-3);
+  });
+
+  it('each vertex (u, v, patch) evaluates to the vertex itself, uniform and by the view', () => {
+    const p = new Float64Array(3);
+    const meshes = [
+      createTeapot({ level: 5, patchCoords: true }),
+      createAdaptiveTeapot(
+        Array.from({ length: PATCH_COUNT }, (_, k) => 2 + (k % 7)),
+        { patchCoords: true },
+      ),
+    ];
+    for (const m of meshes) {
+      const c = /** @type {Float32Array} */ (m.patchCoords);
+      expect(c.length).toBe(m.positions.length);
+      let worst = 0;
+      for (let i = 0; i < c.length / 3; i++) {
+        const k = c[i * 3 + 2];
+        expect(Number.isInteger(k) && k >= 0 && k < PATCH_COUNT).toBe(true);
+        evalPatch(VERTICES, PATCHES.subarray(k * 16, k * 16 + 16), c[i * 3], c[i * 3 + 1], p);
+        for (let x = 0; x < 3; x++)
+          worst = Math.max(worst, Math.abs(p[x] - m.positions[i * 3 + x]));
+      }
+      expect(worst).toBeLessThan(1e-5);
+    }
+    // Only built when asked for.
+    expect(createTeapot({ level: 3 }).patchCoords).toBeUndefined();
+    expect(createAdaptiveTeapot(new Array(PATCH_COUNT).fill(3)).patchCoords).toBeUndefined();
   });
 });
