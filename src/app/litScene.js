@@ -12,8 +12,15 @@ import { MAX_LIGHTS, UNLIT } from '../shading/features.js';
 import { DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
 
 export { MAX_LIGHTS };
-/** Above this many triangles a mesh counts as dense: FRAGMENT_POSITION (see lit.vert). */
-export const DENSE_TRIANGLES = 100000;
+/**
+ * Above this many triangles a mesh counts as dense: FRAGMENT_POSITION (see lit.vert), the position
+ * recovered per fragment from depth instead of interpolated. Measured (npm run bench, README) it
+ * never pays on the software renderers: 1.01-1.04x the interpolated path on SwiftShader from 16k
+ * to 260k triangles, 1.01-1.15x above 100k on llvmpipe, where it also costs up to 2 levels of
+ * accuracy. So no mesh takes it by itself; the feature stays for the bench and its test, and for
+ * a GPU where varyings cost memory bandwidth (a tile-based phone), unmeasured here.
+ */
+export const DENSE_TRIANGLES = Infinity;
 
 /**
  * @typedef {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,

@@ -92,6 +92,31 @@ export async function runBrowserBenches(report) {
       ]);
     }
     {
+      // The normal at each fragment (PATCH_NORMALS) against interpolated normals of equal error.
+      const page = await browser.newPage();
+      await page.goto(new URL('tests/probe/bench.html', site.url).href);
+      await page.waitForFunction('window.benchReady === true', { timeout: 60_000 });
+      const r = await page.evaluate(() => window.runPatchNormalBench());
+      await page.close();
+      /** @type {Record<string, any>} */
+      const flat = {
+        halfPixel: `${r.halfPixelTriangles} tri (levels ${r.halfPixelLevels}); interpolated normals: max ${r.halfPixelInterpolatedError.max}, ${(100 * r.halfPixelInterpolatedError.overShare).toFixed(2)} % over 1 level`,
+      };
+      for (const x of r.uniform)
+        flat[`level ${x.level}`] =
+          `${x.triangles} tri: interpolated normals max ${x.max}, ${(100 * x.overShare).toFixed(2)} % over 1 level`;
+      flat.withinLevel = `${r.withinLevel} (${r.withinTriangles} tri), ${r.withinMs.toFixed(2)} ms`;
+      flat.fragmentMs = r.fragmentMs.toFixed(2);
+      flat.interpolatedMs = r.interpolatedMs.toFixed(2);
+      flat.fragmentOverWithin = r.fragmentOverWithin.toFixed(2);
+      flat.fragmentOverInterpolated = r.fragmentOverInterpolated.toFixed(2);
+      report(
+        'Teapot 512x512: the normal at each fragment, or interpolated to within 1/255',
+        flat,
+        [],
+      );
+    }
+    {
       // Where the dense path (the position recovered from depth) starts to pay: reported, and
       // set against litScene's DENSE_TRIANGLES.
       const page = await browser.newPage();

@@ -10,7 +10,7 @@ import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js'
 import { mat4 } from 'gl-matrix';
 import { createContext } from '/src/gl/context.js';
 import { createScene } from '/src/app/scene.js';
-import { createTeapot } from '/src/geometry/teapot.js';
+import { createTeapot, patchControlTexels } from '/src/geometry/teapot.js';
 import { createAdaptiveTeapot, patchLevels, maxDeviationPx } from '/src/geometry/adaptiveTeapot.js';
 import { vertexShaderRuns } from '/src/geometry/vertexCache.js';
 import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
@@ -364,6 +364,127 @@ window.runAdaptiveBench = async ({
     ),
     adaptiveOverUniform: sum('adaptiveMs') / sum('uniformMs'),
     adaptiveOverThree: sum('adaptiveMs') / sum('threeMs'),
+  };
+};
+/**
+ * Normals at each fragment (PATCH_NORMALS: the patch's dP/du x dP/dv evaluated in the fragment
+ * shader) against interpolated normals, at the bench's view. The error of interpolating is
+ * measured on one mesh drawn both ways, so that only the normal differs: pixels away from the
+ * background by 2 (the outline is the same), the largest difference and the share over one
+ * level. "Within 1/255" is the lab's: at most 1 % of those pixels over one level. Timed against
+ * each other: the half-pixel mesh with the normal per fragment (no interpolation error by
+ * construction), the coarsest uniform level whose interpolated normals are within 1/255, and the
+ * half-pixel mesh with interpolated normals (what the exact normal costs).
+ * @param {{ levels?: number[], frames?: number }} [opts]
+ */
+window.runPatchNormalBench = async ({ levels = [8, 12, 16, 24, 32, 48, 64], frames = 21 } = {}) => {
+  const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('ours'));
+  const gl = createContext(canvas, { preserveDrawingBuffer: true });
+  const scene = createScene(gl);
+  const u = createFrameUniforms(1);
+  const model = modelMatrix();
+  const values = { ...litValues(u, EYE, model), patchCount: 32 };
+  const control = scene.floatTexture(patchControlTexels(), 'teapot control points');
+  scene.setSampling(control, { filter: 'nearest', wrap: 'clamp' });
+  const inverse = mat4.invert(mat4.create(), model);
+  const eye = [0, 0, 0];
+  for (let i = 0; i < 3; i++)
+    eye[i] =
+      inverse[i] * EYE[0] + inverse[4 + i] * EYE[1] + inverse[8 + i] * EYE[2] + inverse[12 + i];
+  const f = (SIZE / 2 / Math.tan(Math.PI / 8)) * 0.55;
+  const halfPixel = patchLevels({ eye, pixelsPerUnit: f });
+  const adaptive = createAdaptiveTeapot(halfPixel, { patchCoords: true });
+  /** @type {import('/src/shading/features.js').Features} */
+  const base = { shading: 'phong', lights: 1, attenuated: false, dense: false };
+  /** @type {Record<string, import('/src/shading/features.js').Features>} */
+  const features = { interpolated: base, fragment: { ...base, patchNormals: true } };
+  const textures = { patchControl: control };
+  const one = new Uint8Array(4);
+  const pixel = /** @type {[number, number, number, number]} */ ([0, 0, 1, 1]);
+  const full = /** @type {[number, number, number, number]} */ ([0, 0, SIZE, SIZE]);
+  const draw = (/** @type {any} */ mesh, /** @type {'interpolated'|'fragment'} */ way) => {
+    scene.begin();
+    scene.clear();
+    scene.draw({
+      mesh,
+      features: features[way],
+      uniforms: values,
+      textures: way === 'fragment' ? textures : null,
+      viewport: full,
+    });
+  };
+  const image = (/** @type {any} */ mesh, /** @type {'interpolated'|'fragment'} */ way) => {
+    draw(mesh, way);
+    const px = new Uint8Array(SIZE * SIZE * 4);
+    scene.read(null, full, px);
+    scene.end();
+    return px;
+  };
+  const error = (/** @type {Uint8Array} */ a, /** @type {Uint8Array} */ b) => {
+    const bg = (/** @type {Uint8Array} */ im, /** @type {number} */ i) =>
+      im[i] === a[0] && im[i + 1] === a[1] && im[i + 2] === a[2];
+    let interior = 0;
+    let over = 0;
+    let max = 0;
+    for (let y = 2; y < SIZE - 2; y++)
+      for (let x = 2; x < SIZE - 2; x++) {
+        let edge = false;
+        for (let dy = -2; dy <= 2 && !edge; dy++)
+          for (let dx = -2; dx <= 2 && !edge; dx++) {
+            const j = ((y + dy) * SIZE + x + dx) * 4;
+            edge = bg(a, j) || bg(b, j);
+          }
+        if (edge) continue;
+        interior++;
+        const i = (y * SIZE + x) * 4;
+        const d = Math.max(
+          Math.abs(a[i] - b[i]),
+          Math.abs(a[i + 1] - b[i + 1]),
+          Math.abs(a[i + 2] - b[i + 2]),
+        );
+        if (d > 1) over++;
+        max = Math.max(max, d);
+      }
+    return { max, overShare: over / Math.max(1, interior) };
+  };
+  const uniform = levels.map((level) => {
+    const mesh = createTeapot({ level, patchCoords: true });
+    return {
+      level,
+      mesh,
+      triangles: mesh.indices.length / 3,
+      ...error(image(mesh, 'interpolated'), image(mesh, 'fragment')),
+    };
+  });
+  const halfPixelError = error(image(adaptive, 'interpolated'), image(adaptive, 'fragment'));
+  const within = uniform.find((r) => r.overShare <= 0.01) ?? uniform[uniform.length - 1];
+  const timed = (/** @type {any} */ mesh, /** @type {'interpolated'|'fragment'} */ way) => () => {
+    draw(mesh, way);
+    scene.read(null, pixel, one);
+    scene.end();
+  };
+  const [tf, tu, ti] = await rounds(
+    gl,
+    [
+      timed(adaptive, 'fragment'),
+      timed(within.mesh, 'interpolated'),
+      timed(adaptive, 'interpolated'),
+    ],
+    frames,
+    3,
+  );
+  return {
+    halfPixelLevels: `${Math.min(...halfPixel)}..${Math.max(...halfPixel)}`,
+    halfPixelTriangles: adaptive.indices.length / 3,
+    halfPixelInterpolatedError: halfPixelError,
+    uniform: uniform.map(({ mesh: _, ...r }) => r),
+    withinLevel: within.level,
+    withinTriangles: within.triangles,
+    fragmentMs: median(tf),
+    withinMs: median(tu),
+    interpolatedMs: median(ti),
+    fragmentOverWithin: median(tf) / median(tu),
+    fragmentOverInterpolated: median(tf) / median(ti),
   };
 };
 window.benchReady = true;

@@ -15,6 +15,7 @@ declare global {
     runBench: any;
     runAdaptiveBench: any;
     runDenseBench: any;
+    runPatchNormalBench: any;
     benchReady: boolean;
     runGpgpu: any;
     gpgpuReady: boolean;
