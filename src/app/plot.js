@@ -10,3 +10,23 @@ export function loadUPlot(ctx) {
     ctx.signal.aborted ? null : m.default,
   );
 }
+
+/**
+ * The page's colours on a chart's axes: uPlot draws its axes on the canvas in black by default,
+ * which the site's dark background hides (every plot's ticks and labels were unreadable). Each
+ * axis gets the text colour for its values and label, and dim lines for its grid and ticks,
+ * unless it sets its own.
+ * @template {Record<string, any>} A
+ * @param {A[]} axes
+ * @returns {A[]}
+ */
+export function themedAxes(axes) {
+  const css = getComputedStyle(document.documentElement);
+  const fg = css.getPropertyValue('--muted').trim() || '#9aa0a6';
+  return axes.map((a) => ({
+    stroke: fg,
+    ...a,
+    grid: { stroke: '#2a2e35', width: 1, ...a.grid },
+    ticks: { stroke: '#444', width: 1, ...a.ticks },
+  }));
+}

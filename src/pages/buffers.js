@@ -21,7 +21,7 @@ import { measureLater } from '../app/measureLater.js';
 import { createShowPass, SHOW } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 import { createPreserveDemo } from '../gl/preserveDemo.js';
-import { loadUPlot } from '../app/plot.js';
+import { loadUPlot, themedAxes } from '../app/plot.js';
 
 /** @typedef {import('../gl/renderer.js').DrawState} DrawState */
 
@@ -445,7 +445,7 @@ export default {
             height: 260,
             title: ctx.t(numbers(`near = ${near}`)),
             scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
-            axes: [
+            axes: themedAxes([
               { label: 'z' },
               {
                 label: 'δ',
@@ -453,7 +453,7 @@ export default {
                 values: (/** @type {any} */ _u, /** @type {number[]} */ ticks) =>
                   ticks.map((v) => (Number.isFinite(v) ? v.toExponential(0) : '')),
               },
-            ],
+            ]),
             series,
           },
           data,

@@ -19,7 +19,7 @@ import { FULL_SCREEN, DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
 import { el } from '../app/dom.js';
 import { numbers } from '../app/i18n.js';
 import { teapotModelMatrix } from './teapot.js';
-import { loadUPlot } from '../app/plot.js';
+import { loadUPlot, themedAxes } from '../app/plot.js';
 
 /** The cube maps' size (texels a face). */
 export const CUBE_SIZE = 128;
@@ -394,7 +394,7 @@ export default {
             width: Math.min(560, ctx.text.clientWidth || 560),
             height: 240,
             scales: { x: { time: false }, y: { range: [0, 1] } },
-            axes: [{ label: 'θi (°)' }, { label: 'R' }],
+            axes: themedAxes([{ label: 'θi (°)' }, { label: 'R' }]),
             series,
           },
           data,

@@ -22,7 +22,7 @@ import {
   renderSphere,
   imageError,
 } from '../shading/analyticSphere.js';
-import { loadUPlot } from '../app/plot.js';
+import { loadUPlot, themedAxes } from '../app/plot.js';
 import { summarize } from '../app/stats.js';
 
 /** The three colour formats, in the order of the views. */
@@ -307,7 +307,7 @@ export default {
             width: Math.min(560, ctx.text.clientWidth || 560),
             height: 240,
             scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
-            axes: [
+            axes: themedAxes([
               { label: 'N' },
               {
                 label: 'RMS',
@@ -315,7 +315,7 @@ export default {
                 values: (/** @type {any} */ _u, /** @type {number[]} */ ticks) =>
                   ticks.map((v) => (Number.isFinite(v) ? v.toExponential(0) : '')),
               },
-            ],
+            ]),
             series: [
               { label: 'N' },
               ...curve.map((c, i) => ({

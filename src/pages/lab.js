@@ -25,7 +25,7 @@ import { summarize, paretoFront } from '../app/stats.js';
 import { EXTREMES } from './lab-extremes.js';
 import { KNOBS } from './lab-knobs.js';
 import { findPage } from '../course.js';
-import { loadUPlot } from '../app/plot.js';
+import { loadUPlot, themedAxes } from '../app/plot.js';
 import { WITHIN_SHARE, DEFAULT_CLAIMS, defaultNote } from '../app/defaults.js';
 
 export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
@@ -507,10 +507,10 @@ export default {
             width: Math.min(560, ctx.text.clientWidth || 560),
             height: 260,
             scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
-            axes: [
+            axes: themedAxes([
               { label: ctx.t({ pt: 'ms por quadro', en: 'ms a frame' }) },
               { label: 'RMSE', size: 55 },
-            ],
+            ]),
             series: [
               { label: 'ms' },
               ...Object.values(SHADINGS).map((x) => ({
@@ -519,7 +519,9 @@ export default {
               })),
               {
                 label: ctx.t({ pt: 'fronteira de Pareto', en: 'Pareto front' }),
-                stroke: '#2ecc71',
+                // Dashed and pale: no shading's dots share its colour (area weighting's teal did).
+                stroke: '#ecf0f1',
+                dash: [6, 4],
                 spanGaps: true,
                 points: { show: false },
               },

@@ -19,7 +19,7 @@ import { summarize } from '../app/stats.js';
 import { numbersIn } from '../app/i18n.js';
 import { staleMark } from '../app/staleMark.js';
 import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
-import { loadUPlot } from '../app/plot.js';
+import { loadUPlot, themedAxes } from '../app/plot.js';
 
 /** The baked field's size, and the measurements' fixed image size. */
 export const FIELD_SIZE = [512, 256];
@@ -397,11 +397,11 @@ export default {
             width: Math.min(560, ctx.text.clientWidth || 560),
             height: 240,
             scales: { x: { time: false, distr: 3 }, err: { auto: true }, ms: { auto: true } },
-            axes: [
+            axes: themedAxes([
               { label: 'triangles' },
               { scale: 'err', label: 'RMS (levels)' },
               { scale: 'ms', side: 1, label: 'ms', grid: { show: false } },
-            ],
+            ]),
             series: [
               { label: ctx.t({ pt: 'triângulos', en: 'triangles' }) },
               {

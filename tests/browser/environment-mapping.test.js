@@ -85,6 +85,22 @@ describe.concurrent('environment mapping', () => {
         document.querySelector('[data-testid=fresnel-plot] .u-legend'),
       );
       expect(await legend()).toContain('exact');
+      // Its axes are readable on the page's dark background (app/plot.js themedAxes): uPlot
+      // draws them in black by default, and then no pixel left of the plot area is light.
+      const axis = await page.$eval('[data-testid=fresnel-plot] .uplot canvas', (c) => {
+        const g = /** @type {HTMLCanvasElement} */ (c).getContext('2d');
+        const d = /** @type {CanvasRenderingContext2D} */ (g).getImageData(0, 0, 40, 200).data;
+        let light = 0;
+        let drawn = 0;
+        for (let i = 0; i < d.length; i += 4) {
+          if (d[i + 3] < 128) continue;
+          drawn++;
+          if (0.3 * d[i] + 0.59 * d[i + 1] + 0.11 * d[i + 2] > 100) light++;
+        }
+        return { light, drawn };
+      });
+      expect(axis.drawn).toBeGreaterThan(20);
+      expect(axis.light / axis.drawn).toBeGreaterThan(0.5);
       await page.click('[data-testid=lang]');
       await page.waitForFunction(() =>
         [...document.querySelectorAll('[data-testid=fresnel-plot] .u-legend .u-label')].some(
