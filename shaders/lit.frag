@@ -47,6 +47,19 @@ vec4 bernstein3Derivative(float t)
   return vec4(-3.0 * s * s, 3.0 * s * s - 6.0 * t * s, 6.0 * t * s - 3.0 * t * t, 3.0 * t * t);
 }
 
+// Row i of patch k: its four control points weighted by the u basis (bu) and its derivative (dbu),
+// added into dP/du (times the row's v weight w) and dP/dv (times its v derivative dw). Written
+// out, not looped: SwiftShader ran the loop's indexing into vectors at half this speed.
+void patchRow(float k, float i, vec4 bu, vec4 dbu, float w, float dw, inout vec3 su, inout vec3 sv)
+{
+  vec3 p0 = controlPoint(k, 4.0 * i);
+  vec3 p1 = controlPoint(k, 4.0 * i + 1.0);
+  vec3 p2 = controlPoint(k, 4.0 * i + 2.0);
+  vec3 p3 = controlPoint(k, 4.0 * i + 3.0);
+  su += w * (dbu.x * p0 + dbu.y * p1 + dbu.z * p2 + dbu.w * p3);
+  sv += dw * (bu.x * p0 + bu.y * p1 + bu.z * p2 + bu.w * p3);
+}
+
 // dP/du x dP/dv of patch k at (u, v) (geometry/bezier.js's evalPatch, the same sums).
 vec3 patchNormal(vec3 t)
 {
@@ -59,13 +72,10 @@ vec3 patchNormal(vec3 t)
   vec4 dbv = bernstein3Derivative(v);
   vec3 su = vec3(0.0);
   vec3 sv = vec3(0.0);
-  for (int i = 0; i < 4; i++) {
-    for (int j = 0; j < 4; j++) {
-      vec3 p = controlPoint(k, float(i * 4 + j));
-      su += (bv[i] * dbu[j]) * p;
-      sv += (dbv[i] * bu[j]) * p;
-    }
-  }
+  patchRow(k, 0.0, bu, dbu, bv.x, dbv.x, su, sv);
+  patchRow(k, 1.0, bu, dbu, bv.y, dbv.y, su, sv);
+  patchRow(k, 2.0, bu, dbu, bv.z, dbv.z, su, sv);
+  patchRow(k, 3.0, bu, dbu, bv.w, dbv.w, su, sv);
   return cross(su, sv);
 }
 #endif
