@@ -108,13 +108,19 @@ export async function runBrowserBenches(report) {
       flat.withinLevel = `${r.withinLevel} (${r.withinTriangles} tri), ${r.withinMs.toFixed(2)} ms`;
       flat.fragmentMs = r.fragmentMs.toFixed(2);
       flat.interpolatedMs = r.interpolatedMs.toFixed(2);
+      flat.withinMaxLevel = `${r.withinMaxLevel} (${r.withinMaxTriangles} tri), ${r.withinMaxMs.toFixed(2)} ms`;
       flat.fragmentOverWithin = r.fragmentOverWithin.toFixed(2);
+      flat.fragmentOverWithinMax = r.fragmentOverWithinMax.toFixed(2);
+      flat.threeMs = r.threeMs.toFixed(2);
+      flat.fragmentOverThree = r.fragmentOverThree.toFixed(2);
       flat.fragmentOverInterpolated = r.fragmentOverInterpolated.toFixed(2);
-      report(
-        'Teapot 512x512: the normal at each fragment, or interpolated to within 1/255',
-        flat,
-        [],
-      );
+      report('Teapot 512x512: the normal at each fragment, or interpolated to within 1/255', flat, [
+        [
+          '<= 0.5x the frame time of uniform of equal maximum error (no pixel over 1 level)',
+          r.fragmentOverWithinMax <= 0.5,
+        ],
+        ['<= 0.5x the frame time of three.js at that level', r.fragmentOverThree <= 0.5],
+      ]);
     }
     {
       // Where the dense path (the position recovered from depth) starts to pay: reported, and

@@ -374,7 +374,9 @@ window.runAdaptiveBench = async ({
  * level. "Within 1/255" is the lab's: at most 1 % of those pixels over one level. Timed against
  * each other: the half-pixel mesh with the normal per fragment (no interpolation error by
  * construction), the coarsest uniform level whose interpolated normals are within 1/255, and the
- * half-pixel mesh with interpolated normals (what the exact normal costs).
+ * half-pixel mesh with interpolated normals (what the exact normal costs), and the coarsest uniform
+ * level whose interpolated normals are nowhere more than one level off (the stricter reading), and
+ * three.js's own TeapotGeometry at that level with MeshPhongMaterial.
  * @param {{ levels?: number[], frames?: number }} [opts]
  */
 window.runPatchNormalBench = async ({ levels = [8, 12, 16, 24, 32, 48, 64], frames = 21 } = {}) => {
@@ -458,17 +460,24 @@ window.runPatchNormalBench = async ({ levels = [8, 12, 16, 24, 32, 48, 64], fram
   });
   const halfPixelError = error(image(adaptive, 'interpolated'), image(adaptive, 'fragment'));
   const within = uniform.find((r) => r.overShare <= 0.01) ?? uniform[uniform.length - 1];
+  // The stricter reading: no pixel more than one level off (the largest difference at most 1).
+  const withinMax = uniform.find((r) => r.max <= 1) ?? uniform[uniform.length - 1];
   const timed = (/** @type {any} */ mesh, /** @type {'interpolated'|'fragment'} */ way) => () => {
     draw(mesh, way);
     scene.read(null, pixel, one);
     scene.end();
   };
-  const [tf, tu, ti] = await rounds(
+  // three.js: its own teapot at that stricter level, MeshPhongMaterial, from the same eye.
+  const geometry = new TeapotGeometry(0.55 * (3.15 / 2), withinMax.level, true, true, true, false);
+  const { frame: three } = threeRenderer(geometry, null);
+  const [tf, tu, ti, tm, tt] = await rounds(
     gl,
     [
       timed(adaptive, 'fragment'),
       timed(within.mesh, 'interpolated'),
       timed(adaptive, 'interpolated'),
+      timed(withinMax.mesh, 'interpolated'),
+      three,
     ],
     frames,
     3,
@@ -483,7 +492,13 @@ window.runPatchNormalBench = async ({ levels = [8, 12, 16, 24, 32, 48, 64], fram
     fragmentMs: median(tf),
     withinMs: median(tu),
     interpolatedMs: median(ti),
+    withinMaxLevel: withinMax.level,
+    withinMaxTriangles: withinMax.triangles,
+    withinMaxMs: median(tm),
     fragmentOverWithin: median(tf) / median(tu),
+    fragmentOverWithinMax: median(tf) / median(tm),
+    threeMs: median(tt),
+    fragmentOverThree: median(tf) / median(tt),
     fragmentOverInterpolated: median(tf) / median(ti),
   };
 };
