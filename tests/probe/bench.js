@@ -249,7 +249,8 @@ window.runDenseBench = async ({ levels = [16, 24, 32, 40, 48, 56, 64], frames = 
       recoveredOverInterpolated: median(ratio),
     });
   }
-  return { rows, denseTriangles: DENSE_TRIANGLES };
+  // A string: Infinity (the path off) does not survive the trip out of the page as a number.
+  return { rows, denseTriangles: String(DENSE_TRIANGLES) };
 };
 /** The site's context on the bench's canvas (the one oursRenderer made). */
 function oursContext() {
