@@ -82,8 +82,11 @@ export function createTeapot({ level = 8, normals = 'patch', patchCoords = false
     nrm.set(/** @type {Float32Array} */ (m.normals), vo * 3);
     uvs.set(m.uvs, vo * 2);
     if (coords)
-      for (let i = 0; i < m.uvs.length / 2; i++)
-        coords.set([m.uvs[i * 2], m.uvs[i * 2 + 1], k], (vo + i) * 3);
+      for (let i = 0; i < m.uvs.length / 2; i++) {
+        coords[(vo + i) * 3] = m.uvs[i * 2];
+        coords[(vo + i) * 3 + 1] = m.uvs[i * 2 + 1];
+        coords[(vo + i) * 3 + 2] = k;
+      }
     for (let i = 0; i < m.indices.length; i++) all[io + i] = m.indices[i] + vo;
     vo += m.positions.length / 3;
     io += m.indices.length;

@@ -7,7 +7,7 @@
  */
 import * as THREE from 'three';
 import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js';
-import { mat4 } from 'gl-matrix';
+import { mat4, vec3 } from 'gl-matrix';
 import { createContext } from '/src/gl/context.js';
 import { createScene } from '/src/app/scene.js';
 import { createTeapot, patchControlTexels } from '/src/geometry/teapot.js';
@@ -292,10 +292,7 @@ window.runAdaptiveBench = async ({
   const len = Math.hypot(...dir);
   const eyes = distances.map((d) => dir.map((x) => (x / len) * d));
   const views = eyes.map((eye) => {
-    const local = [0, 0, 0];
-    for (let i = 0; i < 3; i++)
-      local[i] =
-        inverse[i] * eye[0] + inverse[4 + i] * eye[1] + inverse[8 + i] * eye[2] + inverse[12 + i];
+    const local = Array.from(vec3.transformMat4(vec3.create(), /** @type {any} */ (eye), inverse));
     return { eye: local, pixelsPerUnit: f * scale };
   });
   const levels = views.map((v) => patchLevels({ ...v, tolerancePx }));
@@ -390,10 +387,7 @@ window.runPatchNormalBench = async ({ levels = [8, 12, 16, 24, 32, 48, 64], fram
   const control = scene.floatTexture(patchControlTexels(), 'teapot control points');
   scene.setSampling(control, { filter: 'nearest', wrap: 'clamp' });
   const inverse = mat4.invert(mat4.create(), model);
-  const eye = [0, 0, 0];
-  for (let i = 0; i < 3; i++)
-    eye[i] =
-      inverse[i] * EYE[0] + inverse[4 + i] * EYE[1] + inverse[8 + i] * EYE[2] + inverse[12 + i];
+  const eye = Array.from(vec3.transformMat4(vec3.create(), /** @type {any} */ (EYE), inverse));
   const f = (SIZE / 2 / Math.tan(Math.PI / 8)) * 0.55;
   const halfPixel = patchLevels({ eye, pixelsPerUnit: f });
   const adaptive = createAdaptiveTeapot(halfPixel, { patchCoords: true });
