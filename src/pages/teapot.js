@@ -4,7 +4,7 @@
  * partial derivatives (limit at the collapsed corners) or Gouraud's average.
  */
 import { mat4, vec3 } from 'gl-matrix';
-import { createTeapot, patchControlTexels, PATCH_COUNT } from '../geometry/teapot.js';
+import { createTeapot, PATCH_COUNT } from '../geometry/teapot.js';
 import {
   createAdaptiveTeapot,
   patchLevels,
@@ -12,7 +12,7 @@ import {
   MAX_LEVEL,
 } from '../geometry/adaptiveTeapot.js';
 import { normalTolerance } from '../shading/blinnPhong.js';
-import { createLitScene } from '../app/litScene.js';
+import { createLitScene, patchControlTexture } from '../app/litScene.js';
 import { material, lightRig, MATERIAL_LABELS, RIG_LABELS } from '../shading/materials.js';
 import { lightParams, materialParams, clampModel, assignInPlace } from '../app/controls.js';
 import { el } from '../app/dom.js';
@@ -224,10 +224,7 @@ export default {
     /** @type {ReturnType<typeof ctx.scene.floatTexture>|null} */
     let control = null;
     const controlPoints = () => {
-      if (!control) {
-        control = ctx.scene.floatTexture(patchControlTexels(), 'teapot control points');
-        ctx.scene.setSampling(control, { filter: 'nearest', wrap: 'clamp' });
-      }
+      if (!control) control = patchControlTexture(ctx.scene);
       return control;
     };
     // "By the view and the shading": also the level each patch's interpolated normals need for

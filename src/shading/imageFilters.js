@@ -138,3 +138,41 @@ export function byteError(a, b) {
   const rmse = n ? Math.sqrt(sum / n) : 0;
   return { rmse, max, psnr: rmse === 0 ? Infinity : 20 * Math.log10(255 / rmse) };
 }
+
+/**
+ * Where two 8-bit RGBA pictures of the same geometry differ in their shading: the pixels whose
+ * neighbourhood (`margin` pixels each way) holds no background in either picture (the background
+ * is `a`'s first pixel's colour; the outline is the geometry's, the same in both), how many of
+ * them differ by more than `tolerance` levels in a colour channel (`share` of the interior), and
+ * the largest difference there. No interior (an empty picture): share 0, max 0.
+ * @param {ArrayLike<number>} a @param {ArrayLike<number>} b @param {number} width
+ * @param {number} height @param {{ margin?: number, tolerance?: number }} [opts]
+ * @returns {{ interior: number, share: number, max: number }}
+ */
+export function interiorDifference(a, b, width, height, { margin = 2, tolerance = 1 } = {}) {
+  const bg = (/** @type {ArrayLike<number>} */ im, /** @type {number} */ i) =>
+    im[i] === a[0] && im[i + 1] === a[1] && im[i + 2] === a[2];
+  let interior = 0;
+  let over = 0;
+  let max = 0;
+  for (let y = margin; y < height - margin; y++)
+    for (let x = margin; x < width - margin; x++) {
+      let edge = false;
+      for (let dy = -margin; dy <= margin && !edge; dy++)
+        for (let dx = -margin; dx <= margin && !edge; dx++) {
+          const j = ((y + dy) * width + x + dx) * 4;
+          edge = bg(a, j) || bg(b, j);
+        }
+      if (edge) continue;
+      interior++;
+      const i = (y * width + x) * 4;
+      const d = Math.max(
+        Math.abs(a[i] - b[i]),
+        Math.abs(a[i + 1] - b[i + 1]),
+        Math.abs(a[i + 2] - b[i + 2]),
+      );
+      if (d > tolerance) over++;
+      if (d > max) max = d;
+    }
+  return { interior, share: interior ? over / interior : 0, max };
+}

@@ -11,42 +11,13 @@
 import { describe, it, expect } from 'vitest';
 import { openPage } from '../support/pages.js';
 import { captureCanvas } from '../support/images.js';
-
-/** @typedef {import('pngjs').PNG} PNG */
+import { interiorDifference } from '../../src/shading/imageFilters.js';
 
 /**
- * Pixels more than 1 level apart, and the largest difference, away from the background by
- * 2 pixels in both pictures (the outline is the geometry's, and the geometry is the same here).
- * @param {PNG} a @param {PNG} b
+ * The shading's difference away from the outline (imageFilters.js interiorDifference).
+ * @param {import('pngjs').PNG} a @param {import('pngjs').PNG} b
  */
-function interiorDiff(a, b) {
-  const W = a.width;
-  const bg = (/** @type {PNG} */ im, /** @type {number} */ i) =>
-    im.data[i] === a.data[0] && im.data[i + 1] === a.data[1] && im.data[i + 2] === a.data[2];
-  let interior = 0;
-  let over = 0;
-  let max = 0;
-  for (let y = 2; y < a.height - 2; y++)
-    for (let x = 2; x < W - 2; x++) {
-      let edge = false;
-      for (let dy = -2; dy <= 2 && !edge; dy++)
-        for (let dx = -2; dx <= 2; dx++) {
-          const j = ((y + dy) * W + x + dx) * 4;
-          if (bg(a, j) || bg(b, j)) {
-            edge = true;
-            break;
-          }
-        }
-      if (edge) continue;
-      interior++;
-      const i = (y * W + x) * 4;
-      let d = 0;
-      for (let k = 0; k < 3; k++) d = Math.max(d, Math.abs(a.data[i + k] - b.data[i + k]));
-      if (d > 1) over++;
-      max = Math.max(max, d);
-    }
-  return { share: over / Math.max(1, interior), max, interior };
-}
+const interiorDiff = (a, b) => interiorDifference(a.data, b.data, a.width, a.height);
 
 describe('the teapot with normals at each fragment', () => {
   it('gives the vertices’ own normal, removes the interpolation’s error, and builds only for it', async () => {

@@ -10,12 +10,13 @@ import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js'
 import { mat4, vec3 } from 'gl-matrix';
 import { createContext } from '/src/gl/context.js';
 import { createScene } from '/src/app/scene.js';
-import { createTeapot, patchControlTexels } from '/src/geometry/teapot.js';
+import { createTeapot } from '/src/geometry/teapot.js';
 import { createAdaptiveTeapot, patchLevels, maxDeviationPx } from '/src/geometry/adaptiveTeapot.js';
 import { vertexShaderRuns } from '/src/geometry/vertexCache.js';
 import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
 import { material } from '/src/shading/materials.js';
-import { DENSE_TRIANGLES } from '/src/app/litScene.js';
+import { DENSE_TRIANGLES, patchControlTexture } from '/src/app/litScene.js';
+import { interiorDifference } from '/src/shading/imageFilters.js';
 import { createFrameTimer } from '/src/gl/frameTimer.js';
 
 const SIZE = 512;
@@ -384,8 +385,7 @@ window.runPatchNormalBench = async ({ levels = [8, 12, 16, 24, 32, 48, 64], fram
   const u = createFrameUniforms(1);
   const model = modelMatrix();
   const values = { ...litValues(u, EYE, model), patchCount: 32 };
-  const control = scene.floatTexture(patchControlTexels(), 'teapot control points');
-  scene.setSampling(control, { filter: 'nearest', wrap: 'clamp' });
+  const control = patchControlTexture(scene);
   const inverse = mat4.invert(mat4.create(), model);
   const eye = Array.from(vec3.transformMat4(vec3.create(), /** @type {any} */ (EYE), inverse));
   const f = (SIZE / 2 / Math.tan(Math.PI / 8)) * 0.55;
@@ -418,31 +418,8 @@ window.runPatchNormalBench = async ({ levels = [8, 12, 16, 24, 32, 48, 64], fram
     return px;
   };
   const error = (/** @type {Uint8Array} */ a, /** @type {Uint8Array} */ b) => {
-    const bg = (/** @type {Uint8Array} */ im, /** @type {number} */ i) =>
-      im[i] === a[0] && im[i + 1] === a[1] && im[i + 2] === a[2];
-    let interior = 0;
-    let over = 0;
-    let max = 0;
-    for (let y = 2; y < SIZE - 2; y++)
-      for (let x = 2; x < SIZE - 2; x++) {
-        let edge = false;
-        for (let dy = -2; dy <= 2 && !edge; dy++)
-          for (let dx = -2; dx <= 2 && !edge; dx++) {
-            const j = ((y + dy) * SIZE + x + dx) * 4;
-            edge = bg(a, j) || bg(b, j);
-          }
-        if (edge) continue;
-        interior++;
-        const i = (y * SIZE + x) * 4;
-        const d = Math.max(
-          Math.abs(a[i] - b[i]),
-          Math.abs(a[i + 1] - b[i + 1]),
-          Math.abs(a[i + 2] - b[i + 2]),
-        );
-        if (d > 1) over++;
-        max = Math.max(max, d);
-      }
-    return { max, overShare: over / Math.max(1, interior) };
+    const d = interiorDifference(a, b, SIZE, SIZE);
+    return { max: d.max, overShare: d.share };
   };
   const uniform = levels.map((level) => {
     const mesh = createTeapot({ level, patchCoords: true });
