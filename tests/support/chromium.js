@@ -121,6 +121,11 @@ export function chromiumArgs(renderer = selectedRenderer()) {
     // still running" notice must not). Rasterising pages through the software GPU cost the GPU
     // process about 0.2 s of CPU a capture (955 ms against 755 ms).
     '--disable-gpu-rasterization',
+    // No back-forward cache: a page the suite leaves (a test's close() goes to about:blank) would
+    // stay alive, frozen with its WebGL context, and the next page of that tab would need a new
+    // renderer process (measured: 24 new renderers in 12 loads, none without the cache; a load and
+    // its leaving cost 0.78 s and 1.3 CPU-s with it, 0.5 s and 0.85 CPU-s without).
+    '--disable-features=BackForwardCache',
     '--no-first-run',
     '--hide-scrollbars',
     '--force-color-profile=srgb',
