@@ -18,7 +18,7 @@ describe.concurrent('buffers', () => {
       for (const r of rows) {
         const [d16, d24, , reversed] = r.measured;
         const where = `near ${r.near}, z ${r.z}`;
-        // Every answer inside the bisection's range (not pinned to an end of it).
+        // Every answer inside the search's range (not pinned to an end of it).
         for (const m of r.measured) if (m) expect(m.bracketed, where).toBe(true);
         // Within 2× of the formula, give or take the float32 spacing of the planes' own
         // distances (one ulp each): below it no probe drawn with float32 vertices can go.
