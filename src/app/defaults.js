@@ -156,14 +156,15 @@ const BG = BACKGROUND.map((x) => Math.round(x * 255));
 
 /**
  * Share of the interior more than one 8-bit level off, between two RGBA8 images of one size.
- * Interior: pixels with no background (the site's clear colour) in their 3 × 3 neighbourhood in
- * either image; the border row and column are left out. Pure.
+ * Interior: pixels with no background (the site's clear colour) within `margin` pixels (the
+ * (2·margin + 1)² neighbourhood) in either image; the border rows and columns are left out.
+ * Pure.
  * @param {Uint8Array|Uint8ClampedArray} img @param {Uint8Array|Uint8ClampedArray} ref
- * @param {number} width @param {number} height
+ * @param {number} width @param {number} height @param {{ margin?: number }} [opts]
  * @returns {{ interior: number, over: number, share: number, max: number }}
  *   share is 0 when there is no interior (nothing to be wrong about)
  */
-export function interiorError(img, ref, width, height) {
+export function interiorError(img, ref, width, height, { margin = 1 } = {}) {
   if (img.length !== ref.length || img.length !== width * height * 4) {
     throw new Error(
       `interiorError: images of ${img.length} and ${ref.length} bytes, not ${width} × ${height} RGBA`,
@@ -179,11 +180,11 @@ export function interiorError(img, ref, width, height) {
   let interior = 0;
   let over = 0;
   let max = 0;
-  for (let y = 1; y < height - 1; y++)
-    for (let x = 1; x < width - 1; x++) {
+  for (let y = margin; y < height - margin; y++)
+    for (let x = margin; x < width - margin; x++) {
       let near = 0;
-      for (let dy = -1; dy <= 1; dy++)
-        for (let dx = -1; dx <= 1; dx++) near |= bg[(y + dy) * width + x + dx];
+      for (let dy = -margin; dy <= margin; dy++)
+        for (let dx = -margin; dx <= margin; dx++) near |= bg[(y + dy) * width + x + dx];
       if (near) continue;
       const i = (y * width + x) * 4;
       const d = Math.max(

@@ -11,13 +11,14 @@
 import { describe, it, expect } from 'vitest';
 import { openPage } from '../support/pages.js';
 import { captureCanvas } from '../support/images.js';
-import { interiorDifference } from '../../src/shading/imageFilters.js';
+import { interiorError } from '../../src/app/defaults.js';
 
 /**
- * The shading's difference away from the outline (imageFilters.js interiorDifference).
+ * The shading's difference 2 pixels or more from the outline (the outline is the geometry's, the
+ * same in both pictures).
  * @param {import('pngjs').PNG} a @param {import('pngjs').PNG} b
  */
-const interiorDiff = (a, b) => interiorDifference(a.data, b.data, a.width, a.height);
+const interiorDiff = (a, b) => interiorError(a.data, b.data, a.width, a.height, { margin: 2 });
 
 describe('the teapot with normals at each fragment', () => {
   it('gives the vertices’ own normal, removes the interpolation’s error, and builds only for it', async () => {

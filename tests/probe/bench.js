@@ -16,7 +16,7 @@ import { vertexShaderRuns } from '/src/geometry/vertexCache.js';
 import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
 import { material } from '/src/shading/materials.js';
 import { DENSE_TRIANGLES, patchControlTexture } from '/src/app/litScene.js';
-import { interiorDifference } from '/src/shading/imageFilters.js';
+import { interiorError } from '/src/app/defaults.js';
 import { createFrameTimer } from '/src/gl/frameTimer.js';
 
 const SIZE = 512;
@@ -418,7 +418,7 @@ window.runPatchNormalBench = async ({ levels = [8, 12, 16, 24, 32, 48, 64], fram
     return px;
   };
   const error = (/** @type {Uint8Array} */ a, /** @type {Uint8Array} */ b) => {
-    const d = interiorDifference(a, b, SIZE, SIZE);
+    const d = interiorError(a, b, SIZE, SIZE, { margin: 2 });
     return { max: d.max, overShare: d.share };
   };
   const uniform = levels.map((level) => {

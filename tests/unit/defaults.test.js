@@ -48,6 +48,26 @@ describe('interiorError', () => {
     expect(interiorError(empty, empty, 8, 8).share).toBe(0);
     expect(() => interiorError(empty, ref, 8, 8)).toThrow(/not 8 × 8 RGBA/);
   });
+
+  it('a wider margin keeps farther from the outline (the patch normals test and bench use 2)', () => {
+    // A 6 × 6 square at 2..7 of 10 × 10: 4 × 4 pixels 1 from the background, 2 × 2 at 2.
+    const ref = image(10, 10, [2, 2, 8, 8], [100, 100, 100]);
+    const img = ref.slice();
+    img[(3 * 10 + 3) * 4] = 110; // 1 from the background: counted with margin 1 only
+    img[(4 * 10 + 4) * 4] = 103; // 2 from it: counted with both
+    expect(interiorError(img, ref, 10, 10)).toEqual({
+      interior: 16,
+      over: 2,
+      share: 2 / 16,
+      max: 10,
+    });
+    expect(interiorError(img, ref, 10, 10, { margin: 2 })).toEqual({
+      interior: 4,
+      over: 1,
+      share: 1 / 4,
+      max: 3,
+    });
+  });
 });
 
 describe('the claims', () => {

@@ -10,7 +10,6 @@ import {
   store8,
   storeHalf,
   maxDifference,
-  interiorDifference,
   MAX_RADIUS,
 } from '../../src/shading/imageFilters.js';
 import { gpgpuInputs, gpgpuReference, GPGPU_TERMS } from '../../src/shading/gpgpu.js';
@@ -20,30 +19,6 @@ const flat = (/** @type {number} */ w, /** @type {number} */ h, /** @type {numbe
   new Float64Array(w * h * 4).fill(v);
 
 describe('image filters', () => {
-  it('interior difference: only pixels 2 away from the background in both pictures count', () => {
-    // 12 × 12, background 0 around a 8 × 8 square of grey (rows 2..9, columns 2..9): its interior
-    // 2 from the background is rows and columns 4..7, 16 pixels.
-    const W = 12;
-    const picture = () => {
-      const p = new Uint8Array(W * W * 4);
-      for (let y = 2; y < 10; y++)
-        for (let x = 2; x < 10; x++) p.set([100, 100, 100, 255], (y * W + x) * 4);
-      return p;
-    };
-    const a = picture();
-    const b = picture();
-    expect(interiorDifference(a, b, W, W)).toEqual({ interior: 16, share: 0, max: 0 });
-    b[(5 * W + 5) * 4 + 2] = 103; // 3 levels in blue: over the tolerance
-    b[(6 * W + 6) * 4] = 101; // 1 level: within it
-    b[(2 * W + 2) * 4 + 1] = 200; // on the outline: not interior
-    expect(interiorDifference(a, b, W, W)).toEqual({ interior: 16, share: 1 / 16, max: 3 });
-    expect(interiorDifference(a, b, W, W, { tolerance: 0 }).share).toBe(2 / 16);
-    // Background in b where a has none takes the pixels near it out of the interior as well.
-    b.set([0, 0, 0, 255], (5 * W + 5) * 4);
-    expect(interiorDifference(a, b, W, W).interior).toBe(0);
-    expect(interiorDifference(a, b, W, W).share).toBe(0);
-  });
-
   it('Gaussian weights sum to 1 over −r..r, fall off, and σ is clamped to the shader’s array', () => {
     for (const s of [0.5, 1, 3, 8]) {
       const w = gaussianWeights(s);
