@@ -4,12 +4,14 @@
  * - accessibility in both languages: axe-core (injected into the page) finds no serious or
  *   critical violation of WCAG 2 A/AA;
  * - in Portuguese, no decimal written with a point;
- * - "link to this view" gives a link that decodes, and the link opens the page without a message.
+ * - "link to this view" gives a link that decodes, and the link opens the page without a message;
+ * - Tab alone reaches every control, and each shows a visible focus (support/keyboard.js).
  */
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { describe, it, expect } from 'vitest';
 import { openPage, viewLinkOf } from '../support/pages.js';
+import { tabWalk } from '../support/keyboard.js';
 import { readyPages } from '../../src/course.js';
 import { decodeView } from '../../src/app/viewLink.js';
 
@@ -66,42 +68,53 @@ function pointDecimals(page) {
 const PAGES = ['index.html', ...readyPages().map((p) => `page.html?p=${p.id}`)];
 
 // One page load a page: axe runs in Portuguese; the view link is taken; axe runs again after the
-// language switch (the header's button, as a student would), in English. Then the link opens.
-describe.concurrent('every page: accessible in both languages, and its view link opens it', () => {
-  for (const path of PAGES) {
-    it(path, async () => {
-      const sep = path.includes('?') ? '&' : '?';
-      const index = path === 'index.html';
-      // At a quarter of the pixels: axe reads the page, not the picture.
-      const { page, errors } = await openPage(`${path}${sep}lang=pt&scale=0.25`, {
-        width: 1280,
-        height: 800,
-        waitReady: !index,
-      });
-      let link = '';
-      try {
-        expect(['pt', ...(await seriousViolations(page))]).toEqual(['pt']);
-        expect(['pt', ...(await pointDecimals(page))]).toEqual(['pt']);
-        if (!index) {
-          link = await viewLinkOf(page);
-          const decoded = decodeView(new URL(link).hash);
-          expect([path, decoded.present && decoded.ok]).toEqual([path, true]);
+// language switch (the header's button, as a student would), in English, and Tab walks the page.
+// Then the link opens.
+describe.concurrent(
+  'every page: accessible in both languages and by keyboard, and its view link opens it',
+  () => {
+    for (const path of PAGES) {
+      it(path, async () => {
+        const sep = path.includes('?') ? '&' : '?';
+        const index = path === 'index.html';
+        // At a quarter of the pixels: axe reads the page, not the picture.
+        const { page, errors } = await openPage(`${path}${sep}lang=pt&scale=0.25`, {
+          width: 1280,
+          height: 800,
+          waitReady: !index,
+        });
+        let link = '';
+        try {
+          expect(['pt', ...(await seriousViolations(page))]).toEqual(['pt']);
+          expect(['pt', ...(await pointDecimals(page))]).toEqual(['pt']);
+          if (!index) {
+            link = await viewLinkOf(page);
+            const decoded = decodeView(new URL(link).hash);
+            expect([path, decoded.present && decoded.ok]).toEqual([path, true]);
+          }
+          await page.click('header button.lang');
+          await page.waitForFunction(() => document.documentElement.lang === 'en');
+          expect(['en', ...(await seriousViolations(page))]).toEqual(['en']);
+          const keys = await tabWalk(page);
+          expect({ path, missing: keys.missing, invisible: keys.invisible }).toEqual({
+            path,
+            missing: [],
+            invisible: [],
+          });
+          expect(keys.total).toBeGreaterThan(2);
+          expect(errors).toEqual([]);
+        } finally {
+          await page.close();
         }
-        await page.click('header button.lang');
-        await page.waitForFunction(() => document.documentElement.lang === 'en');
-        expect(['en', ...(await seriousViolations(page))]).toEqual(['en']);
-        expect(errors).toEqual([]);
-      } finally {
-        await page.close();
-      }
-      if (index) return;
-      const b = await openPage(link.slice(link.indexOf('page.html')));
-      try {
-        const status = await b.page.$eval('.status', (e) => e.textContent ?? '');
-        expect([path, status, b.errors]).toEqual([path, '', []]);
-      } finally {
-        await b.page.close();
-      }
-    });
-  }
-});
+        if (index) return;
+        const b = await openPage(link.slice(link.indexOf('page.html')));
+        try {
+          const status = await b.page.$eval('.status', (e) => e.textContent ?? '');
+          expect([path, status, b.errors]).toEqual([path, '', []]);
+        } finally {
+          await b.page.close();
+        }
+      });
+    }
+  },
+);

@@ -1,6 +1,6 @@
 /**
- * Keyboard and presentation: every control is reached by Tab and shows a visible focus; the
- * canvas turns with the arrow keys; in full screen a presentation clicker's keys (PageDown/PageUp,
+ * Keyboard and presentation (that Tab reaches every control of every page, with a visible focus,
+ * is checked in every-page.test.js): the canvas turns with the arrow keys; in full screen a presentation clicker's keys (PageDown/PageUp,
  * the arrows) move through the lecture in place, still in full screen; a student who asks for
  * reduced motion gets a still playground.
  */
@@ -9,66 +9,6 @@ import { animationFrames, openPage } from '../support/pages.js';
 import { readyPages } from '../../src/course.js';
 
 describe('keyboard', () => {
-  it('Tab reaches every control, and each shows a visible focus', async () => {
-    const { page, errors } = await openPage('page.html?p=blinn-phong&lang=en&scale=0.25', {
-      width: 1280,
-      height: 800,
-    });
-    try {
-      // Every visible control, numbered.
-      const total = await page.evaluate(() => {
-        const all = [
-          ...document.querySelectorAll(
-            'a[href], button, input, select, textarea, [tabindex="0"], .lil-title',
-          ),
-        ].filter((e) => {
-          const h = /** @type {HTMLElement} */ (e);
-          // tabindex -1 is out of the Tab order on purpose (lil-gui's colour swatch: its hex
-          // field beside it is the keyboard's way to the same colour).
-          return (
-            h.tabIndex >= 0 &&
-            !h.closest('[hidden]') &&
-            h.getClientRects().length > 0 &&
-            !h.matches(':disabled')
-          );
-        });
-        all.forEach((e, i) => e.setAttribute('data-kb', String(i)));
-        return all.length;
-      });
-      expect(total).toBeGreaterThan(10);
-      /** @type {Map<string, string>} control -> what its focus looks like */
-      const seen = new Map();
-      for (let i = 0; i < total + 5 && seen.size < total; i++) {
-        await page.keyboard.press('Tab');
-        const f = await page.evaluate(() => {
-          const e = /** @type {HTMLElement|null} */ (document.activeElement);
-          if (!e?.dataset.kb) return null;
-          // A transparent input (lil-gui's colour and option inputs) shows focus on its display.
-          const shown =
-            getComputedStyle(e).opacity === '0'
-              ? e.parentElement?.querySelector('.lil-display')
-              : e;
-          const cs = getComputedStyle(/** @type {Element} */ (shown));
-          const visible = cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) >= 2;
-          return { kb: e.dataset.kb, what: `${e.tagName} ${e.textContent?.slice(0, 20)}`, visible };
-        });
-        if (f) seen.set(f.kb, f.visible ? 'visible' : `no visible focus: ${f.what}`);
-      }
-      const missing = await page.evaluate(
-        (got) =>
-          [...document.querySelectorAll('[data-kb]')]
-            .filter((e) => !got.includes(/** @type {HTMLElement} */ (e).dataset.kb ?? ''))
-            .map((e) => `${e.tagName} ${e.className} ${e.textContent?.slice(0, 30)}`),
-        [...seen.keys()],
-      );
-      expect(missing).toEqual([]);
-      expect([...seen.values()].filter((v) => v !== 'visible')).toEqual([]);
-      expect(errors).toEqual([]);
-    } finally {
-      await page.close();
-    }
-  });
-
   it('the focused canvas turns with the arrow keys, zooms with + and -, resets with 0', async () => {
     const { page, errors } = await openPage('page.html?p=teapot&lang=en&scale=0.25');
     try {
