@@ -9,7 +9,6 @@ import { viewMatrices } from './viewports.js';
 import { createFrameUniforms, updateLight } from '../shading/frame.js';
 import { createSphere } from '../geometry/sphere.js';
 import { MAX_LIGHTS, UNLIT } from '../shading/features.js';
-import { patchControlTexels } from '../geometry/teapot.js';
 import { DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
 
 export { MAX_LIGHTS };
@@ -35,20 +34,9 @@ export const DENSE_TRIANGLES = Infinity;
  *   mediump emulated (Phong only, not with a map: EMULATE_MEDIUMP); exact: a reference, never
  *   the dense shortcut (the position interpolated, not recovered from the depth buffer, whose
  *   precision costs up to 2 levels on llvmpipe); patchNormals: the mesh's patches' control points
- *   (patchControlTexture), the normal evaluated per fragment from them (Phong only, not
+ *   (patchControl.js), the normal evaluated per fragment from them (Phong only, not
  *   with a map or mediump: PATCH_NORMALS; the mesh carries patchCoords)
  */
-/**
- * The teapot's control points as the texture DrawOptions.patchNormals reads: RGBA32F, one patch a
- * row, sampled nearest at texel centres (the shader fetches, never filters).
- * @param {import('./scene.js').Scene} scene
- */
-export function patchControlTexture(scene) {
-  const texture = scene.floatTexture(patchControlTexels(), 'teapot control points');
-  scene.setSampling(texture, { filter: 'nearest', wrap: 'clamp' });
-  return texture;
-}
-
 /** The default draw options, shared (no allocation per call). */
 const NO_OPTIONS = Object.freeze({});
 const UNLIT_COLOR = [0.7, 0.7, 0.7, 1];

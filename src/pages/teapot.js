@@ -12,7 +12,8 @@ import {
   MAX_LEVEL,
 } from '../geometry/adaptiveTeapot.js';
 import { normalTolerance } from '../shading/blinnPhong.js';
-import { createLitScene, patchControlTexture } from '../app/litScene.js';
+import { createLitScene } from '../app/litScene.js';
+import { patchControlTexture } from '../app/patchControl.js';
 import { material, lightRig, MATERIAL_LABELS, RIG_LABELS } from '../shading/materials.js';
 import { lightParams, materialParams, clampModel, assignInPlace } from '../app/controls.js';
 import { el } from '../app/dom.js';

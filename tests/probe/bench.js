@@ -15,7 +15,8 @@ import { createAdaptiveTeapot, patchLevels, maxDeviationPx } from '/src/geometry
 import { vertexShaderRuns } from '/src/geometry/vertexCache.js';
 import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
 import { material } from '/src/shading/materials.js';
-import { DENSE_TRIANGLES, patchControlTexture } from '/src/app/litScene.js';
+import { DENSE_TRIANGLES } from '/src/app/litScene.js';
+import { patchControlTexture } from '/src/app/patchControl.js';
 import { interiorError } from '/src/app/defaults.js';
 import { createFrameTimer } from '/src/gl/frameTimer.js';
 
