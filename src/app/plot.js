@@ -1,3 +1,5 @@
+import { numbers } from './i18n.js';
+
 /**
  * The chart library, loaded only by the pages that plot: uPlot and its stylesheet, on first use.
  * Resolves with the uPlot class, or null when the page went away while it loaded (nothing to
@@ -29,4 +31,29 @@ export function themedAxes(axes) {
     grid: { stroke: '#2a2e35', width: 1, ...a.grid },
     ticks: { stroke: '#444', width: 1, ...a.ticks },
   }));
+}
+
+/**
+ * A chart's legend values in the page's language, and blank while the cursor is off the plot:
+ * uPlot writes "--" beside every series then, which reads as missing data (every chart opened
+ * that way). Whole numbers (counts, N) are written in full, others with 4 significant digits
+ * and below 10⁻³ with an exponent, with the decimal comma in Portuguese. A series with a
+ * `value` of its own keeps it.
+ * @template {Record<string, any>} S
+ * @param {{ t: (m: import('./i18n.js').Msg) => string }} ctx
+ * @param {S[]} series
+ * @returns {S[]}
+ */
+export function legendValues(ctx, series) {
+  const value = (/** @type {unknown} */ _u, /** @type {number|null|undefined} */ v) =>
+    v === null || v === undefined || !Number.isFinite(v) ? '' : ctx.t(numbers(legendNumber(v)));
+  return series.map((s) => ('value' in s ? s : { ...s, value }));
+}
+
+/** A legend's number, in the English form. @param {number} v */
+export function legendNumber(v) {
+  const a = Math.abs(v);
+  if (Number.isInteger(v)) return v.toLocaleString('en-US');
+  if (a < 1e-3) return v.toExponential(2);
+  return v.toLocaleString('en-US', { maximumSignificantDigits: 4 });
 }

@@ -21,7 +21,7 @@ import { measureLater } from '../app/measureLater.js';
 import { createShowPass, SHOW } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 import { createPreserveDemo } from '../gl/preserveDemo.js';
-import { loadUPlot, themedAxes } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
 
 /** @typedef {import('../gl/renderer.js').DrawState} DrawState */
 
@@ -454,7 +454,7 @@ export default {
                   ticks.map((v) => (Number.isFinite(v) ? v.toExponential(0) : '')),
               },
             ]),
-            series,
+            series: legendValues(ctx, series),
           },
           data,
           plotBox,

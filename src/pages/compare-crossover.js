@@ -9,7 +9,7 @@
 import { createTeapot } from '../geometry/teapot.js';
 import { el, tableHead, numberCell } from '../app/dom.js';
 import { summarize, believedTimes, dearer, crossover } from '../app/stats.js';
-import { loadUPlot, themedAxes } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
 
 export const SWEEP_LEVELS = Object.freeze([1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64]);
 export const SWEEP_SIZES = Object.freeze([64, 128, 256, 512, 1024]);
@@ -223,7 +223,7 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
             height: 220,
             scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
             axes: themedAxes([{ label: ctx.t(xLabel) }, { label: 'ms', size: 55 }]),
-            series: series(xLabel),
+            series: legendValues(ctx, series(xLabel)),
           },
           /** @type {any} */ ([
             pts.map((p) => p.x),

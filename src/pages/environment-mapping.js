@@ -19,7 +19,7 @@ import { FULL_SCREEN, DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
 import { el } from '../app/dom.js';
 import { numbers } from '../app/i18n.js';
 import { teapotModelMatrix } from './teapot.js';
-import { loadUPlot, themedAxes } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
 
 /** The cube maps' size (texels a face). */
 export const CUBE_SIZE = 128;
@@ -371,11 +371,11 @@ export default {
         plot?.destroy();
         const series = [
           { label: 'θi (°)' },
-          { label: ctx.t({ pt: 'exato', en: 'exact' }), stroke: '#2c3e50', width: 2 },
+          { label: ctx.t({ pt: 'exato', en: 'exact' }), stroke: '#ecf0f1', width: 2 },
           { label: 'Schlick', stroke: '#e67e22' },
           {
             label: ctx.t({ pt: '|exato − Schlick|', en: '|exact − Schlick|' }),
-            stroke: '#c0392b',
+            stroke: '#ff6b6b',
             dash: [4, 3],
           },
         ];
@@ -384,7 +384,7 @@ export default {
         if (n1 > n2) {
           series.push({
             label: ctx.t({ pt: 'Schlick, ângulo de incidência', en: 'Schlick, incidence angle' }),
-            stroke: '#8e44ad',
+            stroke: '#c39bd3',
             dash: [2, 2],
           });
           data.push(c.naive);
@@ -395,7 +395,7 @@ export default {
             height: 240,
             scales: { x: { time: false }, y: { range: [0, 1] } },
             axes: themedAxes([{ label: 'θi (°)' }, { label: 'R' }]),
-            series,
+            series: legendValues(ctx, series),
           },
           data,
           plotBox,

@@ -22,7 +22,7 @@ import {
   renderSphere,
   imageError,
 } from '../shading/analyticSphere.js';
-import { loadUPlot, themedAxes } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
 import { summarize } from '../app/stats.js';
 
 /** The three colour formats, in the order of the views. */
@@ -316,14 +316,14 @@ export default {
                   ticks.map((v) => (Number.isFinite(v) ? v.toExponential(0) : '')),
               },
             ]),
-            series: [
+            series: legendValues(ctx, [
               { label: 'N' },
               ...curve.map((c, i) => ({
                 label: c.format,
                 stroke: colors[i],
                 points: { show: true },
               })),
-            ],
+            ]),
           },
           /** @type {any} */ ([CURVE_FRAMES, ...curve.map((c) => c.errors)]),
           plotBox,

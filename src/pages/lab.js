@@ -25,7 +25,7 @@ import { summarize, paretoFront } from '../app/stats.js';
 import { EXTREMES } from './lab-extremes.js';
 import { KNOBS } from './lab-knobs.js';
 import { findPage } from '../course.js';
-import { loadUPlot, themedAxes } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
 import { WITHIN_SHARE, DEFAULT_CLAIMS, defaultNote } from '../app/defaults.js';
 
 export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
@@ -511,7 +511,7 @@ export default {
               { label: ctx.t({ pt: 'ms por quadro', en: 'ms a frame' }) },
               { label: 'RMSE', size: 55 },
             ]),
-            series: [
+            series: legendValues(ctx, [
               { label: 'ms' },
               ...Object.values(SHADINGS).map((x) => ({
                 label: ctx.t(x.label),
@@ -530,7 +530,7 @@ export default {
                 ...dots('#ffb347'),
                 points: { show: true, size: 13, fill: 'transparent', stroke: '#ffb347' },
               },
-            ],
+            ]),
           },
           /** @type {any} */ ([
             xs,

@@ -19,7 +19,7 @@ import { summarize } from '../app/stats.js';
 import { numbersIn } from '../app/i18n.js';
 import { staleMark } from '../app/staleMark.js';
 import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
-import { loadUPlot, themedAxes } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
 
 /** The baked field's size, and the measurements' fixed image size. */
 export const FIELD_SIZE = [512, 256];
@@ -402,7 +402,7 @@ export default {
               { scale: 'err', label: 'RMS (levels)' },
               { scale: 'ms', side: 1, label: 'ms', grid: { show: false } },
             ]),
-            series: [
+            series: legendValues(ctx, [
               { label: ctx.t({ pt: 'triângulos', en: 'triangles' }) },
               {
                 label: ctx.t({ pt: 'erro RMS', en: 'RMS error' }),
@@ -416,7 +416,7 @@ export default {
                 stroke: '#3498db',
                 points: { show: true },
               },
-            ],
+            ]),
           },
           /** @type {any} */ ([
             curve.map((r) => r.triangles),

@@ -85,8 +85,26 @@ describe.concurrent('environment mapping', () => {
         document.querySelector('[data-testid=fresnel-plot] .u-legend'),
       );
       expect(await legend()).toContain('exact');
-      // Its axes are readable on the page's dark background (app/plot.js themedAxes): uPlot
-      // draws them in black by default, and then no pixel left of the plot area is light.
+      // With the cursor off the plot the legend's values are blank, not uPlot's "--" (which
+      // reads as missing data); on the plot, a value in the page's language (app/plot.js).
+      const values = () =>
+        page.$$eval('[data-testid=fresnel-plot] .u-legend .u-value', (vs) =>
+          vs.map((v) => v.textContent),
+        );
+      expect(await values()).toEqual(['', '', '', '']);
+      const over = await page.$('[data-testid=fresnel-plot] .u-over');
+      await over?.scrollIntoView();
+      const box = await over?.boundingBox();
+      if (!box) throw new Error('no plot area');
+      await page.mouse.move(box.x + box.width * 0.6, box.y + box.height / 2);
+      expect(await values()).toEqual([
+        expect.stringMatching(/^\d+$/),
+        ...Array(3).fill(expect.stringMatching(/^0\.\d+$/)),
+      ]);
+      await page.mouse.move(0, 0);
+      // Its axes are readable: drawn light (app/plot.js themedAxes; uPlot draws them in black by
+      // default), on what is really behind the chart, the page's dark background (a light box
+      // behind them once made them pale grey on pale grey).
       const axis = await page.$eval('[data-testid=fresnel-plot] .uplot canvas', (c) => {
         const g = /** @type {HTMLCanvasElement} */ (c).getContext('2d');
         const d = /** @type {CanvasRenderingContext2D} */ (g).getImageData(0, 0, 40, 200).data;
@@ -97,10 +115,18 @@ describe.concurrent('environment mapping', () => {
           drawn++;
           if (0.3 * d[i] + 0.59 * d[i + 1] + 0.11 * d[i + 2] > 100) light++;
         }
-        return { light, drawn };
+        // The first opaque background from the canvas up.
+        let back = '';
+        for (let e = c.parentElement; e && !back; e = e.parentElement) {
+          const b = getComputedStyle(e).backgroundColor;
+          if (!/rgba\(.*, 0\)$|transparent/.test(b)) back = b;
+        }
+        const [r, gr, bl] = (back.match(/\d+/g) ?? ['255', '255', '255']).map(Number);
+        return { light, drawn, back: 0.3 * r + 0.59 * gr + 0.11 * bl };
       });
       expect(axis.drawn).toBeGreaterThan(20);
       expect(axis.light / axis.drawn).toBeGreaterThan(0.5);
+      expect(axis.back).toBeLessThan(60);
       await page.click('[data-testid=lang]');
       await page.waitForFunction(() =>
         [...document.querySelectorAll('[data-testid=fresnel-plot] .u-legend .u-label')].some(
