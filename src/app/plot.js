@@ -14,23 +14,39 @@ export function loadUPlot(ctx) {
 }
 
 /**
- * The page's colours on a chart's axes: uPlot draws its axes on the canvas in black by default,
- * which the site's dark background hides (every plot's ticks and labels were unreadable). Each
- * axis gets the text colour for its values and label, and dim lines for its grid and ticks,
- * unless it sets its own.
+ * The page's colours and language on a chart's axes: uPlot draws its axes on the canvas in black
+ * by default, which the site's dark background hides (every plot's ticks and labels were
+ * unreadable), and writes tick values in the browser's language, not the page's (1,000 for a
+ * thousand on a Portuguese page, where it reads as one). Each axis gets the text colour for its
+ * values and label, dim lines for its grid and ticks, and values written by `axisNumber` in the
+ * page's language, unless it sets its own.
  * @template {Record<string, any>} A
+ * @param {{ t: (m: import('./i18n.js').Msg) => string }} ctx
  * @param {A[]} axes
  * @returns {A[]}
  */
-export function themedAxes(axes) {
+export function themedAxes(ctx, axes) {
   const css = getComputedStyle(document.documentElement);
   const fg = css.getPropertyValue('--muted').trim() || '#9aa0a6';
+  const values = (/** @type {unknown} */ _u, /** @type {(number|null)[]} */ splits) =>
+    splits.map((v) => (v === null ? '' : ctx.t(numbers(axisNumber(v)))));
   return axes.map((a) => ({
     stroke: fg,
+    values,
     ...a,
     grid: { stroke: '#2a2e35', width: 1, ...a.grid },
     ticks: { stroke: '#444', width: 1, ...a.ticks },
   }));
+}
+
+/**
+ * A tick's value, in the English form: below 10⁻² with an exponent (1e-7: the decades of a
+ * log axis), otherwise as it is (ticks are round numbers). @param {number} v
+ */
+export function axisNumber(v) {
+  const a = Math.abs(v);
+  if (a !== 0 && a < 1e-2) return v.toExponential().replace('e+', 'e');
+  return v.toLocaleString('en-US', { maximumFractionDigits: 6 });
 }
 
 /**

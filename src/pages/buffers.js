@@ -445,7 +445,7 @@ export default {
             height: 260,
             title: ctx.t(numbers(`near = ${near}`)),
             scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
-            axes: themedAxes([
+            axes: themedAxes(ctx, [
               { label: 'z' },
               {
                 label: 'δ',

@@ -222,7 +222,7 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
             width,
             height: 220,
             scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
-            axes: themedAxes([{ label: ctx.t(xLabel) }, { label: 'ms', size: 55 }]),
+            axes: themedAxes(ctx, [{ label: ctx.t(xLabel) }, { label: 'ms', size: 55 }]),
             series: legendValues(ctx, series(xLabel)),
           },
           /** @type {any} */ ([

@@ -394,7 +394,7 @@ export default {
             width: Math.min(560, ctx.text.clientWidth || 560),
             height: 240,
             scales: { x: { time: false }, y: { range: [0, 1] } },
-            axes: themedAxes([{ label: 'θi (°)' }, { label: 'R' }]),
+            axes: themedAxes(ctx, [{ label: 'θi (°)' }, { label: 'R' }]),
             series: legendValues(ctx, series),
           },
           data,

@@ -307,7 +307,7 @@ export default {
             width: Math.min(560, ctx.text.clientWidth || 560),
             height: 240,
             scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
-            axes: themedAxes([
+            axes: themedAxes(ctx, [
               { label: 'N' },
               {
                 label: 'RMS',

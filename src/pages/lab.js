@@ -507,7 +507,7 @@ export default {
             width: Math.min(560, ctx.text.clientWidth || 560),
             height: 260,
             scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
-            axes: themedAxes([
+            axes: themedAxes(ctx, [
               { label: ctx.t({ pt: 'ms por quadro', en: 'ms a frame' }) },
               { label: 'RMSE', size: 55 },
             ]),

@@ -397,7 +397,7 @@ export default {
             width: Math.min(560, ctx.text.clientWidth || 560),
             height: 240,
             scales: { x: { time: false, distr: 3 }, err: { auto: true }, ms: { auto: true } },
-            axes: themedAxes([
+            axes: themedAxes(ctx, [
               { label: 'triangles' },
               { scale: 'err', label: 'RMS (levels)' },
               { scale: 'ms', side: 1, label: 'ms', grid: { show: false } },

@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { legendNumber, legendValues } from '../../src/app/plot.js';
+import { axisNumber, legendNumber, legendValues } from '../../src/app/plot.js';
 import { numbers } from '../../src/app/i18n.js';
 
 describe('chart legends (app/plot.js)', () => {
@@ -33,5 +33,19 @@ describe('chart legends (app/plot.js)', () => {
     expect(legendNumber(-0.0123456)).toBe('-0.01235');
     expect(legendNumber(65536)).toBe('65,536');
     expect(legendNumber(123456.7)).toBe('123,500');
+  });
+});
+
+describe('chart axes (app/plot.js)', () => {
+  it('write tick values in the page language, small ones with an exponent', () => {
+    expect(axisNumber(1000)).toBe('1,000');
+    expect(numbers(axisNumber(1000)).pt).toBe('1.000');
+    expect(axisNumber(0.25)).toBe('0.25');
+    expect(numbers(axisNumber(0.25)).pt).toBe('0,25');
+    expect(axisNumber(0.1)).toBe('0.1');
+    expect(axisNumber(1e-7)).toBe('1e-7');
+    expect(axisNumber(2.5e-5)).toBe('2.5e-5');
+    expect(axisNumber(0)).toBe('0');
+    expect(axisNumber(-0.5)).toBe('-0.5');
   });
 });
