@@ -1,6 +1,7 @@
 /**
  * Declared controls in the panel: controls that do not apply to the current choice are hidden,
- * and every label and dropdown option is in the page's language.
+ * every label and dropdown option is in the page's language, and a Portuguese number box reads
+ * the decimal comma.
  */
 import { describe, it, expect } from 'vitest';
 import { openPage, setControl } from '../support/pages.js';
@@ -57,7 +58,7 @@ describe('declared controls', () => {
     }
   });
 
-  it('in Portuguese every dropdown option is in Portuguese, and switching language rewrites them', async () => {
+  it('in Portuguese every dropdown option is in Portuguese, a number box takes the decimal comma, and switching language rewrites them', async () => {
     const { page, errors } = await openPage('page.html?p=teapot&capture&lang=pt&scale=0.25');
     try {
       let p = await panel(page);
@@ -67,6 +68,19 @@ describe('declared controls', () => {
       await setControl(page, 'tonalização', 'Gouraud (por vértice)');
       await page.evaluate(() => window.__lab.nextFrame());
       expect(await page.evaluate(() => window.__lab.view.params.shading)).toBe('gouraud');
+      // A decimal comma typed in a number box is the decimal separator, not the end of the
+      // number (lil-gui alone read "1,25" as 1).
+      const x = await page.evaluateHandle(
+        () =>
+          [...document.querySelectorAll('.lil-controller.lil-number')]
+            .find((c) => c.querySelector('.lil-name')?.textContent === 'x')
+            ?.querySelector('input') ?? null,
+      );
+      const box = /** @type {import('puppeteer-core').ElementHandle<HTMLInputElement>} */ (x);
+      await box.click({ count: 3 });
+      await page.keyboard.type('1,25');
+      await page.keyboard.press('Enter');
+      expect(await box.evaluate((b) => b.value)).toBe('1.25');
       await page.click('[data-testid=lang]');
       p = await panel(page);
       expect(p.options.shading).toEqual(['Phong (per fragment)', 'Gouraud (per vertex)']);
