@@ -73,3 +73,18 @@ export function legendNumber(v) {
   if (a < 1e-3) return v.toExponential(2);
   return v.toLocaleString('en-US', { maximumSignificantDigits: 4 });
 }
+
+/**
+ * A chart's text alternative: uPlot draws on a canvas, which a screen reader passes over, so the
+ * chart's box becomes an image named by what it plots, in the page's language (renamed on a
+ * switch). Its legend goes with it; where the numbers are also in a table, the name says so.
+ * @param {{ t: (m: import('./i18n.js').Msg) => string, onLang: (fn: () => void) => void }} ctx
+ * @param {HTMLElement} box
+ * @param {import('./i18n.js').Msg} name
+ */
+export function describePlot(ctx, box, name) {
+  box.setAttribute('role', 'img');
+  const say = () => box.setAttribute('aria-label', ctx.t(name));
+  say();
+  ctx.onLang(say);
+}

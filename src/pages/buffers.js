@@ -21,7 +21,7 @@ import { measureLater } from '../app/measureLater.js';
 import { createShowPass, SHOW } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 import { createPreserveDemo } from '../gl/preserveDemo.js';
-import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
 
 /** @typedef {import('../gl/renderer.js').DrawState} DrawState */
 
@@ -193,6 +193,10 @@ export default {
       en: 'Depth precision, measured (far = 100)',
     });
     const plotBox = el('div', { class: 'plot', 'data-testid': 'depth-plot' }, ctx.text);
+    describePlot(ctx, plotBox, {
+      pt: 'Gráfico: o passo do buffer de profundidade (a menor separação que ele distingue) contra z, em escalas log: a fórmula de 24 bits e cada formato medido; os números estão na tabela.',
+      en: "Chart: the depth buffer's step (the smallest separation it tells apart) against z, on log scales: the 24-bit formula and each format measured; the numbers are in the table.",
+    });
     const probeCaption = el('p', {}, ctx.text);
     ctx.bindText(probeCaption, {
       pt: 'Cada célula medida: o degrau do buffer, estimado como o dobro do δ que metade dos alinhamentos resolve, e entre parênteses o δ que resolve em todos os pixels (o pior alinhamento, com o arredondamento da aritmética float32 dos vértices somado ao do buffer). Em unidades do olho, como z. Nenhuma sonda desenhada com vértices float32 desce abaixo do espaçamento dos números float32 em z (2,4e-7 em z = 2): onde a fórmula é tão pequena (near 1, z 2) a sonda mede as posições, não o buffer, e o Z invertido ali é tão fino quanto as posições permitem.',

@@ -9,7 +9,7 @@
 import { createTeapot } from '../geometry/teapot.js';
 import { el, tableHead, numberCell } from '../app/dom.js';
 import { summarize, believedTimes, dearer, crossover } from '../app/stats.js';
-import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
 
 export const SWEEP_LEVELS = Object.freeze([1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64]);
 export const SWEEP_SIZES = Object.freeze([64, 128, 256, 512, 1024]);
@@ -39,6 +39,10 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
   });
   const verdictText = el('p', { 'data-testid': 'crossover-verdict' }, box);
   const plots = el('div', { class: 'plots' }, box);
+  describePlot(ctx, plots, {
+    pt: 'Gráficos: ms por quadro de Gouraud e de Phong, contra os triângulos e contra os pixels, em escalas log; os números estão na tabela.',
+    en: "Charts: Gouraud's and Phong's ms a frame, against the triangles and against the pixels, on log scales; the numbers are in the table.",
+  });
   const table = el('table', { 'data-testid': 'crossover-table' }, box);
   /** @type {{ byLevel: Point[], bySize: Point[], level: number, method: string }|null} */
   let last = null;

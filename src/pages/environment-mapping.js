@@ -19,7 +19,7 @@ import { FULL_SCREEN, DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
 import { el } from '../app/dom.js';
 import { numbers } from '../app/i18n.js';
 import { teapotModelMatrix } from './teapot.js';
-import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
 
 /** The cube maps' size (texels a face). */
 export const CUBE_SIZE = 128;
@@ -179,6 +179,10 @@ export default {
     ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
     const fresnelTitle = el('h3', {}, ctx.text);
     const plotBox = el('div', { class: 'plot', 'data-testid': 'fresnel-plot' }, ctx.text);
+    describePlot(ctx, plotBox, {
+      pt: 'Gráfico: a refletância de Fresnel R contra o ângulo de incidência θi: as equações exatas, a aproximação de Schlick e a diferença entre elas.',
+      en: "Chart: the Fresnel reflectance R against the angle of incidence θi: the exact equations, Schlick's approximation and the difference between them.",
+    });
     const worstLine = el('p', { 'data-testid': 'fresnel-worst' }, ctx.text);
     const passesLine = el('p', { 'data-testid': 'passes' }, ctx.text);
 

@@ -22,7 +22,7 @@ import {
   renderSphere,
   imageError,
 } from '../shading/analyticSphere.js';
-import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
 import { summarize } from '../app/stats.js';
 
 /** The three colour formats, in the order of the views. */
@@ -106,6 +106,10 @@ export default {
       en: `Accumulation: RMS error against the 256-sample float64 mean (${ACCUMULATION_SIZE} × ${ACCUMULATION_SIZE})`,
     });
     const plotBox = el('div', { class: 'plot', 'data-testid': 'accumulation-plot' }, ctx.text);
+    describePlot(ctx, plotBox, {
+      pt: 'Gráfico: o erro RMS da média de N quadros contra N, em escalas log, em alvos RGBA8, RGBA16F e RGBA32F; os números estão na tabela.',
+      en: 'Chart: the RMS error of the mean of N frames against N, on log scales, in RGBA8, RGBA16F and RGBA32F targets; the numbers are in the table.',
+    });
     const curveTable = el('table', { 'data-testid': 'accumulation', class: 'numbers' }, ctx.text);
     const formatsTitle = el('h3', {}, ctx.text);
     ctx.bindText(formatsTitle, {

@@ -25,7 +25,7 @@ import { summarize, paretoFront } from '../app/stats.js';
 import { EXTREMES } from './lab-extremes.js';
 import { KNOBS } from './lab-knobs.js';
 import { findPage } from '../course.js';
-import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
 import { WITHIN_SHARE, DEFAULT_CLAIMS, defaultNote } from '../app/defaults.js';
 
 export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
@@ -235,6 +235,10 @@ export default {
     });
     const verdict = el('p', { 'data-testid': 'lab-verdict' }, ctx.text);
     const plotBox = el('div', { class: 'plots' }, ctx.text);
+    describePlot(ctx, plotBox, {
+      pt: 'Gráfico: RMSE contra ms por quadro, em escalas log, uma série por tonalização, com a fronteira de Pareto e o padrão do site; os números estão na tabela.',
+      en: "Chart: RMSE against ms a frame, on log scales, one series a shading, with the Pareto front and the site's default; the numbers are in the table.",
+    });
     const table = el('table', { 'data-testid': 'lab-table' }, ctx.text);
     // The extremes suite: each family, what holds there, and the test that holds it.
     ctx.bindText(el('h3', {}, ctx.text), {

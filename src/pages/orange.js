@@ -19,7 +19,7 @@ import { summarize } from '../app/stats.js';
 import { numbersIn } from '../app/i18n.js';
 import { staleMark } from '../app/staleMark.js';
 import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
-import { loadUPlot, themedAxes, legendValues } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
 
 /** The baked field's size, and the measurements' fixed image size. */
 export const FIELD_SIZE = [512, 256];
@@ -128,6 +128,10 @@ export default {
       en: `Geometric modelling: how many triangles displacement needs (${MEASURE_SIZE} × ${MEASURE_SIZE}, against the bump-mapped orange at ${BASE_DIVISIONS} divisions)`,
     });
     const plotBox = el('div', { class: 'plot', 'data-testid': 'orange-plot' }, ctx.text);
+    describePlot(ctx, plotBox, {
+      pt: 'Gráfico: o erro RMS (por dentro) da laranja deslocada e seus ms por quadro contra os triângulos; os números estão na tabela.',
+      en: "Chart: the displaced orange's RMS error (inside) and its ms a frame against its triangles; the numbers are in the table.",
+    });
     const curveTable = el('table', { 'data-testid': 'triangles', class: 'numbers' }, ctx.text);
     const stale = staleMark(ctx, curveTable, params, ['amplitude'], (m) =>
       numbersIn({

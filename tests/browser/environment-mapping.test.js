@@ -85,6 +85,13 @@ describe.concurrent('environment mapping', () => {
         document.querySelector('[data-testid=fresnel-plot] .u-legend'),
       );
       expect(await legend()).toContain('exact');
+      // A screen reader gets the chart as an image named by what it plots, in each language.
+      const named = () =>
+        page.$eval('[data-testid=fresnel-plot]', (b) => [
+          b.getAttribute('role'),
+          b.getAttribute('aria-label'),
+        ]);
+      expect(await named()).toEqual(['img', expect.stringMatching(/^Chart: the Fresnel/)]);
       // With the cursor off the plot the legend's values are blank, not uPlot's "--" (which
       // reads as missing data); on the plot, a value in the page's language (app/plot.js).
       const values = () =>
@@ -133,6 +140,7 @@ describe.concurrent('environment mapping', () => {
           (l) => l.textContent === 'exato',
         ),
       );
+      expect(await named()).toEqual(['img', expect.stringMatching(/^Gráfico: a refletância/)]);
       expect(errors).toEqual([]);
     } finally {
       await page.close();
