@@ -7,6 +7,7 @@
 import GUI from 'lil-gui';
 import { setLang, lang, t, bindText, onLang } from './i18n.js';
 import { el } from './dom.js';
+import { localNumberBoxes } from './numberBoxes.js';
 
 /**
  * @param {HTMLElement} root
@@ -48,23 +49,7 @@ export function createPageFrame(root, h1, entry) {
   const guiHost = el('div', { class: 'gui-host' }, aside);
   const text = el('div', { class: 'text' }, aside);
   const gui = new GUI({ container: guiHost, title: 'Controls' });
-  // A decimal comma typed in a number box (a Portuguese student's 0,25): lil-gui reads the box
-  // with parseFloat, which stops at the comma, and silently set 0. On a Portuguese page the comma
-  // is the decimal separator, so it becomes a point before lil-gui reads the box (this listener
-  // runs first: the capture phase, on an ancestor). A touch screen's box is a browser number box,
-  // which reads the comma by its own locale.
-  guiHost.addEventListener(
-    'input',
-    (e) => {
-      const box = e.target;
-      if (lang() !== 'pt' || !(box instanceof HTMLInputElement) || box.type !== 'text') return;
-      if (!box.closest('.lil-number') || !box.value.includes(',')) return;
-      const at = box.selectionStart;
-      box.value = box.value.replace(/,/g, '.');
-      if (at !== null) box.setSelectionRange(at, at);
-    },
-    true,
-  );
+  localNumberBoxes(() => gui.controllersRecursive());
   onLang(() => gui.title(t({ pt: 'Controles', en: 'Controls' })));
   return { main, stage, canvas, statusEl, aside, guiHost, text, gui, showTitles };
 }

@@ -1,7 +1,7 @@
 /**
  * Declared controls in the panel: controls that do not apply to the current choice are hidden,
- * every label and dropdown option is in the page's language, and a Portuguese number box reads
- * the decimal comma.
+ * every label and dropdown option is in the page's language, and a Portuguese number box shows and
+ * reads the decimal comma.
  */
 import { describe, it, expect } from 'vitest';
 import { openPage, setControl } from '../support/pages.js';
@@ -58,7 +58,7 @@ describe('declared controls', () => {
     }
   });
 
-  it('in Portuguese every dropdown option is in Portuguese, a number box takes the decimal comma, and switching language rewrites them', async () => {
+  it('in Portuguese every dropdown option is in Portuguese, a number box shows and takes the decimal comma, and switching language rewrites them', async () => {
     const { page, errors } = await openPage('page.html?p=teapot&capture&lang=pt&scale=0.25');
     try {
       let p = await panel(page);
@@ -80,10 +80,17 @@ describe('declared controls', () => {
       await box.click({ count: 3 });
       await page.keyboard.type('1,25');
       await page.keyboard.press('Enter');
-      expect(await box.evaluate((b) => b.value)).toBe('1.25');
+      // Shown with the decimal comma once the box is left, and what the page took is 1.25.
+      expect(await box.evaluate((b) => b.value)).toBe('1,25');
+      // The arrow keys step from the value shown (lil-gui alone read "1,25" as 1 there too).
+      await box.click();
+      await page.keyboard.press('ArrowUp');
+      await page.keyboard.press('Enter');
+      expect(await box.evaluate((b) => b.value)).toBe('1,3');
       await page.click('[data-testid=lang]');
       p = await panel(page);
       expect(p.options.shading).toEqual(['Phong (per fragment)', 'Gouraud (per vertex)']);
+      expect(await box.evaluate((b) => b.value)).toBe('1.3');
       // The choice survives the switch: the display shows the chosen option in the new language.
       const shown = await page.evaluate(
         () =>
