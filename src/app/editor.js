@@ -429,6 +429,11 @@ export function createEditor({
     navigator.clipboard?.writeText(url).catch(() => {});
   });
 
+  // The pipeline panel's words (the free uniforms' title) and number boxes follow the language
+  // (a switch draws it again; the student's values are kept in each program's handle).
+  whenLang(() => {
+    if (!root.hidden) renderPipeline();
+  });
   return {
     open() {
       root.hidden = false;

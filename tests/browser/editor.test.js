@@ -217,6 +217,18 @@ describe('the shader editor', () => {
         (n) => n.textContent === 'gain',
       ),
     );
+    await setControl(page, 'gain', 0.5, '[data-testid=pipeline]');
+    await page.evaluate(() => window.__lab.nextFrame());
+    // A language switch rewrites the panel's words and keeps what the student set.
+    const words = () =>
+      page.$eval('[data-testid=pipeline]', (p) => ({
+        title: p.querySelector('.lil-title')?.textContent,
+        gain: /** @type {HTMLInputElement|null} */ (p.querySelector('.lil-number input'))?.value,
+      }));
+    expect(await words()).toEqual({ title: 'Free uniforms', gain: '0.5' });
+    await page.click('[data-testid=lang]');
+    await page.waitForFunction(() => document.documentElement.lang === 'pt-BR');
+    expect(await words()).toEqual({ title: 'Uniformes livres', gain: '0,5' });
     await setControl(page, 'gain', 1, '[data-testid=pipeline]');
     await page.evaluate(() => window.__lab.nextFrame());
     expect(same(await captureCanvas(page), before)).toBe(true);
