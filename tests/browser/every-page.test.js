@@ -96,7 +96,11 @@ describe.concurrent(
           await page.waitForFunction(() => document.documentElement.lang === 'en');
           expect(['en', ...(await seriousViolations(page))]).toEqual(['en']);
           const keys = await tabWalk(page);
-          expect({ path, missing: keys.missing, invisible: keys.invisible }).toEqual({
+          // (The message names what was missed, for a report that keeps only its first line.)
+          expect(
+            { path, missing: keys.missing, invisible: keys.invisible },
+            `Tab walk on ${path}: ${JSON.stringify(keys)}`,
+          ).toEqual({
             path,
             missing: [],
             invisible: [],

@@ -1,15 +1,21 @@
 /**
  * `npm run test:repeat -- N`: run the browser suite N times (on LAB_RENDERER's renderer) and
  * report every test whose result was not the same in all runs (flaky), and every test that
- * failed in all of them. Exits non-zero when there is either.
+ * failed in all of them, each with the runs it failed in and the first line of its failure.
+ * Exits non-zero when there is either. Each run's report and output stay in
+ * test-results/repeat-<renderer>/ (run-N.json, run-N.log: the whole failure, diff included).
  */
 import { spawnSync } from 'node:child_process';
-import { mkdirSync, readFileSync, rmSync } from 'node:fs';
+import { closeSync, mkdirSync, openSync, readFileSync, rmSync } from 'node:fs';
 import { selectedRenderer } from './chromium.js';
 
 const runs = Number(process.argv[2] ?? 20);
+/** Files or filters after N (`npm run test:repeat -- 20 tests/browser/every-page.test.js`). */
+const only = process.argv.slice(3);
 if (!Number.isInteger(runs) || runs < 2) {
-  console.error('usage: npm run test:repeat -- N   (N >= 2 runs of the browser suite)');
+  console.error(
+    'usage: npm run test:repeat -- N [file ...]   (N >= 2 runs of the browser suite, or of those files)',
+  );
   process.exit(2);
 }
 const renderer = selectedRenderer().name;
@@ -18,14 +24,18 @@ mkdirSync(dir, { recursive: true });
 
 /** @type {Map<string, string[]>} test -> status in each run */
 const results = new Map();
+/** @type {Map<string, string[]>} test -> "run N: first line of the failure", a failed run each */
+const failures = new Map();
 for (let i = 0; i < runs; i++) {
   const out = `${dir}/run-${i + 1}.json`;
   rmSync(out, { force: true });
   const t0 = Date.now();
-  spawnSync('npx', ['vitest', 'run', '--project', 'browser'], {
-    stdio: ['ignore', 'ignore', 'inherit'],
+  const log = openSync(`${dir}/run-${i + 1}.log`, 'w');
+  spawnSync('npx', ['vitest', 'run', '--project', 'browser', ...only], {
+    stdio: ['ignore', log, log],
     env: { ...process.env, LAB_REPORT: out },
   });
+  closeSync(log);
   /** @type {any} */
   let report;
   try {
@@ -43,7 +53,13 @@ for (let i = 0; i < runs; i++) {
       const list = results.get(key) ?? Array(i).fill('absent');
       list.push(a.status);
       results.set(key, list);
-      if (a.status === 'failed') failed++;
+      if (a.status === 'failed') {
+        failed++;
+        const first = String(a.failureMessages?.[0] ?? '')
+          .split('\n')[0]
+          .slice(0, 300);
+        failures.set(key, [...(failures.get(key) ?? []), `run ${i + 1}: ${first}`]);
+      }
     }
   }
   for (const list of results.values()) if (list.length < i + 1) list.push('absent');
@@ -62,6 +78,11 @@ for (const [name, s] of flaky) {
     s.reduce((/** @type {Record<string, number>} */ c, x) => ((c[x] = (c[x] ?? 0) + 1), c), {}),
   );
   console.log(`  flaky: ${name} (${counts.map(([k, n]) => `${n} ${k}`).join(', ')})`);
+  for (const f of failures.get(name) ?? []) console.log(`    ${f}`);
 }
-for (const [name] of broken) console.log(`  failing: ${name}`);
+for (const [name] of broken) {
+  console.log(`  failing: ${name}`);
+  for (const f of (failures.get(name) ?? []).slice(0, 3)) console.log(`    ${f}`);
+}
+if (flaky.length || broken.length) console.log(`  (whole failures: ${dir}/run-N.log)`);
 process.exit(flaky.length || broken.length ? 1 : 0);
