@@ -32,24 +32,38 @@ export async function tabWalk(page) {
     /** @type {Map<string, string>} */
     const seen = new Map();
     /** @type {any} */ (window).__tabSeen = seen;
+    // A control's ring is judged while it has the focus, when the next Tab is pressed (and the
+    // last one at the end), not at its focusin: the control Tab reaches as it comes back into the
+    // page from the browser's side was once judged without its ring at that instant (the home
+    // link, in the suite on a busy machine), though it shows one.
+    /** @type {HTMLElement|null} */
+    let current = null;
+    const judge = () => {
+      const e = current;
+      current = null;
+      if (!e?.dataset.kb) return;
+      const shown =
+        getComputedStyle(e).opacity === '0'
+          ? (e.parentElement?.querySelector('.lil-display') ?? e)
+          : e;
+      const cs = getComputedStyle(shown);
+      const visible = cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) >= 2;
+      seen.set(
+        e.dataset.kb,
+        visible ? '' : `${e.tagName} ${(e.textContent ?? '').trim().slice(0, 30)}`,
+      );
+    };
+    /** @type {any} */ (window).__tabJudge = judge;
     document.addEventListener(
       'focusin',
       (ev) => {
+        judge();
         const e = /** @type {HTMLElement} */ (ev.target);
-        if (!e?.dataset?.kb) return;
-        const shown =
-          getComputedStyle(e).opacity === '0'
-            ? (e.parentElement?.querySelector('.lil-display') ?? e)
-            : e;
-        const cs = getComputedStyle(shown);
-        const visible = cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) >= 2;
-        seen.set(
-          e.dataset.kb,
-          visible ? '' : `${e.tagName} ${(e.textContent ?? '').trim().slice(0, 30)}`,
-        );
+        if (e?.dataset?.kb) current = e;
       },
       true,
     );
+    document.addEventListener('keydown', (ev) => ev.key === 'Tab' && judge(), true);
     /** @type {HTMLElement|null} */ (document.activeElement)?.blur();
     return all.length;
   });
@@ -58,6 +72,7 @@ export async function tabWalk(page) {
   const r = await page.evaluate(() => {
     /** @type {Map<string, string>} */
     const seen = /** @type {any} */ (window).__tabSeen;
+    /** @type {any} */ (window).__tabJudge();
     return {
       missing: [...document.querySelectorAll('[data-kb]')]
         .filter((e) => !seen.has(/** @type {HTMLElement} */ (e).dataset.kb ?? ''))
