@@ -6,12 +6,29 @@
  * lil-gui's transparent inputs show it on the display beside them). tabindex -1 is out of the
  * order on purpose (lil-gui's colour swatch: its hex field is the keyboard's way to that colour).
  *
- * Focus is recorded in the page as it moves (a focusin listener), so a walk is one key press a
- * control and two evaluations, not an evaluation a press.
+ * Focus is recorded in the page as it moves (listeners), so a walk is one key press a control
+ * and two evaluations, not an evaluation a press. A control's ring is judged while it has the
+ * focus: at the next Tab press (the last one at the end of the walk), on the element that then
+ * has the focus. Judging at its focusin was seen to miss the ring twice in the suite on a busy
+ * machine (the first control the walk reached, each time), and once more judged at the next Tab
+ * but through the focusin path. The page counts as focused for the whole walk
+ * (`emulateFocusedPage`): :focus-visible needs a focused page, and a headless window is not
+ * always one while other windows come and go. A control that loses the focus without a Tab
+ * (taken by a script) is reported as such, not as a missing ring.
  * @param {import('puppeteer-core').Page} page
  * @returns {Promise<{ total: number, missing: string[], invisible: string[] }>}
  */
 export async function tabWalk(page) {
+  await page.emulateFocusedPage(true);
+  try {
+    return await walk(page);
+  } finally {
+    if (!page.isClosed()) await page.emulateFocusedPage(false);
+  }
+}
+
+/** @param {import('puppeteer-core').Page} page */
+async function walk(page) {
   const total = await page.evaluate(() => {
     const all = [
       ...document.querySelectorAll(
@@ -29,19 +46,15 @@ export async function tabWalk(page) {
       );
     });
     all.forEach((e, i) => e.setAttribute('data-kb', String(i)));
-    /** @type {Map<string, string>} */
+    /** @type {Map<string, string>} data-kb -> '' (ring seen) or what was wrong */
     const seen = new Map();
     /** @type {any} */ (window).__tabSeen = seen;
-    // A control's ring is judged while it has the focus, when the next Tab is pressed (and the
-    // last one at the end), not at its focusin: the control Tab reaches as it comes back into the
-    // page from the browser's side was once judged without its ring at that instant (the home
-    // link, in the suite on a busy machine), though it shows one.
-    /** @type {HTMLElement|null} */
-    let current = null;
+    const name = (/** @type {HTMLElement} */ e) =>
+      `${e.tagName} ${(e.textContent ?? '').trim().slice(0, 30)}`;
+    /** The control that has the focus now: its ring, read while it has it. */
     const judge = () => {
-      const e = current;
-      current = null;
-      if (!e?.dataset.kb) return;
+      const e = /** @type {HTMLElement|null} */ (document.activeElement);
+      if (!e?.dataset?.kb) return;
       const shown =
         getComputedStyle(e).opacity === '0'
           ? (e.parentElement?.querySelector('.lil-display') ?? e)
@@ -50,16 +63,30 @@ export async function tabWalk(page) {
       const visible = cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) >= 2;
       seen.set(
         e.dataset.kb,
-        visible ? '' : `${e.tagName} ${(e.textContent ?? '').trim().slice(0, 30)}`,
+        visible
+          ? ''
+          : `${name(e)} (outline ${cs.outlineStyle} ${cs.outlineWidth}, :focus-visible ${e.matches(':focus-visible')}, page focused ${document.hasFocus()})`,
       );
     };
     /** @type {any} */ (window).__tabJudge = judge;
     document.addEventListener(
       'focusin',
       (ev) => {
-        judge();
         const e = /** @type {HTMLElement} */ (ev.target);
-        if (e?.dataset?.kb) current = e;
+        // Reached; judged at the next Tab unless something else takes the focus first.
+        if (e?.dataset?.kb && !seen.has(e.dataset.kb)) seen.set(e.dataset.kb, 'pending');
+      },
+      true,
+    );
+    document.addEventListener(
+      'focusout',
+      (ev) => {
+        const e = /** @type {HTMLElement} */ (ev.target);
+        const to = /** @type {HTMLElement|null} */ (ev.relatedTarget);
+        // Focus moved to another control of the page with no Tab: a script took it.
+        if (e?.dataset?.kb && seen.get(e.dataset.kb) === 'pending' && to?.dataset?.kb) {
+          seen.set(e.dataset.kb, `${name(e)} lost the focus to ${name(to)} without a Tab`);
+        }
       },
       true,
     );
@@ -77,7 +104,13 @@ export async function tabWalk(page) {
       missing: [...document.querySelectorAll('[data-kb]')]
         .filter((e) => !seen.has(/** @type {HTMLElement} */ (e).dataset.kb ?? ''))
         .map((e) => `${e.tagName} ${e.className} ${(e.textContent ?? '').trim().slice(0, 30)}`),
-      invisible: [...seen.values()].filter((v) => v !== ''),
+      invisible: [...seen.entries()]
+        .filter(([, v]) => v !== '')
+        .map(([k, v]) => {
+          if (v !== 'pending') return v;
+          const e = /** @type {HTMLElement} */ (document.querySelector(`[data-kb="${k}"]`));
+          return `${e.tagName} ${(e.textContent ?? '').trim().slice(0, 30)} (reached, never judged: it lost the focus before the next Tab)`;
+        }),
     };
   });
   return { total, ...r };
