@@ -125,7 +125,12 @@ export function chromiumArgs(renderer = selectedRenderer()) {
     // stay alive, frozen with its WebGL context, and the next page of that tab would need a new
     // renderer process (measured: 24 new renderers in 12 loads, none without the cache; a load and
     // its leaving cost 0.78 s and 1.3 CPU-s with it, 0.5 s and 0.85 CPU-s without).
-    '--disable-features=BackForwardCache',
+    //
+    // No omnibox popup pages: each new window of this Chromium (156) preloads its address bar's
+    // popup as two WebUI pages (chrome://omnibox-popup.top-chrome) in a renderer of their own,
+    // though headless shows no address bar (measured: 1.4 to 1.6 CPU-s a new window with them,
+    // 0.6 to 0.8 without).
+    '--disable-features=BackForwardCache,WebUIOmniboxPopup,WebUIOmniboxAimPopup',
     '--no-first-run',
     '--hide-scrollbars',
     '--force-color-profile=srgb',
