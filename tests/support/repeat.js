@@ -4,8 +4,10 @@
  * failed in all of them, each with the runs it failed in and the first line of its failure.
  * Exits non-zero when there is either. Each run's report and output stay in
  * test-results/repeat-<renderer>/ (run-N.json, run-N.log: the whole failure, diff included).
+ * Ctrl-C (SIGINT) stops it: the run under way is dropped and the finished ones are reported
+ * (exit code 130 when nothing was flaky, so a stopped repeat never reads as a passed one).
  */
-import { spawnSync } from 'node:child_process';
+import { spawn } from 'node:child_process';
 import { closeSync, mkdirSync, openSync, readFileSync, rmSync } from 'node:fs';
 import { selectedRenderer } from './chromium.js';
 
@@ -26,16 +28,31 @@ mkdirSync(dir, { recursive: true });
 const results = new Map();
 /** @type {Map<string, string[]>} test -> "run N: first line of the failure", a failed run each */
 const failures = new Map();
-for (let i = 0; i < runs; i++) {
+let stopped = false;
+/** @type {import('node:child_process').ChildProcess|null} */
+let child = null;
+process.on('SIGINT', () => {
+  stopped = true;
+  child?.kill('SIGINT');
+});
+let done = 0;
+for (let i = 0; i < runs && !stopped; i++) {
   const out = `${dir}/run-${i + 1}.json`;
   rmSync(out, { force: true });
   const t0 = Date.now();
   const log = openSync(`${dir}/run-${i + 1}.log`, 'w');
-  spawnSync('npx', ['vitest', 'run', '--project', 'browser', ...only], {
-    stdio: ['ignore', log, log],
-    env: { ...process.env, LAB_REPORT: out },
+  await new Promise((resolve) => {
+    child = spawn('npx', ['vitest', 'run', '--project', 'browser', ...only], {
+      stdio: ['ignore', log, log],
+      env: { ...process.env, LAB_REPORT: out },
+    });
+    child.on('exit', resolve);
+    child.on('error', resolve);
   });
+  child = null;
   closeSync(log);
+  if (stopped) break;
+  done = i + 1;
   /** @type {any} */
   let report;
   try {
@@ -71,7 +88,7 @@ for (let i = 0; i < runs; i++) {
 const flaky = [...results].filter(([, s]) => new Set(s).size > 1);
 const broken = [...results].filter(([, s]) => new Set(s).size === 1 && s[0] === 'failed');
 console.log(
-  `[${renderer}] ${runs} runs, ${results.size} tests: ${flaky.length} flaky, ${broken.length} failing every time`,
+  `[${renderer}] ${done} runs${stopped ? ` (stopped: ${done} of ${runs} finished)` : ''}, ${results.size} tests: ${flaky.length} flaky, ${broken.length} failing every time`,
 );
 for (const [name, s] of flaky) {
   const counts = Object.entries(
@@ -85,4 +102,4 @@ for (const [name] of broken) {
   for (const f of (failures.get(name) ?? []).slice(0, 3)) console.log(`    ${f}`);
 }
 if (flaky.length || broken.length) console.log(`  (whole failures: ${dir}/run-N.log)`);
-process.exit(flaky.length || broken.length ? 1 : 0);
+process.exit(flaky.length || broken.length ? 1 : stopped ? 130 : 0);
