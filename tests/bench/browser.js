@@ -5,16 +5,14 @@
  * texture filters' error and frame time.
  */
 import puppeteer from 'puppeteer-core';
-import { ensureChromium, chromiumArgs } from '../support/chromium.js';
+import { ensureChromium, chromiumArgs, removeProfile } from '../support/chromium.js';
 import { startSite } from '../support/server.js';
 
 /** @param {(title: string, r: Record<string, any>, targets: [string, boolean][]) => void} report */
 export async function runBrowserBenches(report) {
   const site = await startSite();
-  const browser = await puppeteer.launch({
-    executablePath: ensureChromium(),
-    args: chromiumArgs(),
-  });
+  const args = chromiumArgs();
+  const browser = await puppeteer.launch({ executablePath: ensureChromium(), args });
   try {
     {
       const page = await browser.newPage();
@@ -159,6 +157,7 @@ export async function runBrowserBenches(report) {
     }
   } finally {
     await browser.close();
+    removeProfile(args);
     await site.close();
   }
 }

@@ -9,7 +9,12 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import puppeteer from 'puppeteer-core';
-import { ensureChromium, chromiumArgs, selectedRenderer } from '../support/chromium.js';
+import {
+  ensureChromium,
+  chromiumArgs,
+  removeProfile,
+  selectedRenderer,
+} from '../support/chromium.js';
 import { startSite } from '../support/server.js';
 import { KNOBS } from '../../src/pages/lab-knobs.js';
 import { paretoFront } from '../../src/app/stats.js';
@@ -17,7 +22,8 @@ import { paretoFront } from '../../src/app/stats.js';
 const ROOT = new URL('../../', import.meta.url).pathname;
 const renderer = selectedRenderer();
 const site = await startSite();
-const browser = await puppeteer.launch({ executablePath: ensureChromium(), args: chromiumArgs() });
+const args = chromiumArgs();
+const browser = await puppeteer.launch({ executablePath: ensureChromium(), args });
 try {
   const page = await browser.newPage();
   await page.setViewport({ width: 1280, height: 900, deviceScaleFactor: 1 });
@@ -124,5 +130,6 @@ try {
   );
 } finally {
   await browser.close();
+  removeProfile(args);
   await site.close();
 }

@@ -4,7 +4,7 @@
  * Through the page as a student uses it (clicks, typing, a file chooser, a download).
  */
 import { describe, it, expect } from 'vitest';
-import { mkdtempSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
@@ -131,6 +131,7 @@ void main() { gl_FragColor = texture2D(u_tex0, gl_FragCoord.xy / u_resolution); 
       expect(errors).toEqual([]);
     } finally {
       await page.close();
+      rmSync(dir, { recursive: true, force: true });
     }
   });
 
@@ -162,6 +163,7 @@ void main() { gl_FragColor = texture2D(u_tex0, gl_FragCoord.xy / u_resolution); 
       expect(errors).toEqual([]);
     } finally {
       await page.close();
+      rmSync(dir, { recursive: true, force: true });
     }
   });
 });

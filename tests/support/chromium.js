@@ -13,7 +13,7 @@
  * fallback) stops the suite with one line.
  */
 import { execFileSync, spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync } from 'node:fs';
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
@@ -136,6 +136,16 @@ export function chromiumArgs(renderer = selectedRenderer()) {
     '--force-color-profile=srgb',
     `--user-data-dir=${mkdtempSync(join(tmpdir(), 'shading-lab-chromium-'))}`,
   ];
+}
+
+/**
+ * Remove the fresh profile `chromiumArgs` made (call it once the browser has closed), so that
+ * runs leave no profiles behind in the temporary folder (about 4.5 MB each).
+ * @param {string[]} args  the arguments the browser was launched with
+ */
+export function removeProfile(args) {
+  const dir = args.find((a) => a.startsWith('--user-data-dir='))?.slice('--user-data-dir='.length);
+  if (dir?.startsWith(tmpdir())) rmSync(dir, { recursive: true, force: true });
 }
 
 /**

@@ -6,7 +6,13 @@
  * `inject('renderer')` again (tests/support/renderer-check.js).
  */
 import puppeteer from 'puppeteer-core';
-import { ensureChromium, chromiumArgs, checkRenderer, selectedRenderer } from './chromium.js';
+import {
+  ensureChromium,
+  chromiumArgs,
+  checkRenderer,
+  removeProfile,
+  selectedRenderer,
+} from './chromium.js';
 import { startSite } from './server.js';
 
 /** @param {import('vitest/node').TestProject} project */
@@ -14,17 +20,15 @@ export default async function setup(project) {
   const renderer = selectedRenderer();
   const executablePath = ensureChromium(renderer);
   const site = await startSite();
-  const browser = await puppeteer.launch({
-    executablePath,
-    args: chromiumArgs(renderer),
-    headless: true,
-  });
+  const args = chromiumArgs(renderer);
+  const browser = await puppeteer.launch({ executablePath, args, headless: true });
   try {
     const rendererString = await checkRenderer(browser, renderer);
     console.log(`[shading-lab] browser suite on ${renderer.name}: ${rendererString}`);
     project.provide('renderer', { name: renderer.name, string: rendererString });
   } catch (e) {
     await browser.close();
+    removeProfile(args);
     await site.close();
     throw e;
   }
@@ -32,6 +36,7 @@ export default async function setup(project) {
   project.provide('baseUrl', site.url);
   return async () => {
     await browser.close();
+    removeProfile(args);
     await site.close();
   };
 }

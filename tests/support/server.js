@@ -7,7 +7,7 @@
  * (tests/probe/*.html) and goes to a fresh folder of its own, never to dist/.
  * `startSite({ dev: true })` serves the sources through Vite's dev server instead.
  */
-import { mkdtempSync } from 'node:fs';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { build, createServer, preview } from 'vite';
@@ -59,5 +59,12 @@ export async function startSite({ dev = false } = {}) {
     logLevel: 'warn',
   });
   const addr = /** @type {import('node:net').AddressInfo} */ (server.httpServer?.address());
-  return { url: `http://127.0.0.1:${addr.port}/`, close: () => server.close() };
+  return {
+    url: `http://127.0.0.1:${addr.port}/`,
+    // The build goes with the server: a run leaves nothing in the temporary folder.
+    close: async () => {
+      await server.close();
+      rmSync(outDir, { recursive: true, force: true });
+    },
+  };
 }
