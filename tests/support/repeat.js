@@ -31,9 +31,11 @@ const failures = new Map();
 let stopped = false;
 /** @type {import('node:child_process').ChildProcess|null} */
 let child = null;
+// The run is a process group of its own (npx, vitest, its workers, Chromium): npx does not pass
+// a signal on, so the stop goes to the whole group (a terminal's Ctrl-C reaches this process).
 process.on('SIGINT', () => {
   stopped = true;
-  child?.kill('SIGINT');
+  if (child?.pid) process.kill(-child.pid, 'SIGINT');
 });
 let done = 0;
 for (let i = 0; i < runs && !stopped; i++) {
@@ -45,6 +47,7 @@ for (let i = 0; i < runs && !stopped; i++) {
     child = spawn('npx', ['vitest', 'run', '--project', 'browser', ...only], {
       stdio: ['ignore', log, log],
       env: { ...process.env, LAB_REPORT: out },
+      detached: true,
     });
     child.on('exit', resolve);
     child.on('error', resolve);
