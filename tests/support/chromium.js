@@ -15,7 +15,7 @@
 import { execFileSync, spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { basename, dirname, join } from 'node:path';
 
 const CANDIDATES = ['/usr/bin/chromium', 'chromium', 'chromium-browser', 'google-chrome'];
 
@@ -145,7 +145,10 @@ export function chromiumArgs(renderer = selectedRenderer()) {
  */
 export function removeProfile(args) {
   const dir = args.find((a) => a.startsWith('--user-data-dir='))?.slice('--user-data-dir='.length);
-  if (dir?.startsWith(tmpdir())) rmSync(dir, { recursive: true, force: true });
+  // Only a profile chromiumArgs made: a folder of the temporary folder with its prefix (the
+  // repository itself may be in the temporary folder, as CI's clean clone is).
+  if (dir && dirname(dir) === tmpdir() && basename(dir).startsWith('shading-lab-chromium-'))
+    rmSync(dir, { recursive: true, force: true });
 }
 
 /**

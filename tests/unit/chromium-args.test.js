@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromiumArgs, removeProfile, RENDERERS } from '../support/chromium.js';
 
@@ -16,8 +17,8 @@ describe('the browser suite launch flags (tests/support/chromium.js)', () => {
     expect([existsSync(dir(a)), existsSync(dir(b))]).toEqual([false, false]);
   });
 
-  it('removeProfile leaves a folder outside the temporary folder alone', () => {
-    const here = mkdtempSync(join(process.cwd(), 'test-results-profile-'));
+  it('removeProfile leaves alone a folder it did not make (in the temporary folder or not)', () => {
+    const here = mkdtempSync(join(tmpdir(), 'shading-lab-not-a-profile-'));
     try {
       removeProfile([`--user-data-dir=${here}`]);
       expect(existsSync(here)).toBe(true);
