@@ -69,6 +69,7 @@ async function walk(page) {
       );
     };
     /** @type {any} */ (window).__tabJudge = judge;
+    /** @type {any} */ (window).__tabName = name;
     document.addEventListener(
       'focusin',
       (ev) => {
@@ -108,8 +109,8 @@ async function walk(page) {
         .filter(([, v]) => v !== '')
         .map(([k, v]) => {
           if (v !== 'pending') return v;
-          const e = /** @type {HTMLElement} */ (document.querySelector(`[data-kb="${k}"]`));
-          return `${e.tagName} ${(e.textContent ?? '').trim().slice(0, 30)} (reached, never judged: it lost the focus before the next Tab)`;
+          const e = document.querySelector(`[data-kb="${k}"]`);
+          return `${/** @type {any} */ (window).__tabName(e)} (reached, never judged: it lost the focus before the next Tab)`;
         }),
     };
   });
