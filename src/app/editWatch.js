@@ -43,10 +43,11 @@ export function createEditWatch({
         },
         'error',
       ),
-    edited: () => {
+    edited: (ms) => {
       if (lost()) return;
       const id = page();
       markUnverified(store, id, false);
+      lab.editedFrameMs = ms;
       lab.editsVerified = (lab.editsVerified ?? 0) + 1;
       if (showing()) status(null); // "not finished" is no longer true
       if (!guardedLoops(gl)) return;

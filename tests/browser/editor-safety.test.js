@@ -169,26 +169,41 @@ describe('the loop guard', () => {
     const { page, errors } = r;
     await openEditor(page);
     const verified = await page.evaluate(() => window.__lab.editsVerified ?? 0);
+    // Said while the frame runs: a record the page keeps (an observer installed before the edit)
+    // holds the first "not finished" notice with the verified count and status line at that
+    // moment, so a test's poll that comes late under load cannot miss it.
+    await page.evaluate(() => {
+      const notice = /** @type {HTMLElement} */ (
+        document.querySelector('[data-testid=gpu-notice]')
+      );
+      const rec = /** @type {any} */ ({ seen: false });
+      /** @type {any} */ (window).__lateNotice = rec;
+      new MutationObserver((_, obs) => {
+        if (!/has not finished after \d+\.\d s/.test(notice.textContent ?? '')) return;
+        Object.assign(rec, {
+          seen: true,
+          notice: notice.textContent,
+          verified: window.__lab.editsVerified ?? 0,
+          status: document.querySelector('.stage .status')?.textContent,
+        });
+        obs.disconnect();
+      }).observe(notice, { childList: true, characterData: true, subtree: true });
+    });
     await paste(page, HEAVY);
     expect(await page.evaluate(() => window.__lab.editor.lastResult.ok)).toBe(true);
-    // Said while the frame runs: the page answers (this evaluate returns) before it is verified.
+    // Whichever comes first; the record says whether the page's own timer spoke while the frame
+    // was still unverified (the page was not blocked by it).
     const seen = await page.waitForFunction(
-      (n) => {
-        const notice = document.querySelector('[data-testid=gpu-notice]')?.textContent ?? '';
-        return /has not finished after \d+\.\d s/.test(notice)
-          ? {
-              notice,
-              verified: window.__lab.editsVerified ?? 0,
-              status: document.querySelector('.stage .status')?.textContent,
-            }
-          : (window.__lab.editsVerified ?? 0) > n
-            ? { notice: 'finished before it was said', verified: window.__lab.editsVerified }
-            : false;
-      },
+      (n) => /** @type {any} */ (window).__lateNotice.seen || (window.__lab.editsVerified ?? 0) > n,
       { polling: 50, timeout: 60_000 },
       verified,
     );
-    const at = /** @type {any} */ (await seen.jsonValue());
+    await seen.dispose();
+    const at = await page.evaluate(() => ({
+      .../** @type {any} */ (window).__lateNotice,
+      frameMs: window.__lab.editedFrameMs,
+    }));
+    expect(at.seen, `no "not finished" notice; the frame took ${at.frameMs} ms`).toBe(true);
     expect(at.notice).toMatch(/has not finished after/);
     expect(at.verified).toBe(verified);
     expect(at.status).toMatch(/has not finished after/);

@@ -106,6 +106,9 @@ export function ensureChromium(renderer = selectedRenderer()) {
   );
 }
 
+/** The name each fresh profile starts with: `removeProfile` removes only such folders. */
+const PROFILE_PREFIX = 'shading-lab-chromium-';
+
 /** The launch flags for headless Chromium with WebGL 2 on `renderer`, and a fresh profile. */
 export function chromiumArgs(renderer = selectedRenderer()) {
   return [
@@ -134,7 +137,7 @@ export function chromiumArgs(renderer = selectedRenderer()) {
     '--no-first-run',
     '--hide-scrollbars',
     '--force-color-profile=srgb',
-    `--user-data-dir=${mkdtempSync(join(tmpdir(), 'shading-lab-chromium-'))}`,
+    `--user-data-dir=${mkdtempSync(join(tmpdir(), PROFILE_PREFIX))}`,
   ];
 }
 
@@ -147,7 +150,7 @@ export function removeProfile(args) {
   const dir = args.find((a) => a.startsWith('--user-data-dir='))?.slice('--user-data-dir='.length);
   // Only a profile chromiumArgs made: a folder of the temporary folder with its prefix (the
   // repository itself may be in the temporary folder, as CI's clean clone is).
-  if (dir && dirname(dir) === tmpdir() && basename(dir).startsWith('shading-lab-chromium-'))
+  if (dir && dirname(dir) === tmpdir() && basename(dir).startsWith(PROFILE_PREFIX))
     rmSync(dir, { recursive: true, force: true });
 }
 
