@@ -25,6 +25,40 @@ let context = null;
 let idle = [];
 /** @type {WeakMap<import('puppeteer-core').Page, () => Promise<void>>} */
 const realClose = new WeakMap();
+/** @type {WeakMap<import('puppeteer-core').Page, import('puppeteer-core').Page['click']>} */
+const realClick = new WeakMap();
+
+/**
+ * What the page showed of `selector` when a click on it failed: puppeteer's "not clickable" says
+ * only that no box of the element was inside the viewport (seen once, under load, on a button
+ * that is always there), so the error carries the element's boxes and the viewport's state.
+ * @param {import('puppeteer-core').Page} page @param {string} selector
+ */
+async function clickState(page, selector) {
+  return page
+    .evaluate((sel) => {
+      const all = document.querySelectorAll(sel);
+      const e = all[0];
+      const style = e && getComputedStyle(e);
+      return {
+        matches: all.length,
+        rects: e ? [...e.getClientRects()].map((r) => [r.x, r.y, r.width, r.height]) : null,
+        display: style?.display,
+        visibility: style?.visibility,
+        viewport: [document.documentElement.clientWidth, document.documentElement.clientHeight],
+        inner: [innerWidth, innerHeight],
+        scroll: [scrollX, scrollY],
+        ready: document.readyState,
+        visible: document.visibilityState,
+        lab: {
+          ready: window.__lab?.ready,
+          lost: window.__lab?.contextLost,
+          page: window.__lab?.page,
+        },
+      };
+    }, selector)
+    .catch((/** @type {unknown} */ e) => `unreadable: ${String(e)}`);
+}
 
 /** This test file's browser context in the shared browser (made on first use). */
 export async function getContext() {
@@ -96,6 +130,19 @@ export async function openPage(
   page.on('requestfailed', onFailed);
   // The tab's own close, kept once: a reused tab's close() is this file's override.
   if (!realClose.has(page)) realClose.set(page, page.close.bind(page));
+  if (!realClick.has(page)) realClick.set(page, page.click.bind(page));
+  const click = /** @type {import('puppeteer-core').Page['click']} */ (realClick.get(page));
+  // The same click; a failure says what the page showed of the element (clickState).
+  page.click = async (selector, options) => {
+    try {
+      return await click(selector, options);
+    } catch (e) {
+      const state = await clickState(page, String(selector));
+      throw new Error(`click on ${selector}: ${String(e)}; the page: ${JSON.stringify(state)}`, {
+        cause: e,
+      });
+    }
+  };
   const closeForGood = /** @type {() => Promise<void>} */ (realClose.get(page));
   // Back to the pool: the test's document goes (its loops stop), and so do its hooks.
   page.close = async () => {
