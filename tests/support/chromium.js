@@ -133,7 +133,13 @@ export function chromiumArgs(renderer = selectedRenderer()) {
     // popup as two WebUI pages (chrome://omnibox-popup.top-chrome) in a renderer of their own,
     // though headless shows no address bar (measured: 1.4 to 1.6 CPU-s a new window with them,
     // 0.6 to 0.8 without).
-    '--disable-features=BackForwardCache,WebUIOmniboxPopup,WebUIOmniboxAimPopup',
+    //
+    // No spare renderer: Chromium keeps a renderer process warm for the next navigation, made for
+    // one browser context; with two test files' contexts loading pages at once, each page load
+    // started a new spare that was thrown away unused, 0.1 CPU-s each (measured: 316 renderers in a browser run of 56
+    // windows; two files of 8 loads each, 30 renderers and 18.1 s; without the spare, 3 renderers
+    // and 13.5 s; the whole browser run 360 s to 325 s, 662 to 603 CPU-s).
+    '--disable-features=BackForwardCache,WebUIOmniboxPopup,WebUIOmniboxAimPopup,SpareRendererForSitePerProcess',
     '--no-first-run',
     '--hide-scrollbars',
     '--force-color-profile=srgb',

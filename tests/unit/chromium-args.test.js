@@ -32,7 +32,12 @@ describe('the browser suite launch flags (tests/support/chromium.js)', () => {
     removeProfile(args);
     const features = args.find((x) => x.startsWith('--disable-features='));
     expect(features?.split('=')[1].split(',')).toEqual(
-      expect.arrayContaining(['BackForwardCache', 'WebUIOmniboxPopup', 'WebUIOmniboxAimPopup']),
+      expect.arrayContaining([
+        'BackForwardCache',
+        'WebUIOmniboxPopup',
+        'WebUIOmniboxAimPopup',
+        'SpareRendererForSitePerProcess',
+      ]),
     );
   });
 });
