@@ -5,10 +5,13 @@
  * Exits non-zero when there is either. Each run's report and output stay in
  * test-results/repeat-<renderer>/ (run-N.json, run-N.log: the whole failure, diff included).
  * Ctrl-C (SIGINT) stops it: the run under way is dropped and the finished ones are reported
- * (exit code 130 when nothing was flaky, so a stopped repeat never reads as a passed one).
+ * (exit code 130 when nothing was flaky, so a stopped repeat never reads as a passed one). Each
+ * run has a temporary folder of its own, removed after it, stopped or not.
  */
 import { spawn } from 'node:child_process';
-import { closeSync, mkdirSync, openSync, readFileSync, rmSync } from 'node:fs';
+import { closeSync, mkdirSync, mkdtempSync, openSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { selectedRenderer } from './chromium.js';
 
 const runs = Number(process.argv[2] ?? 20);
@@ -43,10 +46,14 @@ for (let i = 0; i < runs && !stopped; i++) {
   rmSync(out, { force: true });
   const t0 = Date.now();
   const log = openSync(`${dir}/run-${i + 1}.log`, 'w');
+  // Each run's temporary folder (TMPDIR: the site's build, the browser's profile and its own
+  // files), removed after the run: a stopped run skips the suite's teardown, which would have
+  // left them in the system's temporary folder, and a suite running beside the repeat keeps its own.
+  const tmp = mkdtempSync(join(tmpdir(), 'shading-lab-repeat-'));
   await new Promise((resolve) => {
     child = spawn('npx', ['vitest', 'run', '--project', 'browser', ...only], {
       stdio: ['ignore', log, log],
-      env: { ...process.env, LAB_REPORT: out },
+      env: { ...process.env, LAB_REPORT: out, TMPDIR: tmp },
       detached: true,
     });
     child.on('exit', resolve);
@@ -54,6 +61,8 @@ for (let i = 0; i < runs && !stopped; i++) {
   });
   child = null;
   closeSync(log);
+  // (The browser may still be closing its profile for a moment after the run's exit.)
+  rmSync(tmp, { recursive: true, force: true, maxRetries: 5, retryDelay: 200 });
   if (stopped) break;
   done = i + 1;
   /** @type {any} */
