@@ -6,7 +6,7 @@
  * The test fails when a page's default, its note or its picture moves away from its claim.
  */
 import { describe, it, expect } from 'vitest';
-import { openPage } from '../support/pages.js';
+import { openPage, setControl } from '../support/pages.js';
 import { captureCanvas } from '../support/images.js';
 import {
   DEFAULT_CLAIMS,
@@ -16,15 +16,18 @@ import {
   stepBelow,
 } from '../../src/app/defaults.js';
 
+// One load a claim: the page opens on its default (what it says is checked there), and the other
+// settings are chosen in its panel as a student does, each drawn and read once. A setting chosen
+// in the panel draws the frame its URL parameter opens (site.test.js checks that of the panel's
+// "lecture" values); loading the page again for each setting cost three loads more a claim.
 describe.concurrent("each page's default against the reference", () => {
   for (const c of DEFAULT_CLAIMS) {
     it(`${c.page}: ${c.param} ${c.value}`, async () => {
-      /** The page's canvas at `value` (its default when undefined), with no message. */
-      const shot = async (/** @type {number|undefined} */ value) => {
-        const q = value === undefined ? '' : `&${c.param}=${value}`;
-        const { page, errors } = await openPage(`page.html?p=${c.page}&capture&lang=en${q}`);
-        try {
-          const seen = await page.evaluate(
+      const { page, errors } = await openPage(`page.html?p=${c.page}&capture&lang=en`);
+      try {
+        /** What the page shows: the knob's value, its note, its status line and any failure. */
+        const seen = () =>
+          page.evaluate(
             (k) => ({
               value: window.__lab.view.params[k],
               note: document.querySelector('[data-testid=default-note]')?.textContent,
@@ -33,38 +36,46 @@ describe.concurrent("each page's default against the reference", () => {
             }),
             c.param,
           );
-          expect(seen).toEqual({
-            value: value ?? c.value,
-            note: defaultNote(c).en,
-            status: '',
-            error: null,
-          });
-          const img = await captureCanvas(page);
-          expect(errors).toEqual([]);
-          return img;
-        } finally {
-          await page.close();
+        const expected = (/** @type {number} */ value) => ({
+          value,
+          note: defaultNote(c).en,
+          status: '',
+          error: null,
+        });
+        expect(await seen()).toEqual(expected(c.value));
+        /** The canvas at each setting drawn so far (the default: as the page opened). */
+        const shots = new Map([[c.value, await captureCanvas(page)]]);
+        /** The canvas at `value`, chosen in the panel, with no message. */
+        const shot = async (/** @type {number} */ value) => {
+          if (!shots.has(value)) {
+            await setControl(page, c.label.en, value);
+            await page.evaluate(() => window.__lab.nextFrame());
+            expect(await seen()).toEqual(expected(value));
+            shots.set(value, await captureCanvas(page));
+          }
+          return /** @type {import('pngjs').PNG} */ (shots.get(value));
+        };
+        const ref = await shot(c.finest);
+        /** Share of the interior over 1/255 at `value`. */
+        const over = async (/** @type {number} */ value) =>
+          interiorError((await shot(value)).data, ref.data, ref.width, ref.height).share;
+        const atDefault = await over(c.value);
+        if (c.within === c.value) {
+          expect(atDefault).toBeLessThanOrEqual(WITHIN_SHARE);
+          expect(await over(stepBelow(c.value))).toBeGreaterThan(WITHIN_SHARE);
+        } else {
+          // Coarser on purpose: over the rule (and over what its note says, if it says a share).
+          expect(atDefault).toBeGreaterThan(Math.max(WITHIN_SHARE, c.overAtDefault ?? 0));
+          if (c.within === null) {
+            expect(await over(stepBelow(c.finest))).toBeGreaterThan(WITHIN_SHARE);
+          } else if (c.within !== undefined) {
+            expect(await over(c.within)).toBeLessThanOrEqual(WITHIN_SHARE);
+            expect(await over(stepBelow(c.within))).toBeGreaterThan(WITHIN_SHARE);
+          }
         }
-      };
-      const ref = await shot(c.finest);
-      /** Share of the interior over 1/255 at `value`. */
-      const over = async (/** @type {number|undefined} */ value) => {
-        const img = await shot(value);
-        return interiorError(img.data, ref.data, ref.width, ref.height).share;
-      };
-      const atDefault = await over(undefined);
-      if (c.within === c.value) {
-        expect(atDefault).toBeLessThanOrEqual(WITHIN_SHARE);
-        expect(await over(stepBelow(c.value))).toBeGreaterThan(WITHIN_SHARE);
-        return;
-      }
-      // Coarser on purpose: over the rule (and over what its note says, if it says a share).
-      expect(atDefault).toBeGreaterThan(Math.max(WITHIN_SHARE, c.overAtDefault ?? 0));
-      if (c.within === null) {
-        expect(await over(stepBelow(c.finest))).toBeGreaterThan(WITHIN_SHARE);
-      } else if (c.within !== undefined) {
-        expect(await over(c.within)).toBeLessThanOrEqual(WITHIN_SHARE);
-        expect(await over(stepBelow(c.within))).toBeGreaterThan(WITHIN_SHARE);
+        expect(errors).toEqual([]);
+      } finally {
+        await page.close();
       }
     });
   }
