@@ -7,7 +7,8 @@
  * order on purpose (lil-gui's colour swatch: its hex field is the keyboard's way to that colour).
  *
  * Focus is recorded in the page as it moves (listeners), so a walk is one key press a control
- * and two evaluations, not an evaluation a press. A control's ring is judged while it has the
+ * and two evaluations, not an evaluation a press; the presses go in one burst (their order kept),
+ * not a round trip each. A control's ring is judged while it has the
  * focus: at the next Tab press (the last one at the end of the walk), on the element that then
  * has the focus. Judging at its focusin was seen to miss the ring twice in the suite on a busy
  * machine (the first control the walk reached, each time), and once more judged at the next Tab
@@ -96,7 +97,20 @@ async function walk(page) {
     return all.length;
   });
   // One full round of the Tab order and a few more (the browser's own stops at the ends).
-  for (let i = 0; i < total + 5; i++) await page.keyboard.press('Tab');
+  // The presses are sent at once, in order (the DevTools connection keeps it), and the page
+  // handles them one after another as it would a typist's: one round trip, not two a press.
+  const cdp = await page.createCDPSession();
+  try {
+    const tab = { key: 'Tab', code: 'Tab', windowsVirtualKeyCode: 9, nativeVirtualKeyCode: 9 };
+    /** @type {Promise<unknown>[]} */
+    const sent = [];
+    for (let i = 0; i < total + 5; i++)
+      for (const type of /** @type {const} */ (['rawKeyDown', 'keyUp']))
+        sent.push(cdp.send('Input.dispatchKeyEvent', { type, ...tab }));
+    await Promise.all(sent);
+  } finally {
+    await cdp.detach();
+  }
   const r = await page.evaluate(() => {
     /** @type {Map<string, string>} */
     const seen = /** @type {any} */ (window).__tabSeen;
