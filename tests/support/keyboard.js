@@ -97,8 +97,8 @@ async function walk(page) {
     return all.length;
   });
   // One full round of the Tab order and a few more (the browser's own stops at the ends).
-  // The presses are sent at once, in order (the DevTools connection keeps it), and the page
-  // handles them one after another as it would a typist's: one round trip, not two a press.
+  // The presses are sent at once, in order (the DevTools connection keeps it), without waiting
+  // for each answer; the page takes its input events in that order, each handled before the next.
   const cdp = await page.createCDPSession();
   try {
     const tab = { key: 'Tab', code: 'Tab', windowsVirtualKeyCode: 9, nativeVirtualKeyCode: 9 };
