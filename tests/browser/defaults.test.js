@@ -17,9 +17,10 @@ import {
 } from '../../src/app/defaults.js';
 
 // One load a claim: the page opens on its default (what it says is checked there), and the other
-// settings are chosen in its panel as a student does, each drawn and read once. A setting chosen
-// in the panel draws the frame its URL parameter opens (site.test.js checks that of the panel's
-// "lecture" values); loading the page again for each setting cost three loads more a claim.
+// settings are chosen in its panel as a student does, each drawn and read once (a load a setting
+// cost three loads more a claim). Chosen in the panel, each of these settings drew the very bytes
+// its URL parameter opens on, on both renderers (probed on 2026-12-21); site.test.js checks that
+// property for the panel's "lecture" values.
 describe.concurrent("each page's default against the reference", () => {
   for (const c of DEFAULT_CLAIMS) {
     it(`${c.page}: ${c.param} ${c.value}`, async () => {
