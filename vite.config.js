@@ -1,6 +1,7 @@
 import { defineConfig } from 'vite';
 import { resolve } from 'node:path';
 import wasm from 'vite-plugin-wasm';
+import { immutableAssets } from './src/tools/immutableAssets.js';
 
 // Two HTML entries: the course index and the page host (page.html?p=<id>).
 export default defineConfig({
@@ -8,8 +9,9 @@ export default defineConfig({
   // ~user/shading/), not only at a domain's root (tests/browser/deploy.test.js).
   base: './',
   // The mikktspace package ships its WebAssembly as an ES module import (wasm-bindgen's bundler
-  // target): this plugin lets Vite load it (the bump-mapping page only).
-  plugins: [wasm()],
+  // target): this plugin lets Vite load it (the bump-mapping page only). `vite preview` caches the
+  // hashed files of assets/ for good, as a static host should (src/tools/immutableAssets.js).
+  plugins: [wasm(), immutableAssets()],
   build: {
     rollupOptions: {
       input: {
