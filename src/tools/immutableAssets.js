@@ -6,9 +6,9 @@
  * Every name in the assets folder carries a hash of its content, so a changed file is a new URL
  * and a cached one can never be stale. Vite's preview sends `Cache-Control: no-cache` for every
  * file, so each page load asked again for each of its some thirty scripts, styles and modules
- * (304s), which no static host a course would use does for hashed files. A page load of the suite
- * then cost about a quarter more CPU (measured, four pages loaded four times each, two rounds:
- * 1.29 and 1.40 CPU-s a load against 0.94 and 1.07).
+ * (304s), as a host set up for hashed files does not. A page load of the suite cost about a
+ * quarter more CPU that way (measured, four pages loaded four times each, two rounds: 1.29 and
+ * 1.40 CPU-s a load against 0.94 and 1.07).
  *
  * @returns {import('vite').Plugin}
  */
