@@ -1,7 +1,7 @@
 /**
  * The unit sphere as shaders/bump/bump.vert and bump.frag draw it (the bump-mapping and orange
- * pages): its uniform record (made once, updated in place), its programs by their defines (each
- * compiled once a session), and the camera's matrices for a view's aspect. No GL here.
+ * pages): its uniform record (made once, updated in place) and the camera's matrices for a view's
+ * aspect. The variants are the feature table's `bump` shading (shading/features.js). No GL here.
  */
 import { mat3, mat4 } from 'gl-matrix';
 import { tessellate } from '../geometry/parametric.js';
@@ -16,11 +16,10 @@ export function unitSphere(n) {
 }
 
 /**
- * @param {import('./scene.js').Scene} scene
  * @param {{ heightSize: ArrayLike<number>, albedo: ArrayLike<number>, near?: number }} opts
  *   heightSize: the height texture's texels (the differences' step); near: the near plane
  */
-export function createBumpSphere(scene, { heightSize, albedo, near = 0.1 }) {
+export function createBumpSphere({ heightSize, albedo, near = 0.1 }) {
   const model = mat4.fromXRotation(mat4.create(), -Math.PI / 2); // poles up
   const view = mat4.create();
   const projection = mat4.create();
@@ -37,21 +36,10 @@ export function createBumpSphere(scene, { heightSize, albedo, near = 0.1 }) {
     cameraPosition: new Float32Array(3),
     albedo: new Float32Array(albedo),
   };
-  /** @type {Map<string, import('../gl/program.js').ProgramInfo>} */
-  const programs = new Map();
   return {
     model,
     view,
     values,
-    /** The program of these defines (the key names them). @param {string} key @param {Record<string, boolean>} defines */
-    program(key, defines) {
-      let p = programs.get(key);
-      if (!p) {
-        p = scene.programFiles('bump/bump.vert', 'bump/bump.frag', defines);
-        programs.set(key, p);
-      }
-      return p;
-    },
     /** The projection for this aspect, and the camera's position from `view`. @param {number} aspect */
     setCamera(aspect) {
       mat4.perspective(projection, Math.PI / 4, aspect, near, 100);

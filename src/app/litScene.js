@@ -13,27 +13,15 @@ import { DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
 
 export { MAX_LIGHTS };
 /**
- * Above this many triangles a mesh counts as dense: FRAGMENT_POSITION (see lit.vert), the position
- * recovered per fragment from depth instead of interpolated. Measured (npm run bench, README) it
- * never pays on the software renderers: 1.01-1.04x the interpolated path on SwiftShader from 16k
- * to 260k triangles, 1.01-1.15x above 100k on llvmpipe, where it also costs up to 2 levels of
- * accuracy. So no mesh takes it by itself; the feature stays for the bench and its test, and for
- * a GPU where varyings cost memory bandwidth (a tile-based phone), unmeasured here.
- */
-export const DENSE_TRIANGLES = Infinity;
-
-/**
  * @typedef {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,
  *   label?: string, state?: import('../gl/renderer.js').DrawState, near?: number, far?: number,
  *   color?: ArrayLike<number>, map?: import('../gl/renderer.js').TextureLike,
- *   mapRepeat?: number, mediump?: boolean, exact?: boolean,
+ *   mapRepeat?: number, mediump?: boolean,
  *   patchNormals?: import('../gl/renderer.js').TextureLike & { height: number } }} DrawOptions
  *   state: in place of the cull state doubleSided gives (a stencil pass); near, far: the
  *   clipping planes; color: the unlit colour; map: a texture on the ambient and diffuse colour
  *   (Phong only: USE_MAP), repeated mapRepeat times across the uvs; mediump: a phone's fp16
- *   mediump emulated (Phong only, not with a map: EMULATE_MEDIUMP); exact: a reference, never
- *   the dense shortcut (the position interpolated, not recovered from the depth buffer, whose
- *   precision costs up to 2 levels on llvmpipe); patchNormals: the mesh's patches' control points
+ *   mediump emulated (Phong only, not with a map: EMULATE_MEDIUMP); patchNormals: the mesh's patches' control points
  *   (patchControl.js), the normal evaluated per fragment from them (Phong only, not
  *   with a map or mediump: PATCH_NORMALS; the mesh carries patchCoords)
  */
@@ -62,8 +50,6 @@ export function createLitScene(ctx) {
     normalMatrix: u.normalMatrix,
     ...packed,
     shininess: 0,
-    inverseProjectionMatrix: mat4.create(),
-    viewport: new Float32Array(4),
     mapRepeat: new Float32Array([1, 1]),
     patchCount: 1,
   };
@@ -77,50 +63,42 @@ export function createLitScene(ctx) {
       /** @type {unknown} */ (null)
     ),
   };
-  const inverseProjection = values.inverseProjectionMatrix;
-  const viewport = values.viewport;
   /**
-   * The feature records of the variants drawn so far, one object per combination (the scene
-   * finds each one's program by identity): made once each, not per frame.
-   * @type {Map<number, import('../shading/features.js').Features>}
+   * The lit items' features, one record set in place per draw (the scene finds the program by
+   * its value, shading/features.js featureCode). Per vertex carries no per-fragment feature. No
+   * mesh takes the dense path (FRAGMENT_POSITION): measured (npm run bench) it never pays on the
+   * software renderers and costs up to 2 levels on llvmpipe; the feature stays for the bench.
+   * @type {import('../shading/features.js').Features}
    */
-  const featureRecords = new Map();
+  const lit = {
+    shading: 'phong',
+    lights: 1,
+    attenuated: false,
+    ambientAttenuated: false,
+    doubleSided: false,
+    texture: false,
+    mediump: false,
+    patchNormals: false,
+  };
   const features = (
     /** @type {'phong'|'gouraud'} */ mode,
     /** @type {number} */ n,
     doubleSided = false,
-    dense = false,
     texture = false,
     mediump = false,
     patchNormals = false,
   ) => {
+    const perFragment = mode === 'phong';
+    lit.shading = mode;
+    lit.lights = n;
+    lit.attenuated = attenuated;
     // The ambient term's attenuation matters only where there is attenuation.
-    const ambientAttenuated = attenuated && ambientAttenuation;
-    const key =
-      (mode === 'gouraud' ? 1 : 0) +
-      2 * (doubleSided ? 1 : 0) +
-      4 * (attenuated ? 1 : 0) +
-      8 * (dense ? 1 : 0) +
-      16 * (ambientAttenuated ? 1 : 0) +
-      32 * n +
-      1024 * (texture ? 1 : 0) +
-      2048 * (mediump ? 1 : 0) +
-      4096 * (patchNormals ? 1 : 0);
-    let f = featureRecords.get(key);
-    if (!f) {
-      if (mode === 'gouraud') f = { shading: mode, lights: n, attenuated, ambientAttenuated };
-      else {
-        /** @type {import('../shading/features.js').Features} */
-        const r = { shading: mode, lights: n, attenuated, ambientAttenuated, doubleSided, dense };
-        // Only the features asked for are set on the record.
-        if (texture) r.texture = true;
-        if (mediump) r.mediump = true;
-        if (patchNormals) r.patchNormals = true;
-        f = r;
-      }
-      featureRecords.set(key, f);
-    }
-    return f;
+    lit.ambientAttenuated = attenuated && ambientAttenuation;
+    lit.doubleSided = perFragment && doubleSided;
+    lit.texture = perFragment && texture;
+    lit.mediump = perFragment && mediump;
+    lit.patchNormals = perFragment && patchNormals;
+    return lit;
   };
   const marker = createSphere({ radius: 0.06, segments: 12, rings: 6 });
   const markerModel = mat4.create();
@@ -189,15 +167,7 @@ export function createLitScene(ctx) {
         scene.keep(mesh); // no light: nothing but the background, and the mesh stays uploaded
         return;
       }
-      const dense = mode === 'phong' && !opts.exact && meshTriangles(mesh) > DENSE_TRIANGLES;
       const doubleSided = !!opts.doubleSided;
-      if (dense) {
-        mat4.invert(inverseProjection, u.projectionMatrix);
-        viewport[0] = rect[0];
-        viewport[1] = rect[1];
-        viewport[2] = rect[2];
-        viewport[3] = rect[3];
-      }
       item.mesh = mesh;
       // Per-vertex lighting cannot turn the normal per fragment: double-sided is the cull state
       // alone there.
@@ -208,7 +178,6 @@ export function createLitScene(ctx) {
         mode,
         count,
         mode === 'phong' && doubleSided,
-        dense,
         textured,
         mediump,
         patched,
@@ -274,6 +243,3 @@ export function createLitScene(ctx) {
     },
   };
 }
-
-/** @param {import('../gl/buffers.js').Mesh} m */
-const meshTriangles = (m) => (m.indices ? m.indices.length : m.positions.length / 3) / 3;

@@ -35,14 +35,9 @@ export function createMeshScene(ctx) {
     backAmbientProduct: back.ambientProduct,
     backDiffuseProduct: back.diffuseProduct,
   };
-  /** One feature record per combination (made once; the scene finds programs by identity). */
-  const surfaces = [0, 1, 2, 3].map((k) =>
-    Object.freeze({
-      shading: /** @type {const} */ ('surface'),
-      doubleSided: !!(k & 1),
-      twoTone: !!(k & 2),
-    }),
-  );
+  /** The surface's features, set in place per draw (the scene finds the program by value). */
+  /** @type {import('../shading/features.js').Features} */
+  const surface = { shading: 'surface', doubleSided: false, twoTone: false };
   const lineValues = {
     modelViewMatrix: u.modelViewMatrix,
     projectionMatrix: u.projectionMatrix,
@@ -51,7 +46,7 @@ export function createMeshScene(ctx) {
   /** The one item, updated in place per draw. @type {import('./scene.js').Item} */
   const item = {
     mesh: { positions: new Float32Array(0) },
-    features: surfaces[0],
+    features: surface,
     uniforms: values,
     state: CULLED,
     viewport: [0, 0, 1, 1],
@@ -99,7 +94,9 @@ export function createMeshScene(ctx) {
     draw(mesh, rect, opts = NO_OPTIONS) {
       viewMatrices(u, rect, opts.model);
       item.mesh = mesh;
-      item.features = surfaces[(opts.doubleSided ? 1 : 0) | (opts.twoTone ? 2 : 0)];
+      surface.doubleSided = !!opts.doubleSided;
+      surface.twoTone = !!opts.twoTone;
+      item.features = surface;
       item.uniforms = values;
       item.state = (opts.cull ?? !(opts.doubleSided || opts.twoTone)) ? CULLED : UNCULLED;
       item.viewport = rect;

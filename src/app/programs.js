@@ -9,6 +9,7 @@ import { createProgram } from '../gl/program.js';
 import { formatDiagnostic } from '../gl/preprocess.js';
 import { guardLoops, DECLARATION, loopBoundWarnings } from '../gl/loopGuard.js';
 import { createTarget } from '../gl/framebuffers.js';
+import { programKey } from '../shading/features.js';
 
 /**
  * @typedef {import('../gl/program.js').ProgramInfo} ProgramInfo
@@ -133,17 +134,6 @@ function compileVariant(
   return { result, files, loops };
 }
 
-const keyOf = (
-  /** @type {string} */ v,
-  /** @type {string} */ f,
-  /** @type {Record<string, any>} */ d,
-) =>
-  `${v}|${f}|${Object.keys(d)
-    .filter((k) => d[k] !== false)
-    .sort()
-    .map((k) => `${k}=${d[k]}`)
-    .join(',')}`;
-
 /**
  * Compile (or fetch) a program and return its result without registering a live handle:
  * for listings compiled to show their log.
@@ -186,7 +176,7 @@ export const takeFallbackMessage = () => {
  */
 export function requireProgram(gl, vertexFile, fragmentFile, { defines = {} } = {}) {
   const reg = registry(gl);
-  const key = keyOf(vertexFile, fragmentFile, defines);
+  const key = programKey(vertexFile, fragmentFile, defines);
   const existing = reg.get(key);
   if (existing) return existing.info;
   let { result, files, loops } = compileVariant(gl, vertexFile, fragmentFile, defines);
@@ -314,6 +304,23 @@ export function forgetContext(/** @type {WebGL2RenderingContext} */ gl) {
 }
 
 /**
+ * Run `fn` with `program` bound, then bind again what was bound before: the renderer's record
+ * (gl/renderer.js) names the bound program and skips `useProgram` when it believes a draw's
+ * program is bound, so a uniform write outside it must leave the binding as it found it. (A
+ * program deleted while bound, as a recompile does, is not bound again: nothing draws with it.)
+ * @param {WebGL2RenderingContext} gl @param {WebGLProgram} program @param {() => void} fn
+ */
+function withProgram(gl, program, fn) {
+  const was = gl.getParameter(gl.CURRENT_PROGRAM);
+  if (was !== program) gl.useProgram(program);
+  try {
+    fn();
+  } finally {
+    if (was !== program) gl.useProgram(was && gl.isProgram(was) ? was : null);
+  }
+}
+
+/**
  * A value the student set in the pipeline panel for a uniform the page does not drive.
  * @param {WebGL2RenderingContext} gl @param {Handle} h @param {string} name @param {any} value
  */
@@ -321,14 +328,14 @@ export function setUserUniform(gl, h, name, value) {
   h.userValues.set(name, value);
   const u = h.info.uniforms.get(name);
   if (!u) return;
-  gl.useProgram(h.info.program);
-  u.set(value);
+  withProgram(gl, h.info.program, () => u.set(value));
 }
 
 function reapplyUserValues(/** @type {WebGL2RenderingContext} */ gl, /** @type {Handle} */ h) {
   if (!h.userValues.size) return;
-  gl.useProgram(h.info.program);
-  for (const [name, v] of h.userValues) h.info.uniforms.get(name)?.set(v);
+  withProgram(gl, h.info.program, () => {
+    for (const [name, v] of h.userValues) h.info.uniforms.get(name)?.set(v);
+  });
 }
 
 function dedupe(/** @type {Diagnostic[]} */ d) {

@@ -7,13 +7,14 @@
  *   the end of the first frame that no longer draws it: a page that rebuilds its geometry just
  *   draws the new mesh.
  * - `features` name one of the app's own shader variants through the feature table
- *   (shading/features.js); `program` is any other linked program (the lecture's listings, the
- *   playground, full-screen passes). Programs compile once per session (app/programs.js).
+ *   (shading/features.js), found by value: a record changed in place draws its new variant;
+ *   `program` is any other linked program (the lecture's listings, the playground, full-screen
+ *   passes). Programs compile once per session (app/programs.js).
  * - `state`, `textures`, `target`, `viewport` as the renderer takes them.
  * Items are made once and updated in place: drawing allocates nothing.
  */
 import { createRenderer, BACKGROUND, FULL_SCREEN } from '../gl/renderer.js';
-import { programFor, meshAttributes } from '../shading/features.js';
+import { programFor, featureCode, meshAttributes } from '../shading/features.js';
 import { requireProgram, compileLog } from './programs.js';
 import { colorFormatOf } from '../gl/framebuffers.js';
 import { canvasBuffers, formatSupport } from '../gl/caps.js';
@@ -44,9 +45,12 @@ export function createScene(gl) {
   /** @type {Map<Mesh, { gpu: GpuMesh, used: number, label: string, vertices: number,
    *   checked: Map<ProgramInfo, Map<string, any>> }>} */
   const meshes = new Map();
-  /** Programs by features object (items keep theirs, so the lookup is by identity). */
-  /** @type {WeakMap<Features, { info: ProgramInfo, spec: ReturnType<typeof programFor> }>} */
-  const byFeatures = new WeakMap();
+  /**
+   * Programs by the features' value (featureCode): a record changed in place after its first
+   * draw draws the variant it now asks for.
+   * @type {Map<number, { info: ProgramInfo, spec: ReturnType<typeof programFor> }>}
+   */
+  const byFeatures = new Map();
   /** Programs drawn in the last frame (and since), with how they were made (the report). */
   /** @type {Map<ProgramInfo, { defines: Record<string, any>|null, frame: number }>} */
   const programs = new Map();
@@ -74,12 +78,13 @@ export function createScene(gl) {
 
   /** @param {Features} f */
   function programOf(f) {
-    let p = byFeatures.get(f);
+    const code = featureCode(f);
+    let p = byFeatures.get(code);
     if (!p) {
-      const spec = programFor(f);
+      const spec = programFor(f); // (throws for what featureCode numbers -1)
       const info = requireProgram(gl, spec.vertex, spec.fragment, { defines: spec.defines });
       p = { info, spec };
-      byFeatures.set(f, p);
+      byFeatures.set(code, p);
     }
     return p;
   }
@@ -387,6 +392,7 @@ export function createScene(gl) {
       meshes.clear();
       targets.clear();
       programs.clear();
+      byFeatures.clear();
     },
     /** Free every GPU resource of the scene (unmount). */
     dispose() {

@@ -415,7 +415,6 @@ export function createRenderer(gl) {
      */
     createCubeTarget(size, label = 'cube target') {
       const t = createCubeTarget(gl, size);
-      rec.fb = null;
       this.forgetState();
       owned.set(t, { kind: 'target', bytes: t.bytes, label });
       return t;

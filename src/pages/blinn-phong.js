@@ -79,8 +79,8 @@ export default {
     ]);
     const presetName = /** @type {'lecture'|'studio'} */ (chosen.preset);
     const params = Object.assign(chosen, copyPreset(PRESETS[presetName]));
-    const gouraud = ctx.scene.programFiles('gouraud.vert', 'gouraud.frag');
-    const phong = ctx.scene.programFiles('phong.vert', 'phong.frag');
+    const gouraud = ctx.scene.program({ shading: 'oneGouraud' });
+    const phong = ctx.scene.program({ shading: 'onePhong' });
     /** The per-fragment view with a phone's fp16 mediump emulated (compiled when first chosen). */
     let phongHalf = /** @type {typeof phong|null} */ (null);
     const programs = [gouraud, phong];
@@ -121,8 +121,7 @@ export default {
       ],
       () => {
         light.sync();
-        if (params.mediump)
-          phongHalf ??= ctx.scene.programFiles('phong.vert', 'phong.frag', { EMULATE_MEDIUMP: 1 });
+        if (params.mediump) phongHalf ??= ctx.scene.program({ shading: 'onePhong', mediump: true });
         programs[1] = params.mediump && phongHalf ? phongHalf : phong;
       },
       () => params.clipped,

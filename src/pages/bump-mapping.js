@@ -176,22 +176,24 @@ export default {
         ),
       );
 
-    const sphere = createBumpSphere(scene, { heightSize: HEIGHT_SIZE, albedo: [0.95, 0.55, 0.12] });
+    const sphere = createBumpSphere({ heightSize: HEIGHT_SIZE, albedo: [0.95, 0.55, 0.12] });
     const { values, view } = sphere;
-    const program = (/** @type {string} */ way, /** @type {boolean} */ normalOut) => {
-      /** @type {Record<string, boolean>} */
-      const d = normalOut ? { NORMAL_OUT: true } : {};
-      if (way === 'tangent') d.TANGENT_FRAME = true;
-      if (way === 'screen') d.SCREEN_SPACE = true;
-      if (way === 'displace') d.DISPLACE = true;
-      if (way === 'reference') d.REFERENCE = true;
-      if (way === 'normalmap') d.NORMAL_MAP = true;
-      return sphere.program(`${way} ${normalOut}`, d);
+    /** The sphere's features, set in place per draw (the scene finds the program by value). */
+    /** @type {import('../shading/features.js').Features} */
+    const bump = { shading: 'bump' };
+    const features = (/** @type {string} */ way, /** @type {boolean} */ normalOut) => {
+      bump.normalOut = normalOut;
+      bump.tangentFrame = way === 'tangent';
+      bump.screenSpace = way === 'screen';
+      bump.displace = way === 'displace';
+      bump.bumpReference = way === 'reference';
+      bump.normalMap = way === 'normalmap';
+      return bump;
     };
     /** @type {import('../app/scene.js').Item} */
     const item = {
       mesh,
-      program: undefined,
+      features: bump,
       uniforms: values,
       state: NO_CULL,
       textures: { height },
@@ -233,7 +235,7 @@ export default {
       normalMapFor(params.amplitude);
       const render = (/** @type {string} */ way) => {
         scene.clear(t, [0, 0, 0, 0]);
-        item.program = program(way, true);
+        item.features = features(way, true);
         prepare(way);
         scene.draw(item);
         return scene.read(t, rect, new Float32Array(MEASURE_SIZE * MEASURE_SIZE * 4));
@@ -317,7 +319,7 @@ export default {
             values.fdStep = params.fdStep;
             item.target = t;
             item.viewport = rect;
-            item.program = program(way, false);
+            item.features = features(way, false);
             prepare(way);
             scene.clear(t);
             scene.draw(item);
@@ -400,7 +402,7 @@ export default {
           if (WAYS[i] === 'normalmap' && !mikkMesh) continue;
           const r = rects[i];
           setCamera(r[2] / r[3]);
-          item.program = program(WAYS[i], false);
+          item.features = features(WAYS[i], false);
           prepare(WAYS[i]);
           item.viewport = r;
           scene.draw(item);

@@ -209,24 +209,16 @@ export default {
     build();
     const orbiter = createSphere({ radius: 0.35, segments: 24, rings: 12 });
 
-    // Programs by their defines (each compiled once a session).
-    /** @type {Map<string, import('../gl/program.js').ProgramInfo>} */
-    const programs = new Map();
-    const programOf = (/** @type {boolean} */ perVertex) => {
-      const key = `${perVertex}|${params.space}|${params.mode}`;
-      let p = programs.get(key);
-      if (!p) {
-        /** @type {Record<string, boolean>} */
-        const d = {};
-        if (perVertex) d.PER_VERTEX = true;
-        if (params.space === 'eye') d.EYE_SPACE = true;
-        if (params.mode === 'refract') d.REFRACT = true;
-        if (params.mode === 'schlick' || params.mode === 'exact') d.FRESNEL = true;
-        if (params.mode === 'exact') d.FRESNEL_EXACT = true;
-        p = scene.programFiles('env/reflect.vert', 'env/reflect.frag', d);
-        programs.set(key, p);
-      }
-      return p;
+    /** The object's features, set in place per draw (the scene finds the program by value). */
+    /** @type {import('../shading/features.js').Features} */
+    const reflective = { shading: 'environment' };
+    const features = (/** @type {boolean} */ perVertex) => {
+      reflective.perVertex = perVertex;
+      reflective.eyeSpace = params.space === 'eye';
+      reflective.refract = params.mode === 'refract';
+      reflective.fresnel = params.mode === 'schlick' || params.mode === 'exact';
+      reflective.fresnelExact = params.mode === 'exact';
+      return reflective;
     };
 
     const view = mat4.create();
@@ -246,7 +238,7 @@ export default {
     /** @type {import('../app/scene.js').Item} */
     const objectItem = {
       mesh,
-      program: undefined,
+      features: reflective,
       uniforms: objectValues,
       state: NO_CULL,
       textures: envTextures,
@@ -467,7 +459,7 @@ export default {
           skyValues.spread[1] = Math.tan(Math.PI / 8);
           skyValues.spread[0] = skyValues.spread[1] * (r[2] / r[3]);
           drawSurroundings(view, r, null, dynamic);
-          objectItem.program = programOf(i === 1);
+          objectItem.features = features(i === 1);
           objectItem.viewport = r;
           scene.draw(objectItem);
         }

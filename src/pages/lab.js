@@ -330,7 +330,7 @@ export default {
       frame.clear(refTarget);
       scene.begin(lights, surface);
       // Exact: no depth-recovered position (the dense shortcut) in the reference.
-      scene.draw(refMesh, [0, 0, big, big], 'phong', { ...opts, target: refTarget, exact: true });
+      scene.draw(refMesh, [0, 0, big, big], 'phong', { ...opts, target: refTarget });
       const hi = new Uint8Array(big * big * 4);
       frame.read(refTarget, [0, 0, big, big], hi);
       frame.dropTarget('lab-reference');

@@ -172,26 +172,27 @@ export default {
       ctx.invalidate();
     }
 
-    const sphere = createBumpSphere(scene, {
+    const sphere = createBumpSphere({
       heightSize: FIELD_SIZE,
       albedo: [0.98, 0.53, 0.08],
       near: 0.05,
     });
     const { values, view } = sphere;
-    const program = (/** @type {string} */ way) => {
-      /** @type {Record<string, boolean>} */
-      const d = {};
-      if (way !== 'plain') d.COLOR_MAP = true;
-      if (way === 'bump') d.TANGENT_FRAME = true;
-      if (way === 'displace') d.DISPLACE = true;
-      if (way === 'count') d.COUNT = true;
-      return sphere.program(way, d);
+    /** The orange's features, set in place per draw (the scene finds the program by value). */
+    /** @type {import('../shading/features.js').Features} */
+    const orange = { shading: 'bump' };
+    const features = (/** @type {string} */ way) => {
+      orange.colorMap = way !== 'plain';
+      orange.tangentFrame = way === 'bump';
+      orange.displace = way === 'displace';
+      orange.countOut = way === 'count';
+      return orange;
     };
     const textures = { height, colorMap: peel };
     /** @type {import('../app/scene.js').Item} */
     const item = {
       mesh,
-      program: undefined,
+      features: orange,
       uniforms: values,
       state: DEFAULT_STATE,
       textures,
@@ -239,7 +240,7 @@ export default {
         item.viewport = rect;
         item.state = DEFAULT_STATE;
         scene.clear(t);
-        item.program = program(way);
+        item.features = features(way);
         item.mesh = m;
         scene.draw(item);
       };
@@ -299,7 +300,7 @@ export default {
         mat4.lookAt(view, eye, [0, 0, 0], [0, 1, 0]);
         setCamera(1);
         scene.clear(counter, [0, 0, 0, 0]);
-        item.program = program('count');
+        item.features = features('count');
         item.mesh = sphereOf(BASE_DIVISIONS);
         item.target = counter;
         item.state = { depth: false, blend: 'add' };
@@ -456,7 +457,7 @@ export default {
         for (let i = 0; i < STAGES.length; i++) {
           const r = rects[i];
           setCamera(r[2] / r[3]);
-          item.program = program(STAGES[i].way);
+          item.features = features(STAGES[i].way);
           item.mesh = STAGES[i].way === 'displace' ? mesh : sphereOf(BASE_DIVISIONS);
           item.viewport = r;
           scene.draw(item);

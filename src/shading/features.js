@@ -1,19 +1,29 @@
 /**
  * The one feature table: what a draw item asks for (its shading and features) becomes the shader
- * files, the `#define`s, the program's cache key and the mesh attributes to upload. Nothing else
- * decides which variant compiles, so a scene gets exactly what it asks for: one light compiles one
- * light, an unlit item reads no normals, uvs and tangents only where a feature samples them.
- * Pure (no GL): tested in Node.
+ * files, the `#define`s, the program's cache key and the mesh attributes to upload. The app's own
+ * shaders (the lit pair, the environment map's, the bump map's, the unlit one) get their variants
+ * from here and nowhere else, so a scene gets exactly what it asks for: one light compiles one
+ * light, an unlit item reads no normals, uvs and tangents only where a feature samples them. (The
+ * lecture's listings, full-screen passes and the playground are compiled as the files they are:
+ * scene.programFiles.) Pure (no GL): tested in Node.
  */
 
 /**
- * @typedef {'phong'|'gouraud'|'surface'|'unlit'} Shading
+ * @typedef {'phong'|'gouraud'|'surface'|'unlit'|'environment'|'bump'|'onePhong'|'oneGouraud'} Shading
  *   phong, gouraud: the lights-and-materials programs (1 to 4 lights), per fragment or per vertex;
- *   surface: the geometry pages' one-light per-fragment program; unlit: one flat colour
+ *   surface: the geometry pages' one-light per-fragment program; unlit: one flat colour;
+ *   onePhong, oneGouraud: the lecture's one-light pair as corrected (shaders/phong.*,
+ *   gouraud.*: GLSL ES 1.00, the Blinn-Phong page and the shader-vs-reference test);
+ *   environment: a cube map reflected (or refracted) on a surface (shaders/env/reflect.*);
+ *   bump: the unit sphere's bump and displacement mapping (shaders/bump/bump.*)
  * @typedef {{ shading: Shading, lights?: number, attenuated?: boolean, doubleSided?: boolean,
  *   dense?: boolean, twoTone?: boolean, ambientAttenuated?: boolean, texture?: boolean,
- *   environment?: boolean, bump?: boolean, mediump?: boolean,
- *   patchNormals?: boolean }} Features
+ *   mediump?: boolean, patchNormals?: boolean,
+ *   perVertex?: boolean, eyeSpace?: boolean, refract?: boolean, fresnel?: boolean,
+ *   fresnelExact?: boolean,
+ *   tangentFrame?: boolean, normalMap?: boolean, screenSpace?: boolean, displace?: boolean,
+ *   bumpReference?: boolean, colorMap?: boolean, countOut?: boolean,
+ *   normalOut?: boolean }} Features
  * @typedef {{ vertex: string, fragment: string, defines: Record<string, number|boolean>,
  *   attributes: string[], key: string }} ProgramSpec
  */
@@ -45,6 +55,30 @@ export const SHADINGS = Object.freeze({
     attributes: ['positions', 'normals'],
   },
   unlit: { vertex: 'unlit.vert', fragment: 'unlit.frag', defines: {}, attributes: ['positions'] },
+  onePhong: {
+    vertex: 'phong.vert',
+    fragment: 'phong.frag',
+    defines: {},
+    attributes: ['positions', 'normals'],
+  },
+  oneGouraud: {
+    vertex: 'gouraud.vert',
+    fragment: 'gouraud.frag',
+    defines: {},
+    attributes: ['positions', 'normals'],
+  },
+  environment: {
+    vertex: 'env/reflect.vert',
+    fragment: 'env/reflect.frag',
+    defines: {},
+    attributes: ['positions', 'normals'],
+  },
+  bump: {
+    vertex: 'bump/bump.vert',
+    fragment: 'bump/bump.frag',
+    defines: {},
+    attributes: ['positions', 'normals', 'uvs'],
+  },
 });
 
 export const MAX_LIGHTS = 4;
@@ -55,8 +89,8 @@ export const UNLIT = Object.freeze({ shading: 'unlit' });
 /**
  * One row per feature: the define it becomes, the shadings whose shaders implement it, the
  * attributes it adds, and what it means (the scene report shows this). `inverted`: the define is
- * set when the feature is off (NO_ATTENUATION). A feature whose `shadings` is empty is reserved:
- * asking for it fails loudly until the pages that need it bring its shader chunk.
+ * set when the feature is off (NO_ATTENUATION). Asking for a feature on a shading whose shaders
+ * do not implement it fails loudly.
  * @type {ReadonlyArray<{ key: keyof Features, define: string, shadings: Shading[], attributes?: string[],
  *   inverted?: boolean, count?: boolean, meaning: { pt: string, en: string } }>}
  */
@@ -109,7 +143,7 @@ export const FEATURE_TABLE = Object.freeze([
     key: 'mediump',
     define: 'EMULATE_MEDIUMP',
     // Per fragment: where a phone's fragment shader computes mediump in fp16.
-    shadings: ['phong'],
+    shadings: ['phong', 'onePhong'],
     meaning: {
       pt: 'mediump de celular emulado: cada passo do modelo arredondado a fp16',
       en: "a phone's mediump emulated: every step of the model rounded to fp16",
@@ -147,17 +181,120 @@ export const FEATURE_TABLE = Object.freeze([
     },
   },
   {
-    key: 'environment',
-    define: 'USE_ENVMAP',
-    shadings: [],
-    meaning: { pt: 'mapa de ambiente', en: 'environment map' },
+    key: 'perVertex',
+    define: 'PER_VERTEX',
+    shadings: ['environment'],
+    meaning: {
+      pt: 'vetores de reflexão nos vértices, interpolados (à maneira de Gouraud)',
+      en: "reflection vectors at the vertices, interpolated (Gouraud's way)",
+    },
   },
   {
-    key: 'bump',
-    define: 'USE_BUMPMAP',
-    shadings: [],
-    attributes: ['uvs', 'tangents'],
-    meaning: { pt: 'mapa de rugosidade (tangentes)', en: 'bump map (tangents)' },
+    key: 'eyeSpace',
+    define: 'EYE_SPACE',
+    shadings: ['environment'],
+    meaning: {
+      pt: 'R em coordenadas do olho usado como direção do mundo (o engano do livro)',
+      en: "R in eye space used as a world direction (the textbook's mistake)",
+    },
+  },
+  {
+    key: 'refract',
+    define: 'REFRACT',
+    shadings: ['environment'],
+    meaning: { pt: 'só refração', en: 'refraction only' },
+  },
+  {
+    key: 'fresnel',
+    define: 'FRESNEL',
+    shadings: ['environment'],
+    meaning: {
+      pt: 'reflexão e refração misturadas pelo fator de Fresnel (Schlick)',
+      en: "reflection and refraction mixed by the Fresnel factor (Schlick's)",
+    },
+  },
+  {
+    key: 'fresnelExact',
+    define: 'FRESNEL_EXACT',
+    shadings: ['environment'],
+    meaning: {
+      pt: 'as equações de Fresnel em vez da aproximação de Schlick',
+      en: "the Fresnel equations instead of Schlick's approximation",
+    },
+  },
+  {
+    key: 'tangentFrame',
+    define: 'TANGENT_FRAME',
+    shadings: ['bump'],
+    attributes: ['tangents'],
+    meaning: {
+      pt: 'rugosidade no referencial tangente (tangentes da malha)',
+      en: "bump in the tangent frame (the mesh's tangents)",
+    },
+  },
+  {
+    key: 'normalMap',
+    define: 'NORMAL_MAP',
+    shadings: ['bump'],
+    attributes: ['tangents'],
+    meaning: {
+      pt: 'mapa de normais (tangentes MikkTSpace)',
+      en: 'normal map (MikkTSpace tangents)',
+    },
+  },
+  {
+    key: 'screenSpace',
+    define: 'SCREEN_SPACE',
+    shadings: ['bump'],
+    meaning: {
+      pt: 'rugosidade pelas derivadas de tela, sem tangentes',
+      en: 'bump from screen-space derivatives, no tangents',
+    },
+  },
+  {
+    key: 'displace',
+    define: 'DISPLACE',
+    shadings: ['bump'],
+    meaning: {
+      pt: 'deslocamento dos vértices pela altura',
+      en: 'vertices displaced by the height',
+    },
+  },
+  {
+    key: 'bumpReference',
+    define: 'REFERENCE',
+    shadings: ['bump'],
+    meaning: {
+      pt: 'referência: a normal perturbada analítica (fórmula de Blinn, derivadas exatas)',
+      en: "reference: the analytic perturbed normal (Blinn's formula, exact derivatives)",
+    },
+  },
+  {
+    key: 'colorMap',
+    define: 'COLOR_MAP',
+    shadings: ['bump'],
+    meaning: {
+      pt: 'albedo lido de uma textura (a casca)',
+      en: 'albedo read from a texture (the peel)',
+    },
+  },
+  {
+    key: 'countOut',
+    define: 'COUNT',
+    shadings: ['bump'],
+    meaning: {
+      pt: 'escreve 1 por fragmento (conta quantos rodaram)',
+      en: 'writes 1 a fragment (counts how many ran)',
+    },
+  },
+  {
+    key: 'normalOut',
+    define: 'NORMAL_OUT',
+    shadings: ['bump'],
+    meaning: {
+      pt: 'escreve a normal (para medir seu erro)',
+      en: 'writes the normal (to measure its error)',
+    },
   },
 ]);
 
@@ -197,6 +334,37 @@ export function programFor(f) {
     attributes,
     key: programKey(shading.vertex, shading.fragment, defines),
   };
+}
+
+const SHADING_NAMES = Object.keys(SHADINGS);
+
+/**
+ * The variant's number: the same for features of the same value, different for different ones
+ * (the shading's index and one digit a row: a bit for a flag, three for the light count). A
+ * scene finds an item's program by it on every draw, so a record changed in place draws its new
+ * variant; it allocates nothing. -1 for features programFor refuses (an unknown shading, a light
+ * count that is not a small integer): the caller asks programFor, which says why.
+ * @param {Features} f
+ */
+export function featureCode(f) {
+  const s = SHADING_NAMES.indexOf(f.shading);
+  if (s < 0) return -1;
+  let code = s;
+  let scale = 8;
+  for (let i = 0; i < FEATURE_TABLE.length; i++) {
+    const row = FEATURE_TABLE[i];
+    const v = f[row.key];
+    if (row.count) {
+      const n = v === undefined ? 0 : Number(v);
+      if (!Number.isInteger(n) || n < 0 || n > 7) return -1;
+      code += scale * n;
+      scale *= 8;
+    } else {
+      if (v) code += scale;
+      scale *= 2;
+    }
+  }
+  return code;
 }
 
 /**

@@ -122,7 +122,7 @@ export async function runBrowserBenches(report) {
     }
     {
       // Where the dense path (the position recovered from depth) starts to pay: reported, and
-      // set against litScene's DENSE_TRIANGLES.
+      // set against the bench's DENSE_TRIANGLES (tests/probe/bench.js).
       const page = await browser.newPage();
       await page.goto(new URL('tests/probe/bench.html', site.url).href);
       await page.waitForFunction('window.benchReady === true', { timeout: 60_000 });

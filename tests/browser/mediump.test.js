@@ -53,7 +53,7 @@ describe("a phone's mediump, emulated", () => {
       expect(await page.evaluate(() => window.__lab.nonFinitePixels())).toBe(0);
       const report = await page.evaluate(() => window.__lab.sceneReport());
       expect(report.programs.map((/** @type {any} */ p) => p.key)).toContain(
-        'phong.vert|#define EMULATE_MEDIUMP 1||phong.frag|#define EMULATE_MEDIUMP 1',
+        'phong.vert|#define EMULATE_MEDIUMP||phong.frag|#define EMULATE_MEDIUMP',
       );
       expect(errors).toEqual([]);
     } finally {

@@ -15,10 +15,16 @@ import { createAdaptiveTeapot, patchLevels, maxDeviationPx } from '/src/geometry
 import { vertexShaderRuns } from '/src/geometry/vertexCache.js';
 import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
 import { material } from '/src/shading/materials.js';
-import { DENSE_TRIANGLES } from '/src/app/litScene.js';
 import { patchControlTexture } from '/src/app/patchControl.js';
 import { interiorError } from '/src/app/defaults.js';
 import { createFrameTimer } from '/src/gl/frameTimer.js';
+
+/**
+ * Above this many triangles the bench's "site" path draws the dense variant (FRAGMENT_POSITION:
+ * the position recovered per fragment from depth). The app takes it for no mesh (its measured
+ * cost, README's bench figures), so neither does the bench unless a case forces it.
+ */
+const DENSE_TRIANGLES = Infinity;
 
 const SIZE = 512;
 /** @type {import('/src/shading/blinnPhong.js').Light} */
@@ -81,7 +87,7 @@ function oursRenderer(/** @type {any} */ teapot, forceDense = /** @type {boolean
   const scene = createScene(gl);
   const u = createFrameUniforms(1);
   const values = litValues(u, EYE, modelMatrix());
-  // The features the teapot page builds for this light and mesh (litScene's rule).
+  // The features the teapot page builds for this light and mesh.
   const dense = forceDense ?? teapot.indices.length / 3 > DENSE_TRIANGLES;
   /** @type {Record<string, import('/src/shading/features.js').Features>} */
   const features = {
@@ -225,7 +231,7 @@ window.runBench = async ({ level, frames = 61 }) => {
  * @param {{ level: number, dense: boolean }} opts
  */
 /**
- * Where the dense path pays (litScene's DENSE_TRIANGLES): the Phong teapot at each level with
+ * Where the dense path pays (DENSE_TRIANGLES above): the Phong teapot at each level with
  * the eye-space position interpolated as a varying, against recovered per fragment from the depth
  * buffer (FRAGMENT_POSITION), in interleaved rounds on the one harness.
  * @param {{ levels?: number[], frames?: number }} [opts]

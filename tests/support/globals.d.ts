@@ -18,6 +18,8 @@ declare global {
     runPatchNormalBench: any;
     benchReady: boolean;
     runGpgpu: any;
+    runUserUniform: any;
+    runMutatedFeatures: any;
     gpgpuReady: boolean;
   }
 }

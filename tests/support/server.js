@@ -14,7 +14,7 @@ import { build, createServer, preview } from 'vite';
 
 const ROOT = new URL('../../', import.meta.url).pathname;
 const CONFIG = join(ROOT, 'vite.config.js');
-const PROBES = ['reference', 'bench', 'cache', 'gpgpu'];
+const PROBES = ['reference', 'bench', 'cache', 'gpgpu', 'record'];
 
 /**
  * @param {{ dev?: boolean }} [opts]

@@ -2,6 +2,7 @@ import { describe, it, expect } from 'vitest';
 import {
   programFor,
   programKey,
+  featureCode,
   meshAttributes,
   FEATURE_TABLE,
   SHADINGS,
@@ -68,9 +69,7 @@ describe('the feature table', () => {
     const t = programFor({ shading: 'phong', lights: 1, texture: true });
     expect(t.defines.USE_MAP).toBe(true);
     expect(t.attributes).toEqual(['positions', 'normals', 'uvs']);
-    expect(() => programFor({ shading: 'phong', lights: 1, environment: true })).toThrow(
-      /environment/,
-    );
+    expect(() => programFor({ shading: 'phong', lights: 1, eyeSpace: true })).toThrow(/eyeSpace/);
   });
 
   it('light counts outside 1..4 and unknown shadings are refused', () => {
@@ -86,9 +85,18 @@ describe('the feature table', () => {
       'positions',
       'normals',
     ]);
-    // Every reserved feature that samples a map adds the attribute it needs.
-    const bump = FEATURE_TABLE.find((r) => r.key === 'bump');
-    expect(bump?.attributes).toEqual(['uvs', 'tangents']);
+    // A feature that reads the tangent frame adds the tangents to the bump shading's uvs.
+    expect(programFor({ shading: 'bump', tangentFrame: true }).attributes).toEqual([
+      'positions',
+      'normals',
+      'uvs',
+      'tangents',
+    ]);
+    expect(programFor({ shading: 'bump', screenSpace: true }).attributes).toEqual([
+      'positions',
+      'normals',
+      'uvs',
+    ]);
   });
 
   it('the cache key is the files and the sorted defines that are on', () => {
@@ -115,6 +123,73 @@ describe('the feature table', () => {
     ]);
     // Positions always: a program that reads none still needs a vertex count.
     expect(meshAttributes([])).toEqual(['positions']);
-    expect(Object.keys(SHADINGS)).toEqual(['phong', 'gouraud', 'surface', 'unlit']);
+    expect(Object.keys(SHADINGS)).toEqual([
+      'phong',
+      'gouraud',
+      'surface',
+      'unlit',
+      'onePhong',
+      'oneGouraud',
+      'environment',
+      'bump',
+    ]);
+  });
+
+  it('the mapping pages and the lecture pair: their variants are rows of the table', () => {
+    // The defines the environment, bump and orange pages once wrote by hand, now from rows.
+    expect(
+      programFor({ shading: 'environment', perVertex: true, fresnel: true, fresnelExact: true })
+        .key,
+    ).toBe('env/reflect.vert|env/reflect.frag|FRESNEL,FRESNEL_EXACT,PER_VERTEX');
+    expect(programFor({ shading: 'environment', eyeSpace: true, refract: true }).key).toBe(
+      'env/reflect.vert|env/reflect.frag|EYE_SPACE,REFRACT',
+    );
+    expect(programFor({ shading: 'bump', normalMap: true, normalOut: true }).key).toBe(
+      'bump/bump.vert|bump/bump.frag|NORMAL_MAP,NORMAL_OUT',
+    );
+    expect(programFor({ shading: 'bump', colorMap: true, countOut: true }).key).toBe(
+      'bump/bump.vert|bump/bump.frag|COLOR_MAP,COUNT',
+    );
+    expect(programFor({ shading: 'onePhong', mediump: true }).key).toBe(
+      'phong.vert|phong.frag|EMULATE_MEDIUMP',
+    );
+    expect(() => programFor({ shading: 'oneGouraud', mediump: true })).toThrow(/mediump/);
+    expect(() => programFor({ shading: 'bump', perVertex: true })).toThrow(/perVertex/);
+    // No row is reserved: every feature is implemented by some shading.
+    for (const row of FEATURE_TABLE) expect(row.shadings.length, row.key).toBeGreaterThan(0);
+  });
+
+  it("a variant's number follows the features' value, not the record", () => {
+    /** @type {import('../../src/shading/features.js').Features} */
+    const f = { shading: 'surface', doubleSided: false };
+    const before = featureCode(f);
+    expect(featureCode({ shading: 'surface' })).toBe(before);
+    f.doubleSided = true;
+    expect(featureCode(f)).not.toBe(before);
+    expect(featureCode(f)).toBe(featureCode({ shading: 'surface', doubleSided: true }));
+    // Equal numbers exactly for equal keys, over many combinations of the lit shadings.
+    /** @type {Map<number, string>} */
+    const byCode = new Map();
+    for (const shading of /** @type {const} */ (['phong', 'gouraud']))
+      for (let lights = 1; lights <= 4; lights++)
+        for (let bits = 0; bits < 64; bits++) {
+          /** @type {import('../../src/shading/features.js').Features} */
+          const g = { shading, lights, attenuated: !!(bits & 1), ambientAttenuated: !!(bits & 2) };
+          if (shading === 'phong') {
+            g.doubleSided = !!(bits & 4);
+            g.texture = !!(bits & 8);
+            g.mediump = !!(bits & 16);
+            g.patchNormals = !!(bits & 32);
+          } else if (bits >= 4) continue;
+          const key = programFor(g).key;
+          const code = featureCode(g);
+          if (byCode.has(code)) expect(byCode.get(code)).toBe(key);
+          byCode.set(code, key);
+        }
+    expect(new Set(byCode.values()).size).toBe(byCode.size);
+    expect(byCode.size).toBe(4 * 64 + 4 * 4);
+    // What programFor refuses numbers -1, so the scene asks programFor, which says why.
+    expect(featureCode(/** @type {any} */ ({ shading: 'toon' }))).toBe(-1);
+    expect(featureCode({ shading: 'phong', lights: 1.5 })).toBe(-1);
   });
 });
