@@ -1,16 +1,45 @@
 /**
  * A slider moved at the bottom of a long panel, on a 390 × 844 phone and at 1280 × 800: the
  * canvas stays in view (whole), the slider is in view and not under it, the value reaches the
- * picture, and nothing scrolls sideways.
+ * picture (it changes, and it is the picture a fresh page opened at that value draws), and
+ * nothing scrolls sideways.
  */
 import { describe, it, expect } from 'vitest';
-import { openPage } from '../support/pages.js';
+import { PNG } from 'pngjs';
+import { openPage, viewLinkOf } from '../support/pages.js';
+import { diffImages, withinThresholds } from '../support/images.js';
 
 const SIZES = [
   { width: 390, height: 844 },
   { width: 1280, height: 800 },
 ];
 const PAGES = ['blinn-phong', 'teapot', 'shading-process'];
+
+/**
+ * The canvas as the screen shows it, after a frame drawn now (outside capture mode the drawing
+ * buffer is not kept, so it is read from the screen, not from the canvas).
+ * @param {import('puppeteer-core').Page} page
+ */
+async function onScreen(page) {
+  await page.evaluate(() => window.__lab.nextFrame());
+  const clip = await page.$eval('canvas[data-testid="canvas"]', (c) => {
+    const r = c.getBoundingClientRect();
+    return { x: r.x + scrollX, y: r.y + scrollY, width: r.width, height: r.height };
+  });
+  return PNG.sync.read(Buffer.from(await page.screenshot({ clip, captureBeyondViewport: false })));
+}
+
+/** The value shown by the panel's last slider (the one the test moves). */
+const LAST_SLIDER_VALUE = () => {
+  const shown = [...document.querySelectorAll('.lil-controller .lil-slider')].filter(
+    (s) => /** @type {HTMLElement} */ (s).offsetParent,
+  );
+  const row = shown[shown.length - 1]?.closest('.lil-controller');
+  return [
+    row?.querySelector('.lil-name')?.textContent ?? null,
+    /** @type {HTMLInputElement|null|undefined} */ (row?.querySelector('input'))?.value ?? null,
+  ];
+};
 
 describe('the picture stays in view while a slider moves', () => {
   for (const size of SIZES)
@@ -30,6 +59,8 @@ describe('the picture stays in view while a slider moves', () => {
           await el.evaluate((e) => e.scrollIntoView({ block: 'nearest' }));
           const box = await el.boundingBox();
           if (!box) throw new Error('no slider');
+          const [name, initial] = await page.evaluate(LAST_SLIDER_VALUE);
+          const before = await onScreen(page);
           const frames = await page.evaluate(() => window.__lab.frames);
           const y = box.y + box.height / 2;
           await page.mouse.move(box.x + box.width * 0.2, y);
@@ -54,11 +85,28 @@ describe('the picture stays in view while a slider moves', () => {
           );
           await page.mouse.up();
           await page.waitForFunction((n) => window.__lab.frames > n, {}, frames);
+          const [, value] = await page.evaluate(LAST_SLIDER_VALUE);
+          const after = await onScreen(page);
           expect(during.canvasHeight).toBeGreaterThan(100);
           expect(during.canvasTop, JSON.stringify(during)).toBeGreaterThanOrEqual(0);
           expect(during.canvasBottom, JSON.stringify(during)).toBeLessThanOrEqual(during.viewport);
           expect(during.sliderVisible, JSON.stringify(during)).toBe(true);
           expect(during.sideways).toBeLessThanOrEqual(0);
+          // The value reaches the picture: the slider moved, the picture changed (measured: 12 %
+          // to 31 % of its pixels), and it is what a fresh page at the same size draws with that
+          // value (the view link carries it): the same pixels, not a stale or other value's.
+          expect(value, `${name}`).not.toBe(initial);
+          const changed = diffImages(before, after);
+          expect(changed.ratio, `${name}: ${initial} -> ${value}`).toBeGreaterThan(0.05);
+          const fresh = await openPage(await viewLinkOf(page), size);
+          try {
+            expect(await fresh.page.evaluate(LAST_SLIDER_VALUE)).toEqual([name, value]);
+            const same = diffImages(after, await onScreen(fresh.page));
+            expect(withinThresholds(same), `${name} = ${value}: ${same.diffPixels} px`).toBe(true);
+            expect(fresh.errors).toEqual([]);
+          } finally {
+            await fresh.page.close();
+          }
           expect(errors).toEqual([]);
         } finally {
           await page.close();
