@@ -408,11 +408,19 @@ export default {
       /**
        * The dynamic map rendered with the sky alone, against the static one it samples: the mean
        * |difference| of each face's read-back, in levels (GL's face conventions hold when small).
+       * Tests may pass six RGBA8 faces of CUBE_SIZE² to sample instead of the sky's (a cube whose
+       * faces differ from their mirror images: the sky is symmetric on some, where a flipped face
+       * would pass).
+       * @param {Uint8Array[]} [faces]
        */
-      checkFaces() {
+      checkFaces(faces) {
+        const source = faces ? scene.cubeTexture(CUBE_SIZE, faces, 'test cube') : sky;
+        skyItem.textures = { environment: source };
         const cube = renderCube(false);
+        skyItem.textures = { environment: sky };
+        if (source !== sky) scene.release(source);
         renderedFor = NaN;
-        const faces = skyCubeFaces(CUBE_SIZE);
+        faces ??= skyCubeFaces(CUBE_SIZE);
         const px = new Uint8Array(CUBE_SIZE * CUBE_SIZE * 4);
         return cube.faces.map((face, f) => {
           scene.read(/** @type {any} */ (face), faceRect, px);

@@ -1,12 +1,83 @@
 /**
  * Environment mapping: the dynamic cube map rendered with the sky alone is the static one texel
- * for texel (GL's face conventions held); it is rendered again only when the scene changes (six
- * passes each time); the eye-space version's reflection on a sphere does not change when the
- * camera orbits (it turns with the camera), the world-space one does; Schlick's worst error is
- * reported for the chosen glass.
+ * for texel (GL's face conventions held), for the sky and for a test cube whose faces differ from
+ * their mirror images, rotations and each other (the sky does not: a face turned or flipped on
+ * some of its faces would pass); it is rendered again only when the scene changes (six passes
+ * each time); the eye-space version's reflection on a sphere does not change when the camera
+ * orbits (it turns with the camera), the world-space one does; Schlick's worst error is reported
+ * for the chosen glass.
  */
 import { describe, it, expect } from 'vitest';
 import { openPage, setControl } from '../support/pages.js';
+import { CUBE_SIZE } from '../../src/pages/environment-mapping.js';
+
+/**
+ * Six RGBA8 faces, row 0 first: red grows with the column and green with the row (2 levels a
+ * texel), blue says the face and alternates by 16 levels from texel to texel; so no face is the
+ * mirror image, a rotation or a one-texel shift of itself or of another face.
+ * @param {number} size
+ */
+function testCube(size) {
+  return Array.from({ length: 6 }, (_, f) => {
+    const px = new Uint8Array(size * size * 4);
+    for (let j = 0; j < size; j++)
+      for (let i = 0; i < size; i++) {
+        const o = (j * size + i) * 4;
+        px[o] = Math.round((255 * i) / (size - 1));
+        px[o + 1] = Math.round((255 * j) / (size - 1));
+        px[o + 2] = 20 + 40 * f + 16 * ((i + j) & 1);
+        px[o + 3] = 255;
+      }
+    return px;
+  });
+}
+
+/**
+ * Face `px` seen through one of the square's eight symmetries (k: 0 is the identity, 1-3 turns,
+ * 4-7 mirror images): texel (i, j) of the result. @param {Uint8Array} px @param {number} size
+ * @param {number} k
+ */
+function symmetric(px, size, k) {
+  const n = size - 1;
+  const out = new Uint8Array(px.length);
+  for (let j = 0; j < size; j++)
+    for (let i = 0; i < size; i++) {
+      const [a, b] = [
+        [i, j],
+        [n - j, i],
+        [n - i, n - j],
+        [j, n - i],
+        [n - i, j],
+        [i, n - j],
+        [j, i],
+        [n - j, n - i],
+      ][k];
+      out.set(px.subarray((b * size + a) * 4, (b * size + a) * 4 + 4), (j * size + i) * 4);
+    }
+  return out;
+}
+
+/**
+ * Face `px` shifted by (di, dj) texels (texel (i, j) of the result is (i + di, j + dj), clamped
+ * at the edges). @param {Uint8Array} px @param {number} size @param {number} di @param {number} dj
+ */
+function shifted(px, size, di, dj) {
+  const out = new Uint8Array(px.length);
+  const at = (/** @type {number} */ v) => Math.max(0, Math.min(size - 1, v));
+  for (let j = 0; j < size; j++)
+    for (let i = 0; i < size; i++) {
+      const o = (at(j + dj) * size + at(i + di)) * 4;
+      out.set(px.subarray(o, o + 4), (j * size + i) * 4);
+    }
+  return out;
+}
+
+/** Mean |difference| over RGB, in levels. @param {Uint8Array} a @param {Uint8Array} b */
+function meanDiff(a, b) {
+  let sum = 0;
+  for (let i = 0; i < a.length; i++) if ((i & 3) !== 3) sum += Math.abs(a[i] - b[i]);
+  return sum / ((a.length / 4) * 3);
+}
 
 /** Mean |difference| between the centre of the left view now and after orbiting by `yaw`. */
 const orbitChange = (
@@ -53,6 +124,33 @@ describe.concurrent('environment mapping', () => {
       const faces = await page.evaluate(() => window.__lab.view.checkFaces());
       expect(faces.length).toBe(6);
       for (const d of faces) expect(d).toBeLessThan(1);
+      // The same through the asymmetric cube: any face turned, mirrored, shifted by a texel or
+      // swapped with another would be off by far more than a level.
+      const cube = testCube(CUBE_SIZE);
+      for (let f = 0; f < 6; f++)
+        for (let g = 0; g < 6; g++)
+          for (let k = 0; k < 8; k++)
+            if (f !== g || k !== 0) {
+              const d = meanDiff(symmetric(cube[g], CUBE_SIZE, k), cube[f]);
+              expect(d, `face ${f} against ${g} by symmetry ${k}`).toBeGreaterThan(10);
+            }
+      for (const [di, dj] of [
+        [1, 0],
+        [-1, 0],
+        [0, 1],
+        [0, -1],
+      ])
+        expect(meanDiff(shifted(cube[0], CUBE_SIZE, di, dj), cube[0])).toBeGreaterThan(3);
+      const tested = await page.evaluate(
+        (encoded) =>
+          window.__lab.view.checkFaces(
+            encoded.map((b64) => Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))),
+          ),
+        cube.map((px) => Buffer.from(px).toString('base64')),
+      );
+      expect(tested.length).toBe(6);
+      // Measured: 0 on every face, on both renderers (each texel sampled at its centre).
+      tested.forEach((d, f) => expect(d, `test cube, face ${f}`).toBeLessThan(1));
       await setControl(page, 'environment', 'static (made by code)');
       const before = await page.evaluate(() => window.__lab.view.passes);
       await page.evaluate(() => window.__lab.update((p) => (p.orbit = 200)));
