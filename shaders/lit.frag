@@ -126,9 +126,11 @@ void main()
 #ifdef DOUBLE_SIDED
   if (!gl_FrontFacing) n = -n;
 #endif
-  // n and e do not depend on the light: normalised once.
-  vec3 e = bpSafeNormalize(-P, vec3(0.0, 0.0, 1.0));
-  n = bpSafeNormalize(n, e);
+  // n and e do not depend on the light: normalised once. Under EMULATE_MEDIUMP rounded to half
+  // before and after normalising, as blinnPhong() in the chunk and the reference's addLight do
+  // (BP_H is nothing otherwise).
+  vec3 e = BP_H(bpSafeNormalize(BP_H(-P), vec3(0.0, 0.0, 1.0)));
+  n = BP_H(bpSafeNormalize(BP_H(n), e));
   vec3 color = vec3(0.0);
 #ifdef USE_MAP
   vec4 albedo = vec4(texture2D(map, uv * mapRepeat).rgb, 1.0);

@@ -8,8 +8,9 @@
  * lights mixing point and directional, attenuation on and off (NO_ATTENUATION), the ambient
  * attenuated (ATTENUATE_AMBIENT), back faces (DOUBLE_SIDED turns the normal; without it a back
  * face keeps its own), per vertex (PER_VERTEX) and per fragment, normals from a Bézier patch
- * (PATCH_NORMALS), and the geometry pages' one light (surface, with DOUBLE_SIDED and TWO_TONE),
- * all under a model-view that is not the identity.
+ * (PATCH_NORMALS), a phone's fp16 mediump emulated (EMULATE_MEDIUMP, per fragment), and the
+ * geometry pages' one light (surface, with DOUBLE_SIDED and TWO_TONE), all under a model-view
+ * that is not the identity.
  */
 import { describe, it, expect, afterAll, beforeAll } from 'vitest';
 import { mat3, mat4 } from 'gl-matrix';
@@ -300,9 +301,10 @@ const TURNED_AWAY = [0.5, 0.1, 0, -0.1, 0.4, 0, 0, 0, -1];
 /**
  * @typedef {{ lights: LitLight[], field: number[], shininess: number, attenuated?: boolean,
  *   ambientAttenuated?: boolean, doubleSided?: boolean, back?: boolean, patch?: any,
- *   perFragmentOnly?: boolean }} LitCase
- *   attenuated: false is NO_ATTENUATION; back: every triangle a back face; perFragmentOnly: a
- *   feature the per-vertex variant does not have (the table refuses it there)
+ *   half?: boolean, perFragmentOnly?: boolean }} LitCase
+ *   attenuated: false is NO_ATTENUATION; back: every triangle a back face; half: fp16 mediump
+ *   emulated (EMULATE_MEDIUMP); perFragmentOnly: a feature the per-vertex variant does not have
+ *   (the table refuses it there)
  */
 /** @type {Record<string, LitCase>} */
 const LIT_CASES = {
@@ -395,6 +397,24 @@ const LIT_CASES = {
     back: true,
     perFragmentOnly: true,
   },
+  // A phone's fp16 mediump, emulated (EMULATE_MEDIUMP): every step rounded to half, the eye
+  // vector and the normal too, before and after normalising (as the chunk's blinnPhong does and
+  // the reference's addLight with half.js's toHalf). A highlight at shininess 60 and a narrow
+  // one at 1000, where the rounding of n and e moves it by many levels.
+  'emulated mediump (EMULATE_MEDIUMP), two lights, point and directional, shininess 60': {
+    lights: [LIGHT.point, LIGHT.directional],
+    field: FACING,
+    shininess: 60,
+    half: true,
+    perFragmentOnly: true,
+  },
+  'emulated mediump (EMULATE_MEDIUMP), three lights, shininess 1000': {
+    lights: [LIGHT.point, LIGHT.directional, LIGHT.near],
+    field: [0.3, 0, 0, 0, 0.3, 0, 0, 0, 1],
+    shininess: 1000,
+    half: true,
+    perFragmentOnly: true,
+  },
 };
 
 /**
@@ -453,7 +473,17 @@ function litReference(spec, x, y, { turn, attenuate }) {
     const p = t.position;
     const w = p[3] === 0 ? 0 : 1;
     const L = w ? [p[0] - P[0], p[1] - P[1], p[2] - P[2]] : [p[0], p[1], p[2]];
-    addLight(out, N, L, [-P[0], -P[1], -P[2]], w, t, spec.shininess, !!spec.ambientAttenuated);
+    addLight(
+      out,
+      N,
+      L,
+      [-P[0], -P[1], -P[2]],
+      w,
+      t,
+      spec.shininess,
+      !!spec.ambientAttenuated,
+      spec.half ? toHalf : undefined,
+    );
   }
   return [...out].map((v) => Math.min(1, Math.max(0, v)) * 255);
 }
@@ -503,6 +533,7 @@ function litCase(shading, name) {
   if (shading === 'phong') {
     features.doubleSided = !!c.doubleSided;
     if (c.patch) features.patchNormals = true;
+    if (c.half) features.mediump = true;
   }
   return compareLit(
     features,
@@ -513,7 +544,7 @@ function litCase(shading, name) {
       attenuate: attenuated,
       lights: c.lights.length,
     },
-    `lit ${shading}`,
+    `lit ${shading}${c.half ? ' mediump' : ''}`,
   );
 }
 
