@@ -410,12 +410,31 @@ describe('Gouraud against Phong, measured on the page', () => {
         expect(Number.isFinite(out[mode].ms) && out[mode].ms > 0).toBe(true);
         expect(out[mode].iqr).toBeGreaterThanOrEqual(0);
       }
-      for (const mode of ['flat', 'gouraud', 'phong']) {
-        const a = out[mode].above;
-        // A cost is a positive time above the noise, or "below noise": never a negative number.
-        expect(a.belowNoise || a.median > a.noise).toBe(true);
-      }
       expect(['timer query', 'read-back']).toContain(out.method);
+      // A cost is a positive time above the noise, or "below noise": never a negative number. The
+      // flag is checked against the numbers it comes from (app/stats.js costAbove): the noise is
+      // the larger of the paired differences' interquartile range and the clock's step (the same
+      // step for every view: the timer query's 1e-3 ms, or performance.now()'s), and the cost is
+      // "below noise" exactly when its median is not above that.
+      const costs = ['flat', 'gouraud', 'phong'].map((mode) => ({ mode, ...out[mode].above }));
+      for (const c of costs) {
+        const said = JSON.stringify(c);
+        expect(c.n, said).toBeGreaterThan(0);
+        expect(c.q1 <= c.median && c.median <= c.q3, said).toBe(true);
+        expect(c.iqr, said).toBeCloseTo(c.q3 - c.q1, 9);
+        expect(c.noise, said).toBeGreaterThanOrEqual(c.iqr);
+      }
+      // The clock's step: where the noise is above the spread it is the step, one for all views.
+      const steps = [...new Set(costs.filter((c) => c.noise > c.iqr).map((c) => c.noise))];
+      expect(steps.length, JSON.stringify(costs)).toBeLessThanOrEqual(1);
+      const step = steps[0] ?? 0;
+      if (out.method === 'timer query') expect(step === 0 || step === 1e-3).toBe(true);
+      else expect(step).toBeLessThanOrEqual(1);
+      for (const c of costs) {
+        const said = JSON.stringify(c);
+        expect(c.noise, said).toBeCloseTo(Math.max(c.iqr, step), 12);
+        expect(c.belowNoise, said).toBe(!(c.median > c.noise));
+      }
       // At level 3 (coarse, curved) Gouraud loses the highlight: its error against the fine
       // Phong reference is above Phong's own, and flat shading's is above both.
       expect(out.gouraud.mean).toBeGreaterThan(out.phong.mean);
@@ -434,8 +453,16 @@ describe('Gouraud against Phong, measured on the page', () => {
       const above = await page.$$eval('[data-testid^=above-]', (tds) =>
         tds.map((td) => td.textContent ?? ''),
       );
-      for (const text of above.slice(0, 3))
-        expect(text).toMatch(/^(\+\d+\.\d+ ms ± \d+\.\d+|below noise \(< \d+\.\d+ ms\))$/);
+      // And the table says what the numbers say: the median ± half the spread above the noise,
+      // else "below noise" with the noise, to the clock's decimals.
+      const digits = out.method === 'timer query' ? 3 : 2;
+      expect(above.slice(0, 3)).toEqual(
+        costs.map((c) =>
+          c.belowNoise
+            ? `below noise (< ${c.noise.toFixed(digits)} ms)`
+            : `+${c.median.toFixed(digits)} ms ± ${(c.iqr / 2).toFixed(digits)}`,
+        ),
+      );
       expect(errors).toEqual([]);
     } finally {
       await page.close();
