@@ -9,9 +9,11 @@
  * @typedef {{ name: string, query?: string }} Capture  query: extra URL parameters for that state
  * @typedef {{ id: string, slides: Msg, title: Msg, summary: Msg,
  *   load?: () => Promise<{ default: import('./app/page.js').PageModule }>,
- *   captures?: Capture[], reading?: boolean }} PageEntry
- *   reading: a slide that is a reading, not a page (listed in the index, never "coming")
+ *   captures?: Capture[], reading?: boolean, exercise?: string }} PageEntry
+ *   reading: a slide that is a reading, not a page (listed in the index, never "coming");
+ *   exercise: the id of the exercise the page is (src/exercises/catalog.js)
  */
+import { exercises, exercisePageId } from './exercises/catalog.js';
 
 /**
  * Every slide title of the lecture, in its order (from the lecture's own text, its repeated
@@ -389,12 +391,35 @@ export const pages = [
   },
 ];
 
+/**
+ * The Exercício-programa (the lecture's "Tarefa"): one page an exercise, in the lecture's order,
+ * each naming the slide it practises. One module draws them all (src/exercises/page.js).
+ * @type {PageEntry[]}
+ */
+export const exercisePages = exercises.map((e) => ({
+  id: exercisePageId(e.id),
+  slides: { pt: `Exercício-programa I · ${e.slide}`, en: `Programming exercise I · ${e.slide}` },
+  title: { pt: `Exercício: ${e.title.pt}`, en: `Exercise: ${e.title.en}` },
+  summary: {
+    pt: `Pratica o slide “${e.slide}”; verificado aqui mesmo, com verificações ocultas.`,
+    en: `Practises the slide “${e.slide}”; checked right here, with hidden checks.`,
+  },
+  load: () => import('./exercises/page.js'),
+  captures: [{ name: 'default' }],
+  exercise: e.id,
+}));
+
 /** @param {string|null} id */
 export function findPage(id) {
-  return pages.find((p) => p.id === id) ?? null;
+  return pages.find((p) => p.id === id) ?? exercisePages.find((p) => p.id === id) ?? null;
 }
 
-/** Ready pages: the ones with a module. */
+/** Ready pages: the ones with a module, the exercises after the lecture's. */
 export function readyPages() {
-  return pages.filter((p) => p.load);
+  return [...pages, ...exercisePages].filter((p) => p.load);
+}
+
+/** The exercises that practise what a page teaches. @param {string} pageId */
+export function exercisesFor(pageId) {
+  return exercises.filter((e) => e.page === pageId);
 }

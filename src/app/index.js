@@ -2,7 +2,7 @@
  * The course index: the lecture's sections in its order, each linking to its page, or marked
  * "coming" when it is not built yet (no dead links); a reading (the assignment) is listed as it is.
  */
-import { pages } from '../course.js';
+import { pages, exercisePages } from '../course.js';
 import { initLang, setLang, lang, bindText, onLang } from './i18n.js';
 import { el } from './dom.js';
 
@@ -38,6 +38,28 @@ for (const p of pages) {
     const tag = el('span', { class: 'coming' }, li);
     bindText(tag, { pt: 'em breve', en: 'coming' });
   }
+  const slides = el('div', { class: 'slides' }, li);
+  bindText(slides, p.slides);
+  const sum = el('div', { class: 'summary' }, li);
+  bindText(sum, p.summary);
+}
+
+// The Exercício-programa: the exercises, in the lecture's order, each checked in the browser.
+const exHead = el('h2', { class: 'exercises-title' }, root);
+bindText(exHead, {
+  pt: 'Exercício-programa I: exercícios que se corrigem',
+  en: 'Programming exercise I: exercises that grade themselves',
+});
+const exIntro = el('p', { class: 'intro' }, root);
+bindText(exIntro, {
+  pt: 'Cada exercício dá a tarefa, um shader inicial e o botão “Verificar”: o seu programa contra a solução do site, em vistas, luzes e materiais, inclusive alguns que não são mostrados. “Exportar submissão” gera o arquivo que o professor corrige com npm run grade.',
+  en: 'Each exercise gives the task, a starter shader and a “Check” button: your program against the site’s solution, over views, lights and materials, some of them not shown. “Export submission” writes the file the lecturer grades with npm run grade.',
+});
+const exList = el('ol', { class: 'toc exercises' }, root);
+for (const p of exercisePages) {
+  const li = el('li', { 'data-page': p.id }, exList);
+  const a = el('a', { href: `page.html?p=${encodeURIComponent(p.id)}` }, li);
+  bindText(a, p.title);
   const slides = el('div', { class: 'slides' }, li);
   bindText(slides, p.slides);
   const sum = el('div', { class: 'summary' }, li);

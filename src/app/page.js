@@ -25,11 +25,18 @@ import { bindPresenting } from './presenting.js';
 import { installTestHooks, lab, fail, awaitSettled, settled } from './testHooks.js';
 import { createOrbit, bindOrbit } from './orbit.js';
 import { initLang, t, bindText, onLang } from './i18n.js';
-import { findPage } from '../course.js';
+import { findPage, exercisesFor } from '../course.js';
+import { exercisePageId } from '../exercises/catalog.js';
 import { el } from './dom.js';
 import { claimOf, defaultNote } from './defaults.js';
-import { takeFallbackMessage, forgetContext, currentEdits } from './programs.js';
-import { markUnverified } from './edits.js';
+import {
+  takeFallbackMessage,
+  forgetContext,
+  currentEdits,
+  applyEdits,
+  originalText,
+} from './programs.js';
+import { markUnverified, storeEdit } from './edits.js';
 
 /**
  * @typedef {import('./i18n.js').Msg} Msg
@@ -234,6 +241,31 @@ async function main() {
     saved: (bytes) => (lab.savedPngBytes = bytes),
   });
 
+  /**
+   * Put texts in place of the page's files as the student's edits (an exercise's "start again"):
+   * through the editor when it is open (its text follows), else compiled and stored as it does.
+   * @param {Record<string, string>} texts
+   */
+  const setTexts = (texts) => {
+    const e = lab.editor;
+    if (e) {
+      for (const [f, text] of Object.entries(texts)) {
+        e.setText(f, text);
+        e.flush();
+      }
+      return;
+    }
+    const r = applyEdits(gl, texts);
+    if (!r.ok) return;
+    for (const [f, text] of Object.entries(texts))
+      storeEdit(store, entry.id, f, text === originalText(f) ? null : text);
+    if (r.recompiled) {
+      markUnverified(store, entry.id, true);
+      watchNext = true;
+    }
+    invalidate();
+  };
+
   /** @type {Msg[]} messages about URL parameters out of range */
   const paramMessages = [];
 
@@ -273,6 +305,7 @@ async function main() {
         invalidate,
         status: pageStatus,
         camera: mod.default.camera !== false,
+        edits: { set: setTexts, openEditor: () => lab.editor || editor.button.click() },
       },
       // A URL parameter that was not used as given: said where the student looks.
       (m) => {
@@ -294,6 +327,13 @@ async function main() {
         el('p', { class: 'default-note', 'data-testid': 'default-note' }, text),
         defaultNote(claim),
       );
+    }
+    // The exercises that practise this page's slides (the Exercício-programa), linked.
+    for (const ex of exercisesFor(entry.id)) {
+      const line = el('p', { class: 'exercise-link', 'data-testid': 'exercise-link' }, text);
+      ctx.bindText(el('span', {}, line), { pt: 'Exercício: ', en: 'Exercise: ' });
+      const a = el('a', { href: `page.html?p=${encodeURIComponent(exercisePageId(ex.id))}` }, line);
+      ctx.bindText(a, ex.title);
     }
     const fallback = takeFallbackMessage();
     if (fallback) {

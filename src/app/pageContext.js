@@ -25,6 +25,9 @@ import { readParams, buildPanel } from './params.js';
  * @property {typeof t} t
  * @property {typeof bindText} bindText
  * @property {(fn: (lang: 'pt'|'en') => void) => void} onLang  until the page unmounts
+ * @property {{ set: (texts: Record<string, string>) => void, openEditor: () => void }} edits
+ *   the student's edits of the page's files: `set` puts texts in place of them (compiled and
+ *   stored as the editor does, and shown in it when open); `openEditor` opens the editor
  * @property {(specs: ReadonlyArray<import('./params.js').Param>,
  *   on?: { rebuild?: () => void, changed?: () => void }, into?: Record<string, any>) =>
  *   { values: Record<string, any>, panel: ReturnType<typeof buildPanel> }} declare

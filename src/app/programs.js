@@ -135,13 +135,16 @@ function compileVariant(
 }
 
 /**
- * Compile (or fetch) a program and return its result without registering a live handle:
- * for listings compiled to show their log.
+ * Compile a program and return its result without registering a live handle (the student's
+ * edits do not reach it, the editor does not list it): for listings compiled to show their log,
+ * and for the exercises' solutions and the texts they grade. `texts` stand for some of the files
+ * (their loops guarded as an edit's are); the rest are the site's own.
  * @param {WebGL2RenderingContext} gl @param {string} vertexFile @param {string} fragmentFile
- * @param {{ defines?: Record<string, string|number|boolean> }} [opts]
+ * @param {{ defines?: Record<string, string|number|boolean>, texts?: Record<string, string> }} [opts]
  */
-export function getProgram(gl, vertexFile, fragmentFile, { defines = {} } = {}) {
-  return compileVariant(gl, vertexFile, fragmentFile, defines, new Map()).result;
+export function getProgram(gl, vertexFile, fragmentFile, { defines = {}, texts = {} } = {}) {
+  return compileVariant(gl, vertexFile, fragmentFile, defines, new Map(Object.entries(texts)))
+    .result;
 }
 
 /**

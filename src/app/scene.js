@@ -15,7 +15,7 @@
  */
 import { createRenderer, BACKGROUND, FULL_SCREEN } from '../gl/renderer.js';
 import { programFor, featureCode, meshAttributes } from '../shading/features.js';
-import { requireProgram, compileLog } from './programs.js';
+import { requireProgram, compileLog, getProgram } from './programs.js';
 import { colorFormatOf } from '../gl/framebuffers.js';
 import { canvasBuffers, formatSupport } from '../gl/caps.js';
 import { createDepthProbe } from '../gl/depthProbe.js';
@@ -54,6 +54,8 @@ export function createScene(gl) {
   /** Programs drawn in the last frame (and since), with how they were made (the report). */
   /** @type {Map<ProgramInfo, { defines: Record<string, any>|null, frame: number }>} */
   const programs = new Map();
+  /** Programs compiled once for this scene (compileOnce), deleted with it. @type {Set<ProgramInfo>} */
+  const once = new Set();
   /** Named render targets (their size follows what the page asks for). @type {Map<string, Target>} */
   const targets = new Map();
   let frame = 0;
@@ -144,6 +146,24 @@ export function createScene(gl) {
      */
     compileLog(vertex, fragment) {
       return compileLog(gl, vertex, fragment);
+    },
+    /**
+     * A program of these files, `texts` standing for some of them, that is not a live handle:
+     * the student's edits do not reach it and the editor does not list it (an exercise's solution,
+     * a text being graded). Never throws for bad GLSL: the result says. Deleted with the scene,
+     * or by dropProgram.
+     * @param {string} vertex @param {string} fragment @param {Record<string, string>} [texts]
+     */
+    compileOnce(vertex, fragment, texts = {}) {
+      const r = getProgram(gl, vertex, fragment, { texts });
+      if (r.ok) once.add(r.info);
+      return r;
+    },
+    /** Delete a program compileOnce made. @param {ProgramInfo} info */
+    dropProgram(info) {
+      if (!once.delete(info)) return;
+      programs.delete(info);
+      if (!gl.isContextLost()) gl.deleteProgram(info.program);
     },
     /**
      * A texture from RGBA8 pixels, freed with the scene. @param {{ width: number, height: number,
@@ -393,11 +413,14 @@ export function createScene(gl) {
       targets.clear();
       programs.clear();
       byFeatures.clear();
+      once.clear();
     },
     /** Free every GPU resource of the scene (unmount). */
     dispose() {
       depthProbe?.dispose();
       depthProbe = null;
+      for (const info of once) gl.deleteProgram(info.program);
+      once.clear();
       renderer.dispose();
       meshes.clear();
       targets.clear();
