@@ -32,9 +32,10 @@
 
 import blinnPhong from './list/blinn-phong.js';
 import attenuation from './list/attenuation.js';
+import triangleNormal from './list/triangle-normal.js';
 
 /** In the lecture's order: each file in list/ is one exercise. @type {Exercise[]} */
-export const exercises = [blinnPhong, attenuation];
+export const exercises = [blinnPhong, attenuation, triangleNormal];
 
 /** @param {string} id */
 export const exerciseOf = (id) => exercises.find((e) => e.id === id);
