@@ -33,9 +33,10 @@
 import blinnPhong from './list/blinn-phong.js';
 import attenuation from './list/attenuation.js';
 import triangleNormal from './list/triangle-normal.js';
+import envReflection from './list/env-reflection.js';
 
 /** In the lecture's order: each file in list/ is one exercise. @type {Exercise[]} */
-export const exercises = [blinnPhong, attenuation, triangleNormal];
+export const exercises = [blinnPhong, attenuation, triangleNormal, envReflection];
 
 /** @param {string} id */
 export const exerciseOf = (id) => exercises.find((e) => e.id === id);
