@@ -140,11 +140,21 @@ function compileVariant(
  * and for the exercises' solutions and the texts they grade. `texts` stand for some of the files
  * (their loops guarded as an edit's are); the rest are the site's own.
  * @param {WebGL2RenderingContext} gl @param {string} vertexFile @param {string} fragmentFile
- * @param {{ defines?: Record<string, string|number|boolean>, texts?: Record<string, string> }} [opts]
+ * `probe`: the variant whose picture says where a guarded loop hit its cap (red: in the fragment
+ * stage, green: in the vertex stage; loopGuard.js). The result says how many loops are guarded.
+ * @param {{ defines?: Record<string, string|number|boolean>, texts?: Record<string, string>,
+ *   probe?: boolean }} [opts]
  */
-export function getProgram(gl, vertexFile, fragmentFile, { defines = {}, texts = {} } = {}) {
-  return compileVariant(gl, vertexFile, fragmentFile, defines, new Map(Object.entries(texts)))
-    .result;
+export function getProgram(
+  gl,
+  vertexFile,
+  fragmentFile,
+  { defines = {}, texts = {}, probe = false } = {},
+) {
+  const r = compileVariant(gl, vertexFile, fragmentFile, defines, new Map(Object.entries(texts)), {
+    probe,
+  });
+  return Object.assign(r.result, { loops: r.loops });
 }
 
 /**

@@ -152,10 +152,12 @@ export function createScene(gl) {
      * the student's edits do not reach it and the editor does not list it (an exercise's solution,
      * a text being graded). Never throws for bad GLSL: the result says. Deleted with the scene,
      * or by dropProgram.
+     * `probe`: the variant that draws where a guarded loop hit its cap (programs.js getProgram).
      * @param {string} vertex @param {string} fragment @param {Record<string, string>} [texts]
+     * @param {{ probe?: boolean }} [opts]
      */
-    compileOnce(vertex, fragment, texts = {}) {
-      const r = getProgram(gl, vertex, fragment, { texts });
+    compileOnce(vertex, fragment, texts = {}, { probe = false } = {}) {
+      const r = getProgram(gl, vertex, fragment, { texts, probe });
       if (r.ok) once.add(r.info);
       return r;
     },

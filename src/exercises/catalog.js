@@ -34,9 +34,10 @@ import blinnPhong from './list/blinn-phong.js';
 import attenuation from './list/attenuation.js';
 import triangleNormal from './list/triangle-normal.js';
 import envReflection from './list/env-reflection.js';
+import bumpTangent from './list/bump-tangent.js';
 
 /** In the lecture's order: each file in list/ is one exercise. @type {Exercise[]} */
-export const exercises = [blinnPhong, attenuation, triangleNormal, envReflection];
+export const exercises = [blinnPhong, attenuation, triangleNormal, envReflection, bumpTangent];
 
 /** @param {string} id */
 export const exerciseOf = (id) => exercises.find((e) => e.id === id);

@@ -11,12 +11,14 @@ import { formatDiagnostic } from '../gl/preprocess.js';
 /**
  * @typedef {import('./catalog.js').Exercise} Exercise
  * @typedef {{ id: string, shown: boolean, label: import('../app/i18n.js').Msg, pass: boolean,
- *   share: number, off: number, nonFinite: number, maxError: number }} CheckResult
+ *   share: number, off: number, nonFinite: number, maxError: number, capped: number }} CheckResult
+ *   capped: pixels whose loops the guard stopped (the check fails)
  * @typedef {{ exercise: string, compiled: boolean, diagnostics: string[], pass: boolean,
  *   score: number, checks: CheckResult[], mistake: { id: string, says: import('../app/i18n.js').Msg,
  *   link: { page: string, label: import('../app/i18n.js').Msg } }|null,
  *   where: import('../app/i18n.js').Msg|null, tolerance: import('./grade.js').Tolerance,
- *   size: number }} Result  what a grading found (JSON: a submission carries it)
+ *   size: number, capped: number }} Result  what a grading found (JSON: a submission carries
+ *   it); capped: pixels whose loops the guard stopped (such a text never passes)
  */
 
 /**
@@ -37,16 +39,32 @@ export function createGrader(scene, exercise) {
   /** Each mistake's pictures, made when a grading first needs them. @type {Map<string, Float32Array[]|null>} */
   const mistakePictures = new Map();
 
-  /** The pictures of the program of these files (null: it does not compile). */
+  /**
+   * The pictures of the program of these files, and how many of its pixels ran a loop into the
+   * guard's cap (its texts' loops only; counted with the probe variant, drawn only when it has
+   * a guarded loop). Not ok: it does not compile.
+   */
   function picturesOf(/** @type {string} */ vertex, /** @type {string} */ fragment, texts = {}) {
     const r = scene.compileOnce(vertex, fragment, texts);
-    if (!r.ok) return { ok: false, diagnostics: r.diagnostics, pictures: [] };
+    /** @type {number[]} */
+    const capped = exercise.checks.map(() => 0);
+    if (!r.ok) return { ok: false, diagnostics: r.diagnostics, pictures: [], capped };
     try {
-      return {
-        ok: true,
-        diagnostics: r.diagnostics,
-        pictures: exercise.checks.map((c) => harness.picture(r.info, c)),
-      };
+      const pictures = exercise.checks.map((c) => harness.picture(r.info, c));
+      if (r.loops > 0) {
+        const p = scene.compileOnce(vertex, fragment, texts, { probe: true });
+        if (p.ok)
+          try {
+            exercise.checks.forEach((c, k) => {
+              const px = harness.picture(p.info, c);
+              for (let i = 0; i < px.length; i += 4)
+                if (px[i] > 0.5 || px[i + 1] > 0.5) capped[k]++;
+            });
+          } finally {
+            scene.dropProgram(p.info);
+          }
+      }
+      return { ok: true, diagnostics: r.diagnostics, pictures, capped };
     } finally {
       scene.dropProgram(r.info);
     }
@@ -94,6 +112,7 @@ export function createGrader(scene, exercise) {
         where: null,
         tolerance: tol,
         size: CHECK_SIZE,
+        capped: mine.capped.reduce((a, b) => a + b, 0),
         heat: [],
       };
       if (!mine.ok) return result;
@@ -104,7 +123,9 @@ export function createGrader(scene, exercise) {
         id: c.id,
         shown: c.shown,
         label: c.label,
-        pass: passes(comparisons[i], tol),
+        // A loop the guard had to stop would not end on a GPU without the guard: never a pass.
+        pass: passes(comparisons[i], tol) && mine.capped[i] === 0,
+        capped: mine.capped[i],
         share: comparisons[i].share,
         off: comparisons[i].off,
         nonFinite: comparisons[i].nonFinite,

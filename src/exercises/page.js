@@ -13,6 +13,7 @@ import { makeSubmission, submissionFileName, encodeSubmissionLink } from './subm
 import { el, tableHead, numberCell } from '../app/dom.js';
 import { createViews } from '../app/viewports.js';
 import { currentText, originalText } from '../app/programs.js';
+import { LOOP_CAP } from '../gl/loopGuard.js';
 
 /** The site's version, written into a submission (package.json, at build time). */
 export const SITE_VERSION = import.meta.env?.VITE_SITE_VERSION ?? 'dev';
@@ -169,6 +170,12 @@ export default {
               en: `Not yet: ${passed} of ${r.checks.length} checks pass (score ${r.score}).${stale ? ' (stored result)' : ''}`,
             },
       );
+      if (r.capped) {
+        ctx.bindText(el('span', { 'data-testid': 'capped' }, advice), {
+          pt: `Um laço seu passou de ${LOOP_CAP} iterações em ${r.capped} pixels: o site o interrompeu (numa GPU ele não terminaria, e o navegador travaria). Dê ao laço um fim. `,
+          en: `A loop of yours ran past ${LOOP_CAP} iterations at ${r.capped} pixels: the site stopped it (on a GPU it would not end, and the browser would hang). Give the loop an end. `,
+        });
+      }
       if (r.mistake) {
         const s = el('span', { 'data-testid': 'mistake', 'data-mistake': r.mistake.id }, advice);
         ctx.bindText(s, r.mistake.says);

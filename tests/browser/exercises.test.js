@@ -91,6 +91,18 @@ describe.concurrent.each(exercises)('exercise $id', (ex) => {
     const e = await grade(endless);
     expect(e.compiled, e.diagnostics.join('\n')).toBe(true);
     expect(e.checks.length).toBe(ex.checks.length);
+    // Stopped by the guard at every pixel the shader ran: each check fails and says so.
+    expect(e.capped).toBeGreaterThan(0);
+    expect(e.checks.every((/** @type {any} */ c) => !c.pass && c.capped > 0)).toBe(true);
+    // The same loop in the solution: capped too, so even a right picture does not pass.
+    const capped = await grade({
+      ...variantTexts(ex, {}, ex.solution, textOf),
+      [file]: textOf(
+        file === ex.student.vertex ? ex.solution.vertex : ex.solution.fragment,
+      ).replace(/void main\s*\(\s*\)\s*\{/, 'void main() {\n  for (int i = 1; i > 0; i++) { }'),
+    });
+    expect(capped.pass).toBe(false);
+    expect(capped.capped).toBeGreaterThan(0);
     expect(errors).toEqual([]);
   });
 });

@@ -1,0 +1,48 @@
+#version 300 es
+// Known mistake: the derivatives per unit of u and v used as slopes, not divided by |P_u| = 2π sin θ
+// and |P_v| = π: n' = normalize(n − h_u t − h_v b) tilts far too much (6 times in u at the equator,
+// 3 times in v).
+precision highp float;
+
+uniform sampler2D height;      // h̃ in r, over (u, v); repeats in u
+uniform vec2 heightSize;       // the texture's texels in u and v
+uniform float bumpHeight;      // the amplitude
+uniform vec4 lightWorldPosition;  // w = 0: a direction towards the light
+uniform vec3 cameraPosition;
+uniform vec4 ambientProduct, diffuseProduct, specularProduct;
+uniform float shininess;
+
+in vec3 P;
+in vec3 N;
+in vec4 T;
+in vec2 uv;
+out vec4 fragColor;
+
+const float PI = 3.141592653589793;
+
+float H(vec2 t) { return bumpHeight * texture(height, t).r; }
+
+void main()
+{
+  vec3 n = dot(N, N) > 1e-20 ? normalize(N) : vec3(0.0, 1.0, 0.0);
+  // The tangent frame.
+  vec3 t = T.xyz - dot(T.xyz, n) * n;
+  t = dot(t, t) > 1e-20 ? normalize(t)
+                        : normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+  vec3 b = T.w * cross(n, t);
+  // The height's derivatives by central differences, one texel each way.
+  vec2 d = 1.0 / heightSize;
+  float hu = (H(uv + vec2(d.x, 0.0)) - H(uv - vec2(d.x, 0.0))) / (2.0 * d.x);
+  float hv = (H(uv + vec2(0.0, d.y)) - H(uv - vec2(0.0, d.y))) / (2.0 * d.y);
+  // Per unit length along the surface.
+  float lu = 2.0 * PI * sin(PI * uv.y);
+  float lv = PI;
+  vec3 ns = normalize(n - hu * t - hv * b);
+
+  vec3 l = normalize(lightWorldPosition.xyz - lightWorldPosition.w * P);
+  vec3 e = normalize(cameraPosition - P);
+  vec3 h = normalize(l + e);
+  float kd = max(dot(ns, l), 0.0);
+  float ks = kd > 0.0 ? pow(max(dot(ns, h), 0.0), shininess) : 0.0;
+  fragColor = vec4((ambientProduct + kd * diffuseProduct + ks * specularProduct).rgb, 1.0);
+}
