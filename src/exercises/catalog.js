@@ -33,11 +33,19 @@
 import blinnPhong from './list/blinn-phong.js';
 import attenuation from './list/attenuation.js';
 import triangleNormal from './list/triangle-normal.js';
+import implicitNormal from './list/implicit-normal.js';
 import envReflection from './list/env-reflection.js';
 import bumpTangent from './list/bump-tangent.js';
 
 /** In the lecture's order: each file in list/ is one exercise. @type {Exercise[]} */
-export const exercises = [blinnPhong, attenuation, triangleNormal, envReflection, bumpTangent];
+export const exercises = [
+  blinnPhong,
+  attenuation,
+  triangleNormal,
+  implicitNormal,
+  envReflection,
+  bumpTangent,
+];
 
 /** @param {string} id */
 export const exerciseOf = (id) => exercises.find((e) => e.id === id);
