@@ -9,8 +9,11 @@ import { openPage } from '../support/pages.js';
 import { KNOBS } from '../../src/pages/lab-knobs.js';
 
 /**
+ * The knob's rows by setting, and whether this browser has EXT_clip_control (asked of a context
+ * of the test's own, not of the page: reversed Z needs it).
  * @param {string} id
- * @returns {Promise<Record<string, import('../../src/pages/lab-knobs.js').KnobRow>>}
+ * @returns {Promise<{ by: Record<string, import('../../src/pages/lab-knobs.js').KnobRow>,
+ *   clipControl: boolean }>}
  */
 async function knobRows(id) {
   const knob = /** @type {import('../../src/pages/lab-knobs.js').Knob} */ (
@@ -35,16 +38,27 @@ async function knobRows(id) {
       }
       expect(r.label.pt && r.label.en, `${id} ${r.setting} label`).toBeTruthy();
     }
+    const clipControl = await page.evaluate(
+      () =>
+        !!document.createElement('canvas').getContext('webgl2')?.getExtension('EXT_clip_control'),
+    );
     expect(errors).toEqual([]);
-    return by;
+    return { by, clipControl };
   } finally {
     await page.close();
   }
 }
 
 describe.concurrent('the knobs on their own scenes', () => {
+  /**
+   * The depth format's page, opened once for its two tests.
+   * @type {ReturnType<typeof knobRows>|undefined}
+   */
+  let depth;
+  const depthFormat = () => (depth ??= knobRows('depth-format'));
+
   it('texture filter: mipmaps cut the error for a third more bytes, anisotropy cuts it more', async () => {
-    const by = await knobRows('texture-filter');
+    const { by } = await knobRows('texture-filter');
     expect(by.trilinear.error).toBeLessThan(by.bilinear.error / 2);
     // A 256² RGBA8 texture, and with its full chain down to 1 × 1: 4 · (4⁹ − 1) / 3 bytes.
     expect(by.bilinear.bytes).toBe(256 * 256 * 4);
@@ -54,7 +68,7 @@ describe.concurrent('the knobs on their own scenes', () => {
   });
 
   it('bump step: too small meets the texels, too large smooths the dimples; the default is near the best', async () => {
-    const by = await knobRows('bump-step');
+    const { by } = await knobRows('bump-step');
     const steps = Object.values(by).filter((r) => r.setting.startsWith('tangent '));
     expect(steps.length).toBeGreaterThanOrEqual(5);
     const best = Math.min(...steps.map((r) => r.error));
@@ -66,18 +80,29 @@ describe.concurrent('the knobs on their own scenes', () => {
   });
 
   it('buffer precision: float cuts the 8-bit error a hundredfold for twice or four times the bytes', async () => {
-    const by = await knobRows('buffer-precision');
+    const { by } = await knobRows('buffer-precision');
     expect(by.rgba16f.error).toBeLessThan(by.rgba8.error / 100);
     expect(by.rgba32f.error).toBeLessThan(by.rgba16f.error);
     expect(by.rgba16f.bytes).toBe(2 * by.rgba8.bytes);
     expect(by.rgba32f.bytes).toBe(4 * by.rgba8.bytes);
   });
 
-  it('depth format: 16 bits resolve a hundred times less than 24; reversed float beats both', async () => {
-    const by = await knobRows('depth-format');
+  it('depth format: 16 bits resolve a hundred times less than 24', async () => {
+    const { by, clipControl } = await depthFormat();
     expect(by['16'].error).toBeGreaterThan(100 * by['24'].error);
     expect(by['16'].bytes).toBe(2);
-    if (by['32F reversed']) expect(by['32F reversed'].error).toBeLessThan(by['24'].error / 10);
     for (const r of Object.values(by)) expect(r.ms).toBeNull();
+    // No row for a format this browser cannot run.
+    if (!clipControl) expect(Object.keys(by)).not.toContain('32F reversed');
+  });
+
+  it('depth format: reversed float beats both (needs EXT_clip_control)', async (ctx) => {
+    const { by, clipControl } = await depthFormat();
+    if (!clipControl) ctx.skip('no EXT_clip_control in this browser: reversed Z cannot run here');
+    expect(Object.keys(by), 'with EXT_clip_control the page measures reversed Z').toContain(
+      '32F reversed',
+    );
+    expect(by['32F reversed'].error).toBeLessThan(by['24'].error / 10);
+    expect(by['32F reversed'].error).toBeLessThan(by['16'].error / 10);
   });
 });
