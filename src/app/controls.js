@@ -153,9 +153,19 @@ export function materialParams(m, { closed = false } = {}) {
   ];
 }
 
+const SHININESS_ADJUSTED = Object.freeze({
+  pt: 'O brilho deve ser ≥ 0 e finito; ajustado.',
+  en: 'Shininess must be finite and ≥ 0; adjusted.',
+});
+const ATTENUATION_ADJUSTED = Object.freeze({
+  pt: 'Coeficientes de atenuação devem ser ≥ 0; ajustados.',
+  en: 'Attenuation coefficients must be ≥ 0; adjusted.',
+});
+
 /**
  * Clamp the model's inputs to their domain (shininess >= 0, attenuation coefficients >= 0),
- * returning a message when something was out of range (null otherwise).
+ * returning a message when something was out of range (null otherwise). Called every frame: it
+ * allocates nothing (an index loop, not an iterator; the messages made once).
  * @param {import('../shading/blinnPhong.js').Light[]} lights
  * @param {import('../shading/blinnPhong.js').Material} m
  * @returns {import('./i18n.js').Msg|null}
@@ -164,19 +174,14 @@ export function clampModel(lights, m) {
   let msg = null;
   if (!(m.shininess >= 0) || !Number.isFinite(m.shininess)) {
     m.shininess = Number.isFinite(m.shininess) && m.shininess > 0 ? m.shininess : 0;
-    msg = {
-      pt: 'O brilho deve ser ≥ 0 e finito; ajustado.',
-      en: 'Shininess must be finite and ≥ 0; adjusted.',
-    };
+    msg = SHININESS_ADJUSTED;
   }
-  for (const l of lights) {
+  for (let k = 0; k < lights.length; k++) {
+    const a = lights[k].attenuation;
     for (let i = 0; i < 3; i++) {
-      if (!(l.attenuation[i] >= 0)) {
-        l.attenuation[i] = 0;
-        msg = {
-          pt: 'Coeficientes de atenuação devem ser ≥ 0; ajustados.',
-          en: 'Attenuation coefficients must be ≥ 0; adjusted.',
-        };
+      if (!(a[i] >= 0)) {
+        a[i] = 0;
+        msg = ATTENUATION_ADJUSTED;
       }
     }
   }

@@ -272,6 +272,55 @@ export default {
     };
     const OUTLINE = new Float32Array([1, 0.45, 0.1, 1]);
     const BLACK = [0, 0, 0, 1];
+    // What the frame hands on, made once and updated in place (drawing allocates nothing).
+    /** The colour and depth target's options (the knob's depth format). */
+    /** @type {import('../gl/framebuffers.js').TargetOptions} */
+    const depthTarget = { depth: params.depth };
+    /** The stencil targets': the scene's defaults (depth and stencil), passed, not made per call. */
+    /** @type {import('../gl/framebuffers.js').TargetOptions} */
+    const stencilTarget = {};
+    /** The disc's scale, round in a view of this aspect. */
+    const discScale = [1, 1, 1];
+    /** @type {import('../app/litScene.js').DrawOptions} */
+    const colourPass = {
+      model,
+      doubleSided: true,
+      target: null,
+      near: 0,
+      far: 0,
+      label: 'teapot',
+    };
+    /** @type {import('../app/litScene.js').DrawOptions} */
+    const maskPass = { model, target: null, state: WHERE_ONE, near: 0, far: 0, label: 'teapot' };
+    /** @type {import('../app/litScene.js').DrawOptions} */
+    const outlineTeapotPass = {
+      model,
+      target: null,
+      state: TEAPOT_WRITES_ONE,
+      near: 0,
+      far: 0,
+      label: 'teapot',
+    };
+    /** @type {import('../app/litScene.js').DrawOptions} */
+    const outlinePass = {
+      model: outlineModel,
+      target: null,
+      state: OUTSIDE_ONE,
+      near: 0,
+      far: 0,
+      color: OUTLINE,
+      label: 'teapot',
+    };
+    /** @type {import('../app/litScene.js').DrawOptions} */
+    const marksPass = {
+      model,
+      target: null,
+      state: TEAPOT_MARKS_ONE,
+      near: 0,
+      far: 0,
+      label: 'teapot',
+    };
+    const teapotPasses = [colourPass, maskPass, outlineTeapotPass, outlinePass, marksPass];
 
     /** Draw the full-screen quad in the stencil's colour where the stencil is 1. */
     const showStencilOne = (/** @type {import('../gl/renderer.js').Target} */ t) => {
@@ -284,19 +333,23 @@ export default {
     };
     /** The disc, round in a view of this aspect, into the stencil only. */
     const writeDisc = (/** @type {import('../gl/renderer.js').Target} */ t) => {
-      mat4.fromScaling(discValues.modelViewMatrix, [t.height / t.width, 1, 1]);
+      discScale[0] = t.height / t.width;
+      mat4.fromScaling(discValues.modelViewMatrix, discScale);
       maskItem.mesh = disc;
       maskItem.state = WRITE_ONE;
       maskItem.target = t;
       scene.draw(maskItem);
     };
 
-    let factsFor = '';
+    /** The size and pixel ratio the table was read for (NaN: not yet). */
+    const factsFor = [NaN, NaN, NaN];
     function showFacts() {
       const dpr = window.devicePixelRatio || 1;
-      const key = `${scene.width}x${scene.height}@${dpr}`;
-      if (key === factsFor) return;
-      factsFor = key;
+      if (factsFor[0] === scene.width && factsFor[1] === scene.height && factsFor[2] === dpr)
+        return;
+      factsFor[0] = scene.width;
+      factsFor[1] = scene.height;
+      factsFor[2] = dpr;
       // Read from the context only when the size changed (it is an instrument: the renderer's
       // record is forgotten after it).
       const b = scene.canvasBuffers();
@@ -518,22 +571,21 @@ export default {
         const rects = views.layout();
         const near = params.near;
         const far = Math.max(params.far, near * 2);
+        for (let i = 0; i < teapotPasses.length; i++) {
+          teapotPasses[i].near = near;
+          teapotPasses[i].far = far;
+        }
         lit.begin(lights, surface);
         scene.clear();
         // Colour and depth: one target with a sampleable depth texture of the chosen format.
         const r0 = rects[0];
-        const a = scene.target('colour + depth', r0[2], r0[3], { depth: params.depth });
+        depthTarget.depth = params.depth;
+        const a = scene.target('colour + depth', r0[2], r0[3], depthTarget);
         scene.clear(a);
         whole[2] = a.width;
         whole[3] = a.height;
-        lit.draw(teapot, whole, 'phong', {
-          model,
-          doubleSided: true,
-          target: a,
-          near,
-          far,
-          label: 'teapot',
-        });
+        colourPass.target = a;
+        lit.draw(teapot, whole, 'phong', colourPass);
         show.draw(a, r0);
         show.values.clipPlanes[0] = near;
         show.values.clipPlanes[1] = far;
@@ -548,49 +600,24 @@ export default {
 
         // The stencil in use, and what it holds (depth and stencil renderbuffer targets).
         const r2 = rects[2];
-        const s = scene.target('stencil in use', r2[2], r2[3]);
-        const c = scene.target('stencil contents', r2[2], r2[3]);
+        const s = scene.target('stencil in use', r2[2], r2[3], stencilTarget);
+        const c = scene.target('stencil contents', r2[2], r2[3], stencilTarget);
         whole[2] = s.width;
         whole[3] = s.height;
         scene.clear(s);
         scene.clear(c, BLACK);
         if (params.stencil === 'mask') {
           writeDisc(s);
-          lit.draw(teapot, whole, 'phong', {
-            model,
-            target: s,
-            state: WHERE_ONE,
-            near,
-            far,
-            label: 'teapot',
-          });
+          maskPass.target = s;
+          lit.draw(teapot, whole, 'phong', maskPass);
           writeDisc(c);
         } else {
-          lit.draw(teapot, whole, 'phong', {
-            model,
-            target: s,
-            state: TEAPOT_WRITES_ONE,
-            near,
-            far,
-            label: 'teapot',
-          });
-          lit.drawUnlit(teapot, whole, {
-            model: outlineModel,
-            target: s,
-            state: OUTSIDE_ONE,
-            near,
-            far,
-            color: OUTLINE,
-            label: 'teapot',
-          });
-          lit.draw(teapot, whole, 'phong', {
-            model,
-            target: c,
-            state: TEAPOT_MARKS_ONE,
-            near,
-            far,
-            label: 'teapot',
-          });
+          outlineTeapotPass.target = s;
+          lit.draw(teapot, whole, 'phong', outlineTeapotPass);
+          outlinePass.target = s;
+          lit.drawUnlit(teapot, whole, outlinePass);
+          marksPass.target = c;
+          lit.draw(teapot, whole, 'phong', marksPass);
         }
         showStencilOne(c);
         show.draw(s, r2);

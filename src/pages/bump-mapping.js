@@ -29,6 +29,10 @@ const POLE = Math.sin((20 * Math.PI) / 180);
 /** The finite-difference steps (texels) the bump step knob is measured at. */
 export const KNOB_STEPS = Object.freeze([0.25, 0.5, 1, 2, 4, 8]);
 const WAYS = /** @type {const} */ (['tangent', 'screen', 'normalmap', 'displace']);
+/** The timed frames' camera (made once: a timed frame allocates nothing). */
+const TIMED_EYE = Object.freeze([0, 1.7, 2.6]);
+const ORIGIN = Object.freeze([0, 0, 0]);
+const UP = Object.freeze([0, 1, 0]);
 /** The normal map's size (baked again when the height changes). */
 export const NORMAL_MAP_SIZE = [512, 256];
 
@@ -308,12 +312,14 @@ export default {
       /** @type {[number, number, number, number]} */
       const rect = [0, 0, MEASURE_SIZE, MEASURE_SIZE];
       const one = new Uint8Array(4);
+      /** @type {[number, number, number, number]} */
+      const corner = [0, 0, 1, 1];
       const timed = await scene.frameTimer().time(
         ['tangent', 'screen'].map((way) => ({
           name: way,
           // Every frame sets what it needs: the page's own draws run while queries are read.
           draw: () => {
-            mat4.lookAt(view, [0, 1.7, 2.6], [0, 0, 0], [0, 1, 0]);
+            mat4.lookAt(view, TIMED_EYE, ORIGIN, UP);
             setCamera(1);
             values.amplitude = params.amplitude;
             values.fdStep = params.fdStep;
@@ -324,7 +330,7 @@ export default {
             scene.clear(t);
             scene.draw(item);
           },
-          finish: () => scene.read(t, [0, 0, 1, 1], one),
+          finish: () => scene.read(t, corner, one),
         })),
         { rounds: 7 },
       );

@@ -98,7 +98,7 @@ export default {
     let builtLevel = -1;
     /** Gouraud and Phong of the fourth view, rendered into textures of the view's size. */
     /** @type {import('../gl/renderer.js').Target[]} */
-    let targets = [];
+    const targets = [];
     const diffValues = { scale: 1 };
     /** The two images the difference reads (the targets, set per frame). */
     /** @type {Record<string, import('../gl/renderer.js').TextureLike>} */
@@ -130,8 +130,12 @@ export default {
 
     /** @type {import('../app/viewports.js').Rect} */
     const local = [0, 0, 0, 0];
+    /** The difference view's targets' options: the scene's defaults, passed, not made per call. */
+    /** @type {import('../gl/framebuffers.js').TargetOptions} */
+    const viewTarget = {};
     const ensureTargets = (/** @type {number} */ w, /** @type {number} */ h) => {
-      targets = [frame.target('gouraud', w, h), frame.target('phong', w, h)];
+      targets[0] = frame.target('gouraud', w, h, viewTarget);
+      targets[1] = frame.target('phong', w, h, viewTarget);
     };
     // Per-vertex lighting cannot tell the side a fragment shows, so Gouraud draws front faces
     // only; the per-fragment views light both sides (the inside shows through the lid and spout).
@@ -351,7 +355,9 @@ export default {
         drawView('gouraud', vps[1]);
         drawView('phong', vps[2]);
         // The difference view: Gouraud and Phong again, into textures of the view's size.
-        const [, , w, h] = vps[3];
+        // (Indexed, not destructured: destructuring an array makes an iterator every frame.)
+        const w = vps[3][2];
+        const h = vps[3][3];
         ensureTargets(w, h);
         local[2] = w;
         local[3] = h;

@@ -161,6 +161,18 @@ export default {
     /** Formats this browser cannot render to, with why (said on the page, views left empty). */
     /** @type {Map<string, string>} */
     const missing = new Map();
+    /** Each format's target options and the names of its targets, made once (not per frame). */
+    const perFormat = Object.fromEntries(
+      FORMATS.map((color) => [
+        color,
+        {
+          /** @type {import('../gl/framebuffers.js').TargetOptions} */ options: { color },
+          view: `${color} view`,
+          meanA: `${color} mean a`,
+          meanB: `${color} mean b`,
+        },
+      ]),
+    );
     /**
      * The named target of this format, or null (and a message) where the format is missing.
      * @param {string} name @param {number} w @param {number} h @param {typeof FORMATS[number]} color
@@ -168,7 +180,7 @@ export default {
     function target(name, w, h, color) {
       if (missing.has(color)) return null;
       try {
-        return scene.target(name, w, h, { color });
+        return scene.target(name, w, h, perFormat[color].options);
       } catch (e) {
         missing.set(color, /** @type {Error} */ (e).message);
         ctx.status(
@@ -206,8 +218,8 @@ export default {
      * @param {(k: number, t: import('../gl/renderer.js').Target) => void} [onStep]
      */
     function accumulate(color, n, onStep) {
-      const a = target(`${color} mean a`, ACCUMULATION_SIZE, ACCUMULATION_SIZE, color);
-      const b = target(`${color} mean b`, ACCUMULATION_SIZE, ACCUMULATION_SIZE, color);
+      const a = target(perFormat[color].meanA, ACCUMULATION_SIZE, ACCUMULATION_SIZE, color);
+      const b = target(perFormat[color].meanB, ACCUMULATION_SIZE, ACCUMULATION_SIZE, color);
       if (!a || !b) return null;
       sphereValues.terms[3] = BRIGHT_SPHERE.intensity;
       let from = b;
@@ -218,7 +230,9 @@ export default {
         sphereValues.jitter[1] = j[1];
         drawSphere(to, k, k > 1 ? from : null);
         onStep?.(k, to);
-        [from, to] = [to, from];
+        const written = to;
+        to = from;
+        from = written;
       }
       sphereValues.jitter[0] = sphereValues.jitter[1] = 0.5;
       sphereValues.terms[3] = DIM_SPHERE.intensity;
@@ -413,7 +427,7 @@ export default {
         scene.clear();
         for (let i = 0; i < 3; i++) {
           const r = rects[i];
-          const t = target(`${FORMATS[i]} view`, r[2], r[3], FORMATS[i]);
+          const t = target(perFormat[FORMATS[i]].view, r[2], r[3], FORMATS[i]);
           if (!t) continue;
           drawSphere(t, 0, null);
           show.draw(t, r, SHOW.COLOR, params.gain);

@@ -196,9 +196,10 @@ export default {
       draw() {
         scene.begin();
         const vps = views.layout();
-        const [, , w, h] = vps[0];
+        // (Indexed, not destructured: destructuring an array makes an iterator every frame.)
+        const r0 = vps[0];
         ctx.orbit.viewMatrix(u.view);
-        updateMatrices(u, w / h);
+        updateMatrices(u, r0[2] / r0[3]);
         updateLight(u, 0, scene.light, scene.material);
         mat4.multiply(vp, u.projectionMatrix, u.view);
         mat4.invert(inv, vp);

@@ -215,7 +215,13 @@ export default {
     const opts = { model, doubleSided: false, target: null, label: 'sphere' };
     /** @type {Map<string, import('../gl/buffers.js').Mesh>} */
     const meshCache = new Map();
+    /** The last setting asked for, and its mesh: a frame of the same view makes no key. */
+    let lastShading = '';
+    let lastLevel = NaN;
+    /** @type {import('../gl/buffers.js').Mesh|null} */
+    let lastMesh = null;
     const meshFor = (/** @type {string} */ shading, /** @type {number} */ level) => {
+      if (lastMesh && shading === lastShading && level === lastLevel) return lastMesh;
       const key = `${shading} ${level}`;
       let m = meshCache.get(key);
       if (!m) {
@@ -223,6 +229,9 @@ export default {
         if (meshCache.size > 4) meshCache.clear();
         meshCache.set(key, m);
       }
+      lastShading = shading;
+      lastLevel = level;
+      lastMesh = m;
       return m;
     };
     const modeOf = (/** @type {string} */ s) => SHADINGS[s].mode;
@@ -348,6 +357,7 @@ export default {
 
       const target = frame.target('lab', size, size);
       const rect = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, size, size]);
+      const corner = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, 1, 1]);
       const px = new Uint8Array(size * size * 4);
       const one = new Uint8Array(4);
       /** @type {Row[]} */
@@ -361,10 +371,13 @@ export default {
           const t0 = performance.now();
           const mesh = labMesh(shading, level);
           const buildMs = performance.now() - t0;
+          // A timed frame: its options made once, with the setting.
+          const mode = modeOf(shading);
+          const drawOpts = { ...optsOf(shading), target };
           const draw = () => {
             frame.clear(target);
             scene.begin(lights, surface);
-            scene.draw(mesh, rect, modeOf(shading), { ...optsOf(shading), target });
+            scene.draw(mesh, rect, mode, drawOpts);
           };
           draw();
           frame.read(target, rect, px);
@@ -386,7 +399,7 @@ export default {
           variants.push({
             name: `${shading} ${level}`,
             draw,
-            finish: () => frame.read(target, [0, 0, 1, 1], one),
+            finish: () => frame.read(target, corner, one),
           });
         }
       const t = await frame.frameTimer().time(variants, { rounds });
@@ -551,6 +564,8 @@ export default {
     ctx.signal.addEventListener('abort', () => chart?.destroy());
     const later = measureLater(ctx, measure);
 
+    /** The view's square, centred (updated in place). @type {import('../app/viewports.js').Rect} */
+    const square = [0, 0, 1, 1];
     return {
       params,
       measure,
@@ -563,11 +578,15 @@ export default {
         const w = frame.width;
         const h = frame.height;
         const s = Math.min(w, h);
+        square[0] = (w - s) >> 1;
+        square[1] = (h - s) >> 1;
+        square[2] = s;
+        square[3] = s;
         scene.begin(lights, surface);
         const shading = String(params.shading);
         scene.draw(
           meshFor(shading, Math.round(params.level)),
-          [(w - s) >> 1, (h - s) >> 1, s, s],
+          square,
           modeOf(shading),
           optsOf(shading),
         );

@@ -102,13 +102,16 @@ export default {
       });
     };
     updateBytes();
+    // The draw options, made once (drawing allocates nothing).
+    const OCTAHEDRON = Object.freeze({ label: 'octahedron' });
+    const LARGE_SPHERE = Object.freeze({ label: 'large sphere' });
     return {
       params,
       draw() {
         scene.begin();
         const rects = views.layout();
-        scene.draw(flat, rects[0], { label: 'octahedron' });
-        scene.draw(bigFlat, rects[1], { label: 'large sphere' });
+        scene.draw(flat, rects[0], OCTAHEDRON);
+        scene.draw(bigFlat, rects[1], LARGE_SPHERE);
         views.place();
       },
     };

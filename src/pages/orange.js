@@ -27,6 +27,10 @@ export const MEASURE_SIZE = 256;
 /** The displacement's tessellations tried (divisions in u; v gets half). */
 export const DIVISIONS = [16, 32, 64, 128, 256, 384];
 const BASE_DIVISIONS = 64;
+/** The measured frames' camera (made once: a timed frame allocates nothing). */
+const WHOLE_EYE = Object.freeze([0, 0.8, 3.2]);
+const ORIGIN = Object.freeze([0, 0, 0]);
+const UP = Object.freeze([0, 1, 0]);
 
 const STAGES = [
   { way: 'plain', name: { pt: 'esfera laranja', en: 'an orange sphere' } },
@@ -233,7 +237,7 @@ export default {
         /** @type {string} */ way,
         /** @type {import('../gl/buffers.js').Mesh} */ m,
       ) => {
-        mat4.lookAt(view, [0, 0.8, 3.2], [0, 0, 0], [0, 1, 0]);
+        mat4.lookAt(view, WHOLE_EYE, ORIGIN, UP);
         setCamera(1);
         values.amplitude = params.amplitude;
         item.target = t;

@@ -9,7 +9,7 @@
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { registerConvention } from '../app/programs.js';
 import { el } from '../app/dom.js';
-import { numbers } from '../app/i18n.js';
+import { numbers, lang } from '../app/i18n.js';
 import { textureBitmap } from '../app/imageCodec.js';
 import { uvChecker } from '../shading/patterns.js';
 import { LOOP_CAP } from '../gl/loopGuard.js';
@@ -174,6 +174,10 @@ export default {
     const fpsEl = el('p', { 'data-testid': 'fps' }, ctx.text);
     let fpsFrames = 0;
     let fpsStart = performance.now();
+    /** The paused line shows this time in this language (NaN: something else is shown). */
+    let pausedAt = NaN;
+    let pausedLang = '';
+    const PAUSED = { pt: 'pausado', en: 'paused' };
 
     const actions = {
       play() {
@@ -290,8 +294,12 @@ export default {
           );
           fpsFrames = 0;
           fpsStart = now;
-        } else if (!clock.playing) {
-          fpsEl.textContent = `${t(numbers(`t = ${clock.time.toFixed(2)} s`))} (${t({ pt: 'pausado', en: 'paused' })})`;
+          pausedAt = NaN;
+        } else if (!clock.playing && (clock.time !== pausedAt || lang() !== pausedLang)) {
+          // Paused, the line changes only with the time or the language: made only then.
+          pausedAt = clock.time;
+          pausedLang = lang();
+          fpsEl.textContent = `${t(numbers(`t = ${clock.time.toFixed(2)} s`))} (${t(PAUSED)})`;
         }
         if (clock.playing) ctx.invalidate();
       },

@@ -169,13 +169,32 @@ export default {
       label: 'plane',
     };
 
+    // What a frame hands on, made once and updated in place (drawing allocates nothing).
+    /** @type {import('../app/litScene.js').DrawOptions} */
+    const teapotOptions = { model, doubleSided: true, target: null, label: 'teapot' };
+    /** Each format's targets: the scene's (with depth), a pass's (none), made once. */
+    /** @type {Record<'rgba8'|'rgba16f', Record<'scene'|'pass', import('../gl/framebuffers.js').TargetOptions>>} */
+    const targetOptions = {
+      rgba8: { scene: { color: 'rgba8' }, pass: { color: 'rgba8', depth: 'none' } },
+      rgba16f: { scene: { color: 'rgba16f' }, pass: { color: 'rgba16f', depth: 'none' } },
+    };
+    /** The passes' target names by prefix (a name is a key: not made per frame). */
+    /** @type {Record<string, [string, string]>} */
+    const passNames = {
+      view: ['view pass a', 'view pass b'],
+      check: ['check pass a', 'check pass b'],
+    };
+    /** The blur's weights are for this σ (they change only with it). */
+    let weightsFor = NaN;
+
     /** Draw the teapot into `t` (cleared). @param {Target} t */
     function drawScene(t) {
       scene.clear(t, SCENE_BACKGROUND);
       whole[2] = t.width;
       whole[3] = t.height;
       lit.begin(lights, surface);
-      lit.draw(teapot, whole, 'phong', { model, doubleSided: true, target: t, label: 'teapot' });
+      teapotOptions.target = t;
+      lit.draw(teapot, whole, 'phong', teapotOptions);
     }
     /** Run one full-screen pass from `from` into `to`. */
     function run(
@@ -194,21 +213,22 @@ export default {
      * @param {Target} src @param {string} filter @param {number} sigma @param {string} prefix
      */
     function process(src, filter, sigma, prefix) {
-      const opts = {
-        color: /** @type {'rgba8'|'rgba16f'} */ (src.color),
-        depth: /** @type {const} */ ('none'),
-      };
+      const opts = targetOptions[/** @type {'rgba8'|'rgba16f'} */ (src.color)].pass;
       if (filter === 'none') return src;
-      const a = scene.target(`${prefix} pass a`, src.width, src.height, opts);
+      const names = passNames[prefix];
+      const a = scene.target(names[0], src.width, src.height, opts);
       if (filter === 'sobel') {
         run(sobelItem, src, a);
         return a;
       }
-      const b = scene.target(`${prefix} pass b`, src.width, src.height, opts);
-      const w = gaussianWeights(sigma);
-      weights.fill(0);
-      weights.set(w);
-      blurValues.radius = w.length - 1;
+      const b = scene.target(names[1], src.width, src.height, opts);
+      if (sigma !== weightsFor) {
+        const w = gaussianWeights(sigma);
+        weights.fill(0);
+        weights.set(w);
+        blurValues.radius = w.length - 1;
+        weightsFor = sigma;
+      }
       blurValues.direction[0] = 1;
       blurValues.direction[1] = 0;
       run(blurItem, src, a);
@@ -325,7 +345,7 @@ export default {
         scene.clear();
         const r0 = rects[0];
         const format = /** @type {'rgba8'|'rgba16f'} */ (params.format);
-        const src = scene.target('scene', r0[2], r0[3], { color: format });
+        const src = scene.target('scene', r0[2], r0[3], targetOptions[format].scene);
         drawScene(src);
         const out = process(src, params.filter, params.sigma, 'view');
         if (params.filter === 'none') {

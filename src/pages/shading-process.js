@@ -138,7 +138,9 @@ export default {
     let mesh = createSphere();
     /** @type {import('../gl/buffers.js').Mesh} */
     let colored = { positions: new Float32Array(0) };
-    let built = '';
+    /** The divisions and normals the mesh was built for (compared, not keyed: no string a frame). */
+    let builtSegments = NaN;
+    let builtNormals = '';
     /** @type {import('../app/scene.js').Item} */
     const item = {
       mesh,
@@ -215,10 +217,10 @@ export default {
     return {
       params,
       draw() {
-        const key = `${Math.round(params.segments)} ${params.normals}`;
-        if (key !== built) {
-          built = key;
-          const s = Math.round(params.segments);
+        const s = Math.round(params.segments);
+        if (s !== builtSegments || params.normals !== builtNormals) {
+          builtSegments = s;
+          builtNormals = params.normals;
           const sphere = createSphere({ segments: s, rings: Math.max(2, s >> 1) });
           mesh = params.normals === 'triangle' ? flatShaded(sphere) : sphere;
           dirty = true;

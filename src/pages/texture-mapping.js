@@ -274,17 +274,21 @@ export default {
       viewport: [0, 0, 1, 1],
       label: 'plane',
     };
-    let sampled = '';
+    /** The sampling the plane texture has (null: not set yet). */
+    /** @type {string|null} */
+    let sampledFilter = null;
+    /** @type {string|null} */
+    let sampledWrap = null;
     /** Set the plane texture's sampling (only when it changes: it is a GL call). */
     function sample(
       /** @type {import('../gl/textures.js').Filter} */ filter,
       /** @type {any} */ wrap,
     ) {
-      const key = `${filter} ${wrap}`;
-      if (key === sampled) return true;
+      if (filter === sampledFilter && wrap === sampledWrap) return true;
       try {
         scene.setSampling(planeTexture, { filter, wrap });
-        sampled = key;
+        sampledFilter = filter;
+        sampledWrap = wrap;
         return true;
       } catch (e) {
         ctx.status(String(/** @type {Error} */ (e).message), 'warn');
@@ -397,6 +401,19 @@ export default {
     }
 
     const later = measureLater(ctx, measure);
+    // What a frame hands on, made once and updated in place (drawing allocates nothing).
+    /** @type {import('../app/litScene.js').DrawOptions} */
+    const objectOptions = {
+      model: undefined,
+      doubleSided: false,
+      map: undefined,
+      mapRepeat: 1,
+      label: '',
+    };
+    /** The plane's programs: plain (made above), and with the mip overlay (made when first shown). */
+    const plainPlane = planeItem.program;
+    /** @type {import('../gl/program.js').ProgramInfo|null} */
+    let overlayPlane = null;
     return {
       params,
       /** The filters' measurements (tests read them). */
@@ -431,17 +448,18 @@ export default {
         scene.clear();
         const o = objectOf(params.object);
         lit.begin(lights, WHITE);
-        lit.draw(o.mesh, rects[0], 'phong', {
-          model: o.model,
-          doubleSided: params.object === 'teapot',
-          map: textureOf(params.texture),
-          mapRepeat: o.repeat,
-          label: params.object,
-        });
+        objectOptions.model = o.model;
+        objectOptions.doubleSided = params.object === 'teapot';
+        objectOptions.map = textureOf(params.texture);
+        objectOptions.mapRepeat = o.repeat;
+        objectOptions.label = params.object;
+        lit.draw(o.mesh, rects[0], 'phong', objectOptions);
         const r = rects[1];
         updateMatrices(pu, r[2] / r[3]);
         sample(params.filter, params.wrap);
-        planeItem.program = planeProgram(params.overlay ? { MIP_OVERLAY: true } : {});
+        planeItem.program = params.overlay
+          ? (overlayPlane ??= planeProgram({ MIP_OVERLAY: true }))
+          : plainPlane;
         planeItem.viewport = r;
         scene.draw(planeItem);
         views.place();
