@@ -33,6 +33,7 @@ import {
   takeFallbackMessage,
   forgetContext,
   currentEdits,
+  currentText,
   applyEdits,
   originalText,
 } from './programs.js';
@@ -71,7 +72,7 @@ async function main() {
     h1,
     () => entry,
   );
-  const sceneReport = createSceneReport(aside, () => (view ? scene.report() : null), {
+  const sceneReport = createSceneReport(aside, () => (view && scene ? scene.report() : null), {
     t,
     bindText,
     onLang,
@@ -110,15 +111,16 @@ async function main() {
 
   /** @type {PageView|null} */
   let view = null;
-  /** The mounted page's scene (one per mount: its GPU resources go with the page). */
-  let scene = createScene(gl);
+  /** The mounted page's scene (one per mount, made by mountPage: its GPU resources go with the page). */
+  /** @type {import('./scene.js').Scene|null} */
+  let scene = null;
   let lost = false;
   /** Set when the loop skipped a frame because a watched one was still on the GPU. */
   let skipped = false;
   const loop = createRenderLoop(
     () => {
       // (The context can be gone before its "lost" event has come: a switch to another page.)
-      if (!view || lost || gl.isContextLost()) return;
+      if (!view || !scene || lost || gl.isContextLost()) return;
       if (gpu.busy) {
         skipped = true;
         gpu.defer();
@@ -211,7 +213,7 @@ async function main() {
     invalidate: () => invalidate(),
     status: gpuStatus,
     showing: () => !!channels.gpu.msg,
-    probeFrame: (target) => scene.probe(target, () => view?.draw()),
+    probeFrame: (target) => scene?.probe(target, () => view?.draw()),
     lab,
   });
 
@@ -287,8 +289,8 @@ async function main() {
     stage.querySelectorAll('.vlabel').forEach((e) => e.remove());
     view?.dispose?.();
     view = null;
-    if (lost) scene.abandon();
-    else scene.dispose();
+    if (lost) scene?.abandon();
+    else scene?.dispose();
     scene = createScene(gl);
     const mod = await /** @type {NonNullable<typeof entry.load>} */ (entry.load)();
     const ctx = createPageContext(
@@ -305,7 +307,12 @@ async function main() {
         invalidate,
         status: pageStatus,
         camera: mod.default.camera !== false,
-        edits: { set: setTexts, openEditor: () => lab.editor || editor.button.click() },
+        edits: {
+          set: setTexts,
+          openEditor: () => lab.editor || editor.button.click(),
+          // What the student sees: the editor's text for the file it shows (compiled or not).
+          text: (f) => (lab.editor?.file === f ? lab.editor.text : currentText(f)),
+        },
       },
       // A URL parameter that was not used as given: said where the student looks.
       (m) => {
@@ -436,7 +443,17 @@ async function main() {
   };
 
   // Test hooks first: the first frame can come as soon as the page is mounted.
-  installTestHooks(lab, { gl, gui, orbit, invalidate, view: () => view, scene: () => scene });
+  installTestHooks(lab, {
+    gl,
+    gui,
+    orbit,
+    invalidate,
+    view: () => view,
+    scene: () => {
+      if (!scene) throw new Error('no page mounted yet');
+      return scene;
+    },
+  });
 
   try {
     await mountPage();

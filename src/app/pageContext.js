@@ -25,14 +25,17 @@ import { readParams, buildPanel } from './params.js';
  * @property {typeof t} t
  * @property {typeof bindText} bindText
  * @property {(fn: (lang: 'pt'|'en') => void) => void} onLang  until the page unmounts
- * @property {{ set: (texts: Record<string, string>) => void, openEditor: () => void }} edits
+ * @property {{ set: (texts: Record<string, string>) => void, openEditor: () => void,
+ *   text: (file: string) => string }} edits
  *   the student's edits of the page's files: `set` puts texts in place of them (compiled and
- *   stored as the editor does, and shown in it when open); `openEditor` opens the editor
+ *   stored as the editor does, and shown in it when open); `openEditor` opens the editor;
+ *   `text`: a file's text as the student sees it (the editor's, even when it does not compile)
  * @property {(specs: ReadonlyArray<import('./params.js').Param>,
  *   on?: { rebuild?: () => void, changed?: () => void }, into?: Record<string, any>) =>
- *   { values: Record<string, any>, panel: ReturnType<typeof buildPanel> }} declare
+ *   { values: Record<string, any> }} declare
  *   the page's parameters, described once (params.js): their values from the URL, checked, and
- *   the panel; `into`: the object the values go into (the page's own state) instead of a new one
+ *   their controls in the panel (ctx.gui); `into`: the object the values go into (the page's own
+ *   state) instead of a new one
  * @typedef {{ draw: () => void, params?: object, dispose?: () => void,
  *   lessonFile?: () => string, settled?: Promise<void> }} PageView  lessonFile: the file the
  *   editor opens on; settled: async work the first picture waits for (testHooks.awaitSettled)
@@ -67,7 +70,8 @@ export function createPageContext(parts, paramMessage) {
       const read = readParams(specs, params);
       for (const m of read.messages) paramMessage(m);
       const values = into ? Object.assign(into, read.values) : read.values;
-      return { values, panel: buildPanel(ctx, specs, values, on) };
+      buildPanel(ctx, specs, values, on);
+      return { values };
     },
   };
   if (hasCamera) {

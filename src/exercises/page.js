@@ -12,7 +12,7 @@ import { createGrader } from './grader.js';
 import { makeSubmission, submissionFileName, encodeSubmissionLink } from './submission.js';
 import { el, tableHead, numberCell } from '../app/dom.js';
 import { createViews } from '../app/viewports.js';
-import { currentText, originalText } from '../app/programs.js';
+import { originalText } from '../app/programs.js';
 import { LOOP_CAP } from '../gl/loopGuard.js';
 
 /** The site's version, written into a submission (package.json, at build time). */
@@ -134,7 +134,7 @@ export default {
     /** The texts graded: the exercise's files as the student has them now. */
     const texts = () =>
       Object.fromEntries(
-        exercise.files.map((f) => /** @type {[string, string]} */ ([f, currentText(f)])),
+        exercise.files.map((f) => /** @type {[string, string]} */ ([f, ctx.edits.text(f)])),
       );
 
     function show(/** @type {any} */ r, { stale = false } = {}) {

@@ -28,7 +28,8 @@ import { submissionFiles, gradeFiles } from './gradeRun.js';
 import { toCsv, mergeCsv, shardOf, parseShard } from '../exercises/report.js';
 
 const argv = process.argv.slice(2);
-const opts = { out: 'grades', shard: /** @type {[number, number]|null} */ (null), timeout: 60 };
+/** @type {{ out: string, shard: number[]|null, timeout: number }} */
+const opts = { out: 'grades', shard: null, timeout: 60 };
 const paths = [];
 let merge = false;
 for (const a of argv) {

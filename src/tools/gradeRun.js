@@ -72,7 +72,8 @@ export async function gradeFiles({ files, root, open, timeoutMs, progress }) {
       return ungradedRow(rel, 'refused', `unreadable: ${/** @type {Error} */ (e).message}`);
     }
     const parsed = parseSubmission(text, exerciseOf);
-    if (!parsed.ok) return ungradedRow(rel, 'refused', `${parsed.reason}: ${parsed.message.en}`);
+    if (parsed.ok === false)
+      return ungradedRow(rel, 'refused', `${parsed.reason}: ${parsed.message.en}`);
     const s = parsed.submission;
     const known = {
       student: s.student,

@@ -38,3 +38,7 @@ if (!only || only === 'browser') {
   const { runBrowserBenches } = await import('./browser.js');
   await runBrowserBenches(report);
 }
+if (!only || only === 'grade') {
+  const { runGradeBench } = await import('./grade.js');
+  await runGradeBench(report);
+}
