@@ -30,7 +30,7 @@ import { encodeShareLink, storeEdit, MAX_DECODED_BYTES } from './edits.js';
 import { formatDiagnostic } from '../gl/preprocess.js';
 import { GL_TYPES } from '../gl/program.js';
 
-export const DEBOUNCE_MS = 300;
+const DEBOUNCE_MS = 300;
 
 const TYPE_NAMES = Object.fromEntries(
   Object.entries(GL_TYPES).map(([k, v]) => [v, k.toLowerCase()]),

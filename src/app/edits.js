@@ -5,7 +5,7 @@
  */
 import { deflateSync, inflateSync, strToU8, strFromU8 } from 'fflate';
 
-export const SHARE_KEY = 'shaders';
+const SHARE_KEY = 'shaders';
 /** Longest share fragment accepted (characters), and largest decoded text (bytes). */
 export const MAX_LINK_CHARS = 60_000;
 export const MAX_DECODED_BYTES = 256 * 1024;

@@ -14,7 +14,7 @@
 import { onLang, t } from './i18n.js';
 import { el } from './dom.js';
 
-export const CAPTURE_SIZE = { width: 800, height: 450 };
+const CAPTURE_SIZE = { width: 800, height: 450 };
 
 /**
  * @param {{ canvas: HTMLCanvasElement, stage: HTMLElement, capture: boolean, scale?: number }} parts

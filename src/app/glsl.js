@@ -175,7 +175,7 @@ const STAGE_TEXT = {
  * @param {'pt'|'en'} [language]
  * @returns {{ label: string, type: string, detail?: string, info: string }[]}
  */
-export function glslCompletions(language = 'en') {
+function glslCompletions(language = 'en') {
   const stages = STAGE_TEXT[language];
   /** @type {{ label: string, type: string, detail?: string, info: string }[]} */
   const out = [];

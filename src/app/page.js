@@ -13,7 +13,7 @@ import { createScene } from './scene.js';
 import { createSceneReport } from './sceneReport.js';
 import { createStatusLine } from './statusLine.js';
 import { createPanelState } from './panelState.js';
-import { createSizing, addFullScreen, renderScale, CAPTURE_SIZE } from './fullScreen.js';
+import { createSizing, addFullScreen, renderScale } from './fullScreen.js';
 import { addLinks } from './links.js';
 import { HOST } from './hostMessages.js';
 import { createEditorSlot } from './editorSlot.js';
@@ -45,8 +45,6 @@ import { markUnverified, storeEdit } from './edits.js';
  * @typedef {import('./pageContext.js').PageView} PageView
  * @typedef {import('./pageContext.js').PageModule} PageModule
  */
-
-export { CAPTURE_SIZE };
 
 async function main() {
   let params = new URLSearchParams(location.search);
@@ -111,7 +109,7 @@ async function main() {
 
   /** @type {PageView|null} */
   let view = null;
-  /** The mounted page's scene (one per mount, made by mountPage: its GPU resources go with the page). */
+  /** The mounted page's scene, made by each mount (its GPU resources go with the page). */
   /** @type {import('./scene.js').Scene|null} */
   let scene = null;
   let lost = false;

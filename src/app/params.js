@@ -173,21 +173,6 @@ export function buildPanel(ctx, specs, values, on = {}) {
     made.push({ spec, ctrl });
   }
   refresh();
-  return {
-    /** Show every controller's value again (after the page changed values itself). */
-    sync() {
-      for (const { ctrl } of made) ctrl.updateDisplay?.();
-      refresh();
-    },
-    /** The controller of a parameter (for a page that adds to it). @param {string} key */
-    controller(key) {
-      return made.find((m) => m.spec.key === key)?.ctrl;
-    },
-    /** The folder at this path of English titles ('Light 2', 'Light 2/attenuation'). @param {string} path */
-    folder(path) {
-      return folders.get(`/${path}`);
-    },
-  };
 }
 
 /**

@@ -45,7 +45,7 @@ const count = (n, one, many) => `${n} ${n === 1 ? one : many}`;
 
 const KIB = 1024;
 /** @param {number} n */
-export const formatBytes = (n) =>
+const formatBytes = (n) =>
   n >= KIB * KIB
     ? `${(n / KIB / KIB).toFixed(1)} MiB`
     : n >= KIB
@@ -63,10 +63,10 @@ const definesText = (d) => {
 };
 
 /**
- * The report as lines of text in one language (pure: the tests and the panel share it).
+ * The report as lines of text in one language (pure).
  * @param {Report} r @param {(m: Msg) => string} t
  */
-export function reportLines(r, t) {
+function reportLines(r, t) {
   const lines = [];
   lines.push(t({ pt: `Programas (${r.programs.length})`, en: `Programs (${r.programs.length})` }));
   for (const p of r.programs) {
@@ -107,7 +107,7 @@ export function reportLines(r, t) {
  * program.js and preprocess.js): its two files and the defines they were built with.
  * @param {string} key
  */
-export function parseProgramKey(key) {
+function parseProgramKey(key) {
   const m = /^(.*?)\|(.*?)\|\|([^|].*?)\|(.*)$/.exec(key);
   /** @type {Record<string, any>} */
   const defines = {};

@@ -7,7 +7,7 @@
  */
 import { packJson, unpackJson, refusal } from './edits.js';
 
-export const VIEW_KEY = 'view';
+const VIEW_KEY = 'view';
 export const MAX_VIEW_CHARS = 8000;
 const MAX_VIEW_BYTES = 64 * 1024;
 const MAX_SETTINGS = 1000;

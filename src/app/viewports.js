@@ -16,7 +16,7 @@ import { updateMatrices } from '../shading/frame.js';
  * @param {Rect[]} [out] reused when given (no allocation per frame)
  * @returns {Rect[]}
  */
-export function viewports(width, height, cols, rows, out = []) {
+function viewports(width, height, cols, rows, out = []) {
   const n = cols * rows;
   for (let i = 0; i < n; i++) {
     const c = i % cols;
@@ -68,7 +68,7 @@ export function viewMatrices(u, rect, model, near, far) {
  * @param {import('./page.js').PageContext} ctx
  * @param {import('./i18n.js').Msg[]} names
  */
-export function addViewportLabels(ctx, names) {
+function addViewportLabels(ctx, names) {
   const els = names.map((m) => {
     const e = document.createElement('span');
     e.className = 'vlabel';

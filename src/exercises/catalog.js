@@ -34,6 +34,7 @@ import blinnPhong from './list/blinn-phong.js';
 import attenuation from './list/attenuation.js';
 import triangleNormal from './list/triangle-normal.js';
 import implicitNormal from './list/implicit-normal.js';
+import textureSeam from './list/texture-seam.js';
 import envReflection from './list/env-reflection.js';
 import bumpTangent from './list/bump-tangent.js';
 
@@ -43,6 +44,7 @@ export const exercises = [
   attenuation,
   triangleNormal,
   implicitNormal,
+  textureSeam,
   envReflection,
   bumpTangent,
 ];

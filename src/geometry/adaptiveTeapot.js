@@ -123,7 +123,7 @@ export function maxDeviationPx(levels, { eye, pixelsPerUnit, near = 1e-3 }) {
 }
 
 /** The grid the normal field's second differences are taken on, a side. */
-export const NORMAL_GRID = 64;
+const NORMAL_GRID = 64;
 /** @type {Float64Array|null} */
 let normalBounds = null;
 /**

@@ -12,7 +12,7 @@ import { supertoroid } from './surfaces.js';
  * The synthetic field: fibres curling around the centre, anisotropy growing outwards.
  * @param {number} x in [-1, 1] @param {number} y in [-1, 1]
  */
-export function syntheticTensor(x, y) {
+function syntheticTensor(x, y) {
   const r = Math.min(1, Math.hypot(x, y));
   const angle = Math.atan2(y, x) + Math.PI / 2; // tangent to circles
   const dir = [Math.cos(angle), Math.sin(angle), 0.3 * x * y];

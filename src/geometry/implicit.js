@@ -87,7 +87,7 @@ export function implicitSuperquadric(e1 = 0.5, e2 = 0.5) {
  * @param {number} x @param {number} y @param {number} z
  * @param {number} [h]
  */
-export function gradientCD(out, s, x, y, z, h = DEFAULT_STEP) {
+function gradientCD(out, s, x, y, z, h = DEFAULT_STEP) {
   const X = f32(x);
   const Y = f32(y);
   const Z = f32(z);

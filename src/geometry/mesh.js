@@ -7,7 +7,7 @@
  */
 
 /** Smallest index array type for `vertexCount` vertices. */
-export function indexArray(/** @type {number} */ length, /** @type {number} */ vertexCount) {
+function indexArray(/** @type {number} */ length, /** @type {number} */ vertexCount) {
   return vertexCount <= 65536 ? new Uint16Array(length) : new Uint32Array(length);
 }
 
@@ -125,9 +125,6 @@ export function layoutBytes(triangles, vertices) {
     indexBytes,
   };
 }
-
-/** Number of triangles. @param {IndexedMesh} mesh */
-export const triangleCount = (mesh) => mesh.indices.length / 3;
 
 /**
  * Drop triangles that repeat a vertex (what welding a grid's pole rows leaves).

@@ -16,10 +16,10 @@ import { unweld } from './mesh.js';
 import { areaVertexNormalsWasm } from './normalsWasm.js';
 
 /** Above this many triangles, area weighting runs in the WebAssembly kernel where available. */
-export const WASM_MIN_TRIANGLES = 20000;
+const WASM_MIN_TRIANGLES = 20000;
 
-export const DEGENERATE = 1e-7;
-export const FALLBACK_NORMAL = Object.freeze([0, 0, 1]);
+const DEGENERATE = 1e-7;
+const FALLBACK_NORMAL = Object.freeze([0, 0, 1]);
 
 /**
  * Outward unit normal of the counter-clockwise triangle (p0, p1, p2); zero when degenerate.
@@ -296,7 +296,7 @@ function normalizeInto(out, acc) {
  * lengths from 1e-30 to 1e30 normalise exactly like 1.
  * @param {Float32Array} n
  */
-export function normalizeAll(n) {
+function normalizeAll(n) {
   const len = n.length;
   for (let i = 0; i < len; i += 3) {
     const x = n[i];

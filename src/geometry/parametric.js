@@ -23,12 +23,12 @@
 import { weld, renumberByFirstUse } from './mesh.js';
 
 export const FD_STEP = 2 ** -17;
-export const LIMIT_STEP = 1e-4;
+const LIMIT_STEP = 1e-4;
 /** Width, in quads, of the strips the triangles are ordered in (vertex-cache locality). */
 export const STRIP = 8;
 /** |Pu x Pv| below this times |Pu| |Pv| (or |Pu|, |Pv| below DEGENERATE_LENGTH) is degenerate. */
-export const DEGENERATE_SINE = 1e-9;
-export const DEGENERATE_LENGTH = 1e-12;
+const DEGENERATE_SINE = 1e-9;
+const DEGENERATE_LENGTH = 1e-12;
 
 /**
  * @typedef {object} ParametricSurface
@@ -403,7 +403,7 @@ function orthogonalizeTangent(tangents, normals, v) {
  * @param {Float32Array} normals
  * @param {number[]} candidates  the vertices that may coincide
  */
-export function weldSeamNormals(positions, normals, candidates) {
+function weldSeamNormals(positions, normals, candidates) {
   let scale = 0;
   for (let i = 0; i < positions.length; i++) scale = Math.max(scale, Math.abs(positions[i]));
   const pts = new Float32Array(candidates.length * 3);

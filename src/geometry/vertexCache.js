@@ -19,7 +19,7 @@
  * them in one at a time (parametric.js orders its grids that way).
  */
 
-export const SWIFTSHADER_CACHE = Object.freeze({ batch: 128, size: 64, lanes: 4 });
+const SWIFTSHADER_CACHE = Object.freeze({ batch: 128, size: 64, lanes: 4 });
 
 /**
  * Vertex-shader runs (each `lanes` wide) the index stream costs under the model.

@@ -30,11 +30,11 @@ const LAYOUT = /** @type {const} */ ([
 
 /**
  * Interleave the mesh's attributes (only those present and wanted) into one Float32Array.
- * Pure, exported for tests.
+ * Pure.
  * @param {Mesh} mesh
  * @param {string[]} [want] attribute names to keep (default: all present)
  */
-export function interleave(mesh, want) {
+function interleave(mesh, want) {
   const parts = LAYOUT.filter(([k]) => mesh[k] && (!want || want.includes(k)));
   const n = mesh.positions.length / 3;
   const stride = parts.reduce((s, [, c]) => s + c, 0);

@@ -2,7 +2,7 @@
  * WebGL 2 context creation with a clear message where it is missing, and the lost/restored events.
  */
 
-export class WebGLUnavailableError extends Error {}
+class WebGLUnavailableError extends Error {}
 
 /**
  * @param {HTMLCanvasElement} canvas

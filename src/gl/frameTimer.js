@@ -22,7 +22,7 @@
  */
 
 /** The step of performance.now() in this browser (coarse without cross-origin isolation). */
-export function clockResolution() {
+function clockResolution() {
   let min = Infinity;
   let last = performance.now();
   for (let i = 0; i < 2000 && min > 1e-4; i++) {

@@ -25,7 +25,7 @@ export const COLOR_FORMATS = Object.freeze({
  * texture (sampleable: a page can show it) of 16 or 24 bits, or 32-bit float.
  * @typedef {'d24s8'|'d16'|'d24'|'d32f'|'none'} DepthFormat
  */
-export const DEPTH_FORMATS = Object.freeze({
+const DEPTH_FORMATS = Object.freeze({
   d24s8: {
     internal: 'DEPTH24_STENCIL8',
     texture: false,
@@ -88,7 +88,7 @@ export function targetBytes(
  * @param {number} width
  * @param {number} height
  */
-export function createFloatTarget(gl, width, height) {
+function createFloatTarget(gl, width, height) {
   return createTarget(gl, width, height, { float: true });
 }
 

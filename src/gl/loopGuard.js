@@ -191,7 +191,7 @@ function outsideConditionals(/** @type {string} */ code, /** @type {number} */ l
  * vertex capped, 0, 1) to the output.
  * @param {'vertex'|'fragment'} stage @param {boolean} es3 @param {string|null} output
  */
-export function capProbeMain(stage, es3, output) {
+function capProbeMain(stage, es3, output) {
   const capped = `(${COUNTER} > ${LOOP_CAP} ? 1.0 : 0.0)`;
   if (stage === 'vertex') {
     return `${es3 ? 'out' : 'varying'} highp float _lab_vcap;\nvoid main() { _lab_main(); _lab_vcap = ${capped}; }`;

@@ -26,13 +26,13 @@ import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.j
 /** @typedef {import('../gl/renderer.js').DrawState} DrawState */
 
 /** The probe's planes: near in {0.01, 0.1, 1}, far 100, at these eye distances. */
-export const PROBE_NEARS = [0.01, 0.1, 1];
-export const PROBE_FAR = 100;
-export const PROBE_DISTANCES = [2, 5, 10, 50];
+const PROBE_NEARS = [0.01, 0.1, 1];
+const PROBE_FAR = 100;
+const PROBE_DISTANCES = [2, 5, 10, 50];
 /** The view the depth format knob is measured at (the lab's table). */
-export const KNOB_DEPTH = Object.freeze({ near: 0.1, z: 10 });
+const KNOB_DEPTH = Object.freeze({ near: 0.1, z: 10 });
 /** The formats probed: fixed point 16 and 24 bits, float 32, and float 32 reversed. */
-export const PROBE_FORMATS = /** @type {const} */ ([
+const PROBE_FORMATS = /** @type {const} */ ([
   { depth: 'd16', reversed: false, label: '16' },
   { depth: 'd24', reversed: false, label: '24' },
   { depth: 'd32f', reversed: false, label: '32F' },

@@ -22,19 +22,19 @@ import { staleMark } from '../app/staleMark.js';
 import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
 
 /** The height texture's size (texels over u and v). */
-export const HEIGHT_SIZE = [1024, 512];
+const HEIGHT_SIZE = [1024, 512];
 /** The measurement's fixed size and the polar caps reported apart (within 20° of a pole). */
-export const MEASURE_SIZE = 256;
+const MEASURE_SIZE = 256;
 const POLE = Math.sin((20 * Math.PI) / 180);
 /** The finite-difference steps (texels) the bump step knob is measured at. */
-export const KNOB_STEPS = Object.freeze([0.25, 0.5, 1, 2, 4, 8]);
+const KNOB_STEPS = Object.freeze([0.25, 0.5, 1, 2, 4, 8]);
 const WAYS = /** @type {const} */ (['tangent', 'screen', 'normalmap', 'displace']);
 /** The timed frames' camera (made once: a timed frame allocates nothing). */
 const TIMED_EYE = Object.freeze([0, 1.7, 2.6]);
 const ORIGIN = Object.freeze([0, 0, 0]);
 const UP = Object.freeze([0, 1, 0]);
 /** The normal map's size (baked again when the height changes). */
-export const NORMAL_MAP_SIZE = [512, 256];
+const NORMAL_MAP_SIZE = [512, 256];
 
 const TEXT = {
   pt: `<p>Bump mapping (“rugosidade”) muda a normal, não a forma: a altura <i>h</i> de um campo

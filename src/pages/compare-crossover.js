@@ -11,8 +11,8 @@ import { el, tableHead, numberCell } from '../app/dom.js';
 import { summarize, believedTimes, dearer, crossover } from '../app/stats.js';
 import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
 
-export const SWEEP_LEVELS = Object.freeze([1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64]);
-export const SWEEP_SIZES = Object.freeze([64, 128, 256, 512, 1024]);
+const SWEEP_LEVELS = Object.freeze([1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64]);
+const SWEEP_SIZES = Object.freeze([64, 128, 256, 512, 1024]);
 const SWEEP_SIZE = 256;
 
 /**

@@ -26,14 +26,14 @@ import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.j
 import { summarize } from '../app/stats.js';
 
 /** The three colour formats, in the order of the views. */
-export const FORMATS = /** @type {const} */ (['rgba8', 'rgba16f', 'rgba32f']);
+const FORMATS = /** @type {const} */ (['rgba8', 'rgba16f', 'rgba32f']);
 /** The banding measurement's size, and the accumulation's (fixed: the numbers do not follow the window). */
-export const BANDING_SIZE = 128;
-export const ACCUMULATION_SIZE = 48;
+const BANDING_SIZE = 128;
+const ACCUMULATION_SIZE = 48;
 /** Where the accumulation curve is read. */
-export const CURVE_FRAMES = [1, 2, 4, 8, 16, 32, 64, 128, 256];
+const CURVE_FRAMES = [1, 2, 4, 8, 16, 32, 64, 128, 256];
 /** The accumulated scene: the same sphere at full brightness (no channel passes 1: max 0.95). */
-export const BRIGHT_SPHERE = Object.freeze({ ...DIM_SPHERE, intensity: 0.7 });
+const BRIGHT_SPHERE = Object.freeze({ ...DIM_SPHERE, intensity: 0.7 });
 
 const TEXT = {
   pt: `<p>O OpenGL de mesa tinha outros buffers (auxiliares, de acumulação), hoje obsoletos; as

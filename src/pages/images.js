@@ -21,10 +21,10 @@ import { createShowPass, SHOW } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 
 /** The frame's fixed size (the file sizes do not follow the window). */
-export const FRAME_WIDTH = 320;
-export const FRAME_HEIGHT = 240;
+const FRAME_WIDTH = 320;
+const FRAME_HEIGHT = 240;
 /** The image file loaded as a texture (relative: the site runs from any folder). */
-export const IMAGE_FILE = 'textures/uv-grid.png';
+const IMAGE_FILE = 'textures/uv-grid.png';
 const CODECS = /** @type {const} */ ([
   { name: 'PNG', type: 'image/png', lossy: false },
   { name: 'JPEG', type: 'image/jpeg', lossy: true },

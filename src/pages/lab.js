@@ -28,7 +28,7 @@ import { findPage } from '../course.js';
 import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
 import { WITHIN_SHARE, DEFAULT_CLAIMS, defaultNote } from '../app/defaults.js';
 
-export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
+const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
 /**
  * The lab's shadings, each once: its panel label (also the plot's legend), its short name (table
  * and verdict), its colour in the plot, the program mode it draws with, whether a phone's fp16
@@ -38,7 +38,7 @@ export const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 12
  *   short: import('../app/i18n.js').Msg, color: string, mode: 'phong'|'gouraud', mediump?: boolean,
  *   weighting?: import('../geometry/normals.js').Weighting }>>}
  */
-export const SHADINGS = Object.freeze({
+const SHADINGS = Object.freeze({
   flat: {
     label: { pt: 'plana (flat)', en: 'flat' },
     short: { pt: 'plana', en: 'flat' },
@@ -110,15 +110,12 @@ export function labMesh(shading, level) {
 }
 
 /** The Blinn-Phong page's default view: per fragment, 32 segments. */
-export const SITE_DEFAULT = Object.freeze({ shading: 'phong', level: 32 });
+const SITE_DEFAULT = Object.freeze({ shading: 'phong', level: 32 });
 const SS = 4;
-/**
- * "Within 1/255 of the reference" in the interior: at most 1 % of its pixels over one level (the
- * reference averages 16 samples over each pixel, so a single point sample a pixel is off by more
- * than a level somewhere on a steep highlight whatever the tessellation). One rule for the lab and
- * for every page's default (app/defaults.js).
- */
-export { WITHIN_SHARE };
+// "Within 1/255 of the reference" in the interior (WITHIN_SHARE, app/defaults.js): at most 1 % of
+// its pixels over one level (the reference averages 16 samples over each pixel, so a single point
+// sample a pixel is off by more than a level somewhere on a steep highlight whatever the
+// tessellation). One rule for the lab and for every page's default.
 const REFERENCE_SEGMENTS = 512;
 const BG = BACKGROUND.map((c) => Math.round(c * 255));
 

@@ -22,10 +22,10 @@ import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
 import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
 
 /** The baked field's size, and the measurements' fixed image size. */
-export const FIELD_SIZE = [512, 256];
-export const MEASURE_SIZE = 256;
+const FIELD_SIZE = [512, 256];
+const MEASURE_SIZE = 256;
 /** The displacement's tessellations tried (divisions in u; v gets half). */
-export const DIVISIONS = [16, 32, 64, 128, 256, 384];
+const DIVISIONS = [16, 32, 64, 128, 256, 384];
 const BASE_DIVISIONS = 64;
 /** The measured frames' camera (made once: a timed frame allocates nothing). */
 const WHOLE_EYE = Object.freeze([0, 0.8, 3.2]);

@@ -18,7 +18,7 @@ import { LOOP_CAP } from '../gl/loopGuard.js';
 const TEXTURE_SIZE = 256;
 
 /** Shadertoy's conventions, for a text that defines mainImage. */
-export const SHADERTOY = {
+const SHADERTOY = {
   applies: (/** @type {string} */ f) => f.startsWith('playground/'),
   wrap(/** @type {string} */ text) {
     if (!/\bmainImage\s*\(/.test(text)) return null;

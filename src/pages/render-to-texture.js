@@ -32,11 +32,11 @@ import { createShowPass } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 
 /** The checks' fixed size (the numbers do not follow the window), and the GPGPU grid's. */
-export const CHECK_WIDTH = 96;
-export const CHECK_HEIGHT = 72;
-export const GPGPU_SIZE = 256;
+const CHECK_WIDTH = 96;
+const CHECK_HEIGHT = 72;
+const GPGPU_SIZE = 256;
 /** The bounds the read-backs are held to. */
-export const BOUNDS = Object.freeze({ rgba8: 1 / 255, rgba16f: 1e-3 });
+const BOUNDS = Object.freeze({ rgba8: 1 / 255, rgba16f: 1e-3 });
 
 const TEXT = {
   pt: `<p>Com <i>frame buffer objects</i> (FBOs) a cena é desenhada numa textura (cor) com um

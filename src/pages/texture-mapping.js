@@ -27,7 +27,7 @@ import { summarize } from '../app/stats.js';
 import { teapotModelMatrix } from './teapot.js';
 
 /** The filters, in the order the table lists them. */
-export const FILTERS = /** @type {const} */ ([
+const FILTERS = /** @type {const} */ ([
   'nearest',
   'bilinear',
   'trilinear',
@@ -37,7 +37,7 @@ export const FILTERS = /** @type {const} */ ([
   'aniso16',
 ]);
 /** The measurement's fixed size and its frames per filter. */
-export const MEASURE_SIZE = 256;
+const MEASURE_SIZE = 256;
 /** Interleaved timing rounds (gl/frameTimer.js): every filter once a round. */
 const TIMED_ROUNDS = 9;
 const TEXTURE_SIZE = 256;
@@ -53,7 +53,7 @@ const WHITE = {
  * An RGBA8 square texture's bytes, with its mip chain (down to 1 × 1) or without.
  * @param {number} size @param {boolean} mips
  */
-export function textureBytes(size, mips) {
+function textureBytes(size, mips) {
   let bytes = 0;
   for (let s = size; s >= 1; s >>= 1) {
     bytes += s * s * 4;

@@ -42,7 +42,7 @@ export function lightDirection(s) {
  * @param {[number, number, number]} l  unit light direction @param {number} x @param {number} y
  * @param {Float64Array|number[]} out @param {number} o
  */
-export function sphereRadiance(s, l, x, y, out, o = 0) {
+function sphereRadiance(s, l, x, y, out, o = 0) {
   const r2 = s.radius * s.radius;
   const q = r2 - x * x - y * y;
   if (!(q > 0)) {
@@ -69,7 +69,7 @@ export function sphereRadiance(s, l, x, y, out, o = 0) {
  * The view-plane point of a sample at pixel (px, py) + (sx, sy) of a width × height image
  * (y up, as GL's rows), the shorter side spanning [−1, 1]. @returns {[number, number]}
  */
-export function viewPoint(
+function viewPoint(
   /** @type {number} */ px,
   /** @type {number} */ py,
   /** @type {number} */ sx,

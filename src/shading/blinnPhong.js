@@ -24,7 +24,7 @@
  */
 
 /** Lengths below this are treated as zero (same constant as BP_EPS in the shader). */
-export const EPSILON = 1e-6;
+const EPSILON = 1e-6;
 /** Floor of the attenuation denominator (same as BP_MIN_DENOM in the shader). */
 export const MIN_ATTENUATION_DENOMINATOR = 1e-4;
 

@@ -61,6 +61,3 @@ export function depthResolution(d, n, f, format, reversed = false) {
     format === 'd32f' ? ulp32(windowDepth(d, n, f, reversed)) : 2 ** -(format === 'd16' ? 16 : 24);
   return step / depthSlope(d, n, f);
 }
-
-/** Bits of each depth format, for the page's labels. */
-export const DEPTH_BITS = Object.freeze({ d16: 16, d24: 24, d24s8: 24, d32f: 32 });

@@ -6,7 +6,7 @@
  */
 
 /** The field's frequency. */
-export const DIMPLE_K = 12;
+const DIMPLE_K = 12;
 
 /** @param {number} x @param {number} y @param {number} z */
 export function dimples(x, y, z) {

@@ -47,7 +47,7 @@ export function cubeLookup(x, y, z) {
  * the zenith, a brown ground below, a sun, and grid lines every 15°. Into out[0..2] in [0, 1].
  * @param {[number, number, number]} d @param {number[]|Float64Array} out
  */
-export function skyColor(d, out) {
+function skyColor(d, out) {
   const [x, y, z] = d;
   const lat = Math.asin(Math.max(-1, Math.min(1, y))) * (180 / Math.PI);
   const lon = Math.atan2(x, -z) * (180 / Math.PI);

@@ -33,7 +33,7 @@ export function gaussianWeights(sigma) {
 }
 
 /** No rounding (a float32 target is close enough to float64 for these bounds). */
-export const keep = (/** @type {number} */ v) => v;
+const keep = (/** @type {number} */ v) => v;
 /** An RGBA8 target: clamped to [0, 1], rounded to the nearest of 255 levels. */
 export const store8 = (/** @type {number} */ v) =>
   Math.round(Math.min(1, Math.max(0, v)) * 255) / 255;
@@ -47,7 +47,7 @@ export const storeHalf = toHalf;
  * @param {ArrayLike<number>} weights @param {number} dx @param {number} dy
  * @param {(v: number) => number} store
  */
-export function blurPass(src, w, h, weights, dx, dy, store = keep) {
+function blurPass(src, w, h, weights, dx, dy, store = keep) {
   const out = new Float64Array(w * h * 4);
   const r = weights.length - 1;
   for (let y = 0; y < h; y++) {
@@ -77,7 +77,7 @@ export function gaussianBlur(src, w, h, sigma, store = keep) {
 }
 
 /** Rec. 709 luminance weights (the Sobel pass works on luminance). */
-export const LUMA = Object.freeze([0.2126, 0.7152, 0.0722]);
+const LUMA = Object.freeze([0.2126, 0.7152, 0.0722]);
 
 /**
  * Sobel edges: |∇Y| / 4 of the luminance (1 for a unit step), in rgb, alpha 1, through `store`.

@@ -8,7 +8,7 @@
 import { spherePoint } from './dimples.js';
 
 /** mulberry32: a small seeded generator of numbers in [0, 1). @param {number} seed */
-export function mulberry32(seed) {
+function mulberry32(seed) {
   let a = seed >>> 0;
   return () => {
     a = (a + 0x6d2b79f5) >>> 0;

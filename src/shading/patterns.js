@@ -102,7 +102,7 @@ function hash2(x, y, seed) {
  * Float32Array of size × size (row 0 at the bottom).
  * @param {number} size @param {{ base?: number, octaves?: number, seed?: number }} [opts]
  */
-export function valueNoise(size, { base = 8, octaves = 4, seed = 1 } = {}) {
+function valueNoise(size, { base = 8, octaves = 4, seed = 1 } = {}) {
   const out = new Float32Array(size * size);
   let amp = 0.5;
   let total = 0;

@@ -10,10 +10,10 @@ import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { uvChecker } from '../shading/patterns.js';
 
-export const UV_GRID_SIZE = 256;
+const UV_GRID_SIZE = 256;
 
 /** RGBA rows bottom-up (a texture's) to a PNG file's bytes (rows top-down). */
-export function encodePng(
+function encodePng(
   /** @type {Uint8Array} */ bottomUp,
   /** @type {number} */ width,
   /** @type {number} */ height,
