@@ -62,7 +62,8 @@ pixel: neighbours choose differently). At the poles <code>atan(0, 0)</code> is u
   student: { vertex: `${DIR}/student.vert`, fragment: `${DIR}/student.frag` },
   files: [`${DIR}/student.vert`, `${DIR}/student.frag`],
   solution: { vertex: `${DIR}/student.vert`, fragment: `${DIR}/solution.frag` },
-  // The seam is the meridian at world −x (yaw −π/2 faces it); the mesh's own seam is at +x.
+  // Unlit: only the view matters (the light and material are not read). The seam is the meridian
+  // at world −x (yaw −π/2 faces it: c1, c4, c6, c7); the mesh's own seam is at +x (c5).
   checks: checks([
     { view: [-1.25, 0.3, 3.2], light: [0, 2, 3, 1], shininess: 40 },
     { view: [0.4, 0.25, 3.5], light: [0, 2, 3, 1], shininess: 40 },
