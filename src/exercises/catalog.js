@@ -30,20 +30,23 @@
  *   the files' own); files: those the student may edit (a subset of student)
  */
 
-import blinnPhong from './list/blinn-phong.js';
-import attenuation from './list/attenuation.js';
 import triangleNormal from './list/triangle-normal.js';
 import implicitNormal from './list/implicit-normal.js';
+import attenuation from './list/attenuation.js';
+import blinnPhong from './list/blinn-phong.js';
 import textureSeam from './list/texture-seam.js';
 import envReflection from './list/env-reflection.js';
 import bumpTangent from './list/bump-tangent.js';
 
-/** In the lecture's order: each file in list/ is one exercise. @type {Exercise[]} */
+/**
+ * In the lecture's order (the slide each practises): each file in list/ is one exercise.
+ * @type {Exercise[]}
+ */
 export const exercises = [
-  blinnPhong,
-  attenuation,
   triangleNormal,
   implicitNormal,
+  attenuation,
+  blinnPhong,
   textureSeam,
   envReflection,
   bumpTangent,
