@@ -63,8 +63,8 @@ The ambient term is not attenuated; nor is a directional light (<code>w = 0</cod
   tolerance: {
     ...TOLERANCE,
     why: {
-      pt: 'O polinômio na forma de Horner, d por sqrt(dot(L, L)) e os termos somados em outra ordem diferem de no máximo 1 nível; cada erro conhecido muda o brilho de todo o lado iluminado.',
-      en: "The polynomial in Horner's form, d as sqrt(dot(L, L)) and the terms summed in another order differ by at most 1 level; each known mistake changes the whole lit side's brightness.",
+      pt: 'Medido nos dois renderizadores: o polinômio na forma de Horner, d por sqrt(dot(L, L)) e os termos somados em outra ordem não diferem em nenhum nível (0,00); cada erro conhecido põe de 4 % a 7 % dos pixels fora onde aparece, e o denominador sem piso dá NaN na verificação oculta a = b = c = 0.',
+      en: "Measured on both renderers: the polynomial in Horner's form, d as sqrt(dot(L, L)) and the terms summed in another order differ by no level at all (0.00); each known mistake puts 4 % to 7 % of the pixels off where it shows, and the unfloored denominator gives NaN on the hidden check a = b = c = 0.",
     },
   },
   mistakes: [

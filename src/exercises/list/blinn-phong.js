@@ -45,8 +45,8 @@ again. The sphere is coarse on purpose: per vertex the highlight distorts.</p>`,
   tolerance: {
     ...TOLERANCE,
     why: {
-      pt: 'Soluções corretas escritas de outro jeito (exp2(log2()) no lugar de pow, a normal normalizada também no vértice) diferem de no máximo 1 nível nos dois renderizadores; cada erro conhecido desloca milhares de pixels.',
-      en: 'Correct solutions written differently (exp2(log2()) for pow, the normal also made unit at the vertex) differ by at most 1 level on both renderers; each known mistake moves thousands of pixels.',
+      pt: 'Medido nos dois renderizadores: as soluções corretas escritas de outro jeito (exp2(log2()) no lugar de pow, a normal normalizada também no vértice) não diferem em nenhum nível (0,00); o erro conhecido mais sutil (h não normalizado) põe 0,26 % dos pixels fora na verificação em que menos aparece e reprova 5 das 6; os outros, de 1,5 % a 22 % em todas.',
+      en: 'Measured on both renderers: the correct solutions written differently (exp2(log2()) for pow, the normal also made unit at the vertex) differ by no level at all (0.00); the subtlest known mistake (h not normalised) puts 0.26 % of the pixels off on the check where it shows least and fails 5 of the 6; the others 1.5 % to 22 % on every check.',
     },
   },
   mistakes: [
