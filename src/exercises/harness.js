@@ -40,6 +40,15 @@ const CLEAR = Object.freeze([0, 0, 0, 0]);
 const MAP_SIZE = 256;
 const CUBE_SIZE = 128;
 const HEIGHT_SIZE = [256, 128];
+/** Both faces; a full-screen pass without the depth test. */
+const GRADED = Object.freeze({ cull: false });
+const QUAD = Object.freeze({ depth: false, cull: false });
+/** On the canvas, a ray-marched miss (alpha 0) shows the page's background through. */
+const QUAD_SHOWN = Object.freeze({
+  depth: false,
+  cull: false,
+  blend: /** @type {const} */ ('alpha'),
+});
 
 /**
  * A sphere of radius 1, poles along y, as `tessellate` makes it: positions, normals, uvs and
@@ -144,7 +153,7 @@ export function createHarness(scene, exercise) {
     mesh,
     program: undefined,
     uniforms: values,
-    state: exercise.scene === 'quad' ? { depth: false, cull: false } : { cull: false },
+    state: GRADED,
     textures,
     viewport: [0, 0, CHECK_SIZE, CHECK_SIZE],
     target: null,
@@ -196,6 +205,7 @@ export function createHarness(scene, exercise) {
       item.program = program;
       item.viewport = viewport;
       item.target = into;
+      item.state = exercise.scene !== 'quad' ? GRADED : into ? QUAD : QUAD_SHOWN;
       scene.draw(item);
     },
     /**
