@@ -29,7 +29,11 @@ export function createGpgpuPass(scene, size) {
   const out = new Float32Array(size * size * 4);
   /** @type {[number, number, number, number]} */
   const rect = [0, 0, size, size];
-  const target = () => scene.target('gpgpu', size, size, { color: 'rgba32f', depth: 'none' });
+  const options = Object.freeze({
+    color: /** @type {const} */ ('rgba32f'),
+    depth: /** @type {const} */ ('none'),
+  });
+  const target = () => scene.target('gpgpu', size, size, options);
   return {
     /** The float target the grid is in (made on first use). */
     target,

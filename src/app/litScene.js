@@ -11,7 +11,6 @@ import { createSphere } from '../geometry/sphere.js';
 import { MAX_LIGHTS, UNLIT } from '../shading/features.js';
 import { DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
 
-export { MAX_LIGHTS };
 /**
  * @typedef {{ model?: mat4, doubleSided?: boolean, target?: import('../gl/renderer.js').Target|null,
  *   label?: string, state?: import('../gl/renderer.js').DrawState, near?: number, far?: number,
@@ -233,7 +232,8 @@ export function createLitScene(ctx) {
       item.state = CULLED; // closed spheres
       item.target = null;
       item.label = 'light markers';
-      for (const l of lights) {
+      for (let i = 0; i < lights.length; i++) {
+        const l = lights[i];
         if (!l.enabled || l.position[3] === 0) continue;
         mat4.fromTranslation(markerModel, /** @type {any} */ (l.position));
         mat4.multiply(markerValues.modelViewMatrix, u.view, markerModel);

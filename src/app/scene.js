@@ -36,6 +36,9 @@ import { createFrameTimer } from '../gl/frameTimer.js';
 
 export { BACKGROUND, FULL_SCREEN };
 
+/** A target's options when none are given (shared: no allocation per call). */
+const NO_OPTIONS = Object.freeze({});
+
 /**
  * @param {WebGL2RenderingContext} gl
  */
@@ -237,7 +240,7 @@ export function createScene(gl) {
      * @param {string} name @param {number} width @param {number} height
      * @param {import('../gl/framebuffers.js').TargetOptions} [opts]
      */
-    target(name, width, height, opts = {}) {
+    target(name, width, height, opts = NO_OPTIONS) {
       // A view squeezed to nothing (a layout in motion) still gets a complete framebuffer.
       width = Math.max(1, width);
       height = Math.max(1, height);

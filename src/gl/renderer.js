@@ -79,7 +79,8 @@ export function createRenderer(gl) {
     /** @type {any} */ cull: UNSET,
     /** @type {any} */ blend: UNSET,
     /** @type {any} */ stencil: UNSET,
-    stencilKey: '',
+    /** The stencil function and operations last set, field by field (compared by value). */
+    /** @type {any[]} */ stencilSet: [UNSET, UNSET, UNSET, UNSET, UNSET, UNSET],
     /** @type {any} */ stencilWrite: UNSET,
     /** @type {any} */ colorWrite: UNSET,
     /** @type {any} */ program: UNSET,
@@ -168,14 +169,31 @@ export function createRenderer(gl) {
           gl.enable(gl.STENCIL_TEST);
           change();
         }
-        // Compared by value: two items' stencil records with the same settings change nothing.
-        const key = `${st.func},${st.ref},${st.mask ?? 0xff},${st.fail ?? 'keep'},${st.zfail ?? 'keep'},${st.pass ?? 'keep'}`;
-        if (key !== rec.stencilKey) {
-          gl.stencilFunc(COMPARE[st.func], st.ref, st.mask ?? 0xff);
+        // Compared by value: two items' stencil records with the same settings change nothing
+        // (field by field: no key made per draw).
+        const set = rec.stencilSet;
+        const mask = st.mask ?? 0xff;
+        const fail = st.fail ?? 'keep';
+        const zfail = st.zfail ?? 'keep';
+        const pass = st.pass ?? 'keep';
+        if (
+          set[0] !== st.func ||
+          set[1] !== st.ref ||
+          set[2] !== mask ||
+          set[3] !== fail ||
+          set[4] !== zfail ||
+          set[5] !== pass
+        ) {
+          gl.stencilFunc(COMPARE[st.func], st.ref, mask);
           change();
-          gl.stencilOp(OPS[st.fail ?? 'keep'], OPS[st.zfail ?? 'keep'], OPS[st.pass ?? 'keep']);
+          gl.stencilOp(OPS[fail], OPS[zfail], OPS[pass]);
           change();
-          rec.stencilKey = key;
+          set[0] = st.func;
+          set[1] = st.ref;
+          set[2] = mask;
+          set[3] = fail;
+          set[4] = zfail;
+          set[5] = pass;
         }
       }
       rec.stencil = st;
@@ -365,7 +383,7 @@ export function createRenderer(gl) {
       rec.cull = UNSET;
       rec.blend = UNSET;
       rec.stencil = UNSET;
-      rec.stencilKey = '';
+      rec.stencilSet.fill(UNSET);
       rec.stencilWrite = UNSET;
       rec.colorWrite = UNSET;
       rec.program = UNSET;

@@ -328,19 +328,26 @@ export default {
     }
 
     let plot = /** @type {any} */ (null);
-    let plotted = '';
+    /** The indices the plot was drawn for (NaN: draw it again). */
+    let plottedN1 = NaN;
+    let plottedN2 = NaN;
     ctx.signal.addEventListener('abort', () => plot?.destroy());
     // The plot's legend in the page's language: drawn again on a switch.
     ctx.onLang(() => {
-      plotted = '';
+      plottedN1 = NaN;
       ctx.invalidate();
     });
+    // Per frame: nothing is made unless the indices changed (the plot's closures live in
+    // plotFresnel, whose scope is made only when it runs).
     function showFresnel() {
       const n1 = params.inside ? params.eta : 1;
       const n2 = params.inside ? 1 : params.eta;
-      const key = `${n1} ${n2}`;
-      if (key === plotted) return;
-      plotted = key;
+      if (n1 === plottedN1 && n2 === plottedN2) return;
+      plottedN1 = n1;
+      plottedN2 = n2;
+      plotFresnel(n1, n2);
+    }
+    function plotFresnel(/** @type {number} */ n1, /** @type {number} */ n2) {
       const c = fresnelCurves(n1, n2, 180);
       const diff = c.exact.map((e, i) => Math.abs(e - c.schlick[i]));
       let worst = 0;

@@ -13,10 +13,7 @@
 import { describe, it, expect } from 'vitest';
 import { openPage } from '../support/pages.js';
 
-/**
- * The pages whose draw is checked: every page with a scene but environment-mapping, whose
- * showFresnel still keys its Fresnel line by a template string each frame (issue 38, to do).
- */
+/** The pages whose draw is checked: every page with a scene. */
 const PAGES = [
   'meshes',
   'orientation',
@@ -33,6 +30,7 @@ const PAGES = [
   'images',
   'render-to-texture',
   'texture-mapping',
+  'environment-mapping',
   'bump-mapping',
   'orange',
   'lab',
