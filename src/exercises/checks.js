@@ -6,14 +6,14 @@
  */
 
 /** A white light: a dim ambient, full diffuse and specular. */
-export const LIGHT_WHITE = Object.freeze({
+const LIGHT_WHITE = Object.freeze({
   ambient: [0.25, 0.25, 0.25, 1],
   diffuse: [1, 1, 1, 1],
   specular: [1, 1, 1, 1],
 });
 
 /** Plastics: a coloured diffuse and a white-ish highlight. @type {Record<string, any>} */
-export const PLASTIC = Object.freeze({
+const PLASTIC = Object.freeze({
   orange: {
     ambient: [1, 0.55, 0.2, 1],
     diffuse: [0.8, 0.42, 0.12, 1],

@@ -55,7 +55,7 @@ const QUAD_SHOWN = Object.freeze({
  * tangents, `segments` around and half as many (at least 4) from pole to pole.
  * @param {number} segments
  */
-export function exerciseSphere(segments) {
+function exerciseSphere(segments) {
   return tessellate(ellipsoid(1, 1, 1), {
     nu: segments,
     nv: Math.max(4, segments >> 1),
@@ -69,7 +69,7 @@ export function exerciseSphere(segments) {
  * knows its triangle from gl_VertexID / 3). Pure.
  * @param {{ positions: Float32Array, indices?: Uint16Array|Uint32Array }} mesh
  */
-export function cornerTexture(mesh) {
+function cornerTexture(mesh) {
   const idx = mesh.indices ?? Uint32Array.from({ length: mesh.positions.length / 3 }, (_, i) => i);
   const n = idx.length;
   const data = new Float32Array(n * 4);

@@ -16,7 +16,7 @@ import { originalText } from '../app/programs.js';
 import { LOOP_CAP } from '../gl/loopGuard.js';
 
 /** The site's version, written into a submission (package.json, at build time). */
-export const SITE_VERSION = import.meta.env?.VITE_SITE_VERSION ?? 'dev';
+const SITE_VERSION = import.meta.env?.VITE_SITE_VERSION ?? 'dev';
 
 const storeKey = (/** @type {string} */ id) => `shading-lab:exercise:${id}`;
 
@@ -43,7 +43,7 @@ function saveProgress(id, p) {
 }
 
 /** A result without its heat maps (what is stored and exported). @param {any} r */
-export const plainResult = (r) => {
+const plainResult = (r) => {
   if (!r) return null;
   const rest = { ...r };
   delete rest.heat;

@@ -5,7 +5,7 @@
  */
 
 /** The most checks an exercise has; the CSV has a column for each (blank where it has fewer). */
-export const CHECK_COLUMNS = 8;
+const CHECK_COLUMNS = 8;
 
 /**
  * @typedef {{ file: string, student: string, exercise: string, score: number|null,

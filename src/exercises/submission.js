@@ -10,12 +10,12 @@
 
 import { encodeShareLink } from '../app/edits.js';
 
-export const FORMAT = 'shading-lab-submission';
-export const VERSION = 1;
+const FORMAT = 'shading-lab-submission';
+const VERSION = 1;
 /** The largest submission file accepted (bytes): a few shaders and a result, never more. */
 export const MAX_SUBMISSION_BYTES = 64 * 1024;
 /** The longest name kept. */
-export const MAX_NAME = 120;
+const MAX_NAME = 120;
 
 /**
  * @typedef {{ format: string, version: number, exercise: string, student: string, site: string,

@@ -381,7 +381,7 @@ export function programKey(vertex, fragment, defines) {
 }
 
 /** Mesh attribute names by the shaders' attribute names (program.js's fixed locations). */
-export const MESH_ATTRIBUTE = Object.freeze({
+const MESH_ATTRIBUTE = Object.freeze({
   vPosition: 'positions',
   vNormal: 'normals',
   vTexCoord: 'uvs',
