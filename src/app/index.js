@@ -5,6 +5,8 @@
 import { pages, exercisePages } from '../course.js';
 import { initLang, setLang, lang, bindText, onLang } from './i18n.js';
 import { el } from './dom.js';
+import { createThemeToggle } from './theme.js';
+import { startOffline } from './offline.js';
 
 // `?lang=pt` or `?lang=en` opens the index in that language, as it does a page.
 const asked = new URLSearchParams(location.search).get('lang');
@@ -16,6 +18,8 @@ bindText(h1, { pt: 'Shading Lab: Tonalização (Parte II)', en: 'Shading Lab: Sh
 const switcher = el('button', { type: 'button', class: 'lang' }, header);
 onLang((l) => (switcher.textContent = l === 'pt' ? 'English' : 'Português'));
 switcher.addEventListener('click', () => setLang(lang() === 'pt' ? 'en' : 'pt'));
+createThemeToggle(header, onLang);
+startOffline(header);
 
 const intro = el('p', { class: 'intro' }, root);
 bindText(intro, {
@@ -55,7 +59,7 @@ bindText(exIntro, {
   pt: 'Cada exercício dá a tarefa, um shader inicial e o botão “Verificar”: o seu programa contra a solução do site, em vistas, luzes e materiais, inclusive alguns que não são mostrados. “Exportar submissão” gera o arquivo que o professor corrige com npm run grade.',
   en: 'Each exercise gives the task, a starter shader and a “Check” button: your program against the site’s solution, over views, lights and materials, some of them not shown. “Export submission” writes the file the lecturer grades with npm run grade.',
 });
-const exList = el('ol', { class: 'toc exercises' }, root);
+const exList = el('ol', { class: 'exercises' }, root);
 for (const p of exercisePages) {
   const li = el('li', { 'data-page': p.id }, exList);
   const a = el('a', { href: `page.html?p=${encodeURIComponent(p.id)}` }, li);

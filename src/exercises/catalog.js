@@ -22,12 +22,15 @@
  * @typedef {{ id: string, vertex?: string, fragment?: string, note: string }} Alternative
  *   a correct solution written differently (tests: it must pass)
  * @typedef {{ id: string, page: string, slide: string, title: Msg, task: Msg,
- *   scene: 'sphere'|'corners'|'quad', segments?: number, textures?: string[],
+ *   scene: 'sphere'|'corners'|'quad', segments?: number, textures?: string[], lit?: boolean,
+ *   lesson?: string,
  *   student: Pair, files: string[], solution: Pair, checks: Check[],
  *   tolerance: import('./grade.js').Tolerance & { why: Msg }, mistakes: Mistake[],
  *   alternatives: Alternative[] }} Exercise
  *   student: the files the exercise draws with, as the student has them (the starter texts are
- *   the files' own); files: those the student may edit (a subset of student)
+ *   the files' own); files: those the student may edit (a subset of student); lit: false for a
+ *   picture that is not shaded (the page's advice then names no lighting term); lesson: the file
+ *   the editor opens on (the last of `files` when absent)
  */
 
 import triangleNormal from './list/triangle-normal.js';

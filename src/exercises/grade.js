@@ -137,11 +137,12 @@ export const passes = (c, tol) => c.nonFinite === 0 && c.share <= tol.share;
 
 /**
  * Where the wrong pixels are, as a sentence in both languages: the region holding most of them,
- * and the share. Null when nothing is wrong.
- * @param {Pick<Comparison, 'regions'|'off'|'nonFinite'>} c
+ * and the share. Null when nothing is wrong. `lit: false` for a picture that is not shaded (a
+ * texture or a reflection): the regions are named by brightness, with no lighting advice.
+ * @param {Pick<Comparison, 'regions'|'off'|'nonFinite'>} c @param {{ lit?: boolean }} [opts]
  * @returns {import('../app/i18n.js').Msg|null}
  */
-export function whereWrong(c) {
+export function whereWrong(c, { lit = true } = {}) {
   const total = c.off + c.nonFinite;
   if (!total) return null;
   /** @type {[Region, number][]} */
@@ -150,9 +151,10 @@ export function whereWrong(c) {
   );
   const [name, n] = sorted[0];
   const pct = Math.round((100 * n) / total);
+  const where = (lit ? REGION_TEXT : UNLIT_REGION_TEXT)[name];
   return {
-    pt: `${pct} % dos pixels errados estão ${REGION_TEXT[name].pt}.`,
-    en: `${pct} % of the wrong pixels are ${REGION_TEXT[name].en}.`,
+    pt: `${pct} % dos pixels errados estão ${where.pt}.`,
+    en: `${pct} % of the wrong pixels are ${where.en}.`,
   };
 }
 /** @type {Record<Region, import('../app/i18n.js').Msg>} */
@@ -177,6 +179,21 @@ const REGION_TEXT = {
     pt: 'no fundo, fora do objeto: o shader desenha onde não devia (ou o fundo mudou)',
     en: 'in the background, outside the object: the shader draws where it should not (or the background changed)',
   },
+};
+
+/** @type {Record<Region, import('../app/i18n.js').Msg>} */
+const UNLIT_REGION_TEXT = {
+  highlight: {
+    pt: 'na parte mais clara da imagem (os 3 % mais claros do objeto)',
+    en: 'in the brightest part of the picture (the brightest 3 % of the object)',
+  },
+  lit: { pt: 'nos tons médios do objeto', en: "in the object's middle tones" },
+  dark: { pt: 'nas partes escuras do objeto', en: "in the object's dark parts" },
+  edge: {
+    pt: 'no contorno do objeto: veja o que acontece em incidência rasante',
+    en: "on the object's outline: look at what happens at grazing angles",
+  },
+  background: REGION_TEXT.background,
 };
 
 /**

@@ -158,7 +158,7 @@ export function createGrader(scene, exercise) {
         for (const k of /** @type {(keyof typeof sum.regions)[]} */ (Object.keys(sum.regions)))
           sum.regions[k] += c.regions[k];
       }
-      result.where = whereWrong(sum);
+      result.where = whereWrong(sum, { lit: exercise.lit !== false });
       return result;
     },
     /** Free the programs (the scene's other resources go with it). */

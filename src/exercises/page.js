@@ -11,6 +11,7 @@ import { exerciseOfPage, exercisePageId } from './catalog.js';
 import { createGrader } from './grader.js';
 import { makeSubmission, submissionFileName, encodeSubmissionLink } from './submission.js';
 import { el, tableHead, numberCell } from '../app/dom.js';
+import { numbersIn } from '../app/i18n.js';
 import { createViews } from '../app/viewports.js';
 import { originalText } from '../app/programs.js';
 import { LOOP_CAP } from '../gl/loopGuard.js';
@@ -66,7 +67,7 @@ export default {
           type: 'choice',
           value: shown[0].id,
           options: shown.map((c) => ({ value: c.id, label: c.label })),
-          label: { pt: 'vista', en: 'view' },
+          label: { pt: 'vista mostrada', en: 'view shown' },
         },
       ],
       { changed: () => ctx.invalidate() },
@@ -87,17 +88,15 @@ export default {
       en: `Slide “${exercise.slide}”: the page that teaches it`,
     });
     ctx.bindText(el('div', { class: 'task' }, text), exercise.task, { html: true });
-    const filesLine = el('p', { class: 'exercise-files' }, text);
-    ctx.bindText(filesLine, {
-      pt: `Você edita: ${exercise.files.map((f) => `shaders/${f}`).join(', ')} (botão “Editar shaders”).`,
-      en: `You edit: ${exercise.files.map((f) => `shaders/${f}`).join(', ')} (the “Edit shaders” button).`,
-    });
     const actions = el('div', { class: 'exercise-actions' }, text);
+    const edit = el('button', { type: 'button', 'data-testid': 'open-editor' }, actions);
+    ctx.bindText(edit, { pt: 'Editar o shader', en: 'Edit the shader' });
+    edit.addEventListener('click', () => ctx.edits.openEditor(), { signal: ctx.signal });
     const check = el('button', { type: 'button', class: 'check', 'data-testid': 'check' }, actions);
     ctx.bindText(check, { pt: 'Verificar', en: 'Check' });
     const nameLabel = el('label', { class: 'student-name' }, actions);
     const nameText = el('span', {}, nameLabel);
-    ctx.bindText(nameText, { pt: 'seu nome', en: 'your name' });
+    ctx.bindText(nameText, { pt: 'seu nome (na submissão)', en: 'your name (for the submission)' });
     const name = /** @type {HTMLInputElement} */ (
       el(
         'input',
@@ -114,11 +113,28 @@ export default {
     const verdict = el('p', { class: 'verdict', role: 'status', 'data-testid': 'verdict' }, text);
     const advice = el('p', { class: 'advice', 'data-testid': 'advice' }, text);
     const table = el('table', { class: 'results', 'data-testid': 'results' }, text);
-    const tol = el('p', { class: 'tolerance' }, text);
-    ctx.bindText(tol, {
-      pt: `Tolerância: um pixel está errado quando um canal difere da solução por mais de ${exercise.tolerance.levels} níveis (de 255); uma verificação passa com no máximo ${(100 * exercise.tolerance.share).toFixed(1)} % dos pixels errados e nenhum pixel NaN ou infinito. ${exercise.tolerance.why.pt} As verificações ocultas não são mostradas antes: um shader ajustado só às vistas visíveis não passa.`,
-      en: `Tolerance: a pixel is wrong when a channel is more than ${exercise.tolerance.levels} levels (of 255) from the solution's; a check passes with at most ${(100 * exercise.tolerance.share).toFixed(1)} % of its pixels wrong and no NaN or infinite pixel. ${exercise.tolerance.why.en} The hidden checks are not shown beforehand: a shader tuned to the visible views does not pass.`,
+    const filesLine = el('p', { class: 'exercise-files' }, text);
+    ctx.bindText(filesLine, {
+      pt: `Você edita: ${exercise.files.map((f) => `shaders/${f}`).join(', ')} (botão “Editar o shader”).`,
+      en: `You edit: ${exercise.files.map((f) => `shaders/${f}`).join(', ')} (the “Edit the shader” button).`,
     });
+    // For the student, the rule in one sentence; how it was set, for the lecturer, folded.
+    const share = (100 * exercise.tolerance.share).toFixed(1);
+    const tol = el('p', { class: 'tolerance' }, text);
+    ctx.bindText(
+      tol,
+      numbersIn({
+        pt: `Uma verificação passa quando no máximo ${share} % dos pixels diferem da solução por mais de ${exercise.tolerance.levels} níveis (de 255) num canal, e nenhum é NaN ou infinito. As verificações ocultas não são mostradas: um shader ajustado só às vistas visíveis não passa.`,
+        en: `A check passes when at most ${share} % of the pixels differ from the solution's by more than ${exercise.tolerance.levels} levels (of 255) in a channel, and none is NaN or infinite. The hidden checks are not shown: a shader tuned to the visible views does not pass.`,
+      }),
+    );
+    const how = el('details', { class: 'tolerance' }, text);
+    ctx.bindText(el('summary', {}, how), {
+      pt: 'Como essa tolerância foi medida (para o professor)',
+      en: 'How this tolerance was measured (for the lecturer)',
+    });
+    // (Written in each language's own numbers.)
+    ctx.bindText(el('p', {}, how), exercise.tolerance.why);
 
     const progress = loadProgress(exercise.id);
     // A submission link carries the name beside the texts (the texts open in the editor).
@@ -193,7 +209,7 @@ export default {
         { pt: 'verificação', en: 'check' },
         { pt: 'resultado', en: 'result' },
         { pt: 'pixels errados', en: 'pixels off' },
-        { pt: 'maior erro', en: 'largest error' },
+        { pt: 'maior erro (níveis)', en: 'largest error (levels)' },
         { pt: 'NaN/inf', en: 'NaN/inf' },
         { pt: 'onde difere', en: 'where it differs' },
       ]);
@@ -205,10 +221,7 @@ export default {
           c.pass ? { pt: 'passa', en: 'pass' } : { pt: 'falha', en: 'fail' },
         );
         numberCell(ctx, tr, `${(100 * c.share).toFixed(2)} %`);
-        numberCell(ctx, tr, `${c.maxError.toFixed(1)} levels`).setAttribute(
-          'data-en',
-          `${c.maxError.toFixed(1)}`,
-        );
+        numberCell(ctx, tr, c.maxError.toFixed(1));
         numberCell(ctx, tr, String(c.nonFinite));
         const td = el('td', {}, tr);
         const heat = r.heat?.[i];
@@ -303,12 +316,14 @@ export default {
       },
       { signal: ctx.signal },
     );
-    if (!ctx.capture) ctx.edits.openEditor();
+    // The student's program is a live handle from the start: the editor lists its files even
+    // when opened before the first frame.
+    student();
 
     const checkOf = () => shown.find((c) => c.id === params.check) ?? shown[0];
     return {
       params,
-      lessonFile: () => exercise.files[exercise.files.length - 1],
+      lessonFile: () => exercise.lesson ?? exercise.files[exercise.files.length - 1],
       draw() {
         scene.clear();
         const rects = views.layout();

@@ -10,6 +10,13 @@ import { openPage } from '../support/pages.js';
 import { exercises, exercisePageId } from '../../src/exercises/catalog.js';
 
 const FILE = 'exercises/attenuation/student.frag';
+
+/** The page ready, and its editor opened as a student does (the exercise's own button). */
+async function withEditor(/** @type {import('puppeteer-core').Page} */ page) {
+  await page.waitForFunction('window.__lab.ready');
+  await page.click('button[data-testid="open-editor"]');
+  await page.waitForFunction('window.__lab.editor');
+}
 const textOf = (/** @type {string} */ f) =>
   readFileSync(new URL(`../../shaders/${f}`, import.meta.url), 'utf8');
 
@@ -17,8 +24,8 @@ describe('the exercises in the course', () => {
   it('the index lists them in order; a teaching page links its exercise, which links back', async () => {
     const { page, errors } = await openPage('?lang=en', { waitReady: false });
     try {
-      await page.waitForSelector('ol.toc.exercises li');
-      const items = await page.$$eval('ol.toc.exercises li', (lis) =>
+      await page.waitForSelector('ol.exercises li');
+      const items = await page.$$eval('ol.exercises li', (lis) =>
         lis.map((li) => [
           li.getAttribute('data-page'),
           li.querySelector('a')?.getAttribute('href'),
@@ -51,7 +58,7 @@ describe('an exercise page', () => {
     try {
       await page.evaluate(() => localStorage.clear());
       await page.reload();
-      await page.waitForFunction('window.__lab.ready && window.__lab.editor');
+      await withEditor(page);
       expect(await page.$eval('[data-testid="verdict"]', (e) => e.textContent)).toMatch(
         /Not checked yet/,
       );
@@ -80,7 +87,7 @@ describe('an exercise page', () => {
       });
       // A reload: the text is the student's, the result the stored one (no heat maps kept).
       await page.reload();
-      await page.waitForFunction('window.__lab.ready && window.__lab.editor');
+      await withEditor(page);
       await page.evaluate((f) => window.__lab.editor.showFile(f), FILE);
       expect(await page.evaluate(() => window.__lab.editor.text)).toBe(solution);
       expect(await page.$eval('[data-testid="verdict"]', (e) => e.textContent)).toMatch(
@@ -94,7 +101,7 @@ describe('an exercise page', () => {
         /Not checked yet/,
       );
       await page.reload();
-      await page.waitForFunction('window.__lab.ready && window.__lab.editor');
+      await withEditor(page);
       await page.evaluate((f) => window.__lab.editor.showFile(f), FILE);
       expect(await page.evaluate(() => window.__lab.editor.text)).toBe(textOf(FILE));
       expect(await page.$eval('[data-testid="verdict"]', (e) => e.textContent)).toMatch(
@@ -109,7 +116,7 @@ describe('an exercise page', () => {
   it('a text that does not compile is said where the student looks; the text stays', async () => {
     const { page, errors } = await openPage(`page.html?p=exercise-attenuation&lang=en`);
     try {
-      await page.waitForFunction('window.__lab.ready && window.__lab.editor');
+      await withEditor(page);
       const frames = await page.evaluate(() => window.__lab.frames);
       const broken = textOf(FILE).replace('return 1.0; // TODO', 'return 1.0 +; // TODO');
       await page.evaluate(

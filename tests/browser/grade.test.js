@@ -106,6 +106,8 @@ describe('npm run grade', () => {
         browserContextId: page.browserContext().id,
       });
       // The student writes a text (a known mistake's, as if typed), names themself and checks.
+      await page.waitForFunction('window.__lab.ready');
+      await page.click('button[data-testid="open-editor"]');
       await page.waitForFunction('window.__lab.editor');
       const text = readFileSync(
         new URL('../../shaders/exercises/attenuation/mistake-linear.frag', import.meta.url),

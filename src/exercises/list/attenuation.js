@@ -11,16 +11,18 @@ export default {
   slide: 'Atenuação por distância',
   title: { pt: 'Atenuação por distância', en: 'Distance attenuation' },
   task: {
-    pt: `<p>Escreva <code>attenuate(d)</code> e aplique-a como o slide diz: os termos difuso e
-especular de uma luz pontual vezes <code>1/(a + b d + c d²)</code>, <code>d</code> a distância da
+    pt: `<p>Escreva <code>attenuate(d)</code>, o fator do slide, e aplique-o aos termos difuso e
+especular de uma luz pontual: vezes <code>1/(a + b d + c d²)</code>, <code>d</code> a distância da
 superfície à luz, <code>(a, b, c)</code> no uniform <code>attenuation</code>. O termo ambiente não
-é atenuado; uma luz direcional (<code>w = 0</code>) também não. Onde
+é atenuado (a convenção de Angel, o livro que a aula segue; o OpenGL clássico o atenua também);
+uma luz direcional (<code>w = 0</code>) também não. Onde
 <code>a + b d + c d²</code> ≤ 10<sup>−4</sup> (por exemplo <code>a = b = c = 0</code>), use
 10<sup>−4</sup>: a imagem nunca pode ter infinito nem NaN.</p>`,
-    en: `<p>Write <code>attenuate(d)</code> and apply it as the slide says: a point light's
-diffuse and specular terms times <code>1/(a + b d + c d²)</code>, <code>d</code> the distance
+    en: `<p>Write <code>attenuate(d)</code>, the slide's factor, and apply it to a point light's
+diffuse and specular terms: times <code>1/(a + b d + c d²)</code>, <code>d</code> the distance
 from the surface to the light, <code>(a, b, c)</code> in the uniform <code>attenuation</code>.
-The ambient term is not attenuated; nor is a directional light (<code>w = 0</code>). Where
+The ambient term is not attenuated (Angel's convention, the textbook the lecture follows; classic
+OpenGL attenuates it too); nor is a directional light (<code>w = 0</code>). Where
 <code>a + b d + c d²</code> ≤ 10<sup>−4</sup> (<code>a = b = c = 0</code>, say), use
 10<sup>−4</sup>: the picture must never hold an infinity or a NaN.</p>`,
   },
@@ -36,7 +38,8 @@ The ambient term is not attenuated; nor is a directional light (<code>w = 0</cod
     fragment: 'exercises/attenuation/solution.frag',
   },
   checks: checks([
-    { view: [0, 0.3, 4], light: [2, 2, 2.5, 1], attenuation: [1, 0.2, 0.05], shininess: 40 },
+    // Shown first: a light close to the sphere, so the fall-off crosses the picture.
+    { view: [0, 0.3, 4], light: [1.1, 0.9, 1.5, 1], attenuation: [0.1, 0.4, 0.8], shininess: 40 },
     {
       view: [0.7, 0.2, 4],
       light: [1.6, 0.4, 1.2, 1],
@@ -63,8 +66,8 @@ The ambient term is not attenuated; nor is a directional light (<code>w = 0</cod
   tolerance: {
     ...TOLERANCE,
     why: {
-      pt: 'Medido nos dois renderizadores: o polinômio na forma de Horner, d por sqrt(dot(L, L)) e os termos somados em outra ordem não diferem em nenhum nível (0,00); cada erro conhecido põe de 4 % a 7 % dos pixels fora onde aparece, e o denominador sem piso dá NaN na verificação oculta a = b = c = 0.',
-      en: "Measured on both renderers: the polynomial in Horner's form, d as sqrt(dot(L, L)) and the terms summed in another order differ by no level at all (0.00); each known mistake puts 4 % to 7 % of the pixels off where it shows, and the unfloored denominator gives NaN on the hidden check a = b = c = 0.",
+      pt: 'Medido nos dois renderizadores: o polinômio na forma de Horner, d por sqrt(dot(L, L)) e os termos somados em outra ordem não diferem em nenhum nível (0,00); cada erro conhecido põe de 4 % a 7 % dos pixels fora onde aparece, e o denominador sem piso dá NaN onde a = b = c = 0.',
+      en: "Measured on both renderers: the polynomial in Horner's form, d as sqrt(dot(L, L)) and the terms summed in another order differ by no level at all (0.00); each known mistake puts 4 % to 7 % of the pixels off where it shows, and the unfloored denominator gives NaN where a = b = c = 0.",
     },
   },
   mistakes: [

@@ -17,14 +17,16 @@ vertex shader passa <code>N</code>, <code>L</code>, <code>E</code> como <code>va
 fragment shader calcula, em cada fragmento,
 <code>I = k<sub>a</sub>I<sub>a</sub> + k<sub>d</sub>I<sub>d</sub> max(0, l·n) + k<sub>s</sub>I<sub>s</sub> max(0, n·h)<sup>β</sup></code>,
 <code>h = (l + e)/|l + e|</code>, com <code>n</code>, <code>l</code>, <code>e</code> unitários
-de novo. A esfera é grosseira de propósito: por vértice o brilho se deforma.</p>`,
+de novo; como no shader da aula corrigido (e no código do livro de Angel), o termo especular só conta onde <code>l·n &gt; 0</code> (sem brilho
+no lado que a luz não alcança). A esfera é grosseira de propósito: por vértice o brilho se deforma.</p>`,
     en: `<p>The shaders start as the lecture's <b>per-vertex</b> ones (Gouraud): the model is
 evaluated at each vertex and the colour interpolated. Move the model to the <b>fragment
 shader</b> (Phong): the vertex shader passes <code>N</code>, <code>L</code>, <code>E</code> as
 <code>varying</code>s, and the fragment shader evaluates, at every fragment,
 <code>I = k<sub>a</sub>I<sub>a</sub> + k<sub>d</sub>I<sub>d</sub> max(0, l·n) + k<sub>s</sub>I<sub>s</sub> max(0, n·h)<sup>β</sup></code>,
 <code>h = (l + e)/|l + e|</code>, with <code>n</code>, <code>l</code>, <code>e</code> made unit
-again. The sphere is coarse on purpose: per vertex the highlight distorts.</p>`,
+again; as in the lecture's corrected shader (and Angel's textbook code), the specular term counts only where <code>l·n &gt; 0</code> (no
+highlight on the side the light does not reach). The sphere is coarse on purpose: per vertex the highlight distorts.</p>`,
   },
   scene: 'sphere',
   segments: 10,
@@ -80,6 +82,19 @@ again. The sphere is coarse on purpose: per vertex the highlight distorts.</p>`,
         en: 'The half vector h is not normalised: h = (l + e)/|l + e|, otherwise n·h passes 1 and the highlight spreads.',
       },
       link: { page: 'blinn-phong', label: { pt: 'Modelo Blinn-Phong', en: 'Blinn-Phong model' } },
+    },
+    {
+      id: 'specular-not-cut',
+      vertex: 'lecture/corrected-phong.vert',
+      fragment: 'exercises/blinn-phong/mistake-ungated.frag',
+      says: {
+        pt: 'O termo especular não é cortado onde l·n ≤ 0: o shader da aula corrigido o zera ali (Ks = Kd > 0.0 ? … : 0.0, como o código de Angel), senão aparece brilho no lado que a luz não alcança.',
+        en: "The specular term is not cut where l·n ≤ 0: the lecture's corrected shader zeroes it there (Ks = Kd > 0.0 ? … : 0.0, as Angel's code does), otherwise a highlight shows on the side the light does not reach.",
+      },
+      link: {
+        page: 'lecture-shaders',
+        label: { pt: 'os shaders da aula, corrigidos', en: "the lecture's shaders, corrected" },
+      },
     },
     {
       id: 'not-renormalised',

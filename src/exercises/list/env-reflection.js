@@ -36,7 +36,7 @@ Calcule, no fragment shader e no espaço do <b>mundo</b> (o do mapa cúbico),
 unitária de novo depois da interpolação, e
 <code>R = reflect(−v, n) = 2 (n·v) n − v</code>; a cor é <code>texture(environment, R)</code>.
 O vertex shader é dado: passa a posição e a normal no mundo. R calculado no espaço do olho e
-usado como direção do mundo (como no livro) gira com a câmera: as verificações usam várias
+usado como direção do mundo (um engano de exemplos de livro-texto, mostrado na página de mapeamento de ambiente) gira com a câmera: as verificações usam várias
 vistas.</p>`,
     en: `<p>The sphere is a mirror: it has no colour of its own, and each fragment shows the cube
 map <code>environment</code> (the site's sky) in the direction the view ray leaves in when
@@ -46,10 +46,11 @@ the eye <code>c</code> (<code>cameraPosition</code>), the normal <code>n</code>
 (<code>worldNormal</code>) made unit again after interpolation, and
 <code>R = reflect(−v, n) = 2 (n·v) n − v</code>; the colour is
 <code>texture(environment, R)</code>. The vertex shader is given: it passes the world position
-and normal. R computed in eye space and used as a world direction (as in the textbook) turns
+and normal. R computed in eye space and used as a world direction (a mistake of textbook examples, shown on the environment-mapping page) turns
 with the camera: the checks use several views.</p>`,
   },
   scene: 'sphere',
+  lit: false,
   segments: 32,
   textures: ['environment'],
   student: { vertex: `${DIR}/world.vert`, fragment: `${DIR}/student.frag` },

@@ -36,7 +36,7 @@ repetição), use as derivadas do de menor <code>fwidth</code>, escolhidas em ca
 (escolher a coordenada em vez delas falha onde a GPU deriva pixel a pixel: vizinhos escolhem
 diferente). Nos polos <code>atan(0, 0)</code> é indefinido, e <code>asin</code> de um valor
 acima de 1 é NaN: a imagem nunca pode ter NaN.</p>`,
-    en: `<p>Paste the uv grid (<code>map</code>: mipmapped, trilinear filtering, repeat wrapping)
+    en: `<p>Map the uv grid (<code>map</code>: mipmapped, trilinear filtering, repeat wrapping)
 on the sphere computing <code>(u, v)</code> <b>in the fragment shader</b>, from the unit direction
 <code>d</code> of the position in <b>model</b> coordinates (the poles on the z axis; the model
 matrix turns +z up on the screen):
@@ -57,6 +57,7 @@ pixel: neighbours choose differently). At the poles <code>atan(0, 0)</code> is u
 <code>asin</code> of a value past 1 is NaN: the picture must never hold a NaN.</p>`,
   },
   scene: 'sphere',
+  lit: false,
   segments: 32,
   textures: ['map'],
   student: { vertex: `${DIR}/student.vert`, fragment: `${DIR}/student.frag` },
