@@ -8,10 +8,11 @@
  * itself.
  */
 import { EditorView, basicSetup } from 'codemirror';
-import { EditorState } from '@codemirror/state';
+import { Compartment, EditorState } from '@codemirror/state';
 import { StreamLanguage } from '@codemirror/language';
 import { completeAnyWord, completionStatus } from '@codemirror/autocomplete';
 import { oneDark } from '@codemirror/theme-one-dark';
+import { onTheme, theme } from './theme.js';
 import { glslEs } from './glsl.js';
 import { setDiagnostics, lintGutter } from '@codemirror/lint';
 import GUI from 'lil-gui';
@@ -31,6 +32,30 @@ import { formatDiagnostic } from '../gl/preprocess.js';
 import { GL_TYPES } from '../gl/program.js';
 
 const DEBOUNCE_MS = 300;
+
+/**
+ * The editor in the light theme: near-black on white, CodeMirror's default highlighting (its
+ * colours all 4.5:1 or more on white), gutter numbers and the active line as the page's own.
+ */
+const lightEditor = EditorView.theme(
+  {
+    '&': { color: '#101215', backgroundColor: '#ffffff' },
+    '.cm-content': { caretColor: '#000000' },
+    '.cm-cursor, .cm-dropCursor': { borderLeftColor: '#000000' },
+    '.cm-gutters': {
+      backgroundColor: '#f0f2f5',
+      color: '#41464e',
+      borderRight: '1px solid #8a9099',
+    },
+    '.cm-activeLine': { backgroundColor: '#eef3fb' },
+    '.cm-activeLineGutter': { backgroundColor: '#dde5f2', color: '#101215' },
+    '&.cm-focused > .cm-scroller > .cm-selectionLayer .cm-selectionBackground, .cm-selectionBackground':
+      { backgroundColor: '#c4d7f5' },
+  },
+  { dark: false },
+);
+/** The editor's theme for the page's: the site's dark (One Dark), or the light one. */
+const editorTheme = () => (theme() === 'light' ? lightEditor : oneDark);
 
 const TYPE_NAMES = Object.fromEntries(
   Object.entries(GL_TYPES).map(([k, v]) => [v, k.toLowerCase()]),
@@ -190,10 +215,12 @@ export function createEditor({
   /** Compiles so far (tests wait for the debounce's end with it). */
   let compiles = 0;
 
+  // The page's theme (One Dark, like the site's dark one, or the light one), switched with it.
+  const themeSlot = new Compartment();
+  let themed = themeSlot.of(editorTheme());
   const extensions = [
     basicSetup,
-    // Dark, like the site (and readable on a projector).
-    oneDark,
+    themed,
     StreamLanguage.define(glslEs),
     // The student's own names (uniforms, varyings, functions) next to the built-in ones.
     EditorState.languageData.of(() => [{ autocomplete: completeAnyWord }]),
@@ -211,6 +238,13 @@ export function createEditor({
     return s;
   };
   const view = new EditorView({ parent: host, state: EditorState.create({ doc: '' }) });
+  onTheme(() => {
+    const effects = themeSlot.reconfigure(editorTheme());
+    // Files opened later start in it; those opened already take it (the one shown, in the view).
+    extensions[extensions.indexOf(themed)] = themed = themeSlot.of(editorTheme());
+    for (const [f, s] of states) if (f !== file) states.set(f, s.update({ effects }).state);
+    if (file) view.dispatch({ effects });
+  }, life.signal);
 
   function showFile(/** @type {string} */ f) {
     if (file) states.set(file, view.state);

@@ -1,6 +1,6 @@
 /**
  * The frame every lecture page shares, as elements: the header (contents link, title, language
- * switch), the slide line, the stage (the canvas and the status line under it) and the side
+ * switch, theme toggle), the slide line, the stage (the canvas and the status line under it) and the side
  * column (the control panel and the page's text). The titles follow the page shown and the
  * language.
  */
@@ -8,6 +8,7 @@ import GUI from 'lil-gui';
 import { setLang, lang, t, bindText, onLang } from './i18n.js';
 import { el } from './dom.js';
 import { localNumberBoxes } from './numberBoxes.js';
+import { createThemeToggle } from './theme.js';
 
 /**
  * @param {HTMLElement} root
@@ -20,6 +21,7 @@ export function createHeader(root) {
   const switcher = el('button', { type: 'button', class: 'lang', 'data-testid': 'lang' }, header);
   onLang((l) => (switcher.textContent = l === 'pt' ? 'English' : 'Português'));
   switcher.addEventListener('click', () => setLang(lang() === 'pt' ? 'en' : 'pt'));
+  createThemeToggle(header, onLang);
   return { header, h1 };
 }
 

@@ -91,8 +91,11 @@ async function takeTab() {
 /**
  * @param {string} path  e.g. 'page.html?p=blinn-phong&capture'
  * @param {{ width?: number, height?: number, waitReady?: boolean, reducedMotion?: boolean,
- *   trace?: boolean, before?: (page: import('puppeteer-core').Page) => Promise<void> }} [opts]
+ *   colorScheme?: 'dark'|'light', trace?: boolean,
+ *   before?: (page: import('puppeteer-core').Page) => Promise<void> }} [opts]
  *   reducedMotion: the system asks for reduced motion (the playground starts paused);
+ *   colorScheme: the system's preferred theme, dark unless asked (the site's own theme, which
+ *   the suite was written for; headless Chromium would say light);
  *   trace: WebGL calls witnessed from outside the site (glTrace.js), as window.__glTrace;
  *   before: run before the page loads (a request intercepted: a missing file); the tab is new
  *   and is closed for good by `close()`
@@ -104,19 +107,25 @@ export async function openPage(
     height = 900,
     waitReady = true,
     reducedMotion = false,
+    colorScheme = 'dark',
     trace = false,
     before,
   } = {},
 ) {
-  const { page, reused } = before ? { page: await newTab(), reused: false } : await takeTab();
-  if (before) await before(page);
+  const { page } = before ? { page: await newTab() } : await takeTab();
+  // A test that replaces a file's response must see its request: past the site's service
+  // worker (registered by a real page of this file's context, src/app/offline.js), which would
+  // answer from its cache.
+  if (before) {
+    await page.setBypassServiceWorker(true);
+    await before(page);
+  }
   const traceScript = trace ? await page.evaluateOnNewDocument(installGlTrace) : null;
   await page.setViewport({ width, height, deviceScaleFactor: 1 });
-  if (reducedMotion || reused) {
-    await page.emulateMediaFeatures([
-      { name: 'prefers-reduced-motion', value: reducedMotion ? 'reduce' : '' },
-    ]);
-  }
+  await page.emulateMediaFeatures([
+    { name: 'prefers-reduced-motion', value: reducedMotion ? 'reduce' : '' },
+    { name: 'prefers-color-scheme', value: colorScheme },
+  ]);
   /** @type {string[]} */
   const errors = [];
   const onConsole = (/** @type {import('puppeteer-core').ConsoleMessage} */ m) => {
