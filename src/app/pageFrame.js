@@ -9,6 +9,7 @@ import { setLang, lang, t, bindText, onLang } from './i18n.js';
 import { el } from './dom.js';
 import { localNumberBoxes } from './numberBoxes.js';
 import { createThemeToggle } from './theme.js';
+import { startOffline } from './offline.js';
 
 /**
  * @param {HTMLElement} root
@@ -22,6 +23,7 @@ export function createHeader(root) {
   onLang((l) => (switcher.textContent = l === 'pt' ? 'English' : 'Português'));
   switcher.addEventListener('click', () => setLang(lang() === 'pt' ? 'en' : 'pt'));
   createThemeToggle(header, onLang);
+  startOffline(header);
   return { header, h1 };
 }
 
