@@ -144,8 +144,10 @@ export function materialParams(m, { closed = false } = {}) {
       type: 'number',
       value: m.shininess,
       object: m,
+      // To 10⁶: the model and its shaders hold there (the reference test's shininess 10⁴ and
+      // 10⁶ cases; the highlight shrinks to the mirror direction, never NaN).
       min: 0,
-      max: 2000,
+      max: 1e6,
       step: 1,
       label: { pt: 'brilho (β)', en: 'shininess (β)' },
       folder,

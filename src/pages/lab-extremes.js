@@ -38,8 +38,8 @@ export const EXTREMES = Object.freeze([
   },
   {
     family: {
-      pt: 'expoentes de superquádricas 0,01 a 20 (o painel: 0,05 a 10)',
-      en: 'superquadric exponents 0.01 to 20 (the panel: 0.05 to 10)',
+      pt: 'expoentes de superquádricas 0,01 a 20 (o painel também)',
+      en: 'superquadric exponents 0.01 to 20 (the panel too)',
     },
     holds: {
       pt: 'normais finitas e unitárias de supertoróides e superelipsoides, também onde cos w = 0 e sin w = 0 exatamente',
@@ -166,7 +166,16 @@ export const EXTREMES = Object.freeze([
       en: "clamped to the control's range, with a message",
     },
     file: 'tests/browser/extremes.test.js',
-    test: 'exponents 0.01 in a view link',
+    test: 'exponents 0.005 in a view link',
+  },
+  {
+    family: { pt: 'brilho β = 10⁶', en: 'shininess β = 10⁶' },
+    holds: {
+      pt: 'aceito pelo painel e por um link; nenhum pixel NaN ou infinito',
+      en: 'taken by the panel and a link; no NaN or infinite pixel',
+    },
+    file: 'tests/browser/extremes.test.js',
+    test: 'shininess 10⁶ in a view link opens as asked',
   },
   {
     family: { pt: 'mediump de celular (fp16)', en: "a phone's mediump (fp16)" },

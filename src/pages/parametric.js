@@ -59,9 +59,10 @@ export default {
       key,
       type: 'number',
       value: [0.3, 3][i],
-      min: 0.05,
-      max: 10,
-      step: 0.05,
+      // Where the normals are measured to hold (tests/unit/surfaces.test.js, lab-extremes.js).
+      min: 0.01,
+      max: 20,
+      step: 0.01,
       rebuild: true,
       folder: SUPERTOROID,
       applies: isSupertoroid,

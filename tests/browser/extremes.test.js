@@ -1,8 +1,9 @@
 /**
  * Extremes within the panels' own ranges, on the GPU (issue 13's extremes suite, the family
- * "closed surfaces"): a closed surface never shows the background through it, also when the
- * exponents arrive through a view link, where a value outside the control's range is clamped
- * with a message.
+ * "closed surfaces"): a closed surface never shows the background through it, at the panel's
+ * extreme exponents 0.01 and 20 (where the normals are measured to hold), also when they arrive
+ * through a view link, where a value outside the control's range is clamped with a message; and
+ * shininess 10⁶, the panel's top, draws with no NaN or infinite pixel.
  */
 import { describe, it, expect } from 'vitest';
 import { viewLinkOf, openPage } from '../support/pages.js';
@@ -52,7 +53,7 @@ function crackPixels(png) {
 const TOROID = 'page.html?p=parametric&capture&lang=en&surface=supertoroid&resolution=128';
 
 describe('closed surfaces never show the background through them', () => {
-  for (const e of ['0.05', '10']) {
+  for (const e of ['0.01', '20']) {
     it(`supertoroid e1 = e2 = ${e}, resolution 128`, async () => {
       const { page, errors } = await openPage(`${TOROID}&e1=${e}&e2=${e}`);
       try {
@@ -70,8 +71,8 @@ describe('closed surfaces never show the background through them', () => {
     });
   }
 
-  it('exponents 0.01 in a view link: clamped to the range with a message, and no crack', async () => {
-    const a = await openPage(`${TOROID}&e1=0.05&e2=0.05`);
+  it('exponents 0.005 in a view link: clamped to the range with a message, and no crack', async () => {
+    const a = await openPage(`${TOROID}&e1=0.01&e2=0.01`);
     const url = await viewLinkOf(a.page);
     await a.page.close();
     const decoded = decodeView(new URL(url).hash);
@@ -79,8 +80,8 @@ describe('closed surfaces never show the background through them', () => {
     const view = decoded.view;
     let edited = 0;
     for (const s of view.panel)
-      if (s.value === 0.05) {
-        s.value = 0.01;
+      if (s.value === 0.01) {
+        s.value = 0.005;
         edited++;
       }
     expect(edited).toBe(2);
@@ -88,10 +89,32 @@ describe('closed surfaces never show the background through them', () => {
     const b = await openPage(link);
     try {
       const status = await b.page.$eval('.stage .status', (e) => e.textContent ?? '');
-      expect(status).toMatch(/exponent ε1 = 0.01 is outside \[0.05, 10\]; using 0.05\./);
-      expect(status).toMatch(/exponent ε2 = 0.01 is outside \[0.05, 10\]; using 0.05\./);
-      expect(await b.page.evaluate(() => window.__lab.view.params.e1)).toBe(0.05);
+      expect(status).toMatch(/exponent ε1 = 0.005 is outside \[0.01, 20\]; using 0.01\./);
+      expect(status).toMatch(/exponent ε2 = 0.005 is outside \[0.01, 20\]; using 0.01\./);
+      expect(await b.page.evaluate(() => window.__lab.view.params.e1)).toBe(0.01);
       expect(crackPixels(await captureCanvas(b.page))).toBe(0);
+      expect(b.errors).toEqual([]);
+    } finally {
+      await b.page.close();
+    }
+  });
+
+  it('shininess 10⁶ in a view link opens as asked, with no NaN or infinite pixel', async () => {
+    const a = await openPage('page.html?p=blinn-phong&capture&lang=en');
+    const url = await viewLinkOf(a.page);
+    await a.page.close();
+    const decoded = decodeView(new URL(url).hash);
+    if (!decoded.present || !decoded.ok) throw new Error('the page gave no view link');
+    const view = decoded.view;
+    const setting = view.panel.find((/** @type {any} */ s) => s.property === 'shininess');
+    if (!setting) throw new Error(`no shininess in the view link: ${JSON.stringify(view.panel)}`);
+    setting.value = 1e6;
+    const link = `${url.slice(url.indexOf('page.html'), url.indexOf('#'))}#${encodeView(view)}`;
+    const b = await openPage(link);
+    try {
+      expect(await b.page.evaluate(() => window.__lab.view.params.material.shininess)).toBe(1e6);
+      expect(await b.page.$eval('.stage .status', (e) => e.textContent ?? '')).toBe('');
+      expect(await b.page.evaluate(() => window.__lab.nonFinitePixels())).toBe(0);
       expect(b.errors).toEqual([]);
     } finally {
       await b.page.close();

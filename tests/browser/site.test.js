@@ -245,10 +245,10 @@ describe('parameters out of range', () => {
     );
     try {
       const status = await page.$eval('.stage .status', (e) => e.textContent);
-      expect(status).toMatch(/e1=abc is outside \[0.05, 10\]; using 0.3\./);
-      expect(status).toMatch(/e2=1e9 is outside \[0.05, 10\]; using 10\./);
+      expect(status).toMatch(/e1=abc is outside \[0.01, 20\]; using 0.3\./);
+      expect(status).toMatch(/e2=1e9 is outside \[0.01, 20\]; using 20\./);
       expect(await page.evaluate(() => window.__lab.view.params.e1)).toBe(0.3);
-      expect(await page.evaluate(() => window.__lab.view.params.e2)).toBe(10);
+      expect(await page.evaluate(() => window.__lab.view.params.e2)).toBe(20);
       expect(await page.evaluate(() => window.__lab.nonFinitePixels())).toBe(0);
       expect(errors).toEqual([]);
     } finally {
