@@ -45,15 +45,21 @@ const charts = new Set(/** @type {Chart[]} */ ([]));
 
 /**
  * A stroke that reads `name` from the stylesheet when the chart draws, and enrols the chart to
- * be drawn again when the theme changes. @param {string} name @param {string} fallback
+ * be drawn again when the theme changes. The variable's own text is a light-dark() pair, which a
+ * canvas does not take: the colour is the one an element of the page computes for it.
+ * @param {string} name @param {string} fallback
  */
 function cssColour(name, fallback) {
   return (/** @type {Chart} */ u) => {
     charts.add(u);
-    const v = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
-    return v || fallback;
+    probe ??= Object.assign(document.createElement('span'), { hidden: true });
+    if (!probe.isConnected) document.body.appendChild(probe);
+    probe.style.color = `var(${name}, ${fallback})`;
+    return getComputedStyle(probe).color || fallback;
   };
 }
+/** The element whose computed colour resolves a variable (never shown). @type {HTMLElement|null} */
+let probe = null;
 
 /**
  * Draw every chart on the page again in the theme now in force (axes, series, legend markers);

@@ -2,7 +2,8 @@
  * Every page, once each (one load a page shares every check that needs only the page as it
  * opens):
  * - accessibility in both languages: axe-core (injected into the page) finds no serious or
- *   critical violation of WCAG 2 A/AA;
+ *   critical violation of WCAG 2 A/AA; in the light theme too (src/app/theme.js), switched in the
+ *   same load as the system's preference would, its colour contrast in both languages;
  * - in Portuguese, no decimal written with a point;
  * - "link to this view" gives a link that decodes, and the link opens the page without a message;
  * - Tab alone reaches every control, and each shows a visible focus (support/keyboard.js).
@@ -20,13 +21,16 @@ const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.mi
 /**
  * Run axe on the page as it is; the serious and critical violations, one line each.
  * @param {import('puppeteer-core').Page} page
+ * @param {string[]} [rules]  only these axe rules (default: every WCAG 2 A/AA rule)
  */
-async function seriousViolations(page) {
+async function seriousViolations(page, rules) {
   if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(AXE);
   /** @type {{ id: string, impact: string, help: string, nodes: { target: string[] }[] }[]} */
-  const violations = await page.evaluate(async () => {
+  const violations = await page.evaluate(async (only) => {
     const r = await /** @type {any} */ (window).axe.run(document, {
-      runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] },
+      runOnly: only
+        ? { type: 'rule', values: only }
+        : { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] },
     });
     return r.violations.map((/** @type {any} */ v) => ({
       id: v.id,
@@ -34,7 +38,7 @@ async function seriousViolations(page) {
       help: v.help,
       nodes: v.nodes.map((/** @type {any} */ n) => ({ target: n.target })),
     }));
-  });
+  }, rules);
   return violations
     .filter((v) => v.impact === 'serious' || v.impact === 'critical')
     .map(
@@ -69,7 +73,9 @@ const PAGES = ['index.html', ...readyPages().map((p) => `page.html?p=${p.id}`)];
 
 // One page load a page: axe runs in Portuguese; the view link is taken; axe runs again after the
 // language switch (the header's button, as a student would), in English, and Tab walks the page.
-// Then the link opens.
+// Then the system asks for the light theme (the page follows it live): axe's contrast check in
+// English, and in Portuguese after the switch back (the theme changes colours only: the other
+// rules' findings cannot differ). Then the link opens.
 describe.concurrent(
   'every page: accessible in both languages and by keyboard, and its view link opens it',
   () => {
@@ -106,6 +112,16 @@ describe.concurrent(
             invisible: [],
           });
           expect(keys.total).toBeGreaterThan(2);
+          await page.emulateMediaFeatures([{ name: 'prefers-color-scheme', value: 'light' }]);
+          await page.waitForFunction(() => document.documentElement.dataset.theme === 'light');
+          expect(['en light', ...(await seriousViolations(page, ['color-contrast']))]).toEqual([
+            'en light',
+          ]);
+          await page.click('header button.lang');
+          await page.waitForFunction(() => document.documentElement.lang === 'pt-BR');
+          expect(['pt light', ...(await seriousViolations(page, ['color-contrast']))]).toEqual([
+            'pt light',
+          ]);
           expect(errors).toEqual([]);
         } finally {
           await page.close();
