@@ -27,7 +27,8 @@ export default defineConfig({
       // The same worker whoever builds (vitest sets NODE_ENV=test, which would give Workbox's
       // development build, logging every request).
       mode: 'production',
-      includeAssets: ['textures/*.png'],
+      // The icons and the texture are in the precache's globs already (each file once).
+      includeManifestIcons: false,
       manifest: {
         name: 'Shading Lab: MAC420/5744 Aula 6',
         short_name: 'Shading Lab',
@@ -52,7 +53,7 @@ export default defineConfig({
       },
       workbox: {
         // Everything the pages load; not the README's pictures (screenshot.png, lab/).
-        globPatterns: ['**/*.{html,js,css,wasm,svg,png,webmanifest}'],
+        globPatterns: ['**/*.{html,js,css,wasm,svg,png}'],
         globIgnores: ['screenshot.png', 'lab/**'],
         // page.html?p=<id>&lang=en&... is page.html: the query is read by the page, not the host.
         ignoreURLParametersMatching: [/.*/],
