@@ -27,7 +27,7 @@ import {
   originalText,
   setUserUniform,
 } from './programs.js';
-import { encodeShareLink, storeEdit, MAX_DECODED_BYTES } from './edits.js';
+import { encodeShareLink, storeEdit, stripBom, MAX_DECODED_BYTES } from './edits.js';
 import { formatDiagnostic } from '../gl/preprocess.js';
 import { GL_TYPES } from '../gl/program.js';
 
@@ -225,6 +225,8 @@ export function createEditor({
     // The student's own names (uniforms, varyings, functions) next to the built-in ones.
     EditorState.languageData.of(() => [{ autocomplete: completeAnyWord }]),
     lintGutter(),
+    // Pasted or dropped text loses a leading byte-order mark (a file saved on Windows).
+    EditorView.clipboardInputFilter.of(stripBom),
     EditorView.updateListener.of((u) => {
       if (!u.docChanged) return;
       if (timer) clearTimeout(timer);
@@ -439,7 +441,8 @@ export function createEditor({
       });
       return;
     }
-    const text = await f.text();
+    // Blob.text() drops one leading byte-order mark (UTF-8 decode); any left, too.
+    const text = stripBom(await f.text());
     view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
     flush();
   });

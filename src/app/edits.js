@@ -1,7 +1,8 @@
 /**
  * The student's shader edits: kept per page and file in the browser's storage, and carried in a
  * share link (`#shaders=` + base64url of the deflated JSON { file: text }). A malformed or
- * oversized link is refused with a message and overwrites nothing.
+ * oversized link is refused with a message and overwrites nothing. A byte-order mark at a text's
+ * start (editors on Windows save UTF-8 with one) is dropped wherever text enters (stripBom).
  */
 import { deflateSync, inflateSync, strToU8, strFromU8 } from 'fflate';
 
@@ -9,6 +10,16 @@ const SHARE_KEY = 'shaders';
 /** Longest share fragment accepted (characters), and largest decoded text (bytes). */
 export const MAX_LINK_CHARS = 60_000;
 export const MAX_DECODED_BYTES = 256 * 1024;
+
+/**
+ * The text without the byte-order marks (U+FEFF) at its start: not part of the shader, and a GLSL
+ * compiler reads one as a stray character on line 1 ("'?' : syntax error"). A U+FEFF elsewhere
+ * is left for the compiler to point at.
+ * @param {string} text
+ */
+export function stripBom(text) {
+  return text.replace(/^\uFEFF+/, '');
+}
 
 const storageKey = (/** @type {string} */ page, /** @type {string} */ file) =>
   `shading-lab:edit:${page}:${file}`;
@@ -22,7 +33,7 @@ export function storedEdits(store, page) {
   for (let i = 0; i < store.length; i++) {
     const k = store.key(i);
     if (k && k.startsWith(prefix))
-      out[k.slice(prefix.length)] = /** @type {string} */ (store.getItem(k));
+      out[k.slice(prefix.length)] = stripBom(/** @type {string} */ (store.getItem(k)));
   }
   return out;
 }
@@ -175,7 +186,7 @@ export function decodeShareLink(hash, known) {
         `O link compartilhado cita um shader desconhecido "${k.slice(0, 60)}"; nada foi alterado.`,
       );
     }
-    edits[k] = v;
+    edits[k] = stripBom(v);
   }
   return { present: true, ok: true, edits };
 }
