@@ -26,6 +26,7 @@ import {
 } from '../shading/frame.js';
 import { createViews } from '../app/viewports.js';
 import { el, tableHead, numberCell } from '../app/dom.js';
+import { numbers } from '../app/i18n.js';
 import { modelOptions } from '../app/names.js';
 
 const AXES = [1.2, 0.8, 0.6];
@@ -81,6 +82,80 @@ const SURFACES = {
 const TESSELLATED = Object.freeze({ label: 'tessellated' });
 
 const STEPS = [1e-7, 1e-6, 1e-5, 1e-4, 1e-3, DEFAULT_STEP, 1e-2, 1e-1, 0.5];
+
+const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+/** @param {number} e an integer, written as an exponent: -7 -> ⁻⁷ */
+const exponent = (e) =>
+  (e < 0 ? '⁻' : '') + [...String(Math.abs(e))].map((d) => SUPERSCRIPT[Number(d)]).join('');
+
+/**
+ * A step h as the page writes it everywhere (table, verdict, text): a power, 10⁻⁷, 5·10⁻¹, and
+ * the default step as what it is, 2⁻⁸.
+ * @param {number} h
+ */
+function stepText(h) {
+  if (h === DEFAULT_STEP) return `2${exponent(Math.round(Math.log2(h)))}`;
+  const e = Math.floor(Math.log10(h) + 1e-9);
+  const m = Math.round(h / 10 ** e);
+  return m === 1 ? `10${exponent(e)}` : `${m}·10${exponent(e)}`;
+}
+
+/** An angle in degrees as the table writes it (English form; numbers() makes the Portuguese). */
+const degrees = (/** @type {number} */ d) => `${d.toExponential(2)}°`;
+
+/**
+ * @typedef {{ h: number, mean: number, max: number }} StepRow
+ */
+
+/**
+ * What the table shows on a quadric (no bias): only rounding, largest at the smallest step, and
+ * far below its decimal neighbours at 2⁻⁸ when it is (x ± 2⁻⁸ is exact in float32 for most
+ * coordinates, x ± 10⁻³ for none), as measured here.
+ * @param {StepRow[]} rows  in the order of STEPS @param {StepRow} best
+ * @returns {import('../app/i18n.js').Msg}
+ */
+function unbiasedVerdict(rows, best) {
+  const first = rows[0];
+  const i = rows.findIndex((r) => r.h === DEFAULT_STEP);
+  // How far below its decimal neighbours the power of 2 is (above 1: a dip in the table).
+  const dip = Math.min(rows[i - 1].mean, rows[i + 1].mean) / rows[i].mean;
+  const far = dip >= 10;
+  const largest = numbers(degrees(first.mean));
+  const smallest = stepText(first.h);
+  const pow2 = stepText(DEFAULT_STEP);
+  return {
+    pt:
+      `Sem viés: f é quadrática (f‴ = 0), e as diferenças centrais seriam exatas para qualquer h; só resta o arredondamento, maior no menor passo (${largest.pt} em h\u00a0=\u00a0${smallest}) e muito menor nos grandes. ` +
+      (dip > 1
+        ? `Não cai por igual: em h\u00a0=\u00a0${pow2}, uma potência de 2, o erro fica ${far ? 'bem abaixo' : 'abaixo'} dos passos decimais vizinhos, porque x ± ${pow2} é exato em float32 para a maioria das coordenadas (x ± 10⁻³ não é para nenhuma). `
+        : '') +
+      `Aqui o melhor é h\u00a0=\u00a0${stepText(best.h)}.`,
+    en:
+      `No bias: f is quadratic (f‴ = 0), so central differences would be exact for any h; only rounding is left, largest at the smallest step (${largest.en} at h\u00a0=\u00a0${smallest}) and far smaller at the large ones. ` +
+      (dip > 1
+        ? `It does not fall evenly: at h\u00a0=\u00a0${pow2}, a power of 2, the error is ${far ? 'far below' : 'below'} the decimal steps beside it, because x ± ${pow2} is exact in float32 for most coordinates (x ± 10⁻³ is for none). `
+        : '') +
+      `Here the best is h\u00a0=\u00a0${stepText(best.h)}.`,
+  };
+}
+
+/**
+ * What the table shows where f‴ ≠ 0: the bias's h² at the large steps (the measured ratio from
+ * 10⁻² to 10⁻¹), rounding at the small ones, and the step between that is best here.
+ * @param {StepRow[]} rows @param {StepRow} best
+ * @returns {import('../app/i18n.js').Msg}
+ */
+function biasedVerdict(rows, best) {
+  const a = /** @type {StepRow} */ (rows.find((r) => r.h === 1e-2));
+  const b = /** @type {StepRow} */ (rows.find((r) => r.h === 1e-1));
+  const ratio = numbers(`×${Math.round(b.mean / a.mean)}`);
+  const span = `h\u00a0=\u00a0${stepText(a.h)}`;
+  const to = stepText(b.h);
+  return {
+    pt: `Com viés: f‴ ≠ 0 nesta superfície. Nos passos grandes o erro cresce com h² (medido: ${ratio.pt} de ${span} a ${to}, onde h² dá ×100); nos pequenos, domina o arredondamento. O melhor passo equilibra os dois (aqui h\u00a0=\u00a0${stepText(best.h)}).`,
+    en: `Biased: f‴ ≠ 0 on this surface. At the large steps the error grows as h² (measured: ${ratio.en} from ${span} to ${to}, where h² gives ×100); at the small ones, rounding takes over. The best step balances the two (here h\u00a0=\u00a0${stepText(best.h)}).`,
+  };
+}
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
@@ -154,37 +229,26 @@ export default {
         { pt: 'passo h', en: 'step h' },
         { pt: 'erro médio', en: 'mean error' },
         { pt: 'erro máximo', en: 'max error' },
+        { pt: '', en: '' },
       ]);
       formula.textContent = `${s.f};   ${s.grad}`;
       // The step the table marks is the one measured best here, not the textbook's.
       const best = rows.reduce((a, r) => (r.mean < a.mean ? r : a), rows[0]);
-      ctx.bindText(
-        verdict,
-        s.biased
-          ? {
-              pt: `Com viés: f‴ ≠ 0 nesta superfície, o erro cresce com h²; o melhor passo equilibra viés e arredondamento (aqui h = ${best.h.toExponential(0)}).`,
-              en: `Biased: f‴ ≠ 0 on this surface, so the error grows as h²; the best step balances bias and rounding (here h = ${best.h.toExponential(0)}).`,
-            }
-          : {
-              pt: `Sem viés: f é quadrática (f‴ = 0), e as diferenças centrais são exatas para qualquer h; só resta o arredondamento, que diminui quando h cresce (aqui o melhor é h = ${best.h.toExponential(0)}).`,
-              en: `No bias: f is quadratic (f‴ = 0), so central differences are exact for any h; only rounding is left, which falls as h grows (here the best is h = ${best.h.toExponential(0)}).`,
-            },
-      );
+      ctx.bindText(verdict, s.biased ? biasedVerdict(rows, best) : unbiasedVerdict(rows, best));
       for (const r of rows) {
-        const tr = el('tr', r === best ? { class: 'best' } : {}, table);
-        numberCell(
-          ctx,
-          tr,
-          r.h === DEFAULT_STEP ? `2^-8 ≈ ${r.h.toFixed(4)}` : r.h.toExponential(0),
-        );
-        numberCell(ctx, tr, `${r.mean.toExponential(2)}°`);
-        numberCell(ctx, tr, `${r.max.toExponential(2)}°`);
+        // The best row in bold, and said in words at its end (not by colour alone).
+        const tr = el('tr', r === best ? { class: 'best', style: 'font-weight: bold' } : {}, table);
+        numberCell(ctx, tr, stepText(r.h));
+        numberCell(ctx, tr, degrees(r.mean));
+        numberCell(ctx, tr, degrees(r.max));
+        const mark = el('td', { style: 'white-space: nowrap' }, tr);
+        if (r === best) ctx.bindText(mark, { pt: '← o melhor', en: '← the best' });
       }
       ctx.invalidate();
     };
     ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'A normal de f(x, y, z) = 0 é o gradiente de f (no slide, a esfera: n = ∇f = 2p). Diferenças centrais, (f(p + h eᵢ) − f(p − h eᵢ)) / 2h, sobre coordenadas float32 têm dois erros: o arredondamento, cerca de ε|f|/h, que cresce quando h diminui, e o viés h² f‴/6, que cresce com h. Numa quádrica (esfera, elipsóide) f‴ = 0: não há viés. No toro (uma raiz quadrada) e na superquádrica (quartas potências) há, e o melhor passo fica perto de ∛ε ≈ 2⁻⁸. A tabela marca o passo medido melhor.',
-      en: 'The normal of f(x, y, z) = 0 is the gradient of f (on the slide, the sphere: n = ∇f = 2p). Central differences, (f(p + h eᵢ) − f(p − h eᵢ)) / 2h, on float32 coordinates have two errors: rounding, about ε|f|/h, which grows as h shrinks, and the bias h² f‴/6, which grows with h. On a quadric (sphere, ellipsoid) f‴ = 0: there is no bias. On the torus (a square root) and the superquadric (fourth powers) there is, and the best step is near ∛ε ≈ 2⁻⁸. The table marks the step measured best.',
+      pt: 'A normal de f(x, y, z) = 0 é o gradiente de f (no slide, a esfera: n = ∇f = 2p). Diferenças centrais, (f(p + h eᵢ) − f(p − h eᵢ)) / 2h, sobre coordenadas float32 têm dois erros: o arredondamento de x ± h, cerca de ε|x| |∇f| / h, que cresce quando h diminui, e o viés h² f‴/6, que cresce com h. Numa quádrica (esfera, elipsóide) f‴ = 0: não há viés. No toro (uma raiz quadrada) e na superquádrica (quartas potências) há, e o melhor passo fica perto de ∛ε ≈ 2⁻⁸. A tabela marca em negrito o passo medido melhor.',
+      en: 'The normal of f(x, y, z) = 0 is the gradient of f (on the slide, the sphere: n = ∇f = 2p). Central differences, (f(p + h eᵢ) − f(p − h eᵢ)) / 2h, on float32 coordinates have two errors: the rounding of x ± h, about ε|x| |∇f| / h, which grows as h shrinks, and the bias h² f‴/6, which grows with h. On a quadric (sphere, ellipsoid) f‴ = 0: there is no bias. On the torus (a square root) and the superquadric (fourth powers) there is, and the best step is near ∛ε ≈ 2⁻⁸. The table marks in bold the step measured best.',
     });
     build();
     const views = createViews(ctx, 2, 1, [

@@ -1,15 +1,17 @@
 /**
  * Consistent orientation and the triangle normal (slides "Orientação consistente",
- * "Normal de um triângulo"): front faces orange, back faces blue (gl_FrontFacing); some triangles
- * flipped on purpose; a button repairs them by flipping across shared edges, and the report says
- * when that cannot work (Möbius strip, Klein bottle).
+ * "Normal de um triângulo"): front faces orange, back faces blue (gl_FrontFacing); each
+ * triangle's normal (p1 − p0) × (p2 − p0), in stored order, drawn from its centroid; some
+ * triangles flipped on purpose (their normals point inward); a button repairs them by flipping
+ * across shared edges, and the report says when that cannot work (Möbius strip, Klein bottle).
  */
 import { weldIndexed, fitToSphere } from '../geometry/mesh.js';
 import { checkOrientation, orient } from '../geometry/orientation.js';
 import { flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, torus, mobiusStrip, kleinBottle } from '../geometry/surfaces.js';
-import { createMeshScene } from '../app/meshScene.js';
+import { faceNormalSegments, normalLength } from '../geometry/normalLines.js';
+import { createMeshScene, lines, NORMAL_COLOURS } from '../app/meshScene.js';
 import { el } from '../app/dom.js';
 import { modelOptions } from '../app/names.js';
 
@@ -37,6 +39,8 @@ function scramble(
 }
 
 const TWO_TONE = Object.freeze({ twoTone: true });
+/** The normals' length, a share of the model's radius: short enough to tell them apart. */
+const NORMAL_SHARE = 0.09;
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
@@ -64,6 +68,12 @@ export default {
           label: { pt: 'fração virada', en: 'share flipped' },
         },
         {
+          key: 'normals',
+          type: 'boolean',
+          value: true,
+          label: { pt: 'normais dos triângulos', en: 'triangle normals' },
+        },
+        {
           key: 'repair',
           type: 'action',
           run: () => repair(),
@@ -84,6 +94,9 @@ export default {
     let current = new Uint16Array(0);
     /** @type {import('../gl/buffers.js').Mesh|null} */
     let shown = null;
+    /** Each triangle's normal from its centroid, in the current winding (lines). */
+    /** @type {import('../gl/buffers.js').Mesh|null} */
+    let normals = null;
     const report = el('div', { 'data-testid': 'report' }, ctx.text);
     const verdict = el('p', { 'data-testid': 'verdict' }, ctx.text);
     /** The last repair's verdict goes when the triangles it spoke of do. */
@@ -91,6 +104,9 @@ export default {
 
     const upload = () => {
       shown = flatShaded({ positions: topo.positions, indices: current });
+      normals = lines(
+        faceNormalSegments(topo.positions, current, normalLength(topo.positions, NORMAL_SHARE)),
+      );
       const r = checkOrientation(current);
       ctx.bindText(report, {
         pt: `Arestas internas: ${r.interiorEdges}; inconsistentes: ${r.inconsistentEdges}; de borda: ${r.boundaryEdges}; não-variedade: ${r.nonManifoldEdges}. ${r.consistent ? 'Orientação consistente.' : 'Orientação inconsistente.'}`,
@@ -135,8 +151,8 @@ export default {
     const reScramble = () => actions.scramble();
 
     ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Regra: você está do lado de fora quando vê os vértices em ordem anti-horária; vizinhos devem concordar (cada aresta interna percorrida em sentidos opostos). Laranja: frente; azul: verso. Com os cantos na ordem guardada (p0, p1, p2, anti-horária), a normal externa é (p1 − p0) × (p2 − p0). A fórmula do slide, (p2 − p0) × (p1 − p0), dá a mesma normal externa quando p0, p1, p2 são verts[0..2] das tabelas do slide (o triângulo guardado é tInd[0] = 0, 2, 1), e a interna quando são os cantos na ordem guardada.',
-      en: "Rule: you are outside when you see the vertices counter-clockwise; neighbours must agree (each interior edge run in opposite directions). Orange: front; blue: back. With the corners in stored order (p0, p1, p2, counter-clockwise), the outward normal is (p1 − p0) × (p2 − p0). The slide's formula, (p2 − p0) × (p1 − p0), gives the same outward normal when p0, p1, p2 are verts[0..2] of the slide's tables (the stored triangle is tInd[0] = 0, 2, 1), and the inward one when they are the corners in stored order.",
+      pt: 'Regra: você está do lado de fora quando vê os vértices em ordem anti-horária; vizinhos devem concordar (cada aresta interna percorrida em sentidos opostos). Laranja: frente; azul: verso. Em ciano, a normal de cada triângulo, a partir do seu centroide: para fora nos laranja; nos azuis (virados) ela aponta para dentro, escondida numa superfície fechada. Com os cantos na ordem guardada (p0, p1, p2, anti-horária), a normal externa é (p1 − p0) × (p2 − p0). A fórmula do slide, (p2 − p0) × (p1 − p0), dá a mesma normal externa quando p0, p1, p2 são verts[0..2] das tabelas do slide (o triângulo guardado é tInd[0] = 0, 2, 1), e a interna quando são os cantos na ordem guardada.',
+      en: "Rule: you are outside when you see the vertices counter-clockwise; neighbours must agree (each interior edge run in opposite directions). Orange: front; blue: back. In cyan, each triangle's normal, from its centroid: outward on the orange ones; on the blue (flipped) ones it points inward, hidden inside a closed surface. With the corners in stored order (p0, p1, p2, counter-clockwise), the outward normal is (p1 − p0) × (p2 − p0). The slide's formula, (p2 − p0) × (p1 − p0), gives the same outward normal when p0, p1, p2 are verts[0..2] of the slide's tables (the stored triangle is tInd[0] = 0, 2, 1), and the inward one when they are the corners in stored order.",
     });
     build();
     if (ctx.params.has('repaired')) actions.repair();
@@ -144,7 +160,10 @@ export default {
     return {
       params,
       draw() {
-        scene.drawFull(/** @type {any} */ (shown), TWO_TONE);
+        scene.begin();
+        const rect = scene.fullRect();
+        scene.draw(/** @type {any} */ (shown), rect, TWO_TONE);
+        if (params.normals && normals) scene.drawLines(normals, rect, NORMAL_COLOURS.face);
       },
     };
   },

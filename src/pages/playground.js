@@ -49,6 +49,38 @@ const EXAMPLES = {
 };
 const CAPTURE_TIME = 1.25;
 
+/**
+ * The time buttons' icons as drawn shapes (16 × 16 paths), not characters: ⏸ ⏭ ⏮ are missing
+ * from the fonts of many machines (an empty box). The icon is decoration: the button's words,
+ * in the page's language, are its accessible name.
+ */
+const TRANSPORT_ICONS = {
+  play: 'M4 2v12l10-6z',
+  pause: 'M3 2h4v12H3zM9 2h4v12H9z',
+  step: 'M2 2v12l8-6zM11 2h3v12h-3z',
+  restart: 'M14 2v12L6 8zM2 2h3v12H2z',
+};
+const SVG = 'http://www.w3.org/2000/svg';
+
+/** @param {string} name  a key of TRANSPORT_ICONS */
+function transportIcon(name) {
+  const svg = document.createElementNS(SVG, 'svg');
+  for (const [k, v] of Object.entries({
+    viewBox: '0 0 16 16',
+    width: '1em',
+    height: '1em',
+    'aria-hidden': 'true',
+    focusable: 'false',
+    'data-icon': name,
+    style: 'vertical-align: -0.125em; margin-right: 0.4em; fill: currentColor',
+  }))
+    svg.setAttribute(k, v);
+  const path = document.createElementNS(SVG, 'path');
+  path.setAttribute('d', TRANSPORT_ICONS[/** @type {keyof typeof TRANSPORT_ICONS} */ (name)]);
+  svg.appendChild(path);
+  return svg;
+}
+
 /** @type {import('../app/page.js').PageModule} */
 export default {
   // A 2-D shader: no camera to reset.
@@ -212,24 +244,19 @@ export default {
         ],
         label: { pt: 'exemplo', en: 'example' },
       },
-      { key: 'play', type: 'action', run: actions.play, label: { pt: '▶ tocar', en: '▶ play' } },
-      {
-        key: 'pause',
-        type: 'action',
-        run: actions.pause,
-        label: { pt: '⏸ pausar', en: '⏸ pause' },
-      },
+      { key: 'play', type: 'action', run: actions.play, label: { pt: 'tocar', en: 'play' } },
+      { key: 'pause', type: 'action', run: actions.pause, label: { pt: 'pausar', en: 'pause' } },
       {
         key: 'step',
         type: 'action',
         run: actions.step,
-        label: { pt: '⏭ um quadro', en: '⏭ step' },
+        label: { pt: 'avançar um quadro', en: 'step one frame' },
       },
       {
         key: 'restart',
         type: 'action',
         run: actions.restart,
-        label: { pt: '⏮ reiniciar', en: '⏮ restart' },
+        label: { pt: 'reiniciar', en: 'restart' },
       },
       {
         key: 'texture',
@@ -238,6 +265,13 @@ export default {
         label: { pt: 'textura: carregar imagem…', en: 'texture: upload image…' },
       },
     ]);
+    for (const c of ctx.gui.controllersRecursive())
+      if (c.property in TRANSPORT_ICONS) {
+        // In a button's controller the name (a block) is inside the button: the icon goes
+        // before it, on its line.
+        c.$name.before(transportIcon(c.property));
+        c.$name.style.display = 'inline';
+      }
     ctx.bindText(el('p', {}, ctx.text), {
       pt: 'Abra “Editar shaders” e escreva no estilo do The Book of Shaders (u_resolution, u_time, u_mouse) ou do Shadertoy (mainImage, iResolution, iTime, iMouse).',
       en: 'Open "Edit shaders" and write in The Book of Shaders style (u_resolution, u_time, u_mouse) or Shadertoy style (mainImage, iResolution, iTime, iMouse).',
@@ -252,8 +286,8 @@ export default {
     });
     if (reducedMotion) {
       ctx.bindText(el('p', { 'data-testid': 'reduced-motion' }, ctx.text), {
-        pt: 'Parado: o seu sistema pede menos movimento. Aperte ▶ tocar para animar.',
-        en: 'Paused: your system asks for reduced motion. Press ▶ play to animate.',
+        pt: 'Parado: o seu sistema pede menos movimento. Aperte “tocar” para animar.',
+        en: 'Paused: your system asks for reduced motion. Press “play” to animate.',
       });
     }
     return {

@@ -2,9 +2,11 @@
  * Slides "Processo de tonalização" and "Vetor normal". Per-vertex shading done two ways: the
  * application computes each vertex's colour and sends it as an attribute (left), or sends the
  * light's parameters and the vertex shader computes it (middle); the two agree. On the right, the
- * middle view's varying rounded into bands, so its interpolation across each triangle shows. With
- * one normal per triangle, the table measures how far apart a triangle's three corner colours
- * are: identical only for a distant light and a distant viewer (or no specular term).
+ * middle view's varying rounded into bands, so its interpolation across each triangle shows: the
+ * page opens with one normal per vertex (n = p), whose corner colours differ, so that the bands
+ * have something to show. With one normal per triangle, the table measures how far apart a
+ * triangle's three corner colours are: identical only for a distant light and a distant viewer
+ * (or no specular term).
  */
 import { STUDIO, copyPreset } from '../shading/presets.js';
 import { sphereLightParams } from '../app/controls.js';
@@ -30,7 +32,10 @@ const TEXT = {
   a cor. As duas imagens coincidem (um teste confere). Nos dois casos a cor sai do vertex shader num
   <code>varying</code>, que o rasterizador interpola em cada triângulo; <b>à direita</b>, a mesma cor
   arredondada em faixas: as bordas das faixas são retas dentro de cada triângulo (a interpolação é
-  linear) e dobram nas arestas.</p>
+  linear) e dobram nas arestas. A página abre com uma normal por vértice (<code>n = p</code>, as
+  "diferentes normais para cada vértice" do slide), para que a cor mude dentro de cada triângulo e as
+  faixas mostrem a interpolação; com uma normal por triângulo e a luz e o observador distantes (os
+  padrões) cada triângulo tem uma só cor, e não há faixa dentro dele.</p>
   <p><b>Vetor normal.</b> Com uma só normal por triângulo, as cores dos três vértices são quase iguais,
   e idênticas quando nada muda de um canto a outro: o difuso <code>n·l</code> é constante se a luz é
   distante (direcional, <code>w = 0</code>), e o especular <code>n·h</code> também se, além disso, o
@@ -43,7 +48,11 @@ const TEXT = {
   shader computes the colour. The two pictures agree (a test checks). Either way the colour leaves the
   vertex shader in a <code>varying</code>, which the rasteriser interpolates across each triangle;
   <b>right</b>: the same colour rounded into bands. The bands' edges are straight inside each triangle
-  (the interpolation is linear) and bend at the edges.</p>
+  (the interpolation is linear) and bend at the edges. The page opens with one normal per vertex
+  (<code>n = p</code>, the slide's "different normals for each vertex"), so that the colour changes
+  inside each triangle and the bands show the interpolation; with one normal per triangle and a
+  distant light and viewer (the defaults), each triangle takes one colour, with no band inside
+  it.</p>
   <p><b>The normal vector.</b> With one normal per triangle, the three corners' colours are almost the
   same, and identical when nothing changes from corner to corner: the diffuse <code>n·l</code> is
   constant if the light is distant (directional, <code>w = 0</code>), and the specular
@@ -59,12 +68,14 @@ export default {
   mount(ctx) {
     const { scene } = ctx;
     const preset = copyPreset(STUDIO);
-    // A distant light by default: the slide's "identical" case, once the viewer is distant too.
+    // A distant light and viewer by default: with one normal per triangle, the slide's
+    // "identical" case; with one per vertex (the default), colours that change inside each
+    // triangle, which the banded view shows interpolated.
     preset.light.position[3] = 0;
     const params = {
       ...preset,
       segments: 12,
-      normals: 'triangle',
+      normals: 'vertex',
       viewer: 'distant',
       specular: true,
       bands: 10,
@@ -80,13 +91,12 @@ export default {
         {
           key: 'normals',
           type: 'choice',
-          value: 'triangle',
+          value: 'vertex',
+          // Short, so that a phone's narrow list shows the whole choice.
           options: [
-            { value: 'triangle', label: { pt: 'uma por triângulo', en: 'one per triangle' } },
-            {
-              value: 'vertex',
-              label: { pt: 'uma por vértice (n = p)', en: 'one per vertex (n = p)' },
-            },
+            { value: 'triangle', label: { pt: 'por triângulo', en: 'per triangle' } },
+            // (n = p, the sphere's own normal: the text says it.)
+            { value: 'vertex', label: { pt: 'por vértice', en: 'per vertex' } },
           ],
           label: { pt: 'normais', en: 'normals' },
         },
@@ -126,6 +136,17 @@ export default {
       { pt: 'luz no vertex shader', en: 'light in the vertex shader' },
       { pt: 'o varying em faixas', en: 'the varying in bands' },
     ]);
+    // The views' labels kept inside their views (on a phone a view is ~120 px wide: a label
+    // wraps there instead of running into the next one).
+    const labels = /** @type {HTMLElement[]} */ ([...ctx.stage.querySelectorAll('.vlabel')]);
+    let labelWidth = NaN;
+    const fitLabels = (/** @type {import('../app/viewports.js').Rect[]} */ rects) => {
+      // The view's width in CSS pixels, less the label's offset (4), padding (2 × 6) and a gap.
+      const w = Math.floor((rects[0][2] * ctx.canvas.clientWidth) / ctx.canvas.width) - 20;
+      if (w === labelWidth) return;
+      labelWidth = w;
+      for (const e of labels) e.style.maxWidth = `${Math.max(w, 24)}px`;
+    };
     const attributeProgram = scene.programFiles('process/attribute.vert', 'process/color.frag');
     const lightProgram = scene.programFiles('process/light.vert', 'process/color.frag');
 
@@ -260,6 +281,7 @@ export default {
           scene.draw(item);
         }
         views.place();
+        fitLabels(rects);
       },
     };
   },

@@ -27,7 +27,7 @@ describe.concurrent('first pictures', () => {
       );
       const min = Math.min(...rows.map((r) => r.mean));
       expect(rows.filter((r) => r.best).map((r) => r.mean)).toEqual([min]);
-      expect(rows.find((r) => r.step === '5e-1')?.max).toBeLessThan(1e-3);
+      expect(rows.find((r) => r.step === '5·10⁻¹')?.max).toBeLessThan(1e-3);
       await setControl(page, 'surface', 'torus');
       await page.evaluate(() => window.__lab.nextFrame());
       expect(await text(page, 'formula')).toContain('q = √(x² + y²)');
