@@ -1,6 +1,7 @@
 // A render target on screen (slides "Buffer", "Onde estão estes buffers?", "Outros Buffers"):
-// its colour (times a gain), or its
-// depth as stored (raw window depth w in [0, 1]) or linearised back to the eye distance
+// its colour (times a gain), or its depth: raw (the window depth w in [0, 1] as stored, shown
+// from black at w = range.x to white at w = range.y: [0, 1] as stored, or a narrower range
+// stretched, still linear in w), or linearised back to the eye distance
 // d = n f / (f − w (f − n)) and shown between two distances (black at range.x, white at range.y).
 precision highp float;
 
@@ -8,7 +9,7 @@ uniform sampler2D image;
 uniform sampler2D other;  // mode 3: the image the difference is taken against
 uniform int mode;         // 0: colour, 1: raw depth, 2: linearised depth, 3: |image − other|
 uniform vec2 clipPlanes;  // near, far
-uniform vec2 range;       // linearised: the distances shown as black and white
+uniform vec2 range;       // the raw w, or the linearised distances, shown as black and white
 uniform float gain;       // colour: shown times this (a dim image's levels made visible)
 
 varying vec2 ndc;
@@ -26,8 +27,9 @@ void main()
     return;
   }
   float w = c.r;
+  // range.y > range.x (the page keeps them apart).
   if (mode == 1) {
-    gl_FragColor = vec4(vec3(w), 1.0);
+    gl_FragColor = vec4(vec3(clamp((w - range.x) / (range.y - range.x), 0.0, 1.0)), 1.0);
     return;
   }
   float n = clipPlanes.x;

@@ -7,6 +7,9 @@
  *
  * Four views of one teapot: colour and depth of a target with a sampleable depth texture (16,
  * 24 or 32-bit float); the stencil's use, and what the stencil holds (one colour per value).
+ * Raw depth is shown stretched by default: the window depths w of the teapot's distances spread
+ * from black to white, linearly in w (so the nonlinearity in distance stays), with the two w
+ * written under the text; as stored, w ∈ [0, 1] is almost white, unreadable on a projector.
  */
 import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
@@ -16,7 +19,7 @@ import { createViews } from '../app/viewports.js';
 import { material, lightRig } from '../shading/materials.js';
 import { depthResolution } from '../shading/depth.js';
 import { el, tableHead, numberCell } from '../app/dom.js';
-import { numbers } from '../app/i18n.js';
+import { numbers, numbersIn } from '../app/i18n.js';
 import { measureLater } from '../app/measureLater.js';
 import { createShowPass, SHOW } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
@@ -29,6 +32,10 @@ import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.j
 const PROBE_NEARS = [0.01, 0.1, 1];
 const PROBE_FAR = 100;
 const PROBE_DISTANCES = [2, 5, 10, 50];
+/** The grey the farthest vertex is shown in by the stretched raw view (black: the nearest). */
+const STRETCHED_FARTHEST = 0.8;
+/** The depth views, as the panel's "depth shown" names them. */
+const DEPTH_VIEWS = Object.freeze(['raw', 'stored', 'linear']);
 /** The view the depth format knob is measured at (the lab's table). */
 const KNOB_DEPTH = Object.freeze({ near: 0.1, z: 10 });
 /** The formats probed: fixed point 16 and 24 bits, float 32, and float 32 reversed. */
@@ -43,28 +50,53 @@ const TEXT = {
   pt: `<p>Um buffer é definido pela resolução espacial <i>n</i> × <i>m</i> e pela profundidade
   <i>k</i> (bits por pixel). O canvas HTML5 tem buffers <i>front</i> e <i>back</i> de cor, um de
   profundidade e, se pedido, um de estêncil: a tabela abaixo os lê deste navegador.</p>
-  <p>Vistas: a cor de um alvo; a profundidade do mesmo alvo, crua (<i>w</i> ∈ [0, 1], quase tudo
-  perto de 1: a projeção perspectiva gasta a precisão perto do plano <i>near</i>) ou linearizada de
-  volta à distância <i>d</i> = <i>n f</i> / (<i>f</i> − <i>w</i> (<i>f</i> − <i>n</i>)), preto a
+  <p>Vistas: a cor de um alvo; a profundidade do mesmo alvo, crua (<i>w</i> =
+  <i>f</i> (1 − <i>n</i>/<i>d</i>) / (<i>f</i> − <i>n</i>) ∈ [0, 1], quase tudo perto de 1: a
+  projeção perspectiva gasta a precisão perto do plano <i>near</i>) ou linearizada de volta à
+  distância <i>d</i> = <i>n f</i> / (<i>f</i> − <i>w</i> (<i>f</i> − <i>n</i>)), preto a
   distância − 2 e branco a distância + 2; o estêncil como máscara (só dentro do disco) ou contorno;
   e o que o estêncil guarda (branco: 1).</p>
-  <p><b>Experimente:</b> leve <i>near</i> a 0,01 e veja a profundidade crua ficar branca; troque para
+  <p>Guardada de 0 a 1, a profundidade crua do bule é um cinza quase branco (opção “crua, de 0 a
+  1”), que um projetor não mostra. Por isso ela abre esticada: os <i>w</i> do bule, do seu
+  vértice mais perto ao mais longe, vão do preto ao cinza claro numa reta em <i>w</i>, e o branco
+  fica para onde nada foi desenhado (a linha abaixo dá os dois valores). O esticamento não desfaz
+  a não linearidade: passos iguais de distância ainda são passos desiguais de cinza, e a frente
+  do bule gasta mais tons que a parte de trás; a vista linearizada os iguala.</p>
+  <p><b>Experimente:</b> leve <i>near</i> a 0,01 com “crua, de 0 a 1” e veja a profundidade ficar
+  branca, e na linha abaixo quanto os <i>w</i> do bule se apertam perto de 1; troque para
   16 bits com <i>near</i> pequeno e <i>far</i> grande e gire o bule: as faces de trás atravessam as
   da frente (z-fighting). A tabela mede, lendo pixels de volta, a menor separação δ que o buffer
   resolve, ao lado da fórmula Δz ≈ z²(f − n)/(f n 2<sup>24</sup>).</p>`,
   en: `<p>A buffer is defined by its spatial resolution <i>n</i> × <i>m</i> and its depth <i>k</i>
   (bits per pixel). The HTML5 canvas has front and back colour buffers, a depth buffer and, when
   asked for, a stencil buffer: the table below reads them from this browser.</p>
-  <p>Views: a target's colour; the same target's depth, raw (<i>w</i> ∈ [0, 1], almost all of it
-  near 1: the perspective projection spends its precision near the near plane) or linearised back
-  to the distance <i>d</i> = <i>n f</i> / (<i>f</i> − <i>w</i> (<i>f</i> − <i>n</i>)), black at
+  <p>Views: a target's colour; the same target's depth, raw (<i>w</i> =
+  <i>f</i> (1 − <i>n</i>/<i>d</i>) / (<i>f</i> − <i>n</i>) ∈ [0, 1], almost all of it near 1:
+  the perspective projection spends its precision near the near plane) or linearised back to the
+  distance <i>d</i> = <i>n f</i> / (<i>f</i> − <i>w</i> (<i>f</i> − <i>n</i>)), black at
   distance − 2 and white at distance + 2; the stencil as a mask (only inside the disc) or an
   outline; and what the stencil holds (white: 1).</p>
-  <p><b>Try:</b> take near to 0.01 and watch the raw depth turn white; switch to 16 bits with a
-  small near and a large far and turn the teapot: back faces show through front ones
-  (z-fighting). The table measures, by reading pixels back, the smallest separation δ the buffer
+  <p>Stored from 0 to 1, the teapot's raw depth is an almost white grey (option "raw, 0 to 1"),
+  which a projector does not show. So it opens stretched: the teapot's <i>w</i>, from its
+  nearest vertex to its farthest, go from black to light grey on a straight line in <i>w</i>,
+  and white is left for where nothing was drawn (the line below gives the two values).
+  Stretching does not undo the nonlinearity: equal steps in distance are still unequal steps of
+  grey, and the front of the teapot takes more tones than its back; the linearised view evens
+  them out.</p>
+  <p><b>Try:</b> take near to 0.01 with "raw, 0 to 1" and watch the depth turn white, and in the
+  line below how close to 1 the teapot's <i>w</i> crowd; switch to 16 bits with a small near and
+  a large far and turn the teapot: back faces show through front ones (z-fighting). The table measures, by reading pixels back, the smallest separation δ the buffer
   resolves, beside the formula Δz ≈ z²(f − n)/(f n 2<sup>24</sup>).</p>`,
 };
+
+/**
+ * The window depth w ∈ [0, 1] that a perspective projection with planes `near` and `far` stores
+ * at eye distance `d` (GL's depth range): w = f (1 − n/d) / (f − n), the inverse of show.frag's
+ * linearisation. @param {number} d @param {number} near @param {number} far
+ */
+function windowDepth(d, near, far) {
+  return (far * (1 - near / d)) / (far - near);
+}
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
@@ -107,7 +139,8 @@ export default {
           type: 'choice',
           value: 'raw',
           options: [
-            { value: 'raw', label: { pt: 'crua', en: 'raw' } },
+            { value: 'raw', label: { pt: 'crua, esticada', en: 'raw, stretched' } },
+            { value: 'stored', label: { pt: 'crua, de 0 a 1', en: 'raw, 0 to 1' } },
             { value: 'linear', label: { pt: 'linearizada', en: 'linearised' } },
           ],
           label: { pt: 'profundidade', en: 'depth shown' },
@@ -127,9 +160,11 @@ export default {
           type: 'boolean',
           value: false,
           change: (/** @type {boolean} */ v) => runPreserve(v),
+          // Two lines (lil-gui keeps a name's line breaks and never wraps it): on one line the
+          // name is wider than a phone's panel and pushes the checkbox out of it.
           label: {
-            pt: 'preserveDrawingBuffer (canvas pequeno)',
-            en: 'preserveDrawingBuffer (small canvas)',
+            pt: 'preserveDrawingBuffer\n(canvas pequeno)',
+            en: 'preserveDrawingBuffer\n(small canvas)',
           },
         },
         {
@@ -154,6 +189,7 @@ export default {
     ctx.text.className = 'text';
     const intro = el('div', {}, ctx.text);
     ctx.bindText(intro, TEXT, { html: true });
+    const depthShown = el('p', { 'data-testid': 'depth-shown' }, ctx.text);
     const factsTable = el('table', { 'data-testid': 'canvas-buffers' }, ctx.text);
     const frontBack = el('h3', {}, ctx.text);
     ctx.bindText(frontBack, { pt: 'Buffers front e back', en: 'Front and back buffers' });
@@ -210,6 +246,38 @@ export default {
     const surface = material('gold');
     const teapot = createTeapot({ level: 8 });
     const model = teapotModelMatrix(mat4.create());
+    const eyeView = mat4.create();
+    const modelView = mat4.create();
+    /** The camera the distances were found for (yaw, pitch, distance; NaN: not yet). */
+    const spanFor = new Float64Array(3).fill(NaN);
+    /**
+     * The teapot's nearest and farthest eye distance over its vertices, into `out`: found again
+     * only when the camera moved (a loop over 2,000-odd vertices, nothing made).
+     */
+    const teapotDistances = (/** @type {number[]} */ out) => {
+      const { yaw, pitch, distance } = ctx.orbit.state;
+      if (spanFor[0] === yaw && spanFor[1] === pitch && spanFor[2] === distance) return out;
+      spanFor[0] = yaw;
+      spanFor[1] = pitch;
+      spanFor[2] = distance;
+      ctx.orbit.viewMatrix(eyeView);
+      mat4.multiply(modelView, eyeView, model);
+      const p = teapot.positions;
+      out[0] = Infinity;
+      out[1] = -Infinity;
+      for (let i = 0; i < p.length; i += 3) {
+        const d = -(
+          modelView[2] * p[i] +
+          modelView[6] * p[i + 1] +
+          modelView[10] * p[i + 2] +
+          modelView[14]
+        );
+        if (d < out[0]) out[0] = d;
+        if (d > out[1]) out[1] = d;
+      }
+      return out;
+    };
+    const span = [0, 0];
     const outlineModel = mat4.scale(mat4.create(), model, [1.05, 1.05, 1.05]);
     const disc = createDisc(0.55, 96);
     const views = createViews(ctx, 2, 2, [
@@ -519,6 +587,47 @@ export default {
       });
     }
 
+    /** What the depth line was written for (NaN: not yet): it changes with the view only. */
+    const rangeFor = new Float64Array(5).fill(NaN);
+    /** The line under the text: the two w the raw view is stretched between (or stored). */
+    function showRange(
+      /** @type {number} */ closest,
+      /** @type {number} */ farthest,
+      /** @type {number} */ near,
+      /** @type {number} */ far,
+    ) {
+      const v = DEPTH_VIEWS.indexOf(String(params.view));
+      if (
+        rangeFor[0] === closest &&
+        rangeFor[1] === farthest &&
+        rangeFor[2] === near &&
+        rangeFor[3] === far &&
+        rangeFor[4] === v
+      )
+        return;
+      rangeFor.set([closest, farthest, near, far, v]);
+      const w0 = windowDepth(closest, near, far).toFixed(4);
+      const w1 = windowDepth(farthest, near, far).toFixed(4);
+      const d0 = closest.toFixed(2);
+      const d1 = farthest.toFixed(2);
+      const line =
+        DEPTH_VIEWS[v] === 'linear'
+          ? {
+              pt: `Profundidade linearizada: preto na distância ${d0}, branco em ${d1} (o w cru ali: ${w0} e ${w1}).`,
+              en: `Depth shown linearised: black at distance ${d0}, white at ${d1} (the raw w there: ${w0} and ${w1}).`,
+            }
+          : DEPTH_VIEWS[v] === 'stored'
+            ? {
+                pt: `Profundidade crua como guardada, preto em w = 0 e branco em w = 1: as distâncias do bule, de ${d0} a ${d1}, são w = ${w0} a ${w1}.`,
+                en: `Raw depth shown as stored, black at w = 0 and white at w = 1: the teapot's distances ${d0} to ${d1} are w = ${w0} to ${w1}.`,
+              }
+            : {
+                pt: `Profundidade crua esticada: preto em w = ${w0} (o vértice mais perto, distância ${d0}), cinza claro em w = ${w1} (o mais longe, distância ${d1}); onde nada foi desenhado w = 1, branco.`,
+                en: `Raw depth shown stretched: black at w = ${w0} (the nearest vertex, distance ${d0}), light grey at w = ${w1} (the farthest, distance ${d1}); where nothing was drawn w = 1, white.`,
+              };
+      ctx.bindText(depthShown, numbersIn(line));
+    }
+
     const later = measureLater(ctx, measure);
     ctx.signal.addEventListener('abort', () => plot?.destroy());
 
@@ -590,12 +699,31 @@ export default {
         show.values.clipPlanes[0] = near;
         show.values.clipPlanes[1] = far;
         const distance = ctx.orbit.state.distance;
-        show.values.range[0] = Math.max(near, distance - 2);
-        show.values.range[1] = distance + 2;
+        // Raw depth in [range.x, range.y] from black to white: stretched to the w of the
+        // teapot's nearest and farthest distances, or as stored; linearised: the distances
+        // themselves, the camera's distance ± 2.
+        const linear = params.view === 'linear';
+        teapotDistances(span);
+        const closest = Math.max(near, linear ? distance - 2 : span[0]);
+        const farthest = Math.max(closest, linear ? distance + 2 : span[1]);
+        if (linear) {
+          show.values.range[0] = closest;
+          show.values.range[1] = farthest;
+        } else if (params.view === 'stored') {
+          show.values.range[0] = 0;
+          show.values.range[1] = 1;
+        } else {
+          // The farthest vertex light grey, not white: the background (w = 1) stays apart.
+          const w0 = windowDepth(closest, near, far);
+          const w1 = windowDepth(farthest, near, far);
+          show.values.range[0] = w0;
+          show.values.range[1] = w0 + Math.max(w1 - w0, 1e-7) / STRETCHED_FARTHEST;
+        }
+        showRange(closest, farthest, near, far);
         show.draw(
           /** @type {any} */ (a.depthView),
           rects[1],
-          params.view === 'raw' ? SHOW.RAW_DEPTH : SHOW.LINEAR_DEPTH,
+          params.view === 'linear' ? SHOW.LINEAR_DEPTH : SHOW.RAW_DEPTH,
         );
 
         // The stencil in use, and what it holds (depth and stencil renderbuffer targets).

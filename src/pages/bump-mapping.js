@@ -7,9 +7,11 @@
  * changes, and (3) a tangent-space normal map decoded with MikkTSpace tangents (the mikktspace
  * package, WebAssembly: geometry/mikk.js). Each bump way is measured by read-back against the analytic perturbed normal (angular
  * error, RMS and maximum, the poles apart), with the finite-difference step stated and its
- * effect shown.
+ * effect shown. Where each maximum lies is measured too (the angle between the view ray and the
+ * sphere's normal at that pixel): way (2)'s is on the silhouette, where one pixel spans more of
+ * the surface than a dimple and the differences between neighbouring pixels are not the slope.
  */
-import { mat4 } from 'gl-matrix';
+import { mat4, vec3, vec4 } from 'gl-matrix';
 import { createViews } from '../app/viewports.js';
 import { bakeDimples, bakeNormalMap } from '../shading/dimples.js';
 import { mikkTangents } from '../geometry/mikk.js';
@@ -26,6 +28,11 @@ const HEIGHT_SIZE = [1024, 512];
 /** The measurement's fixed size and the polar caps reported apart (within 20° of a pole). */
 const MEASURE_SIZE = 256;
 const POLE = Math.sin((20 * Math.PI) / 180);
+/** "Facing the camera": the view ray within this angle of the sphere's normal (its cosine). */
+const FACING_DEGREES = 60;
+const FACING = Math.cos((FACING_DEGREES * Math.PI) / 180);
+/** The measurement's camera (a fixed view that sees the north pole). */
+const MEASURE_EYE = Object.freeze([0, 1.7, 2.6]);
 /** The finite-difference steps (texels) the bump step knob is measured at. */
 const KNOB_STEPS = Object.freeze([0.25, 0.5, 1, 2, 4, 8]);
 const WAYS = /** @type {const} */ (['tangent', 'screen', 'normalmap', 'displace']);
@@ -44,6 +51,12 @@ const TEXT = {
   as derivadas em tela da posição e da altura (Mikkelsen 2010); (3) um mapa de normais no espaço
   tangente, lido com as tangentes MikkTSpace da malha (o padrão dos programas de bake); e o
   deslocamento de verdade, no vertex shader, que muda a silhueta.</p>
+  <p>A tabela: (1) e (3) tomam suas diferenças sobre a superfície, a um texel, e ficam abaixo de
+  um grau. (2) as toma entre pixels vizinhos: de frente para a câmera um pixel cobre um pedaço
+  pequeno de uma covinha e o erro é de poucos graus; perto da silhueta a superfície é vista de
+  lado, um pixel cobre mais dela do que uma covinha, e a diferença de h entre dois pixels já não é
+  a sua inclinação. As dezenas de graus do seu máximo estão lá (a linha abaixo da tabela diz
+  onde): o preço do método por não precisar de tangentes, não um defeito.</p>
   <p><b>Experimente:</b> aumente a altura e compare as silhuetas; mude o passo das diferenças
   finitas e veja o erro na tabela; reduza as divisões: o deslocamento precisa de triângulos, o
   bump não.</p>`,
@@ -51,8 +64,15 @@ const TEXT = {
   surface tilts the normal, <code>n' = n − ∇h</code> (∇h the surface gradient, Blinn 1978), and
   the lighting sees dimples where the geometry is smooth. Three ways: (1) in the tangent frame of
   dP/du and dP/dv, with central differences of the height texture; (2) with no tangents, from the
-  screen-space derivatives of the position and the height (Mikkelsen 2010); and real
+  screen-space derivatives of the position and the height (Mikkelsen 2010); (3) a tangent-space
+  normal map, read with the mesh's MikkTSpace tangents (the standard of baking tools); and real
   displacement, in the vertex shader, which changes the silhouette.</p>
+  <p>The table: (1) and (3) take their differences on the surface, a texel apart, and stay under
+  a degree. (2) takes them between neighbouring pixels: facing the camera a pixel covers a small
+  piece of a dimple and the error is a few degrees; near the silhouette the surface is seen
+  edge-on, one pixel spans more of it than a dimple, and the difference of h between two pixels
+  is no longer its slope. The tens of degrees of its maximum are there (the line under the table
+  says where): the method's price for needing no tangents, not a bug.</p>
   <p><b>Try:</b> raise the height and compare the silhouettes; change the finite-difference step
   and watch the error in the table; lower the divisions: displacement needs triangles, bump
   mapping does not.</p>`,
@@ -113,6 +133,7 @@ export default {
     ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
     const title = el('h3', {}, ctx.text);
     const table = el('table', { 'data-testid': 'bump-errors', class: 'numbers' }, ctx.text);
+    const worstLine = el('p', { 'data-testid': 'bump-worst' }, ctx.text);
     const stale = staleMark(ctx, table, params, ['amplitude', 'fdStep', 'divisions'], (m) =>
       numbersIn({
         pt: `A tabela foi medida com altura ${m[0]}, passo ${m[1]} texel e ${m[2]} divisões; os ajustes mudaram desde então: "medir o erro" mede de novo.`,
@@ -214,9 +235,55 @@ export default {
     };
     const setCamera = (/** @type {number} */ aspect) => sphere.setCamera(aspect);
 
-    /** @typedef {{ way: string, step: number, rms: number, max: number, polesRms: number, pixels: number, polePixels: number }} WayError */
+    /**
+     * @typedef {{ way: string, step: number, rms: number, max: number, polesRms: number,
+     *   pixels: number, polePixels: number, maxView: number, maxFacing: number }} WayError
+     * maxView: the angle (°) between the view ray and the sphere's normal at the pixel of the
+     * maximum (90 on the silhouette); maxFacing: the maximum over the pixels facing the camera
+     * (view ray within FACING_DEGREES of the normal).
+     */
     /** @type {WayError[]} */
     let results = [];
+    const inverse = mat4.create();
+    const clip = vec4.create();
+    const ray = vec3.create();
+    /**
+     * Each pixel's cosine between the view ray and the unit sphere's normal where the ray meets
+     * it (the sphere the mesh approximates; 0 where it misses), for the measurement's camera.
+     * Made once (the camera and the size are fixed). @type {Float32Array|null}
+     */
+    let facing = null;
+    function facingOf() {
+      if (facing) return facing;
+      const out = new Float32Array(MEASURE_SIZE * MEASURE_SIZE);
+      mat4.multiply(inverse, values.projectionMatrix, view);
+      mat4.invert(inverse, inverse);
+      const [ex, ey, ez] = MEASURE_EYE;
+      for (let y = 0; y < MEASURE_SIZE; y++)
+        for (let x = 0; x < MEASURE_SIZE; x++) {
+          vec4.set(
+            clip,
+            ((x + 0.5) / MEASURE_SIZE) * 2 - 1,
+            ((y + 0.5) / MEASURE_SIZE) * 2 - 1,
+            1,
+            1,
+          );
+          vec4.transformMat4(clip, clip, inverse);
+          vec3.set(ray, clip[0] / clip[3] - ex, clip[1] / clip[3] - ey, clip[2] / clip[3] - ez);
+          vec3.normalize(ray, ray);
+          // |e + t d| = 1: t² + 2 (e·d) t + |e|² − 1 = 0, the nearer root.
+          const b = ex * ray[0] + ey * ray[1] + ez * ray[2];
+          const disc = b * b - (ex * ex + ey * ey + ez * ez - 1);
+          if (disc < 0) continue;
+          const t = -b - Math.sqrt(disc);
+          const nx = ex + t * ray[0];
+          const ny = ey + t * ray[1];
+          const nz = ez + t * ray[2];
+          out[y * MEASURE_SIZE + x] = -(nx * ray[0] + ny * ray[1] + nz * ray[2]);
+        }
+      facing = out;
+      return out;
+    }
     /**
      * Each way's angular error against the analytic perturbed normal at each finite-difference
      * step (texels), read back from a float target: RMS and maximum away from the poles, the
@@ -231,8 +298,9 @@ export default {
         MEASURE_SIZE,
         MEASURE_SIZE,
       ]);
-      mat4.lookAt(view, [0, 1.7, 2.6], [0, 0, 0], [0, 1, 0]);
+      mat4.lookAt(view, MEASURE_EYE, ORIGIN, UP);
       setCamera(1);
+      const cosView = facingOf();
       values.amplitude = params.amplitude;
       item.target = t;
       item.viewport = rect;
@@ -255,6 +323,8 @@ export default {
           let sum = 0;
           let n = 0;
           let max = 0;
+          let maxCos = 1;
+          let maxFacing = 0;
           let poleSum = 0;
           let poles = 0;
           for (let i = 0; i < ref.length; i += 4) {
@@ -270,7 +340,12 @@ export default {
             } else {
               sum += a * a;
               n++;
-              max = Math.max(max, a);
+              const c = cosView[i >> 2];
+              if (a > max) {
+                max = a;
+                maxCos = c;
+              }
+              if (c >= FACING) maxFacing = Math.max(maxFacing, a);
             }
           }
           out.push({
@@ -281,6 +356,8 @@ export default {
             polesRms: Math.sqrt(poleSum / Math.max(1, poles)),
             pixels: n,
             polePixels: poles,
+            maxView: (Math.acos(Math.min(1, Math.max(-1, maxCos))) * 180) / Math.PI,
+            maxFacing,
           });
         }
       }
@@ -377,6 +454,17 @@ export default {
         for (const v of [r.rms.toFixed(3), r.max.toFixed(2), r.polesRms.toFixed(3)])
           numberCell(ctx, tr, v);
       }
+      const screen = results.find((r) => r.way === 'screen');
+      if (!screen) return;
+      const max = screen.max.toFixed(2);
+      const at = screen.maxView.toFixed(0);
+      const facingMax = screen.maxFacing.toFixed(2);
+      ctx.bindText(worstLine, {
+        pt: numbers(
+          `O maior erro de (2), ${max}°, está num pixel cujo raio de visão faz ${at}° com a normal da esfera (90°: a silhueta); onde a esfera está de frente para a câmera (raio de visão a menos de ${FACING_DEGREES}° da normal), o seu maior é ${facingMax}°.`,
+        ).pt,
+        en: `(2)'s largest error, ${max}°, is at a pixel whose view ray is ${at}° from the sphere's normal (90°: the silhouette); where the sphere faces the camera (view ray within ${FACING_DEGREES}° of the normal), its largest is ${facingMax}°.`,
+      });
     }
 
     const later = measureLater(ctx, measure, mikkLoaded);

@@ -7,8 +7,14 @@
  * glass (an air bubble), total internal reflection. The environment is a static cube map made by
  * code (sky, ground, a 15° grid) or a dynamic one rendered from the object's position in six
  * render-to-texture passes, with other objects in it, re-rendered only when they move.
+ *
+ * It opens on the sphere at 6 divisions (12 × 6 quads): there the vectors interpolated across a
+ * triangle bend visibly away from the ones computed per fragment (the horizon and the grid break
+ * at the triangles' edges), which the teapot at 6 divisions, with its small triangles, hardly
+ * shows. Each view sees at least 45° across its narrower side, so a tall view does not cut the
+ * teapot's spout and handle off.
  */
-import { mat3, mat4, vec3 } from 'gl-matrix';
+import { mat3, mat4, vec3, vec4 } from 'gl-matrix';
 import { createSphere } from '../geometry/sphere.js';
 import { createTeapot } from '../geometry/teapot.js';
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
@@ -21,6 +27,11 @@ import { numbers } from '../app/i18n.js';
 import { teapotModelMatrix } from './teapot.js';
 import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
 
+/** The views' field of view across their narrower side (radians), and its half's tangent. */
+const FOV = Math.PI / 4;
+const HALF_FOV_TAN = Math.tan(FOV / 2);
+/** The teapot's size on this page, against the teapot page's (it fits a view in any turn). */
+const TEAPOT_FIT = 0.75;
 /** The cube maps' size (texels a face). */
 export const CUBE_SIZE = 128;
 /** GL's faces: the direction each looks along and its up vector (rendering into a cube face). */
@@ -66,8 +77,13 @@ const TEXT = {
   <p>Refração: <code>refract(I, N, n1/n2)</code>. Fresnel: quanto se reflete depende do ângulo;
   Schlick aproxima as equações exatas (gráfico abaixo). De dentro do vidro (uma bolha de ar),
   além do ângulo crítico não há raio refratado: reflexão interna total.</p>
-  <p><b>Experimente:</b> gire a câmera com “espaço do olho”; use poucas divisões e compare os dois
-  lados; troque para o ambiente dinâmico e mova as esferas.</p>`,
+  <p>A página abre na esfera com 6 divisões (12 × 6 quadriláteros): à direita o horizonte e as
+  linhas da grade se quebram nas arestas dos triângulos, porque R varia de forma não linear
+  dentro de um triângulo e a interpolação o troca por uma média dos vértices; à esquerda R é
+  calculado em cada fragmento e o reflexo fica liso (só a silhueta mostra os triângulos).</p>
+  <p><b>Experimente:</b> suba as divisões e veja os dois lados se igualarem; troque para o bule
+  (triângulos menores: a diferença quase some); gire a câmera com “espaço do olho”; troque para o
+  ambiente dinâmico e mova as esferas.</p>`,
   en: `<p>In environment mapping the surface has no colour of its own: each fragment reflects the
   view ray, <code>R = reflect(I, N)</code>, and reads a cube map of the surroundings in that
   direction. Here R is computed in world space; the textbook's code computes it in eye space and
@@ -77,8 +93,13 @@ const TEXT = {
   <p>Refraction: <code>refract(I, N, n1/n2)</code>. Fresnel: how much is reflected depends on the
   angle; Schlick approximates the exact equations (plot below). From inside glass (an air
   bubble), past the critical angle there is no refracted ray: total internal reflection.</p>
-  <p><b>Try:</b> orbit the camera with "eye space"; use few divisions and compare the two sides;
-  switch to the dynamic environment and move the spheres.</p>`,
+  <p>The page opens on the sphere at 6 divisions (12 × 6 quads): on the right the horizon and the
+  grid lines break at the triangles' edges, because R varies non-linearly inside a triangle and
+  interpolation replaces it by an average of the vertices'; on the left R is computed at every
+  fragment and the reflection stays smooth (only the silhouette shows the triangles).</p>
+  <p><b>Try:</b> raise the divisions and watch the two sides become alike; switch to the teapot
+  (smaller triangles: the difference almost vanishes); orbit the camera with "eye space"; switch
+  to the dynamic environment and move the spheres.</p>`,
 };
 
 /** @type {import('../app/page.js').PageModule} */
@@ -90,7 +111,7 @@ export default {
         {
           key: 'object',
           type: 'choice',
-          value: 'teapot',
+          value: 'sphere',
           rebuild: true,
           options: [
             { value: 'teapot', label: { pt: 'bule', en: 'teapot' } },
@@ -195,10 +216,13 @@ export default {
     /** @type {import('../gl/buffers.js').Mesh} */
     let mesh = { positions: new Float32Array(0) };
     const model = mat4.create();
+    const fit = mat4.create();
     function build() {
       if (params.object === 'teapot') {
         mesh = createTeapot({ level: params.divisions });
         teapotModelMatrix(model);
+        // teapotModelMatrix centres the teapot: scaled about the origin, it stays centred.
+        mat4.multiply(model, mat4.fromScaling(fit, [TEAPOT_FIT, TEAPOT_FIT, TEAPOT_FIT]), model);
       } else {
         const n = Math.max(3, params.divisions * 2);
         mesh = createSphere({ radius: 1, segments: n, rings: Math.max(2, n >> 1) });
@@ -406,8 +430,41 @@ export default {
       });
     }
 
+    const clipMatrix = mat4.create();
+    const corner = vec4.create();
     return {
       params,
+      /**
+       * The object's extent in the first view's normalised device coordinates, as the last
+       * frame drew it: [min x, max x, min y, max y] over the mesh's vertices (inside [−1, 1]:
+       * the object fits its view). Tests read it.
+       */
+      objectExtent() {
+        const r = views.rects[0];
+        const aspect = r[2] / r[3];
+        mat4.perspective(
+          clipMatrix,
+          2 * Math.atan(HALF_FOV_TAN / Math.min(1, aspect)),
+          aspect,
+          0.1,
+          100,
+        );
+        mat4.multiply(clipMatrix, clipMatrix, view);
+        mat4.multiply(clipMatrix, clipMatrix, model);
+        const out = [Infinity, -Infinity, Infinity, -Infinity];
+        const p = mesh.positions;
+        for (let i = 0; i < p.length; i += 3) {
+          vec4.set(corner, p[i], p[i + 1], p[i + 2], 1);
+          vec4.transformMat4(corner, corner, clipMatrix);
+          const x = corner[0] / corner[3];
+          const y = corner[1] / corner[3];
+          out[0] = Math.min(out[0], x);
+          out[1] = Math.max(out[1], x);
+          out[2] = Math.min(out[2], y);
+          out[3] = Math.max(out[3], y);
+        }
+        return out;
+      },
       /** Passes rendered into the dynamic cube map so far (tests count them). */
       get passes() {
         return passes;
@@ -470,9 +527,12 @@ export default {
         objectItem.mesh = mesh;
         for (let i = 0; i < 2; i++) {
           const r = rects[i];
-          mat4.perspective(projection, Math.PI / 4, r[2] / r[3], 0.1, 100);
-          skyValues.spread[1] = Math.tan(Math.PI / 8);
-          skyValues.spread[0] = skyValues.spread[1] * (r[2] / r[3]);
+          // FOV across the narrower side: a tall view widens its vertical angle.
+          const aspect = r[2] / r[3];
+          const halfTan = HALF_FOV_TAN / Math.min(1, aspect);
+          mat4.perspective(projection, 2 * Math.atan(halfTan), aspect, 0.1, 100);
+          skyValues.spread[1] = halfTan;
+          skyValues.spread[0] = halfTan * aspect;
           drawSurroundings(view, r, null, dynamic);
           objectItem.features = features(i === 1);
           objectItem.viewport = r;

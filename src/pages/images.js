@@ -17,6 +17,7 @@ import { uvChecker } from '../shading/patterns.js';
 import { byteError } from '../shading/imageFilters.js';
 import { bytesToCanvas, encode, decode, textureBitmap } from '../app/imageCodec.js';
 import { el, tableHead, numberCell } from '../app/dom.js';
+import { numbers } from '../app/i18n.js';
 import { createShowPass, SHOW } from '../app/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 
@@ -143,10 +144,11 @@ export default {
           ' ',
         );
       const centre = (FRAME_HEIGHT / 2) * FRAME_WIDTH + FRAME_WIDTH / 2;
-      const n = raw.length.toLocaleString('en-US');
+      // Numbers in the page's language (307,200 in English, 307.200 in Portuguese).
+      const n = numbers(raw.length.toLocaleString('en-US'));
       ctx.bindText(bytesLine, {
-        pt: `readPixels: ${FRAME_WIDTH} × ${FRAME_HEIGHT} × 4 = ${n} bytes. Pixel (0, 0): ${hex(0)}; pixel do centro: ${hex(centre)} (R G B A, em hexadecimal).`,
-        en: `readPixels: ${FRAME_WIDTH} × ${FRAME_HEIGHT} × 4 = ${n} bytes. Pixel (0, 0): ${hex(0)}; centre pixel: ${hex(centre)} (R G B A, in hex).`,
+        pt: `readPixels: ${FRAME_WIDTH} × ${FRAME_HEIGHT} × 4 = ${n.pt} bytes. Pixel (0, 0): ${hex(0)}; pixel do centro: ${hex(centre)} (R G B A, em hexadecimal).`,
+        en: `readPixels: ${FRAME_WIDTH} × ${FRAME_HEIGHT} × 4 = ${n.en} bytes. Pixel (0, 0): ${hex(0)}; centre pixel: ${hex(centre)} (R G B A, in hex).`,
       });
     }
 
@@ -202,23 +204,26 @@ export default {
       ]);
       const rawRow = el('tr', {}, table);
       for (const v of ['RGBA', raw.length.toLocaleString('en-US'), '100 %', '0', '0', '∞'])
-        el('td', {}, rawRow).textContent = v;
+        numberCell(ctx, rawRow, v);
       for (const r of results) {
         const tr = el('tr', {}, table);
-        const cells =
-          r.bytes === null
-            ? [r.name, r.note, '', '', '', '']
-            : [
-                r.name,
-                r.bytes.toLocaleString('en-US'),
-                `${((100 * r.bytes) / raw.length).toFixed(1)} %`,
-                /** @type {number} */ (r.rmse).toFixed(2),
-                String(r.max),
-                Number.isFinite(r.psnr)
-                  ? `${/** @type {number} */ (r.psnr).toFixed(1)} dB`
-                  : '∞ (lossless)',
-              ];
-        for (const v of cells) numberCell(ctx, tr, v);
+        if (r.bytes === null) {
+          // A codec this browser lacks: its message, as the browser wrote it.
+          el('td', {}, tr).textContent = r.name;
+          el('td', { colspan: '5' }, tr).textContent = r.note;
+          continue;
+        }
+        for (const v of [
+          r.name,
+          r.bytes.toLocaleString('en-US'),
+          `${((100 * r.bytes) / raw.length).toFixed(1)} %`,
+          /** @type {number} */ (r.rmse).toFixed(2),
+          String(r.max),
+        ])
+          numberCell(ctx, tr, v);
+        if (Number.isFinite(r.psnr))
+          numberCell(ctx, tr, `${/** @type {number} */ (r.psnr).toFixed(1)} dB`);
+        else ctx.bindText(el('td', {}, tr), { pt: '∞ (sem perdas)', en: '∞ (lossless)' });
       }
     }
 

@@ -6,7 +6,9 @@
  * before it matches the bump-mapped orange at this view (error and frame time against
  * triangles, plotted), and how many fragments ran the texture lookup against the vertices and
  * the covered pixels, the orange seen whole and up close (counted by additive blending into a
- * float target).
+ * float target). At the default 64 divisions the displaced view is under-sampled (a vertex every
+ * 5.6°, a dimple's wave 8°): its highlight's star-shaped streaks are aliasing, and the text says
+ * so.
  */
 import { mat4 } from 'gl-matrix';
 import { createViews } from '../app/viewports.js';
@@ -45,6 +47,13 @@ const TEXT = {
   da casca (mapeamento de textura), mas a aparência fica lisa demais; a rugosidade (bump mapping)
   muda a normal localmente, e o deslocamento muda a forma de verdade. As covinhas vêm de um campo
   3-D com semente fixa: a mesma laranja em qualquer máquina, sem emenda nem polo.</p>
+  <p>Com as 64 divisões do início, o brilho da laranja deslocada mostra riscos em estrela. São
+  deslocamento subamostrado: uma covinha é uma onda de uns 8° sobre a esfera (k = 45), e 64
+  divisões põem um vértice a cada 5,6°, menos de dois por onda, abaixo do que a amostragem pede
+  (Nyquist: um vértice a cada 4° no máximo). Os vértices pegam as alturas e inclinações do campo
+  em pontos longe demais uns dos outros, e os triângulos entre eles interpolam normais que não
+  são de covinha nenhuma: é aliasing, não covinhas. Com 128 divisões (2,8°) os riscos se apagam,
+  com 256 somem; a rugosidade, por fragmento, não os tem.</p>
   <p>O mapeamento acontece por fragmento, depois do recorte: a tabela conta os fragmentos que
   leram a textura, contra os vértices e os pixels cobertos, com a laranja inteira e de perto.</p>`,
   en: `<p>We start with an orange sphere: too simple. Replacing the sphere by a more complex shape
@@ -52,6 +61,13 @@ const TEXT = {
   mapping), but the look is too smooth; bump mapping changes the normal locally, and displacement
   really changes the shape. The dimples come from a seeded 3-D field: the same orange on every
   machine, with no seam or pole.</p>
+  <p>At the 64 divisions it opens on, the displaced orange's highlight shows star-shaped streaks.
+  They are under-sampled displacement: a dimple is a wave about 8° long on the sphere (k = 45),
+  and 64 divisions put a vertex every 5.6°, fewer than two a wave, below what sampling needs
+  (Nyquist: a vertex at least every 4°). The vertices pick up the field's heights and slopes at
+  points too far apart, and the triangles between them interpolate normals that belong to no
+  dimple: aliasing, not dimples. At 128 divisions (2.8°) the streaks fade, at 256 they are gone;
+  bump mapping, per fragment, never has them.</p>
   <p>Mapping happens per fragment, after clipping: the table counts the fragments that read the
   texture against the vertices and the covered pixels, with the orange seen whole and up close.</p>`,
 };

@@ -5,13 +5,16 @@
  * used as the texture of a plane in a second scene. Each filter is checked against a float64 JS
  * reference on the read-back (shading/imageFilters.js; within 1/255 in RGBA8, 1e-3 in half
  * float). GPGPU: the lecture's Blinn-Phong equation for 65 536 inputs in a fragment shader,
- * read back from a float target and compared with the JS model (shading/gpgpu.js).
+ * read back from a float target and compared with the JS model (shading/gpgpu.js). The GPGPU
+ * view is a chart: its axes (in each block, N·V across and the normal's azimuth up) and each
+ * block's shininess are written on it, the legend in the text. The plane of the second scene has
+ * the texture's aspect (the first view's), so the picture is not squeezed.
  */
 import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
 import { createPlane, FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { createLitScene } from '../app/litScene.js';
-import { createViews, fitRect } from '../app/viewports.js';
+import { createViews } from '../app/viewports.js';
 import { createFrameUniforms, updateMatrices } from '../shading/frame.js';
 import { material, lightRig } from '../shading/materials.js';
 import {
@@ -37,6 +40,29 @@ const CHECK_HEIGHT = 72;
 const GPGPU_SIZE = 256;
 /** The bounds the read-backs are held to. */
 const BOUNDS = Object.freeze({ rgba8: 1 / 255, rgba16f: 1e-3 });
+/** The second scene's plane fits this box (world units), at the texture's aspect. */
+const PLANE_BOX = Object.freeze([2, 1.5]);
+/** Each GPGPU block's shininess, as shaders/rtt/gpgpu.frag has it (2^(10 b / 15), 1 to 1024). */
+const BLOCK_BETAS = Object.freeze(
+  Array.from({ length: 16 }, (_, b) => {
+    const beta = 2 ** ((10 * b) / 15);
+    return beta < 10 ? beta.toFixed(1).replace(/\.0$/, '') : beta.toFixed(0);
+  }),
+);
+/**
+ * The GPGPU chart's layout (CSS pixels): room above the square for the tile's name, below and
+ * left for the axes' names, the gap and the legend's width beside it; the smallest block that
+ * shows its β, and the square under which the axes' names are short.
+ */
+const CHART = Object.freeze({
+  top: 24,
+  bottom: 18,
+  left: 18,
+  gap: 6,
+  legend: 130,
+  block: 30,
+  small: 100,
+});
 
 const TEXT = {
   pt: `<p>Com <i>frame buffer objects</i> (FBOs) a cena é desenhada numa textura (cor) com um
@@ -46,6 +72,12 @@ const TEXT = {
   Cada filtro é conferido contra uma referência em JS (float64) sobre os pixels lidos de volta.</p>
   <p>GPGPU: a equação de Blinn-Phong da aula calculada num fragment shader para 65 536 entradas
   (normais, luzes, brilho de 1 a 1024), num alvo float, lida e comparada com o modelo em JS.</p>
+  <p>A vista GPGPU é um gráfico: cada pixel é a cor RGB de Blinn-Phong (de 0 a 1; acima de 1
+  satura) para uma normal N, com o olho em V = +z. Ela tem 4 × 4 blocos; dentro de cada bloco, na
+  horizontal N·V vai de 1 (de frente) a −1 (de costas), e na vertical o azimute φ de N vai de 0°
+  a 360°. O bloco b (de 0 a 15, da esquerda para a direita, a partir da fileira de baixo) tem a
+  luz no azimute 22,5° · b, a 59° de V, e o brilho β = 2<sup>2b/3</sup>, escrito no seu canto:
+  o realce se estreita de baixo para cima.</p>
   <p><b>Experimente:</b> troque o filtro e σ; gire o bule e veja a textura do plano seguir;
   compare RGBA8 e RGBA16F na tabela.</p>`,
   en: `<p>With frame buffer objects (FBOs) the scene is drawn into a texture (colour) with a depth
@@ -56,6 +88,12 @@ const TEXT = {
   <p>GPGPU: the lecture's Blinn-Phong equation computed in a fragment shader for 65 536 inputs
   (normals, lights, shininess from 1 to 1024), into a float target, read back and compared with
   the JS model.</p>
+  <p>The GPGPU view is a chart: each pixel is the Blinn-Phong RGB colour (0 to 1; over 1 it
+  saturates) for one normal N, with the eye at V = +z. It has 4 × 4 blocks; inside each block,
+  across, N·V goes from 1 (facing) to −1 (facing away), and up, N's azimuth φ goes from 0° to
+  360°. Block b (0 to 15, left to right, from the bottom row) has the light at azimuth
+  22.5° · b, 59° from V, and the shininess β = 2<sup>2b/3</sup>, written in its corner: the
+  highlight narrows from the bottom up.</p>
   <p><b>Try:</b> change the filter and σ; turn the teapot and watch the plane's texture follow;
   compare RGBA8 and RGBA16F in the table.</p>`,
 };
@@ -64,6 +102,121 @@ const TEXT = {
 
 /** The first scene's background: lighter than the page's, so the plane shows in the second. */
 const SCENE_BACKGROUND = Object.freeze([0.2, 0.23, 0.3, 1]);
+
+/**
+ * The GPGPU view as a chart: the square of the grid placed in its tile with room for the axes'
+ * names (left and below), each block's β in its corner and a short legend beside it when the
+ * tile is wide enough (the text has the whole legend). DOM labels over the canvas, moved only
+ * when the tile moves: a frame with the same layout touches nothing.
+ * @param {import('../app/page.js').PageContext} ctx
+ */
+function createChart(ctx) {
+  const label = (/** @type {import('../app/i18n.js').Msg} */ m, /** @type {string} */ size) => {
+    const e = el('span', { class: 'vlabel' }, ctx.stage);
+    e.style.fontSize = size;
+    e.style.top = '0';
+    e.style.whiteSpace = 'nowrap';
+    ctx.bindText(e, m);
+    return e;
+  };
+  // The axes' names, in full, and short for a small square (a phone's tile).
+  const names = {
+    across: [numbers('N·V: 1 → −1'), numbers('N·V →')],
+    up: [numbers('φ: 0° → 360°'), numbers('φ →')],
+  };
+  const across = label(names.across[0], '0.7rem');
+  const up = label(names.up[0], '0.7rem');
+  up.style.transformOrigin = '0 0';
+  up.style.transform = 'rotate(-90deg)';
+  const betas = BLOCK_BETAS.map((b) => label(numbers(`β ${b}`), '0.6rem'));
+  const legend = label(
+    {
+      pt: 'cor: Blinn-Phong RGB (0 a 1); em cada bloco N·V na horizontal e o azimute φ de N na vertical; β no canto; a legenda completa está no texto',
+      en: "colour: Blinn-Phong RGB (0 to 1); in each block N·V across and N's azimuth φ up; β in the corner; the whole legend is in the text",
+    },
+    '0.65rem',
+  );
+  legend.style.whiteSpace = 'normal';
+  legend.setAttribute('data-testid', 'gpgpu-legend');
+  /** @type {import('../app/viewports.js').Rect} */
+  const square = [0, 0, 1, 1];
+  // What the labels were last placed for (NaN: not yet).
+  const last = new Float64Array(8).fill(NaN);
+  /**
+   * The square and the labels for `rect` (device pixels), the canvas's CSS scale `sx` and
+   * place (ox, oy) and its height `h`. A function of its own: its closures' scope is made only
+   * when the layout changes, not every frame.
+   * @param {import('../app/viewports.js').Rect} rect @param {number} sx @param {number} ox
+   * @param {number} oy @param {number} h
+   */
+  function layout(rect, sx, ox, oy, h) {
+    // Margins in device pixels.
+    const m = (/** @type {number} */ css) => css / sx;
+    const wide = rect[2] * sx >= CHART.left + CHART.gap + CHART.legend + 80;
+    const side = Math.max(
+      1,
+      Math.floor(
+        Math.min(
+          rect[3] - m(CHART.top + CHART.bottom),
+          rect[2] - m(CHART.left + (wide ? CHART.gap * 2 + CHART.legend : CHART.gap)),
+        ),
+      ),
+    );
+    const free = rect[2] - side - m(CHART.left) - (wide ? m(CHART.legend + CHART.gap * 2) : 0);
+    square[0] = Math.round(rect[0] + m(CHART.left) + Math.max(0, free / 2));
+    square[1] = Math.round(rect[1] + m(CHART.bottom));
+    square[2] = side;
+    square[3] = side;
+    // CSS position of a point given in device pixels (GL's y from the bottom).
+    const left = (/** @type {number} */ x) => `${ox + x * sx}px`;
+    const top = (/** @type {number} */ y) => `${oy + (h - y) * sx}px`;
+    across.style.left = left(square[0]);
+    across.style.top = top(square[1] - m(2));
+    up.style.left = left(square[0] - m(CHART.left));
+    up.style.top = top(square[1]);
+    const small = side * sx < CHART.small ? 1 : 0;
+    ctx.bindText(across, names.across[small]);
+    ctx.bindText(up, names.up[small]);
+    const block = side / 4;
+    const showBetas = block * sx >= CHART.block;
+    betas.forEach((e, b) => {
+      e.hidden = !showBetas;
+      e.style.left = left(square[0] + (b % 4) * block + m(1));
+      e.style.top = top(square[1] + (Math.floor(b / 4) + 1) * block - m(1));
+    });
+    legend.hidden = !wide;
+    legend.style.left = left(square[0] + side + m(CHART.gap));
+    legend.style.top = top(square[1] + side);
+    legend.style.width = `${CHART.legend}px`;
+  }
+  return {
+    /**
+     * The square the grid is drawn in, inside `rect` (device pixels, GL's origin), with the
+     * labels placed around it. @param {import('../app/viewports.js').Rect} rect
+     */
+    place(rect) {
+      const canvas = ctx.canvas;
+      const sx = canvas.clientWidth / canvas.width || 1;
+      const ox = canvas.offsetLeft;
+      const oy = canvas.offsetTop;
+      const h = canvas.height;
+      if (
+        last[0] === rect[0] &&
+        last[1] === rect[1] &&
+        last[2] === rect[2] &&
+        last[3] === rect[3] &&
+        last[4] === sx &&
+        last[5] === ox &&
+        last[6] === oy &&
+        last[7] === h
+      )
+        return square;
+      last.set([rect[0], rect[1], rect[2], rect[3], sx, ox, oy, h]);
+      layout(rect, sx, ox, oy, h);
+      return square;
+    },
+  };
+}
 
 /** @type {import('../app/page.js').PageModule} */
 export default {
@@ -121,7 +274,7 @@ export default {
     const surface = material('jade');
     const teapot = createTeapot({ level: 8 });
     const model = teapotModelMatrix(mat4.create());
-    const plane = createPlane(2, 1.5);
+    const plane = createPlane(1, 1);
     const views = createViews(ctx, 2, 2, [
       { pt: 'cena, desenhada numa textura', en: 'the scene, drawn into a texture' },
       { pt: 'a textura processada', en: 'the processed texture' },
@@ -154,7 +307,8 @@ export default {
     const show = createShowPass(scene);
     const second = createFrameUniforms(1);
     mat4.lookAt(second.view, [0, 0.3, 2.6], [0, 0, 0], [0, 1, 0]);
-    mat4.fromYRotation(second.model, -0.45);
+    /** The plane's size, the texture's aspect inside PLANE_BOX (set per frame, in place). */
+    const planeSize = new Float32Array([1, 1, 1]);
     /** @type {import('../app/scene.js').Item} */
     const planeItem = {
       mesh: plane,
@@ -302,9 +456,11 @@ export default {
       ]);
       for (const c of checks) {
         const tr = el('tr', {}, checkTable);
-        const name = c.filter === 'blur' ? 'blur' : 'Sobel';
+        ctx.bindText(
+          el('td', {}, tr),
+          c.filter === 'blur' ? { pt: 'desfoque', en: 'blur' } : { pt: 'Sobel', en: 'Sobel' },
+        );
         for (const v of [
-          name,
           c.format.toUpperCase(),
           c.max.toExponential(2),
           c.bound.toExponential(2),
@@ -328,10 +484,16 @@ export default {
     }
 
     let checked = false;
-    /** @type {import('../app/viewports.js').Rect} */
-    const square = [0, 0, 1, 1];
+    const chart = createChart(ctx);
     return {
       params,
+      /** The second scene's plane against the texture it shows, width / height (tests). */
+      get plane() {
+        return {
+          aspect: planeSize[0] / planeSize[1],
+          texture: views.rects[0][2] / views.rects[0][3],
+        };
+      },
       /** The read-back checks (tests read them). */
       get checks() {
         return { filters: checks, gpgpu };
@@ -356,13 +518,17 @@ export default {
         show.draw(out, rects[1]);
         // The second scene: the processed texture on a plane.
         const r2 = rects[2];
+        const aspect = r0[2] / r0[3];
+        const s = Math.min(PLANE_BOX[0] / aspect, PLANE_BOX[1]);
+        planeSize[0] = s * aspect;
+        planeSize[1] = s;
+        mat4.fromYRotation(second.model, -0.45);
+        mat4.scale(second.model, second.model, planeSize);
         updateMatrices(second, r2[2] / r2[3]);
         image.image = out;
         planeItem.viewport = r2;
         scene.draw(planeItem);
-        const r3 = rects[3];
-        fitRect(r3, 1, 1, square);
-        show.draw(gpgpuPass.target(), square);
+        show.draw(gpgpuPass.target(), chart.place(rects[3]));
         views.place();
       },
     };

@@ -1,13 +1,101 @@
 /**
  * The buffers pages, read back: the z-fighting probe lands within 2× of the textbook formula for
  * a 24-bit buffer (and of 2^8 times it for 16 bits), reversed Z beats it far away, the canvas
- * table is this context's own, and the stencil limits where the teapot is drawn.
+ * table is this context's own, and the stencil limits where the teapot is drawn. Raw depth opens
+ * stretched between the teapot's w (readable, still nonlinear); the phone's panel holds its
+ * checkbox.
  */
 import { describe, it, expect } from 'vitest';
 import { openPage, setControl } from '../support/pages.js';
 import { ulp32 } from '../../src/shading/depth.js';
 
+/**
+ * The depth view's teapot (the canvas's top-right quarter, where it is not white, the background):
+ * its darkest and lightest grey, and the share of the quarter that is near white.
+ */
+const depthGreys = (/** @type {import('puppeteer-core').Page} */ page) =>
+  page.evaluate(async () => {
+    await window.__lab.nextFrame();
+    const c = /** @type {HTMLCanvasElement} */ (document.querySelector('canvas'));
+    const g = document.createElement('canvas');
+    g.width = c.width;
+    g.height = c.height;
+    const x = /** @type {CanvasRenderingContext2D} */ (g.getContext('2d'));
+    x.drawImage(c, 0, 0);
+    const w = c.width >> 1;
+    const h = c.height >> 1;
+    const d = x.getImageData(c.width - w, 0, w, h).data;
+    let lo = 255;
+    let hi = 0;
+    let light = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (d[i] > 230) light++;
+      if (d[i] === 255) continue;
+      lo = Math.min(lo, d[i]);
+      hi = Math.max(hi, d[i]);
+    }
+    return { lo, hi, light: light / (d.length / 4) };
+  });
+
 describe.concurrent('buffers', () => {
+  it('raw depth opens stretched, readable on a projector and still nonlinear; as stored it is almost white', async () => {
+    const { page, errors } = await openPage('page.html?p=buffers&capture&scale=0.5');
+    try {
+      // Stretched: the teapot from black (its nearest vertex) to light grey (its farthest); the
+      // line says between which w. Measured: 0 to 204 levels.
+      const stretched = await depthGreys(page);
+      expect(stretched.lo).toBeLessThan(40);
+      expect(stretched.hi).toBeGreaterThan(150);
+      expect(stretched.hi).toBeLessThan(230);
+      const line = await page.$eval('[data-testid=depth-shown]', (e) => e.textContent ?? '');
+      const [w0, w1] = [...line.matchAll(/w = (0\.\d{4})/g)].map((m) => Number(m[1]));
+      expect(line).toMatch(
+        /^Raw depth shown stretched: black at w = 0\.\d{4} \(the nearest vertex/,
+      );
+      // Nonlinear in distance: w at the nearest and farthest distances is the page's formula.
+      const [d0, d1] = [...line.matchAll(/distance (\d+\.\d\d)/g)].map((m) => Number(m[1]));
+      const w = (/** @type {number} */ d) => (20 * (1 - 0.5 / d)) / (20 - 0.5);
+      expect(w0).toBeCloseTo(w(d0), 3);
+      expect(w1).toBeCloseTo(w(d1), 3);
+      // As stored: every pixel of the teapot in the top fifth of the greys.
+      await setControl(page, 'depth shown', 'raw, 0 to 1');
+      const stored = await depthGreys(page);
+      expect(stored.lo).toBeGreaterThan(200);
+      expect(await page.$eval('[data-testid=depth-shown]', (e) => e.textContent)).toMatch(
+        /^Raw depth shown as stored/,
+      );
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('on a phone the preserveDrawingBuffer checkbox is inside the panel', async () => {
+    const { page, errors } = await openPage('page.html?p=buffers&lang=pt', {
+      width: 390,
+      height: 844,
+    });
+    try {
+      const boxes = await page.evaluate(() => {
+        const panel = /** @type {HTMLElement} */ (document.querySelector('.lil-gui.lil-root'));
+        const row = [...document.querySelectorAll('.lil-controller')].find((c) =>
+          c.querySelector('.lil-name')?.textContent?.startsWith('preserveDrawingBuffer'),
+        );
+        const box = /** @type {HTMLElement} */ (row?.querySelector('input'));
+        const r = (/** @type {Element} */ e) => {
+          const b = e.getBoundingClientRect();
+          return [b.left, b.right];
+        };
+        return { panel: r(panel), box: r(box) };
+      });
+      expect(boxes.box[0]).toBeGreaterThanOrEqual(boxes.panel[0]);
+      expect(boxes.box[1]).toBeLessThanOrEqual(boxes.panel[1]);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
   it('depth precision: the probe lands within 2× of Δz ≈ z²(f − n)/(f n 2²⁴); 16 bits 2⁸ times coarser; reversed Z finer far away', async () => {
     const { page, errors } = await openPage('page.html?p=buffers&capture&scale=0.25');
     try {
@@ -75,7 +163,7 @@ describe.concurrent('buffers', () => {
       expect(before.preserve).toBe(false);
       expect(before.first.slice(0, 3)).toEqual([230, 128, 26]);
       expect(before.kept).toBe(false);
-      await setControl(page, 'preserveDrawingBuffer (small canvas)', 'click');
+      await setControl(page, 'preserveDrawingBuffer\n(small canvas)', 'click');
       await page.waitForFunction(() => window.__lab.view.preserve?.preserve === true);
       const after = await page.evaluate(() => window.__lab.view.preserve);
       expect(after.second).toEqual(after.first);

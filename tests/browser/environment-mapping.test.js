@@ -5,7 +5,8 @@
  * some of its faces would pass); it is rendered again only when the scene changes (six passes
  * each time); the eye-space version's reflection on a sphere does not change when the camera
  * orbits (it turns with the camera), the world-space one does; Schlick's worst error is reported
- * for the chosen glass.
+ * for the chosen glass. The page opens where per vertex and per fragment differ visibly (the
+ * sphere at 6 divisions), and the teapot fits its view however the camera turns.
  */
 import { describe, it, expect } from 'vitest';
 import { openPage, setControl } from '../support/pages.js';
@@ -110,7 +111,60 @@ const orbitChange = (
     return sum / ((a.length / 4) * 3);
   }, yaw);
 
+/**
+ * The share of pixels where the left view (per fragment) and the right one (per vertex) differ by
+ * more than 40 levels in a channel: the lesson as a person sees it.
+ */
+const halvesApart = (/** @type {import('puppeteer-core').Page} */ page) =>
+  page.evaluate(async () => {
+    await window.__lab.nextFrame();
+    const c = /** @type {HTMLCanvasElement} */ (document.querySelector('canvas'));
+    const g = document.createElement('canvas');
+    g.width = c.width;
+    g.height = c.height;
+    const x = /** @type {CanvasRenderingContext2D} */ (g.getContext('2d'));
+    x.drawImage(c, 0, 0);
+    const w = c.width >> 1;
+    const a = x.getImageData(0, 0, w, c.height).data;
+    const b = x.getImageData(c.width - w, 0, w, c.height).data;
+    let apart = 0;
+    for (let i = 0; i < a.length; i += 4) {
+      let d = 0;
+      for (let k = 0; k < 3; k++) d = Math.max(d, Math.abs(a[i + k] - b[i + k]));
+      if (d > 40) apart++;
+    }
+    return apart / (a.length / 4);
+  });
+
 describe.concurrent('environment mapping', () => {
+  it('opens where per vertex and per fragment differ visibly; the teapot fits its view at any turn', async () => {
+    const { page, errors } = await openPage('page.html?p=environment-mapping&capture');
+    try {
+      expect(await page.evaluate(() => window.__lab.view.params.object)).toBe('sphere');
+      // Measured: 6.9 % of the pixels on SwiftShader at the default (the horizon and the grid
+      // break at the triangles' edges on the right), 1.6 % with the teapot.
+      const sphere = await halvesApart(page);
+      expect(sphere).toBeGreaterThan(0.04);
+      await setControl(page, 'object', 'teapot');
+      const teapot = await halvesApart(page);
+      expect(sphere).toBeGreaterThan(2 * teapot);
+      // The teapot inside its view (normalised device coordinates within ±1, a margin kept),
+      // from the default camera and turned all the way round.
+      for (const yaw of [0.6, 0, 1.2, 1.8, 2.4, 3, 3.6, 4.2, 4.8, 5.4]) {
+        const e = await page.evaluate(async (y) => {
+          const lab = window.__lab;
+          lab.orbit.set({ yaw: y, pitch: 0.35, distance: 4 });
+          await lab.nextFrame();
+          return lab.view.objectExtent();
+        }, yaw);
+        expect(Math.max(-e[0], e[1], -e[2], e[3]), `yaw ${yaw}: ${e}`).toBeLessThan(0.97);
+      }
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
   it('the dynamic cube map of the sky alone is the static one; six passes only when the spheres move', async () => {
     const { page, errors } = await openPage(
       'page.html?p=environment-mapping&capture&scale=0.25&environment=dynamic',

@@ -59,6 +59,35 @@ describe.concurrent('images', () => {
     }
   });
 
+  it('numbers and words in the page\'s language: 307.200 bytes and "sem perdas" in Portuguese', async () => {
+    const { page, errors } = await openPage('page.html?p=images&capture&scale=0.25&lang=pt');
+    try {
+      await page.waitForFunction(() => window.__lab.view.codecs.length === 3);
+      const seen = () =>
+        page.evaluate(() => ({
+          line: document.querySelector('[data-testid=raw-bytes]')?.textContent,
+          rows: [...document.querySelectorAll('[data-testid=codecs] tr')].map((tr) =>
+            [...tr.children].map((c) => c.textContent),
+          ),
+        }));
+      const pt = await seen();
+      expect(pt.line).toContain('320 × 240 × 4 = 307.200 bytes');
+      expect(pt.rows[1].slice(0, 3)).toEqual(['RGBA', '307.200', '100 %']);
+      expect(pt.rows[2][0]).toBe('PNG');
+      expect(pt.rows[2][5]).toBe('∞ (sem perdas)');
+      expect(JSON.stringify(pt.rows)).not.toMatch(/lossless|\d,\d{3}(?!\d)/);
+      await page.click('header button.lang');
+      await page.waitForFunction(() => document.documentElement.lang === 'en');
+      const en = await seen();
+      expect(en.line).toContain('320 × 240 × 4 = 307,200 bytes');
+      expect(en.rows[1][1]).toBe('307,200');
+      expect(en.rows[2][5]).toBe('∞ (lossless)');
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
   it('a missing image file: a message where the user looks, the code-made texture instead, the rest works', async () => {
     const { page, errors } = await openPage('page.html?p=images&capture&scale=0.25', {
       before: async (p) => {
