@@ -80,61 +80,68 @@ describe.concurrent(
   'every page: accessible in both languages and by keyboard, and its view link opens it',
   () => {
     for (const path of PAGES) {
-      it(path, async () => {
-        const sep = path.includes('?') ? '&' : '?';
-        const index = path === 'index.html';
-        // At a quarter of the pixels: axe reads the page, not the picture.
-        const { page, errors } = await openPage(`${path}${sep}lang=pt&scale=0.25`, {
-          width: 1280,
-          height: 800,
-          waitReady: !index,
-        });
-        let link = '';
-        try {
-          expect(['pt', ...(await seriousViolations(page))]).toEqual(['pt']);
-          expect(['pt', ...(await pointDecimals(page))]).toEqual(['pt']);
-          if (!index) {
-            link = await viewLinkOf(page);
-            const decoded = decodeView(new URL(link).hash);
-            expect([path, decoded.present && decoded.ok]).toEqual([path, true]);
-          }
-          await page.click('header button.lang');
-          await page.waitForFunction(() => document.documentElement.lang === 'en');
-          expect(['en', ...(await seriousViolations(page))]).toEqual(['en']);
-          const keys = await tabWalk(page);
-          // (The message names what was missed, for a report that keeps only its first line.)
-          expect(
-            { path, missing: keys.missing, invisible: keys.invisible },
-            `Tab walk on ${path}: ${JSON.stringify(keys)}`,
-          ).toEqual({
-            path,
-            missing: [],
-            invisible: [],
+      // Four minutes: two loads, four axe runs and a Tab walk; the heaviest pages (buffers, lab,
+      // orange measure on load) took more than the suite's two minutes with the machine ten times
+      // oversubscribed (load 22 on 2 CPUs, 2026-12-22), with or without the service worker.
+      it(
+        path,
+        async () => {
+          const sep = path.includes('?') ? '&' : '?';
+          const index = path === 'index.html';
+          // At a quarter of the pixels: axe reads the page, not the picture.
+          const { page, errors } = await openPage(`${path}${sep}lang=pt&scale=0.25`, {
+            width: 1280,
+            height: 800,
+            waitReady: !index,
           });
-          expect(keys.total).toBeGreaterThan(2);
-          await page.emulateMediaFeatures([{ name: 'prefers-color-scheme', value: 'light' }]);
-          await page.waitForFunction(() => document.documentElement.dataset.theme === 'light');
-          expect(['en light', ...(await seriousViolations(page, ['color-contrast']))]).toEqual([
-            'en light',
-          ]);
-          await page.click('header button.lang');
-          await page.waitForFunction(() => document.documentElement.lang === 'pt-BR');
-          expect(['pt light', ...(await seriousViolations(page, ['color-contrast']))]).toEqual([
-            'pt light',
-          ]);
-          expect(errors).toEqual([]);
-        } finally {
-          await page.close();
-        }
-        if (index) return;
-        const b = await openPage(link.slice(link.indexOf('page.html')));
-        try {
-          const status = await b.page.$eval('.status', (e) => e.textContent ?? '');
-          expect([path, status, b.errors]).toEqual([path, '', []]);
-        } finally {
-          await b.page.close();
-        }
-      });
+          let link = '';
+          try {
+            expect(['pt', ...(await seriousViolations(page))]).toEqual(['pt']);
+            expect(['pt', ...(await pointDecimals(page))]).toEqual(['pt']);
+            if (!index) {
+              link = await viewLinkOf(page);
+              const decoded = decodeView(new URL(link).hash);
+              expect([path, decoded.present && decoded.ok]).toEqual([path, true]);
+            }
+            await page.click('header button.lang');
+            await page.waitForFunction(() => document.documentElement.lang === 'en');
+            expect(['en', ...(await seriousViolations(page))]).toEqual(['en']);
+            const keys = await tabWalk(page);
+            // (The message names what was missed, for a report that keeps only its first line.)
+            expect(
+              { path, missing: keys.missing, invisible: keys.invisible },
+              `Tab walk on ${path}: ${JSON.stringify(keys)}`,
+            ).toEqual({
+              path,
+              missing: [],
+              invisible: [],
+            });
+            expect(keys.total).toBeGreaterThan(2);
+            await page.emulateMediaFeatures([{ name: 'prefers-color-scheme', value: 'light' }]);
+            await page.waitForFunction(() => document.documentElement.dataset.theme === 'light');
+            expect(['en light', ...(await seriousViolations(page, ['color-contrast']))]).toEqual([
+              'en light',
+            ]);
+            await page.click('header button.lang');
+            await page.waitForFunction(() => document.documentElement.lang === 'pt-BR');
+            expect(['pt light', ...(await seriousViolations(page, ['color-contrast']))]).toEqual([
+              'pt light',
+            ]);
+            expect(errors).toEqual([]);
+          } finally {
+            await page.close();
+          }
+          if (index) return;
+          const b = await openPage(link.slice(link.indexOf('page.html')));
+          try {
+            const status = await b.page.$eval('.status', (e) => e.textContent ?? '');
+            expect([path, status, b.errors]).toEqual([path, '', []]);
+          } finally {
+            await b.page.close();
+          }
+        },
+        240_000,
+      );
     }
   },
 );

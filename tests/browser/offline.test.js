@@ -6,7 +6,8 @@
  * - after one visit to the index, with the network off (the DevTools protocol's emulation for
  *   the tab and for the service worker, and a server that answers nothing), every page of the
  *   course draws its first frame with no failed request, and so do the editor (its lazily loaded
- *   chunk) and a page's plot (uPlot, loaded on first use); nothing reaches the server;
+ *   chunk) and a page's plot (uPlot, loaded on first use); nothing reaches the server but the
+ *   browser's own checks for a new sw.js;
  * - a new build at the same address reaches the returning visitor: a page nothing was done on
  *   takes it at once; a page being used says a new version is ready and the next load takes it;
  *   the student's storage (`shading-lab:*`: edits, exercise progress, language, theme) survives.
@@ -238,7 +239,9 @@ describe('offline, and new versions reaching a returning visitor', () => {
       expect((await firstFrame(page)).error).toBeNull();
       await until(page, () => !!document.querySelector('.uplot canvas'), failures);
       expect(failures).toEqual([]);
-      expect(offlineHits).toEqual([]);
+      // Nothing but the browser's own checks for a new worker (its script, asked for past the
+      // emulation, from the browser itself: failed, as offline, and nothing depends on them).
+      expect(offlineHits.filter((u) => u !== `${SUBPATH}sw.js`)).toEqual([]);
     } finally {
       offline = false;
       for (const s of workers) {
