@@ -321,7 +321,7 @@ export const pages = [
     },
     load: () => import('./pages/environment-mapping.js'),
     captures: [
-      { name: 'teapot-reflect' },
+      { name: 'teapot-reflect', query: 'object=teapot' },
       { name: 'sphere-fresnel-inside', query: 'object=sphere&divisions=4&mode=exact&inside=1' },
       { name: 'eye-space', query: 'space=eye&mode=refract' },
       { name: 'dynamic', query: 'object=sphere&divisions=16&environment=dynamic&orbit=60' },
