@@ -26,8 +26,12 @@ bindText(intro, {
   pt: 'MAC420/5744, Aula #6 (Marcel P. Jackowski). Cada seção da aula, ao vivo e editável no navegador.',
   en: 'MAC420/5744, Lecture 6 (Marcel P. Jackowski). Each section of the lecture, live and editable in the browser.',
 });
-const list = el('ol', { class: 'toc' }, root);
-for (const p of pages) {
+/**
+ * One entry of a list: its title (a link to its page when it has one, a reading, or "coming"),
+ * the slides it covers and its summary.
+ * @param {HTMLElement} list @param {import('../course.js').PageEntry} p
+ */
+function entry(list, p) {
   const li = el('li', { 'data-page': p.id }, list);
   if (p.load) {
     const a = el('a', { href: `page.html?p=${encodeURIComponent(p.id)}` }, li);
@@ -42,11 +46,11 @@ for (const p of pages) {
     const tag = el('span', { class: 'coming' }, li);
     bindText(tag, { pt: 'em breve', en: 'coming' });
   }
-  const slides = el('div', { class: 'slides' }, li);
-  bindText(slides, p.slides);
-  const sum = el('div', { class: 'summary' }, li);
-  bindText(sum, p.summary);
+  bindText(el('div', { class: 'slides' }, li), p.slides);
+  bindText(el('div', { class: 'summary' }, li), p.summary);
 }
+const list = el('ol', { class: 'toc' }, root);
+for (const p of pages) entry(list, p);
 
 // The Exercício-programa: the exercises, in the lecture's order, each checked in the browser.
 const exHead = el('h2', { class: 'exercises-title' }, root);
@@ -60,12 +64,4 @@ bindText(exIntro, {
   en: 'Each exercise gives the task, a starter shader and a “Check” button: your program against the site’s solution, over views, lights and materials, some of them not shown. “Export submission” writes the file the lecturer grades with npm run grade.',
 });
 const exList = el('ol', { class: 'exercises' }, root);
-for (const p of exercisePages) {
-  const li = el('li', { 'data-page': p.id }, exList);
-  const a = el('a', { href: `page.html?p=${encodeURIComponent(p.id)}` }, li);
-  bindText(a, p.title);
-  const slides = el('div', { class: 'slides' }, li);
-  bindText(slides, p.slides);
-  const sum = el('div', { class: 'summary' }, li);
-  bindText(sum, p.summary);
-}
+for (const p of exercisePages) entry(exList, p);
