@@ -55,6 +55,9 @@ export function startOffline(header) {
   note.hidden = true;
   header.appendChild(note);
   const text = el('span', {}, note);
+  // Bound from the start: a message said later rebinds it, so the language's listeners stay
+  // as many as the page began with (scene.test counts them across a tour of every page).
+  bindText(text, { pt: '', en: '' });
   const button = el('button', { type: 'button', 'data-testid': 'update-now' }, note);
   bindText(button, { pt: 'Atualizar agora', en: 'Update now' });
   button.hidden = true;
