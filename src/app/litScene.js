@@ -1,7 +1,8 @@
 /**
  * Renderer for the lights-and-materials pages: up to four lights (the shader is compiled for
- * exactly the number enabled, NUM_LIGHTS), shading per fragment (Phong), per vertex (Gouraud) or
- * flat (a mesh with face normals drawn per fragment), and small markers at the point lights.
+ * exactly the number enabled, NUM_LIGHTS), shading per fragment (Phong) or per vertex (Gouraud;
+ * flat is per vertex on a mesh with face normals, geometry/normals.js flatShaded), and small
+ * markers at the point lights.
  * Everything per frame writes into arrays made once.
  */
 import { mat4 } from 'gl-matrix';

@@ -39,11 +39,13 @@ const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
  *   weighting?: import('../geometry/normals.js').Weighting }>>}
  */
 const SHADINGS = Object.freeze({
+  // One normal per triangle, the model at its vertices (slide "Vetor normal": their colours are
+  // nearly the same): per vertex, as Gouraud, on a mesh whose vertices are not shared.
   flat: {
     label: { pt: 'plana (flat)', en: 'flat' },
     short: { pt: 'plana', en: 'flat' },
     color: '#95a5a6',
-    mode: 'phong',
+    mode: 'gouraud',
   },
   gouraud: {
     label: { pt: 'Gouraud', en: 'Gouraud' },
@@ -88,10 +90,10 @@ const SHADINGS = Object.freeze({
 });
 export const LAB_SHADINGS = Object.freeze(Object.keys(SHADINGS));
 /**
- * The sphere as a setting builds it: flat (face normals), analytic normals n = p (Gouraud, Phong,
- * Phong fp16), or averaged from the faces: the seam and pole copies welded, then the faces'
- * normals averaged at each vertex, unweighted as the slide does ('phong-averaged'), by area or by
- * the angle at the vertex (the normal method as a knob).
+ * The sphere as a setting builds it: flat (face normals, each triangle's three vertices its own),
+ * analytic normals n = p (Gouraud, Phong, Phong fp16), or averaged from the faces: the seam and
+ * pole copies welded, then the faces' normals averaged at each vertex, unweighted as the slide
+ * does ('phong-averaged'), by area or by the angle at the vertex (the normal method as a knob).
  * @param {string} shading @param {number} level
  * @returns {import('../gl/buffers.js').Mesh}
  */

@@ -453,14 +453,15 @@ describe('Gouraud against Phong, measured on the page', () => {
       const above = await page.$$eval('[data-testid^=above-]', (tds) =>
         tds.map((td) => td.textContent ?? ''),
       );
-      // And the table says what the numbers say: the median ± half the spread above the noise,
-      // else "below noise" with the noise, to the clock's decimals.
+      // And the table says what the numbers say, in the heading's unit (ms): the median ± half
+      // the spread above the noise, else "< noise (noise)", to the clock's decimals (a number
+      // kept with its sign by a no-break space).
       const digits = out.method === 'timer query' ? 3 : 2;
       expect(above.slice(0, 3)).toEqual(
         costs.map((c) =>
           c.belowNoise
-            ? `below noise (< ${c.noise.toFixed(digits)} ms)`
-            : `+${c.median.toFixed(digits)} ms ± ${(c.iqr / 2).toFixed(digits)}`,
+            ? `<\u00a0${c.noise.toFixed(digits)} (noise)`
+            : `+${c.median.toFixed(digits)}\u00a0± ${(c.iqr / 2).toFixed(digits)}`,
         ),
       );
       expect(errors).toEqual([]);
@@ -484,7 +485,9 @@ describe('Gouraud against Phong, measured on the page', () => {
       expect(await page.$eval('[data-testid=stale]', (e) => e.textContent)).toMatch(
         /measured at level 3, shininess 80; the view has changed/,
       );
-      expect(await page.$eval('[data-testid=measurements]', (e) => e.className)).toBe('stale');
+      expect(
+        await page.$eval('[data-testid=measurements]', (e) => e.classList.contains('stale')),
+      ).toBe(true);
       const out = await page.evaluate(() => window.__lab.view.measure());
       expect(out.method).toBeTruthy();
       expect(
