@@ -43,11 +43,14 @@ export function createEditWatch({
         },
         'error',
       ),
-    edited: (ms) => {
+    edited: (ms, heldMs) => {
       if (lost()) return;
       const id = page();
       markUnverified(store, id, false);
       lab.editedFrameMs = ms;
+      // The longest the page went without checking the frame (frameWatch.js): near the frame's
+      // time when something held the page while it ran (then "not finished" could not be said).
+      lab.editedFrameHeldMs = heldMs;
       lab.editsVerified = (lab.editsVerified ?? 0) + 1;
       if (showing()) status(null); // "not finished" is no longer true
       if (!guardedLoops(gl)) return;

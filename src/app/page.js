@@ -145,25 +145,38 @@ async function main() {
           skipped = false;
           return;
         }
-        if (capture) {
-          const errs = glErrors(gl);
-          if (errs.length) fail(`WebGL error after frame ${lab.frames}: ${errs.join(', ')}`);
-        }
+        const frame = lab.frames;
+        gpu.after(watchNext);
+        watchNext = false;
+        // Reading GL errors waits for the frame to finish: after a watched one, once its fence
+        // says so (gpuWatch.js), so the page is not held while it runs.
+        if (capture) gpu.whenIdle(() => checkErrors(frame));
         lab.frames++;
         if (settled()) lab.ready = true;
         sceneReport.update();
-        gpu.after(watchNext);
-        watchNext = false;
         links.afterFrame();
       },
     },
   );
   const invalidate = () => loop.invalidate();
+  /** Capture mode: a frame's GL errors fail the capture. @param {number} frame */
+  const checkErrors = (frame) => {
+    const errs = glErrors(gl);
+    if (errs.length) fail(`WebGL error after frame ${frame}: ${errs.join(', ')}`);
+  };
+  /**
+   * The canvas sized to its stage, and drawn. A new drawing-buffer size waits for the GPU (a
+   * resize during a 13.5 s frame held the page 13.2 s): while a watched frame runs it is done
+   * when that frame finished (gpuWatch.js `whenIdle`), so the page can say the frame is late.
+   */
+  const resize = () => {
+    size();
+    invalidate();
+  };
   if (!capture) {
     bindOrbit(canvas, orbit, invalidate);
     new ResizeObserver(() => {
-      size();
-      invalidate();
+      gpu.whenIdle(resize);
       // The stage's height: where it sticks above the code (a narrow screen), nothing scrolled
       // into view or focused may hide under it (style.css, scroll-padding-top).
       document.documentElement.style.setProperty('--stage-h', `${stage.offsetHeight}px`);
@@ -224,10 +237,7 @@ async function main() {
       gui,
       isFull,
       status,
-      resized: () => {
-        size();
-        invalidate();
-      },
+      resized: () => gpu.whenIdle(resize),
     });
   }
 

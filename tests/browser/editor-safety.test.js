@@ -169,6 +169,14 @@ describe('the loop guard', () => {
     const { page, errors } = r;
     await openEditor(page);
     const verified = await page.evaluate(() => window.__lab.editsVerified ?? 0);
+    // Not within 2 s of the navigation: a second after it, the renderer tears down the last
+    // document's compositor (Chromium's WidgetBase::Shutdown; the tab was another test's), and that
+    // waits for the GPU process, which on SwiftShader waits for the heavy frame: the page is held
+    // for the rest of the frame, and no page can be heard then (traced: ProxyMain::Stop, 1840 ms of
+    // a 1920 ms frame, from 59 ms after its fence; a failing run went 1914 ms, the whole frame,
+    // without a check). On a quiet machine the edit's frame came at 0.9 s, inside that second. A student does not leave a page and run a heavy edit in the next
+    // one within it, so this is the browser's teardown kept out, not the page's own behaviour.
+    await page.waitForFunction(() => performance.now() > 2000);
     // Said while the frame runs: a record the page keeps (an observer installed before the edit)
     // holds the first "not finished" notice with the verified count and status line at that
     // moment, so a test's poll that comes late under load cannot miss it.
@@ -176,8 +184,13 @@ describe('the loop guard', () => {
       const notice = /** @type {HTMLElement} */ (
         document.querySelector('[data-testid=gpu-notice]')
       );
-      const rec = /** @type {any} */ ({ seen: false });
+      const rec = /** @type {any} */ ({ seen: false, longTasks: [] });
       /** @type {any} */ (window).__lateNotice = rec;
+      // What held the page, if anything did: its long tasks from here on (for the message).
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries())
+          rec.longTasks.push(`${Math.round(e.duration)} ms at ${Math.round(e.startTime)}`);
+      }).observe({ type: 'longtask' });
       new MutationObserver((_, obs) => {
         if (!/has not finished after \d+\.\d s/.test(notice.textContent ?? '')) return;
         Object.assign(rec, {
@@ -202,8 +215,16 @@ describe('the loop guard', () => {
     const at = await page.evaluate(() => ({
       .../** @type {any} */ (window).__lateNotice,
       frameMs: window.__lab.editedFrameMs,
+      heldMs: window.__lab.editedFrameHeldMs,
+      now: Math.round(performance.now()),
     }));
-    expect(at.seen, `no "not finished" notice; the frame took ${at.frameMs} ms`).toBe(true);
+    // The page's own checks of the frame's fence are about 50 ms apart when nothing holds it: a
+    // gap as long as the frame says something held the page (the browser's own waits, such as
+    // the teardown above, show in no long task; the page's own do).
+    expect(
+      at.seen,
+      `no "not finished" notice; the frame took ${at.frameMs} ms, the page went ${at.heldMs} ms without checking it; long tasks: ${at.longTasks.join(', ') || 'none'} (now ${at.now})`,
+    ).toBe(true);
     expect(at.notice).toMatch(/has not finished after/);
     expect(at.verified).toBe(verified);
     expect(at.status).toMatch(/has not finished after/);
