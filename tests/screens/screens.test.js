@@ -97,6 +97,11 @@ describe.concurrent('screenshots of every page', () => {
           await page.waitForFunction(() => document.documentElement.dataset.theme === 'light');
         }
         await page.evaluate(() => document.fonts.ready.then(() => null));
+        // The switches back and forth start lil-gui's 300 ms border-colour transition on its
+        // folders' titles: the picture is taken when every running transition has ended.
+        await page.evaluate(() =>
+          Promise.all(document.getAnimations().map((a) => a.finished)).then(() => null),
+        );
         // The whole page down to 1500 px (header, picture, panel, the text's start; below it, more
         // of the same text at a megabyte a reference).
         const height = await page.evaluate(() => document.documentElement.scrollHeight);
