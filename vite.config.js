@@ -16,7 +16,7 @@ export default defineConfig({
   plugins: [
     wasm(),
     immutableAssets(),
-    // Offline and installable (src/app/offline.js): a service worker that Workbox writes at build
+    // Offline and installable (src/app/host/offline.js): a service worker that Workbox writes at build
     // time, precaching every file a page may ask for (the HTML, every hashed script, style, the
     // WebAssembly, the texture, the icons), so that after one visit every page opens with no
     // network; a web app manifest. Registered by the page itself ('prompt': a new version waits

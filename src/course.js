@@ -8,7 +8,7 @@
  * @typedef {{ pt: string, en: string }} Msg
  * @typedef {{ name: string, query?: string }} Capture  query: extra URL parameters for that state
  * @typedef {{ id: string, slides: Msg, title: Msg, summary: Msg,
- *   load?: () => Promise<{ default: import('./app/page.js').PageModule }>,
+ *   load?: () => Promise<{ default: import('./app/host/page.js').PageModule }>,
  *   captures?: Capture[], reading?: boolean, exercise?: string }} PageEntry
  *   reading: a slide that is a reading, not a page (listed in the index, never "coming");
  *   exercise: the id of the exercise the page is (src/exercises/catalog.js)

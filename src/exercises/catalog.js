@@ -7,7 +7,7 @@
  */
 
 /**
- * @typedef {import('../app/i18n.js').Msg} Msg
+ * @typedef {import('../app/ui/i18n.js').Msg} Msg
  * @typedef {{ yaw: number, pitch: number, distance: number }} View  the camera on a sphere
  *   around the origin, looking at it (radians; distance in model units)
  * @typedef {{ position: number[], ambient: number[], diffuse: number[], specular: number[],

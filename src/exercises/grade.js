@@ -140,7 +140,7 @@ export const passes = (c, tol) => c.nonFinite === 0 && c.share <= tol.share;
  * and the share. Null when nothing is wrong. `lit: false` for a picture that is not shaded (a
  * texture or a reflection): the regions are named by brightness, with no lighting advice.
  * @param {Pick<Comparison, 'regions'|'off'|'nonFinite'>} c @param {{ lit?: boolean }} [opts]
- * @returns {import('../app/i18n.js').Msg|null}
+ * @returns {import('../app/ui/i18n.js').Msg|null}
  */
 export function whereWrong(c, { lit = true } = {}) {
   const total = c.off + c.nonFinite;
@@ -157,7 +157,7 @@ export function whereWrong(c, { lit = true } = {}) {
     en: `${pct} % of the wrong pixels are ${where.en}.`,
   };
 }
-/** @type {Record<Region, import('../app/i18n.js').Msg>} */
+/** @type {Record<Region, import('../app/ui/i18n.js').Msg>} */
 const REGION_TEXT = {
   highlight: {
     pt: 'no brilho especular (os 3 % mais claros do objeto): veja o termo especular',
@@ -181,7 +181,7 @@ const REGION_TEXT = {
   },
 };
 
-/** @type {Record<Region, import('../app/i18n.js').Msg>} */
+/** @type {Record<Region, import('../app/ui/i18n.js').Msg>} */
 const UNLIT_REGION_TEXT = {
   highlight: {
     pt: 'na parte mais clara da imagem (os 3 % mais claros do objeto)',

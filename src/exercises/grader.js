@@ -10,19 +10,19 @@ import { formatDiagnostic } from '../gl/preprocess.js';
 
 /**
  * @typedef {import('./catalog.js').Exercise} Exercise
- * @typedef {{ id: string, shown: boolean, label: import('../app/i18n.js').Msg, pass: boolean,
+ * @typedef {{ id: string, shown: boolean, label: import('../app/ui/i18n.js').Msg, pass: boolean,
  *   share: number, off: number, nonFinite: number, maxError: number, capped: number }} CheckResult
  *   capped: pixels whose loops the guard stopped (the check fails)
  * @typedef {{ exercise: string, compiled: boolean, diagnostics: string[], pass: boolean,
- *   score: number, checks: CheckResult[], mistake: { id: string, says: import('../app/i18n.js').Msg,
- *   link: { page: string, label: import('../app/i18n.js').Msg } }|null,
- *   where: import('../app/i18n.js').Msg|null, tolerance: import('./grade.js').Tolerance,
+ *   score: number, checks: CheckResult[], mistake: { id: string, says: import('../app/ui/i18n.js').Msg,
+ *   link: { page: string, label: import('../app/ui/i18n.js').Msg } }|null,
+ *   where: import('../app/ui/i18n.js').Msg|null, tolerance: import('./grade.js').Tolerance,
  *   size: number, capped: number }} Result  what a grading found (JSON: a submission carries
  *   it); capped: pixels whose loops the guard stopped (such a text never passes)
  */
 
 /**
- * @param {import('../app/scene.js').Scene} scene @param {Exercise} exercise
+ * @param {import('../app/scene/scene.js').Scene} scene @param {Exercise} exercise
  */
 export function createGrader(scene, exercise) {
   const harness = createHarness(scene, exercise);

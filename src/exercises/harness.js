@@ -86,7 +86,7 @@ function cornerTexture(mesh) {
 }
 
 /**
- * @param {import('../app/scene.js').Scene} scene
+ * @param {import('../app/scene/scene.js').Scene} scene
  * @param {Exercise} exercise
  */
 export function createHarness(scene, exercise) {
@@ -148,7 +148,7 @@ export function createHarness(scene, exercise) {
       );
     }
   }
-  /** @type {import('../app/scene.js').Item} */
+  /** @type {import('../app/scene/scene.js').Item} */
   const item = {
     mesh,
     program: undefined,

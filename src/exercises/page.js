@@ -10,10 +10,10 @@
 import { exerciseOfPage, exercisePageId } from './catalog.js';
 import { createGrader } from './grader.js';
 import { makeSubmission, submissionFileName, encodeSubmissionLink } from './submission.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { numbersIn } from '../app/i18n.js';
-import { createViews } from '../app/viewports.js';
-import { originalText } from '../app/programs.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { numbersIn } from '../app/ui/i18n.js';
+import { createViews } from '../app/scene/viewports.js';
+import { originalText } from '../app/scene/programs.js';
 import { LOOP_CAP } from '../gl/loopGuard.js';
 
 /** The site's version, written into a submission (package.json, at build time). */
@@ -51,7 +51,7 @@ const plainResult = (r) => {
   return rest;
 };
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   camera: false,
   mount(ctx) {

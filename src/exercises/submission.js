@@ -8,7 +8,7 @@
  *     "site": "<version>", "texts": { "<file>": "<GLSL>" }, "result": { ... }, "created": "<ISO>" }
  */
 
-import { encodeShareLink } from '../app/edits.js';
+import { encodeShareLink } from '../app/editor/edits.js';
 
 const FORMAT = 'shading-lab-submission';
 const VERSION = 1;
@@ -21,7 +21,7 @@ const MAX_NAME = 120;
  * @typedef {{ format: string, version: number, exercise: string, student: string, site: string,
  *   texts: Record<string, string>, result: any, created: string }} Submission
  * @typedef {{ ok: true, submission: Submission } | { ok: false, reason: string,
- *   message: import('../app/i18n.js').Msg }} Parsed
+ *   message: import('../app/ui/i18n.js').Msg }} Parsed
  */
 
 /**
@@ -122,7 +122,7 @@ export function parseSubmission(text, exerciseOf) {
   };
 }
 
-/** @param {string} reason @param {import('../app/i18n.js').Msg} message @returns {Parsed} */
+/** @param {string} reason @param {import('../app/ui/i18n.js').Msg} message @returns {Parsed} */
 const refuse = (reason, message) => ({ ok: false, reason, message });
 
 /**

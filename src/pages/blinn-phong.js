@@ -4,8 +4,8 @@
  * "Atenuação por distância", "Especificando fontes de luz / materiais", "Tonalização suave".
  */
 import { LECTURE, STUDIO, copyPreset } from '../shading/presets.js';
-import { sphereLightParams, assignInPlace } from '../app/controls.js';
-import { createSphereScene } from '../app/sphereScene.js';
+import { sphereLightParams, assignInPlace } from '../app/panel/controls.js';
+import { createSphereScene } from '../app/scene/sphereScene.js';
 
 const PRESETS = { lecture: LECTURE, studio: STUDIO };
 
@@ -53,7 +53,7 @@ const TEXT = {
   at high β. The per-vertex view does not change: vertex shaders are highp by default.</p>`,
 };
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const changed = () => ctx.invalidate();

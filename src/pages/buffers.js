@@ -14,17 +14,17 @@
 import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
 import { createDisc, FULL_SCREEN_QUAD } from '../geometry/quad.js';
-import { createLitScene } from '../app/litScene.js';
-import { createViews } from '../app/viewports.js';
+import { createLitScene } from '../app/scene/litScene.js';
+import { createViews } from '../app/scene/viewports.js';
 import { material, lightRig } from '../shading/materials.js';
 import { depthResolution } from '../shading/depth.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { numbers, numbersIn } from '../app/i18n.js';
-import { measureLater } from '../app/measureLater.js';
-import { createShowPass, SHOW } from '../app/showPass.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { numbers, numbersIn } from '../app/ui/i18n.js';
+import { measureLater } from '../app/measure/measureLater.js';
+import { createShowPass, SHOW } from '../app/scene/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 import { createPreserveDemo } from '../gl/preserveDemo.js';
-import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/measure/plot.js';
 
 /** @typedef {import('../gl/renderer.js').DrawState} DrawState */
 
@@ -98,7 +98,7 @@ function windowDepth(d, near, far) {
   return (far * (1 - near / d)) / (far - near);
 }
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const { scene } = ctx;
@@ -287,7 +287,7 @@ export default {
       { pt: 'conteúdo do estêncil', en: 'stencil contents' },
     ]);
 
-    /** @type {import('../app/viewports.js').Rect} */
+    /** @type {import('../app/scene/viewports.js').Rect} */
     const whole = [0, 0, 1, 1];
     const show = createShowPass(scene);
     const identity = mat4.create();
@@ -296,7 +296,7 @@ export default {
       projectionMatrix: identity,
       color: new Float32Array([1, 1, 1, 1]),
     };
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const maskItem = {
       mesh: disc,
       features: { shading: 'unlit' },
@@ -349,7 +349,7 @@ export default {
     const stencilTarget = {};
     /** The disc's scale, round in a view of this aspect. */
     const discScale = [1, 1, 1];
-    /** @type {import('../app/litScene.js').DrawOptions} */
+    /** @type {import('../app/scene/litScene.js').DrawOptions} */
     const colourPass = {
       model,
       doubleSided: true,
@@ -358,9 +358,9 @@ export default {
       far: 0,
       label: 'teapot',
     };
-    /** @type {import('../app/litScene.js').DrawOptions} */
+    /** @type {import('../app/scene/litScene.js').DrawOptions} */
     const maskPass = { model, target: null, state: WHERE_ONE, near: 0, far: 0, label: 'teapot' };
-    /** @type {import('../app/litScene.js').DrawOptions} */
+    /** @type {import('../app/scene/litScene.js').DrawOptions} */
     const outlineTeapotPass = {
       model,
       target: null,
@@ -369,7 +369,7 @@ export default {
       far: 0,
       label: 'teapot',
     };
-    /** @type {import('../app/litScene.js').DrawOptions} */
+    /** @type {import('../app/scene/litScene.js').DrawOptions} */
     const outlinePass = {
       model: outlineModel,
       target: null,
@@ -379,7 +379,7 @@ export default {
       color: OUTLINE,
       label: 'teapot',
     };
-    /** @type {import('../app/litScene.js').DrawOptions} */
+    /** @type {import('../app/scene/litScene.js').DrawOptions} */
     const marksPass = {
       model,
       target: null,
@@ -426,7 +426,7 @@ export default {
         { pt: 'buffer do canvas', en: 'canvas buffer' },
         { pt: 'lido deste navegador', en: 'read from this browser' },
       ]);
-      /** @type {[import('../app/i18n.js').Msg, string][]} */
+      /** @type {[import('../app/ui/i18n.js').Msg, string][]} */
       const rows = [
         [
           { pt: 'n × m (pixels do buffer)', en: 'n × m (buffer pixels)' },

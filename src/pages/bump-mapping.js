@@ -12,16 +12,16 @@
  * the surface than a dimple and the differences between neighbouring pixels are not the slope.
  */
 import { mat4, vec3, vec4 } from 'gl-matrix';
-import { createViews } from '../app/viewports.js';
+import { createViews } from '../app/scene/viewports.js';
 import { bakeDimples, bakeNormalMap } from '../shading/dimples.js';
 import { mikkTangents } from '../geometry/mikk.js';
 import { NO_CULL } from '../gl/renderer.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { measureLater } from '../app/measureLater.js';
-import { summarize } from '../app/stats.js';
-import { numbers, numbersIn } from '../app/i18n.js';
-import { staleMark } from '../app/staleMark.js';
-import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { measureLater } from '../app/measure/measureLater.js';
+import { summarize } from '../app/measure/stats.js';
+import { numbers, numbersIn } from '../app/ui/i18n.js';
+import { staleMark } from '../app/panel/staleMark.js';
+import { createBumpSphere, unitSphere } from '../app/scene/bumpSphere.js';
 
 /** The height texture's size (texels over u and v). */
 const HEIGHT_SIZE = [1024, 512];
@@ -84,7 +84,7 @@ const WAY_NAMES = {
   normalmap: { pt: '(3) mapa de normais, MikkTSpace', en: '(3) normal map, MikkTSpace' },
 };
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const { scene } = ctx;
@@ -215,7 +215,7 @@ export default {
       bump.normalMap = way === 'normalmap';
       return bump;
     };
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const item = {
       mesh,
       features: bump,

@@ -7,9 +7,9 @@
  * more beyond the noise, app/stats.js) gives the crossover, and the current view is marked.
  */
 import { createTeapot } from '../geometry/teapot.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { summarize, believedTimes, dearer, crossover } from '../app/stats.js';
-import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { summarize, believedTimes, dearer, crossover } from '../app/measure/stats.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/measure/plot.js';
 
 const SWEEP_LEVELS = Object.freeze([1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64]);
 const SWEEP_SIZES = Object.freeze([64, 128, 256, 512, 1024]);
@@ -22,8 +22,8 @@ const SWEEP_SIZE = 256;
  */
 
 /**
- * @param {import('../app/page.js').PageContext} ctx
- * @param {{ litScene: ReturnType<typeof import('../app/litScene.js').createLitScene>,
+ * @param {import('../app/host/page.js').PageContext} ctx
+ * @param {{ litScene: ReturnType<typeof import('../app/scene/litScene.js').createLitScene>,
  *   params: any, model: import('gl-matrix').mat4, currentLevel: () => number }} parts
  */
 export function createCrossover(ctx, { litScene, params, model, currentLevel }) {
@@ -56,9 +56,9 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
    */
   async function point(mesh, size, rounds) {
     const target = frame.target('crossover', size, size);
-    const rect = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, size, size]);
+    const rect = /** @type {import('../app/scene/viewports.js').Rect} */ ([0, 0, size, size]);
     const one = new Uint8Array(4);
-    const onePixel = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, 1, 1]);
+    const onePixel = /** @type {import('../app/scene/viewports.js').Rect} */ ([0, 0, 1, 1]);
     const opts = { model, doubleSided: false, target, label: 'teapot (sweep)' };
     const variant = (/** @type {'gouraud'|'phong'} */ mode) => ({
       name: mode,
@@ -205,7 +205,7 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
       for (const c of charts) c.destroy();
       plots.replaceChildren();
       const width = Math.min(520, ctx.text.clientWidth || 520);
-      const series = (/** @type {import('../app/i18n.js').Msg} */ xLabel) => [
+      const series = (/** @type {import('../app/ui/i18n.js').Msg} */ xLabel) => [
         { label: ctx.t(xLabel) },
         { label: 'Gouraud', stroke: '#3498db', points: { show: true } },
         { label: 'Phong', stroke: '#e67e22', points: { show: true } },
@@ -218,7 +218,7 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
       ];
       const plot = (
         /** @type {Point[]} */ pts,
-        /** @type {import('../app/i18n.js').Msg} */ xLabel,
+        /** @type {import('../app/ui/i18n.js').Msg} */ xLabel,
         /** @type {(p: Point) => boolean} */ isCurrent,
       ) =>
         new UPlot(

@@ -14,17 +14,17 @@ import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
 import { flatShaded } from '../geometry/normals.js';
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
-import { createLitScene } from '../app/litScene.js';
-import { BACKGROUND, FULL_SCREEN } from '../app/scene.js';
+import { createLitScene } from '../app/scene/litScene.js';
+import { BACKGROUND, FULL_SCREEN } from '../app/scene/scene.js';
 import { lightRig, material } from '../shading/materials.js';
 import { teapotModelMatrix } from './teapot.js';
-import { createViews } from '../app/viewports.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { measureLater } from '../app/measureLater.js';
-import { staleMark } from '../app/staleMark.js';
-import { numbers, numbersIn } from '../app/i18n.js';
+import { createViews } from '../app/scene/viewports.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { measureLater } from '../app/measure/measureLater.js';
+import { staleMark } from '../app/panel/staleMark.js';
+import { numbers, numbersIn } from '../app/ui/i18n.js';
 import { createCrossover } from './compare-crossover.js';
-import { believedTimes, costAbove } from '../app/stats.js';
+import { believedTimes, costAbove } from '../app/measure/stats.js';
 
 const MEASURE_SIZE = 256;
 /**
@@ -74,8 +74,8 @@ function median(s, digits) {
  * A cost above the unlit floor (app/stats.js costAbove), in the heading's unit (ms): "+median ±
  * half the interquartile range", or "< noise (noise)" where it is not above the noise (never a
  * negative number); a narrow cell wraps only after the ± or before "(noise)".
- * @param {import('../app/stats.js').Cost} c @param {number} digits
- * @returns {import('../app/i18n.js').Msg}
+ * @param {import('../app/measure/stats.js').Cost} c @param {number} digits
+ * @returns {import('../app/ui/i18n.js').Msg}
  */
 export function costText(c, digits) {
   if (!(c.n > 0)) return { pt: '—', en: '—' };
@@ -119,7 +119,7 @@ export function rampLevels(scale) {
  * levels under it, the unit beside it. On the picture like the views' labels (style.css .vlabel:
  * light text on a dark backing, readable in either theme, and larger full screen: its sizes are in
  * em), moved only when the view moves and rewritten only when the scale changes.
- * @param {import('../app/page.js').PageContext} ctx
+ * @param {import('../app/host/page.js').PageContext} ctx
  */
 function createDifferenceLegend(ctx) {
   const box = el('div', { class: 'vlabel', 'data-testid': 'difference-scale' }, ctx.stage);
@@ -172,7 +172,7 @@ function createDifferenceLegend(ctx) {
      * Over the bottom left of the view `r` (GL pixels, from the bottom), as wide as the view
      * allows: the bar up to 12 em; the unit beside it while the bar keeps 7 em, the stops between
      * the ends while it keeps 10 em (a phone's view is narrow).
-     * @param {import('../app/viewports.js').Rect} r
+     * @param {import('../app/scene/viewports.js').Rect} r
      */
     place(r) {
       const canvas = ctx.canvas;
@@ -215,7 +215,7 @@ function createDifferenceLegend(ctx) {
   };
 }
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const { values } = ctx.declare(
@@ -284,7 +284,7 @@ export default {
     /** The two images the difference reads (the targets, set per frame). */
     /** @type {Record<string, import('../gl/renderer.js').TextureLike>} */
     const diffTextures = {};
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const difference = {
       mesh: FULL_SCREEN_QUAD,
       program: frame.programFiles('fullscreen.vert', 'difference.frag'),
@@ -315,7 +315,7 @@ export default {
     };
     build();
 
-    /** @type {import('../app/viewports.js').Rect} */
+    /** @type {import('../app/scene/viewports.js').Rect} */
     const local = [0, 0, 0, 0];
     /** The difference view's targets' options: the scene's defaults, passed, not made per call. */
     /** @type {import('../gl/framebuffers.js').TargetOptions} */
@@ -336,7 +336,7 @@ export default {
     };
     const drawView = (
       /** @type {View} */ mode,
-      /** @type {import('../app/viewports.js').Rect} */ rect,
+      /** @type {import('../app/scene/viewports.js').Rect} */ rect,
       m = meshes,
       sides = mode === 'phong',
       /** @type {import('../gl/renderer.js').Target|null} */ target = null,
@@ -376,9 +376,9 @@ export default {
       const level = builtLevel;
       const size = MEASURE_SIZE;
       const target = frame.target('measure', size, size);
-      const rect = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, size, size]);
+      const rect = /** @type {import('../app/scene/viewports.js').Rect} */ ([0, 0, size, size]);
       const one = new Uint8Array(4);
-      const onePixel = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, 1, 1]);
+      const onePixel = /** @type {import('../app/scene/viewports.js').Rect} */ ([0, 0, 1, 1]);
       const read = (/** @type {View} */ mode, /** @type {any} */ m) => {
         frame.clear(target);
         scene.begin(params.lights, params.surface);

@@ -18,14 +18,14 @@ import { mat3, mat4, vec3, vec4 } from 'gl-matrix';
 import { createSphere } from '../geometry/sphere.js';
 import { createTeapot } from '../geometry/teapot.js';
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
-import { createViews } from '../app/viewports.js';
+import { createViews } from '../app/scene/viewports.js';
 import { skyCubeFaces } from '../shading/envmap.js';
 import { fresnelCurves } from '../shading/fresnel.js';
 import { FULL_SCREEN, DEFAULT_STATE, NO_CULL } from '../gl/renderer.js';
-import { el } from '../app/dom.js';
-import { numbers } from '../app/i18n.js';
+import { el } from '../app/ui/dom.js';
+import { numbers } from '../app/ui/i18n.js';
 import { teapotModelMatrix } from './teapot.js';
-import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/measure/plot.js';
 
 /** The views' field of view across their narrower side (radians), and its half's tangent. */
 const FOV = Math.PI / 4;
@@ -102,7 +102,7 @@ const TEXT = {
   to the dynamic environment and move the spheres.</p>`,
 };
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const { scene } = ctx;
@@ -259,7 +259,7 @@ export default {
     const envTextures = {
       environment: /** @type {import('../gl/renderer.js').TextureLike} */ (sky),
     };
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const objectItem = {
       mesh,
       features: reflective,
@@ -270,7 +270,7 @@ export default {
       label: 'reflective object',
     };
     const skyValues = { cameraRotation: mat3.create(), spread: new Float32Array(2) };
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const skyItem = {
       mesh: FULL_SCREEN_QUAD,
       program: scene.programFiles('fullscreen3.vert', 'env/sky.frag'),
@@ -285,7 +285,7 @@ export default {
       projectionMatrix: projection,
       color: new Float32Array(4),
     };
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const orbiterItem = {
       mesh: orbiter,
       features: { shading: 'unlit' },
@@ -299,7 +299,7 @@ export default {
     /** Draw the sky and (dynamic) the orbiting spheres for camera `v` into `target`. */
     function drawSurroundings(
       /** @type {mat4} */ v,
-      /** @type {import('../app/viewports.js').Rect} */ rect,
+      /** @type {import('../app/scene/viewports.js').Rect} */ rect,
       /** @type {any} */ target,
       /** @type {boolean} */ spheres,
     ) {
@@ -326,7 +326,7 @@ export default {
     let shownPasses = -1;
     let renderedFor = NaN;
     const faceView = mat4.create();
-    const faceRect = /** @type {import('../app/viewports.js').Rect} */ ([
+    const faceRect = /** @type {import('../app/scene/viewports.js').Rect} */ ([
       0,
       0,
       CUBE_SIZE,

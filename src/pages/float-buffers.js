@@ -11,9 +11,9 @@
  */
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { FULL_SCREEN } from '../gl/renderer.js';
-import { createViews, fitRect } from '../app/viewports.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { createShowPass, SHOW } from '../app/showPass.js';
+import { createViews, fitRect } from '../app/scene/viewports.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { createShowPass, SHOW } from '../app/scene/showPass.js';
 import {
   DIM_SPHERE,
   JITTERS,
@@ -22,8 +22,8 @@ import {
   renderSphere,
   imageError,
 } from '../shading/analyticSphere.js';
-import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
-import { summarize } from '../app/stats.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/measure/plot.js';
+import { summarize } from '../app/measure/stats.js';
 
 /** The three colour formats, in the order of the views. */
 const FORMATS = /** @type {const} */ (['rgba8', 'rgba16f', 'rgba32f']);
@@ -62,7 +62,7 @@ const TEXT = {
   RGBA32F reaches the reference in 256 frames.</p>`,
 };
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   camera: false,
   mount(ctx) {
@@ -146,7 +146,7 @@ export default {
         /** @type {unknown} */ ({ texture: null })
       ),
     };
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const sphereItem = {
       mesh: FULL_SCREEN_QUAD,
       program: scene.programFiles('fullscreen3.vert', 'float/sphere.frag'),
@@ -352,7 +352,7 @@ export default {
     /** The targets holding each format's mean of N (kept while N stays). */
     /** @type {(import('../gl/renderer.js').Target|null)[]} */
     const means = [null, null, null];
-    /** @type {import('../app/viewports.js').Rect} */
+    /** @type {import('../app/scene/viewports.js').Rect} */
     const square = [0, 0, 1, 1];
     let measured = false;
     return {

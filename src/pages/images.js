@@ -9,16 +9,16 @@
 import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
 import { createPlane } from '../geometry/quad.js';
-import { createLitScene } from '../app/litScene.js';
-import { createViews, fitRect } from '../app/viewports.js';
+import { createLitScene } from '../app/scene/litScene.js';
+import { createViews, fitRect } from '../app/scene/viewports.js';
 import { createFrameUniforms, updateMatrices } from '../shading/frame.js';
 import { material, lightRig } from '../shading/materials.js';
 import { uvChecker } from '../shading/patterns.js';
 import { byteError } from '../shading/imageFilters.js';
-import { bytesToCanvas, encode, decode, textureBitmap } from '../app/imageCodec.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { numbers } from '../app/i18n.js';
-import { createShowPass, SHOW } from '../app/showPass.js';
+import { bytesToCanvas, encode, decode, textureBitmap } from '../app/measure/imageCodec.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { numbers } from '../app/ui/i18n.js';
+import { createShowPass, SHOW } from '../app/scene/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 
 /** The frame's fixed size (the file sizes do not follow the window). */
@@ -51,7 +51,7 @@ const TEXT = {
   page's frame as PNG (button at the top).</p>`,
 };
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   camera: false,
   mount(ctx) {
@@ -110,7 +110,7 @@ export default {
     mat4.lookAt(planeUniforms.view, [0, 1.2, 2.4], [0, 0, 0], [0, 1, 0]);
     mat4.fromXRotation(planeUniforms.model, -0.5);
     const planeTextures = { image: file };
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const planeItem = {
       mesh: plane,
       program: scene.programFiles('rtt/textured.vert', 'rtt/textured.frag'),
@@ -249,15 +249,15 @@ export default {
     }
 
     /** The frame's 4 : 3 inside each view, letterboxed (rects made once). */
-    /** @type {import('../app/viewports.js').Rect[]} */
+    /** @type {import('../app/scene/viewports.js').Rect[]} */
     const boxes = [
       [0, 0, 1, 1],
       [0, 0, 1, 1],
       [0, 0, 1, 1],
     ];
     const fit = (
-      /** @type {import('../app/viewports.js').Rect} */ r,
-      /** @type {import('../app/viewports.js').Rect} */ out,
+      /** @type {import('../app/scene/viewports.js').Rect} */ r,
+      /** @type {import('../app/scene/viewports.js').Rect} */ out,
     ) => fitRect(r, FRAME_WIDTH, FRAME_HEIGHT, out);
 
     renderFrame();

@@ -16,18 +16,18 @@ import {
   DEFAULT_STEP,
 } from '../geometry/implicit.js';
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
-import { BACKGROUND, FULL_SCREEN } from '../app/scene.js';
-import { createMeshScene } from '../app/meshScene.js';
+import { BACKGROUND, FULL_SCREEN } from '../app/scene/scene.js';
+import { createMeshScene } from '../app/scene/meshScene.js';
 import {
   createFrameUniforms,
   updateMatrices,
   updateLight,
   oneLightValues,
 } from '../shading/frame.js';
-import { createViews } from '../app/viewports.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { numbers } from '../app/i18n.js';
-import { modelOptions } from '../app/names.js';
+import { createViews } from '../app/scene/viewports.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { numbers } from '../app/ui/i18n.js';
+import { modelOptions } from '../app/ui/names.js';
 
 const AXES = [1.2, 0.8, 0.6];
 const TORUS = [1, 0.4];
@@ -112,7 +112,7 @@ const degrees = (/** @type {number} */ d) => `${d.toExponential(2)}°`;
  * far below its decimal neighbours at 2⁻⁸ when it is (x ± 2⁻⁸ is exact in float32 for most
  * coordinates, x ± 10⁻³ for none), as measured here.
  * @param {StepRow[]} rows  in the order of STEPS @param {StepRow} best
- * @returns {import('../app/i18n.js').Msg}
+ * @returns {import('../app/ui/i18n.js').Msg}
  */
 function unbiasedVerdict(rows, best) {
   const first = rows[0];
@@ -143,7 +143,7 @@ function unbiasedVerdict(rows, best) {
  * What the table shows where f‴ ≠ 0: the bias's h² at the large steps (the measured ratio from
  * 10⁻² to 10⁻¹), rounding at the small ones, and the step between that is best here.
  * @param {StepRow[]} rows @param {StepRow} best
- * @returns {import('../app/i18n.js').Msg}
+ * @returns {import('../app/ui/i18n.js').Msg}
  */
 function biasedVerdict(rows, best) {
   const a = /** @type {StepRow} */ (rows.find((r) => r.h === 1e-2));
@@ -157,7 +157,7 @@ function biasedVerdict(rows, best) {
   };
 }
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const scene = createMeshScene(ctx);
@@ -202,7 +202,7 @@ export default {
     /** @type {import('../gl/buffers.js').Mesh|null} */
     let mesh = null;
     /** The exact view: a full-screen pass that marches rays to the surface (no depth test). */
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const exact = {
       mesh: FULL_SCREEN_QUAD,
       program: undefined,

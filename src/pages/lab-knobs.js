@@ -10,14 +10,14 @@
  * One setting of a knob: its cost (frame time, median and interquartile range, ms, or null where
  * the knob is not timed; GPU bytes of what the setting needs) and its error (one number, in the
  * knob's unit).
- * @typedef {{ setting: string, label: import('../app/i18n.js').Msg, ms: number|null,
+ * @typedef {{ setting: string, label: import('../app/ui/i18n.js').Msg, ms: number|null,
  *   iqr: number|null, bytes: number, error: number }} KnobRow
  */
 
 /**
  * @typedef {{ id: string, page: string, default: string, cost: 'ms'|'bytes',
- *   knob: import('../app/i18n.js').Msg, scene: import('../app/i18n.js').Msg,
- *   bytes: import('../app/i18n.js').Msg, error: import('../app/i18n.js').Msg }} Knob
+ *   knob: import('../app/ui/i18n.js').Msg, scene: import('../app/ui/i18n.js').Msg,
+ *   bytes: import('../app/ui/i18n.js').Msg, error: import('../app/ui/i18n.js').Msg }} Knob
  *   default: the setting the page opens with; cost: what the Pareto front is taken against (the
  *   frame time, or the bytes where the settings' times differ by less than the noise: a float
  *   target costs memory and bandwidth, which a 128 × 128 frame does not show)

@@ -16,17 +16,16 @@ import { mat4 } from 'gl-matrix';
 import { createSphere } from '../geometry/sphere.js';
 import { flatShaded, vertexNormals } from '../geometry/normals.js';
 import { weldIndexed } from '../geometry/mesh.js';
-import { createLitScene } from '../app/litScene.js';
-import { BACKGROUND } from '../app/scene.js';
+import { createLitScene } from '../app/scene/litScene.js';
+import { BACKGROUND } from '../app/scene/scene.js';
 import { lightRig, material } from '../shading/materials.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { measureLater } from '../app/measureLater.js';
-import { summarize, paretoFront } from '../app/stats.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { measureLater } from '../app/measure/measureLater.js';
+import { summarize, paretoFront } from '../app/measure/stats.js';
 import { EXTREMES } from './lab-extremes.js';
 import { KNOBS } from './lab-knobs.js';
-import { findPage } from '../course.js';
-import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
-import { WITHIN_SHARE, DEFAULT_CLAIMS, defaultNote } from '../app/defaults.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/measure/plot.js';
+import { WITHIN_SHARE, DEFAULT_CLAIMS, defaultNote } from '../app/measure/defaults.js';
 
 const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
 /**
@@ -34,8 +33,8 @@ const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
  * and verdict), its colour in the plot, the program mode it draws with, whether a phone's fp16
  * mediump is emulated (EMULATE_MEDIUMP), and, for normals averaged from the faces (the normal
  * method as a knob), their weighting (geometry/normals.js).
- * @type {Readonly<Record<string, { label: import('../app/i18n.js').Msg,
- *   short: import('../app/i18n.js').Msg, color: string, mode: 'phong'|'gouraud', mediump?: boolean,
+ * @type {Readonly<Record<string, { label: import('../app/ui/i18n.js').Msg,
+ *   short: import('../app/ui/i18n.js').Msg, color: string, mode: 'phong'|'gouraud', mediump?: boolean,
  *   weighting?: import('../geometry/normals.js').Weighting }>>}
  */
 const SHADINGS = Object.freeze({
@@ -170,7 +169,7 @@ export function imageError(px, ref, cover) {
   };
 }
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   // One fixed view: the one measured.
   camera: false,
@@ -285,7 +284,7 @@ export default {
         en: `: ${k.scene.en}. GPU bytes: ${k.bytes.en}. Error: ${k.error.en}. Measured on `,
       });
       const a = el('a', { href: `page.html?p=${encodeURIComponent(k.page)}` }, li);
-      ctx.bindText(a, findPage(k.page)?.title ?? { pt: k.page, en: k.page });
+      ctx.bindText(a, ctx.titleOf(k.page) ?? { pt: k.page, en: k.page });
       li.append('.');
     }
     // Every page's default against the same rule, measured by tests/browser/defaults.test.js.
@@ -355,8 +354,8 @@ export default {
       for (let p = 0; p < cover.length; p++) if (cover[p] > 1 - 1e-9) cover[p] = 1;
 
       const target = frame.target('lab', size, size);
-      const rect = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, size, size]);
-      const corner = /** @type {import('../app/viewports.js').Rect} */ ([0, 0, 1, 1]);
+      const rect = /** @type {import('../app/scene/viewports.js').Rect} */ ([0, 0, size, size]);
+      const corner = /** @type {import('../app/scene/viewports.js').Rect} */ ([0, 0, 1, 1]);
       const px = new Uint8Array(size * size * 4);
       const one = new Uint8Array(4);
       /** @type {Row[]} */
@@ -563,7 +562,7 @@ export default {
     ctx.signal.addEventListener('abort', () => chart?.destroy());
     const later = measureLater(ctx, measure);
 
-    /** The view's square, centred (updated in place). @type {import('../app/viewports.js').Rect} */
+    /** The view's square, centred (updated in place). @type {import('../app/scene/viewports.js').Rect} */
     const square = [0, 0, 1, 1];
     return {
       params,

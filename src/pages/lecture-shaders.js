@@ -7,10 +7,10 @@
  */
 import { shaderSource, chunks } from '../gl/shaderLib.js';
 import { STUDIO, copyPreset } from '../shading/presets.js';
-import { sphereLightParams } from '../app/controls.js';
-import { createSphereScene } from '../app/sphereScene.js';
-import { el } from '../app/dom.js';
-import { alignLines, splitLines } from '../app/lineDiff.js';
+import { sphereLightParams } from '../app/panel/controls.js';
+import { createSphereScene } from '../app/scene/sphereScene.js';
+import { el } from '../app/ui/dom.js';
+import { alignLines, splitLines } from '../app/editor/lineDiff.js';
 import { CORRECTIONS } from './lecture-corrections.js';
 
 /** @param {string} file */
@@ -25,8 +25,8 @@ const numbered = (src) =>
 
 /**
  * One listing, numbered, in a focusable scrolling box.
- * @param {HTMLElement} parent @param {import('../app/page.js').PageContext} ctx
- * @param {import('../app/i18n.js').Msg} title @param {string} file
+ * @param {HTMLElement} parent @param {import('../app/host/page.js').PageContext} ctx
+ * @param {import('../app/ui/i18n.js').Msg} title @param {string} file
  */
 function listing(parent, ctx, title, file) {
   const box = el('div', {}, parent);
@@ -41,8 +41,8 @@ function listing(parent, ctx, title, file) {
 /**
  * The printed listing and its correction side by side, one row per line pair; a changed row is
  * tinted and marked "≠" (not by colour alone). Under it, the compile log of the printed one.
- * @param {HTMLElement} parent @param {import('../app/page.js').PageContext} ctx
- * @param {import('../app/i18n.js').Msg} title @param {string} printed @param {string} corrected
+ * @param {HTMLElement} parent @param {import('../app/host/page.js').PageContext} ctx
+ * @param {import('../app/ui/i18n.js').Msg} title @param {string} printed @param {string} corrected
  * @param {string} [log]  the compile log of `printed` ('' when it compiles; absent: not shown)
  */
 function pair(parent, ctx, title, printed, corrected, log) {
@@ -62,7 +62,7 @@ function pair(parent, ctx, title, printed, corrected, log) {
   );
   const table = el('table', { class: 'diff', 'data-testid': `diff-${printed}` }, scroll);
   const head = el('tr', {}, el('thead', {}, table));
-  const th = (/** @type {import('../app/i18n.js').Msg} */ m, /** @type {string} */ file) => {
+  const th = (/** @type {import('../app/ui/i18n.js').Msg} */ m, /** @type {string} */ file) => {
     const cell = el('th', { colspan: '2', scope: 'col' }, head);
     ctx.bindText(el('span', {}, cell), m);
     el('code', {}, cell).textContent = ` shaders/${file}`;
@@ -106,7 +106,7 @@ function pair(parent, ctx, title, printed, corrected, log) {
   return box;
 }
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const { scene: frame } = ctx;

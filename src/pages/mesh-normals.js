@@ -12,10 +12,10 @@ import { vertexNormals, splitByCrease, angularError, flatShaded } from '../geome
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, torus } from '../geometry/surfaces.js';
 import { faceNormalSegments, normalSegments, normalLength } from '../geometry/normalLines.js';
-import { createMeshScene, NORMAL_COLOURS, lines } from '../app/meshScene.js';
-import { createViews } from '../app/viewports.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { modelOptions } from '../app/names.js';
+import { createMeshScene, NORMAL_COLOURS, lines } from '../app/scene/meshScene.js';
+import { createViews } from '../app/scene/viewports.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { modelOptions } from '../app/ui/names.js';
 
 /**
  * A tessellated surface welded into one indexed mesh, with the analytic normal of each vertex.
@@ -94,7 +94,7 @@ const METHOD_LABELS = Object.freeze({
   angle: { pt: 'por ângulo', en: 'by angle' },
 });
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const scene = createMeshScene(ctx);

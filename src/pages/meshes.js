@@ -7,9 +7,9 @@ import { weld, weldIndexed, layoutBytes } from '../geometry/mesh.js';
 import { flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid } from '../geometry/surfaces.js';
-import { createMeshScene } from '../app/meshScene.js';
-import { createViews } from '../app/viewports.js';
-import { el } from '../app/dom.js';
+import { createMeshScene } from '../app/scene/meshScene.js';
+import { createViews } from '../app/scene/viewports.js';
+import { el } from '../app/ui/dom.js';
 
 /** An octahedron as a triangle list (counter-clockwise seen from outside): 8 triangles. */
 function octahedronSoup() {
@@ -34,7 +34,7 @@ function octahedronSoup() {
 const fmt = (/** @type {number} */ n) => n.toLocaleString('en-US');
 const fmtPt = (/** @type {number} */ n) => n.toLocaleString('pt-BR');
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const scene = createMeshScene(ctx);

@@ -11,17 +11,17 @@
  * so.
  */
 import { mat4 } from 'gl-matrix';
-import { createViews } from '../app/viewports.js';
+import { createViews } from '../app/scene/viewports.js';
 import { orangeField, bakeOrange } from '../shading/orangeField.js';
 import { byteError } from '../shading/imageFilters.js';
 import { NO_CULL, DEFAULT_STATE, BACKGROUND } from '../gl/renderer.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { measureLater } from '../app/measureLater.js';
-import { summarize } from '../app/stats.js';
-import { numbersIn } from '../app/i18n.js';
-import { staleMark } from '../app/staleMark.js';
-import { createBumpSphere, unitSphere } from '../app/bumpSphere.js';
-import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/plot.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { measureLater } from '../app/measure/measureLater.js';
+import { summarize } from '../app/measure/stats.js';
+import { numbersIn } from '../app/ui/i18n.js';
+import { staleMark } from '../app/panel/staleMark.js';
+import { createBumpSphere, unitSphere } from '../app/scene/bumpSphere.js';
+import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/measure/plot.js';
 
 /** The baked field's size, and the measurements' fixed image size. */
 const FIELD_SIZE = [512, 256];
@@ -104,7 +104,7 @@ function mask(px, inside) {
   return out;
 }
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const { scene } = ctx;
@@ -209,7 +209,7 @@ export default {
       return orange;
     };
     const textures = { height, colorMap: peel };
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const item = {
       mesh,
       features: orange,

@@ -11,9 +11,9 @@ import { flatShaded } from '../geometry/normals.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid, torus, mobiusStrip, kleinBottle } from '../geometry/surfaces.js';
 import { faceNormalSegments, normalLength } from '../geometry/normalLines.js';
-import { createMeshScene, lines, NORMAL_COLOURS } from '../app/meshScene.js';
-import { el } from '../app/dom.js';
-import { modelOptions } from '../app/names.js';
+import { createMeshScene, lines, NORMAL_COLOURS } from '../app/scene/meshScene.js';
+import { el } from '../app/ui/dom.js';
+import { modelOptions } from '../app/ui/names.js';
 
 /** @type {Record<string, () => import('../geometry/parametric.js').ParametricSurface>} */
 const MODELS = {
@@ -42,7 +42,7 @@ const TWO_TONE = Object.freeze({ twoTone: true });
 /** The normals' length, a share of the model's radius: short enough to tell them apart. */
 const NORMAL_SHARE = 0.09;
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const scene = createMeshScene(ctx);

@@ -14,10 +14,10 @@ import { angularError } from '../geometry/normals.js';
 import { orient } from '../geometry/orientation.js';
 import { glyphField } from '../geometry/glyphs.js';
 import { normalSegments, normalLength } from '../geometry/normalLines.js';
-import { createMeshScene, NORMAL_COLOURS, lines } from '../app/meshScene.js';
-import { el } from '../app/dom.js';
-import { numbers } from '../app/i18n.js';
-import { modelOptions, NAMES } from '../app/names.js';
+import { createMeshScene, NORMAL_COLOURS, lines } from '../app/scene/meshScene.js';
+import { el } from '../app/ui/dom.js';
+import { numbers } from '../app/ui/i18n.js';
+import { modelOptions, NAMES } from '../app/ui/names.js';
 
 const DOUBLE = Object.freeze({ doubleSided: true });
 const SINGLE = Object.freeze({});
@@ -33,7 +33,7 @@ const SINGLE = Object.freeze({});
  */
 const UNCULLED = Object.freeze({ cull: false });
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const scene = createMeshScene(ctx);
@@ -41,7 +41,7 @@ export default {
     const SUPERTOROID = NAMES.supertoroid;
     const isEllipsoid = (/** @type {any} */ v) => v.surface === 'ellipsoid';
     const isSupertoroid = (/** @type {any} */ v) => v.surface === 'supertoroid';
-    /** @type {import('../app/params.js').NumberParam[]} */
+    /** @type {import('../app/panel/params.js').NumberParam[]} */
     const axes = ['a', 'b', 'c'].map((key, i) => ({
       key,
       type: 'number',
@@ -54,7 +54,7 @@ export default {
       applies: isEllipsoid,
       label: { pt: `semieixo ${key}`, en: `semi-axis ${key}` },
     }));
-    /** @type {import('../app/params.js').NumberParam[]} */
+    /** @type {import('../app/panel/params.js').NumberParam[]} */
     const exponents = ['e1', 'e2'].map((key, i) => ({
       key,
       type: 'number',
@@ -127,7 +127,7 @@ export default {
       const n = Math.round(params.resolution);
       const analytic = params.normals === 'analytic';
       let mesh;
-      /** @type {import('../app/i18n.js').Msg} */
+      /** @type {import('../app/ui/i18n.js').Msg} */
       let msg;
       if (params.surface === 'glyphs') {
         mesh = glyphField();

@@ -7,10 +7,10 @@
  * frame rate is shown.
  */
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
-import { registerConvention } from '../app/programs.js';
-import { el } from '../app/dom.js';
-import { numbers, lang } from '../app/i18n.js';
-import { textureBitmap } from '../app/imageCodec.js';
+import { registerConvention } from '../app/scene/programs.js';
+import { el } from '../app/ui/dom.js';
+import { numbers, lang } from '../app/ui/i18n.js';
+import { textureBitmap } from '../app/measure/imageCodec.js';
 import { uvChecker } from '../shading/patterns.js';
 import { LOOP_CAP } from '../gl/loopGuard.js';
 
@@ -81,7 +81,7 @@ function transportIcon(name) {
   return svg;
 }
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   // A 2-D shader: no camera to reset.
   camera: false,
@@ -131,7 +131,7 @@ export default {
       { width: TEXTURE_SIZE, height: TEXTURE_SIZE, data: uvChecker(TEXTURE_SIZE) },
       'uv checker (or your image)',
     );
-    /** The one item: a full-screen quad, no depth test, no culling. @type {import('../app/scene.js').Item} */
+    /** The one item: a full-screen quad, no depth test, no culling. @type {import('../app/scene/scene.js').Item} */
     const item = {
       mesh: FULL_SCREEN_QUAD,
       program: undefined,
@@ -338,7 +338,7 @@ export default {
         if (clock.playing) ctx.invalidate();
       },
     };
-    function t(/** @type {import('../app/i18n.js').Msg} */ m) {
+    function t(/** @type {import('../app/ui/i18n.js').Msg} */ m) {
       return ctx.t(m);
     }
   },

@@ -13,8 +13,8 @@
 import { mat4 } from 'gl-matrix';
 import { createTeapot } from '../geometry/teapot.js';
 import { createPlane, FULL_SCREEN_QUAD } from '../geometry/quad.js';
-import { createLitScene } from '../app/litScene.js';
-import { createViews } from '../app/viewports.js';
+import { createLitScene } from '../app/scene/litScene.js';
+import { createViews } from '../app/scene/viewports.js';
 import { createFrameUniforms, updateMatrices } from '../shading/frame.js';
 import { material, lightRig } from '../shading/materials.js';
 import {
@@ -27,11 +27,11 @@ import {
   MAX_RADIUS,
 } from '../shading/imageFilters.js';
 import { gpgpuReference } from '../shading/gpgpu.js';
-import { createGpgpuPass } from '../app/gpgpuPass.js';
+import { createGpgpuPass } from '../app/scene/gpgpuPass.js';
 import { FULL_SCREEN } from '../gl/renderer.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { numbers } from '../app/i18n.js';
-import { createShowPass } from '../app/showPass.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { numbers } from '../app/ui/i18n.js';
+import { createShowPass } from '../app/scene/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 
 /** The checks' fixed size (the numbers do not follow the window), and the GPGPU grid's. */
@@ -108,10 +108,10 @@ const SCENE_BACKGROUND = Object.freeze([0.2, 0.23, 0.3, 1]);
  * names (left and below), each block's β in its corner and a short legend beside it when the
  * tile is wide enough (the text has the whole legend). DOM labels over the canvas, moved only
  * when the tile moves: a frame with the same layout touches nothing.
- * @param {import('../app/page.js').PageContext} ctx
+ * @param {import('../app/host/page.js').PageContext} ctx
  */
 function createChart(ctx) {
-  const label = (/** @type {import('../app/i18n.js').Msg} */ m, /** @type {string} */ size) => {
+  const label = (/** @type {import('../app/ui/i18n.js').Msg} */ m, /** @type {string} */ size) => {
     const e = el('span', { class: 'vlabel' }, ctx.stage);
     e.style.fontSize = size;
     e.style.top = '0';
@@ -138,7 +138,7 @@ function createChart(ctx) {
   );
   legend.style.whiteSpace = 'normal';
   legend.setAttribute('data-testid', 'gpgpu-legend');
-  /** @type {import('../app/viewports.js').Rect} */
+  /** @type {import('../app/scene/viewports.js').Rect} */
   const square = [0, 0, 1, 1];
   // What the labels were last placed for (NaN: not yet).
   const last = new Float64Array(8).fill(NaN);
@@ -146,7 +146,7 @@ function createChart(ctx) {
    * The square and the labels for `rect` (device pixels), the canvas's CSS scale `sx` and
    * place (ox, oy) and its height `h`. A function of its own: its closures' scope is made only
    * when the layout changes, not every frame.
-   * @param {import('../app/viewports.js').Rect} rect @param {number} sx @param {number} ox
+   * @param {import('../app/scene/viewports.js').Rect} rect @param {number} sx @param {number} ox
    * @param {number} oy @param {number} h
    */
   function layout(rect, sx, ox, oy, h) {
@@ -192,7 +192,7 @@ function createChart(ctx) {
   return {
     /**
      * The square the grid is drawn in, inside `rect` (device pixels, GL's origin), with the
-     * labels placed around it. @param {import('../app/viewports.js').Rect} rect
+     * labels placed around it. @param {import('../app/scene/viewports.js').Rect} rect
      */
     place(rect) {
       const canvas = ctx.canvas;
@@ -218,7 +218,7 @@ function createChart(ctx) {
   };
 }
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const { scene } = ctx;
@@ -282,7 +282,7 @@ export default {
       { pt: 'GPGPU: Blinn-Phong, 65 536 entradas', en: 'GPGPU: Blinn-Phong, 65 536 inputs' },
     ]);
 
-    /** @type {import('../app/viewports.js').Rect} */
+    /** @type {import('../app/scene/viewports.js').Rect} */
     const whole = [0, 0, 1, 1];
     const image = {
       image: /** @type {import('../gl/renderer.js').TextureLike} */ (
@@ -292,7 +292,7 @@ export default {
     const weights = new Float32Array(MAX_RADIUS + 1);
     const blurValues = { weights, radius: 0, direction: new Int32Array(2) };
     const pass = (/** @type {string} */ frag, /** @type {Record<string, any>} */ uniforms) =>
-      /** @type {import('../app/scene.js').Item} */ ({
+      /** @type {import('../app/scene/scene.js').Item} */ ({
         mesh: FULL_SCREEN_QUAD,
         program: scene.programFiles('fullscreen3.vert', frag),
         uniforms,
@@ -309,7 +309,7 @@ export default {
     mat4.lookAt(second.view, [0, 0.3, 2.6], [0, 0, 0], [0, 1, 0]);
     /** The plane's size, the texture's aspect inside PLANE_BOX (set per frame, in place). */
     const planeSize = new Float32Array([1, 1, 1]);
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const planeItem = {
       mesh: plane,
       program: scene.programFiles('rtt/textured.vert', 'rtt/textured.frag'),
@@ -324,7 +324,7 @@ export default {
     };
 
     // What a frame hands on, made once and updated in place (drawing allocates nothing).
-    /** @type {import('../app/litScene.js').DrawOptions} */
+    /** @type {import('../app/scene/litScene.js').DrawOptions} */
     const teapotOptions = { model, doubleSided: true, target: null, label: 'teapot' };
     /** Each format's targets: the scene's (with depth), a pass's (none), made once. */
     /** @type {Record<'rgba8'|'rgba16f', Record<'scene'|'pass', import('../gl/framebuffers.js').TargetOptions>>} */
@@ -352,7 +352,7 @@ export default {
     }
     /** Run one full-screen pass from `from` into `to`. */
     function run(
-      /** @type {import('../app/scene.js').Item} */ item,
+      /** @type {import('../app/scene/scene.js').Item} */ item,
       /** @type {Target} */ from,
       /** @type {Target} */ to,
     ) {

@@ -9,8 +9,8 @@
  * (or no specular term).
  */
 import { STUDIO, copyPreset } from '../shading/presets.js';
-import { sphereLightParams } from '../app/controls.js';
-import { createViews } from '../app/viewports.js';
+import { sphereLightParams } from '../app/panel/controls.js';
+import { createViews } from '../app/scene/viewports.js';
 import { createSphere } from '../geometry/sphere.js';
 import { flatShaded } from '../geometry/normals.js';
 import {
@@ -21,7 +21,7 @@ import {
 } from '../shading/frame.js';
 import { createLightTerms, lightProducts } from '../shading/blinnPhong.js';
 import { vertexColors, triangleSpread } from '../shading/vertexColors.js';
-import { el, tableHead } from '../app/dom.js';
+import { el, tableHead } from '../app/ui/dom.js';
 import { mat4, vec4 } from 'gl-matrix';
 
 const TEXT = {
@@ -61,7 +61,7 @@ const TEXT = {
   levels of 255, for the current light and material.</p>`,
 };
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   // The colours of the left view are computed for one fixed view: no camera to turn.
   camera: false,
@@ -140,7 +140,7 @@ export default {
     // wraps there instead of running into the next one).
     const labels = /** @type {HTMLElement[]} */ ([...ctx.stage.querySelectorAll('.vlabel')]);
     let labelWidth = NaN;
-    const fitLabels = (/** @type {import('../app/viewports.js').Rect[]} */ rects) => {
+    const fitLabels = (/** @type {import('../app/scene/viewports.js').Rect[]} */ rects) => {
       // The view's width in CSS pixels, less the label's offset (4), padding (2 × 6) and a gap.
       const w = Math.floor((rects[0][2] * ctx.canvas.clientWidth) / ctx.canvas.width) - 20;
       if (w === labelWidth) return;
@@ -162,7 +162,7 @@ export default {
     /** The divisions and normals the mesh was built for (compared, not keyed: no string a frame). */
     let builtSegments = NaN;
     let builtNormals = '';
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const item = {
       mesh,
       program: lightProgram,

@@ -12,12 +12,12 @@ import {
   MAX_LEVEL,
 } from '../geometry/adaptiveTeapot.js';
 import { normalTolerance } from '../shading/blinnPhong.js';
-import { createLitScene } from '../app/litScene.js';
-import { patchControlTexture } from '../app/patchControl.js';
+import { createLitScene } from '../app/scene/litScene.js';
+import { patchControlTexture } from '../app/scene/patchControl.js';
 import { material, lightRig, MATERIAL_LABELS, RIG_LABELS } from '../shading/materials.js';
-import { lightParams, materialParams, clampModel, assignInPlace } from '../app/controls.js';
-import { el } from '../app/dom.js';
-import { bindLightDragging } from '../app/lightDrag.js';
+import { lightParams, materialParams, clampModel, assignInPlace } from '../app/panel/controls.js';
+import { el } from '../app/ui/dom.js';
+import { bindLightDragging } from '../app/scene/lightDrag.js';
 
 /** The table's units to the scene's. */
 const TEAPOT_SCALE = 0.55;
@@ -31,7 +31,7 @@ export function teapotModelMatrix(/** @type {mat4} */ out) {
   return out;
 }
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const scene = createLitScene(ctx);
@@ -317,9 +317,9 @@ export default {
       );
     }
     build();
-    /** @type {import('../app/viewports.js').Rect} */
+    /** @type {import('../app/scene/viewports.js').Rect} */
     const full = [0, 0, 0, 0];
-    /** @type {import('../app/litScene.js').DrawOptions} */
+    /** @type {import('../app/scene/litScene.js').DrawOptions} */
     const drawOptions = { model, doubleSided: true, label: 'teapot', patchNormals: undefined };
     return {
       params,

@@ -14,16 +14,16 @@ import { createPlane } from '../geometry/quad.js';
 import { createTeapot } from '../geometry/teapot.js';
 import { tessellate } from '../geometry/parametric.js';
 import { ellipsoid } from '../geometry/surfaces.js';
-import { createLitScene } from '../app/litScene.js';
-import { createViews } from '../app/viewports.js';
+import { createLitScene } from '../app/scene/litScene.js';
+import { createViews } from '../app/scene/viewports.js';
 import { createFrameUniforms, updateMatrices } from '../shading/frame.js';
 import { lightRig } from '../shading/materials.js';
 import { checker, uvGridNumbers, noiseTexture, orangePeel } from '../shading/patterns.js';
 import { byteError } from '../shading/imageFilters.js';
-import { textureBitmap } from '../app/imageCodec.js';
-import { el, tableHead, numberCell } from '../app/dom.js';
-import { measureLater } from '../app/measureLater.js';
-import { summarize } from '../app/stats.js';
+import { textureBitmap } from '../app/measure/imageCodec.js';
+import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { measureLater } from '../app/measure/measureLater.js';
+import { summarize } from '../app/measure/stats.js';
 import { teapotModelMatrix } from './teapot.js';
 
 /** The filters, in the order the table lists them. */
@@ -95,7 +95,7 @@ const TEXT = {
   uv grid's numbers at the sphere's poles and seam.</p>`,
 };
 
-/** @type {import('../app/page.js').PageModule} */
+/** @type {import('../app/host/page.js').PageModule} */
 export default {
   mount(ctx) {
     const { scene } = ctx;
@@ -264,7 +264,7 @@ export default {
     };
     const planeProgram = (/** @type {Record<string, boolean>} */ defines) =>
       scene.programFiles('mapping/plane.vert', 'mapping/plane.frag', defines);
-    /** @type {import('../app/scene.js').Item} */
+    /** @type {import('../app/scene/scene.js').Item} */
     const planeItem = {
       mesh: plane,
       program: planeProgram({}),
@@ -316,7 +316,7 @@ export default {
         MEASURE_SIZE,
       ]);
       // The measurement's own item: the page's draws may run while the timer's queries are read.
-      /** @type {import('../app/scene.js').Item} */
+      /** @type {import('../app/scene/scene.js').Item} */
       const item = { ...planeItem, target: t, viewport: rect, program: planeProgram({}) };
       const draw = () => {
         updateMatrices(pu, 1);
@@ -402,7 +402,7 @@ export default {
 
     const later = measureLater(ctx, measure);
     // What a frame hands on, made once and updated in place (drawing allocates nothing).
-    /** @type {import('../app/litScene.js').DrawOptions} */
+    /** @type {import('../app/scene/litScene.js').DrawOptions} */
     const objectOptions = {
       model: undefined,
       doubleSided: false,

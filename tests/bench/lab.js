@@ -17,7 +17,7 @@ import {
 } from '../support/chromium.js';
 import { startSite } from '../support/server.js';
 import { KNOBS } from '../../src/pages/lab-knobs.js';
-import { paretoFront } from '../../src/app/stats.js';
+import { paretoFront } from '../../src/app/measure/stats.js';
 
 const ROOT = new URL('../../', import.meta.url).pathname;
 const renderer = selectedRenderer();

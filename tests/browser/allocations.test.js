@@ -1,5 +1,5 @@
 /**
- * Drawing allocates nothing (src/app/scene.js), the pages' own draws included: each page's
+ * Drawing allocates nothing (src/app/scene/scene.js), the pages' own draws included: each page's
  * per-frame function (`__lab.view.draw`, wrapped) runs FRAMES frames under the DevTools sampling
  * heap profiler (every few bytes sampled, objects collected since included), and what the page's
  * own module allocates on that path is found frame by frame: an array or object literal, a

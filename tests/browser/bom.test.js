@@ -10,7 +10,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { openPage } from '../support/pages.js';
 import { captureCanvas } from '../support/images.js';
-import { encodeShareLink } from '../../src/app/edits.js';
+import { encodeShareLink } from '../../src/app/editor/edits.js';
 
 const BOM = '\uFEFF';
 const FILE = 'playground/book.frag';

@@ -5,7 +5,7 @@
  */
 import { describe, it, expect } from 'vitest';
 import { openPage } from '../support/pages.js';
-import { crossover } from '../../src/app/stats.js';
+import { crossover } from '../../src/app/measure/stats.js';
 
 describe('the compare page measures when Phong costs more', () => {
   it('sweeps triangles and pixels, states the crossover its data gives, marks the current view', async () => {

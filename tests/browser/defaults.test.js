@@ -14,7 +14,7 @@ import {
   defaultNote,
   interiorError,
   stepBelow,
-} from '../../src/app/defaults.js';
+} from '../../src/app/measure/defaults.js';
 
 // One load a claim: the page opens on its default (what it says is checked there), and the other
 // settings are chosen in its panel as a student does, each drawn and read once (a load a setting

@@ -2,7 +2,7 @@
  * Every page, once each (one load a page shares every check that needs only the page as it
  * opens):
  * - accessibility in both languages: axe-core (injected into the page) finds no serious or
- *   critical violation of WCAG 2 A/AA; in the light theme too (src/app/theme.js), switched in the
+ *   critical violation of WCAG 2 A/AA; in the light theme too (src/app/ui/theme.js), switched in the
  *   same load as the system's preference would, its colour contrast in both languages;
  * - in Portuguese, no decimal written with a point;
  * - "link to this view" gives a link that decodes, and the link opens the page without a message;
@@ -14,7 +14,7 @@ import { describe, it, expect } from 'vitest';
 import { openPage, viewLinkOf } from '../support/pages.js';
 import { tabWalk } from '../support/keyboard.js';
 import { readyPages } from '../../src/course.js';
-import { decodeView } from '../../src/app/viewLink.js';
+import { decodeView } from '../../src/app/host/viewLink.js';
 
 const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 

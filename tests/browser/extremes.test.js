@@ -8,7 +8,7 @@
 import { describe, it, expect } from 'vitest';
 import { viewLinkOf, openPage } from '../support/pages.js';
 import { captureCanvas } from '../support/images.js';
-import { decodeView, encodeView } from '../../src/app/viewLink.js';
+import { decodeView, encodeView } from '../../src/app/host/viewLink.js';
 
 /**
  * Background pixels in small islands (8-connected components under 0.1 % of the canvas): seen

@@ -6,7 +6,7 @@
  */
 import { describe, it, expect, afterAll } from 'vitest';
 import { openPage } from '../support/pages.js';
-import { GLSL_FUNCTIONS, GLSL_VARIABLES, functionName } from '../../src/app/glsl.js';
+import { GLSL_FUNCTIONS, GLSL_VARIABLES, functionName } from '../../src/app/editor/glsl.js';
 
 /** A value of each type the tables use (genType and friends taken at size 3). */
 const VALUE = {

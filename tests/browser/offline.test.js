@@ -1,5 +1,5 @@
 /**
- * Offline and new versions (src/app/offline.js), in the browser the suite drives, against the
+ * Offline and new versions (src/app/host/offline.js), in the browser the suite drives, against the
  * production build served from a subfolder of a web server of the test's own (as the deploy test
  * does), so that it can count what reaches the server and put a new build at the same address:
  * - the service worker precaches every file a page can ask for (the build's own list);

@@ -11,7 +11,7 @@
 import { describe, it, expect } from 'vitest';
 import { openPage } from '../support/pages.js';
 import { captureCanvas } from '../support/images.js';
-import { interiorError } from '../../src/app/defaults.js';
+import { interiorError } from '../../src/app/measure/defaults.js';
 import { BACKGROUND } from '../../src/gl/renderer.js';
 
 /**

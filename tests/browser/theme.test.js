@@ -1,5 +1,5 @@
 /**
- * The light theme (src/app/theme.js) as a lecturer uses it: the header's toggle switches it and
+ * The light theme (src/app/ui/theme.js) as a lecturer uses it: the header's toggle switches it and
  * the page remembers it over the system's preference (also on the next load, before the first
  * paint); the canvas's picture does not change with it; the editor and a plot follow it; in full
  * screen the stage's text is larger. (axe's contrast check in both themes and languages is in

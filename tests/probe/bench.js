@@ -9,14 +9,14 @@ import * as THREE from 'three';
 import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js';
 import { mat4, vec3 } from 'gl-matrix';
 import { createContext } from '/src/gl/context.js';
-import { createScene } from '/src/app/scene.js';
+import { createScene } from '/src/app/scene/scene.js';
 import { createTeapot } from '/src/geometry/teapot.js';
 import { createAdaptiveTeapot, patchLevels, maxDeviationPx } from '/src/geometry/adaptiveTeapot.js';
 import { vertexShaderRuns } from '/src/geometry/vertexCache.js';
 import { createFrameUniforms, updateMatrices, updateLight } from '/src/shading/frame.js';
 import { material } from '/src/shading/materials.js';
-import { patchControlTexture } from '/src/app/patchControl.js';
-import { interiorError } from '/src/app/defaults.js';
+import { patchControlTexture } from '/src/app/scene/patchControl.js';
+import { interiorError } from '/src/app/measure/defaults.js';
 import { createFrameTimer } from '/src/gl/frameTimer.js';
 
 /**
@@ -96,7 +96,7 @@ function oursRenderer(/** @type {any} */ teapot, forceDense = /** @type {boolean
     // The same mesh with no lighting and no varyings: what every frame costs before shading.
     floor: { shading: 'unlit' },
   };
-  /** @type {import('/src/app/scene.js').Item} */
+  /** @type {import('/src/app/scene/scene.js').Item} */
   const item = {
     mesh: teapot,
     features: features.phong,
@@ -313,7 +313,7 @@ window.runAdaptiveBench = async ({
   const one = new Uint8Array(4);
   const pixel = /** @type {[number, number, number, number]} */ ([0, 0, 1, 1]);
   const ours = (/** @type {any} */ mesh) => {
-    /** @type {import('/src/app/scene.js').Item} */
+    /** @type {import('/src/app/scene/scene.js').Item} */
     const item = {
       mesh,
       features: {

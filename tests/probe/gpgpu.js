@@ -5,8 +5,8 @@
  * the same inputs (shading/gpgpu.js). Rounds interleave the two; medians are kept.
  */
 import { createContext } from '/src/gl/context.js';
-import { createScene } from '/src/app/scene.js';
-import { createGpgpuPass } from '/src/app/gpgpuPass.js';
+import { createScene } from '/src/app/scene/scene.js';
+import { createGpgpuPass } from '/src/app/scene/gpgpuPass.js';
 import { gpgpuReference } from '/src/shading/gpgpu.js';
 
 const median = (/** @type {number[]} */ t) => [...t].sort((a, b) => a - b)[t.length >> 1];

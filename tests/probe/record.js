@@ -5,8 +5,8 @@
  */
 import { mat3, mat4 } from 'gl-matrix';
 import { createContext } from '/src/gl/context.js';
-import { createScene } from '/src/app/scene.js';
-import { liveHandles, setUserUniform } from '/src/app/programs.js';
+import { createScene } from '/src/app/scene/scene.js';
+import { liveHandles, setUserUniform } from '/src/app/scene/programs.js';
 import { NO_CULL } from '/src/gl/renderer.js';
 
 const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('c'));

@@ -15,7 +15,7 @@ import { mat3, mat4, vec3 } from 'gl-matrix';
 import { createContext } from '/src/gl/context.js';
 import { uploadMesh, drawMesh } from '/src/gl/buffers.js';
 import { setUniforms } from '/src/gl/program.js';
-import { requireProgram } from '/src/app/programs.js';
+import { requireProgram } from '/src/app/scene/programs.js';
 import { programFor } from '/src/shading/features.js';
 
 export const SIZE = 64;

@@ -10,7 +10,7 @@ export const captures = readyPages().flatMap((p) =>
 );
 
 /**
- * The light theme (src/app/theme.js), on a few pages only: a theme is the page around the
+ * The light theme (src/app/ui/theme.js), on a few pages only: a theme is the page around the
  * picture, not shading. Whole pages (header, panel, text, tables, a plot), in capture mode (its
  * fixed canvas and English; no service worker), with the system asking for the light theme: the
  * index, a page with the panel (blinn-phong), the listings' line-against-line diff

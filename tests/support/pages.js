@@ -114,7 +114,7 @@ export async function openPage(
 ) {
   const { page } = before ? { page: await newTab() } : await takeTab();
   // A test that replaces a file's response must see its request: past the site's service
-  // worker (registered by a real page of this file's context, src/app/offline.js), which would
+  // worker (registered by a real page of this file's context, src/app/host/offline.js), which would
   // answer from its cache.
   if (before) {
     await page.setBypassServiceWorker(true);

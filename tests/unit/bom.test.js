@@ -3,7 +3,12 @@
  * a share link carries and the edits the browser kept lose it on the way in.
  */
 import { describe, it, expect } from 'vitest';
-import { encodeShareLink, decodeShareLink, storedEdits, stripBom } from '../../src/app/edits.js';
+import {
+  encodeShareLink,
+  decodeShareLink,
+  storedEdits,
+  stripBom,
+} from '../../src/app/editor/edits.js';
 
 const BOM = '\uFEFF';
 const TEXT = 'void main() { gl_FragColor = vec4(1.0); }\n';

@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, it, expect } from 'vitest';
 import { DIFFERENCE_RAMP, rampLevels, costText } from '../../src/pages/compare.js';
-import { costAbove } from '../../src/app/stats.js';
+import { costAbove } from '../../src/app/measure/stats.js';
 
 const NBSP = '\u00a0';
 

@@ -7,7 +7,7 @@ import {
   defaultNote,
   interiorError,
   stepBelow,
-} from '../../src/app/defaults.js';
+} from '../../src/app/measure/defaults.js';
 import { BACKGROUND } from '../../src/gl/renderer.js';
 import { readyPages } from '../../src/course.js';
 

@@ -5,7 +5,7 @@ import {
   storedEdits,
   storeEdit,
   MAX_LINK_CHARS,
-} from '../../src/app/edits.js';
+} from '../../src/app/editor/edits.js';
 
 const known = (/** @type {string} */ f) => ['phong.frag', 'phong.vert'].includes(f);
 

@@ -1,7 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { imageError, labMesh, LAB_SHADINGS } from '../../src/pages/lab.js';
 import { angularError } from '../../src/geometry/normals.js';
-import { BACKGROUND } from '../../src/app/scene.js';
+import { BACKGROUND } from '../../src/app/scene/scene.js';
 
 const BG = BACKGROUND.slice(0, 3).map((c) => Math.round(c * 255));
 

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { alignLines, splitLines } from '../../src/app/lineDiff.js';
+import { alignLines, splitLines } from '../../src/app/editor/lineDiff.js';
 
 const read = (/** @type {string} */ f) =>
   readFileSync(new URL(`../../shaders/${f}`, import.meta.url), 'utf8');

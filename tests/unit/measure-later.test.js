@@ -4,7 +4,7 @@
  * and a failure goes to the status line, not out as an uncaught error.
  */
 import { describe, it, expect } from 'vitest';
-import { measureLater } from '../../src/app/measureLater.js';
+import { measureLater } from '../../src/app/measure/measureLater.js';
 
 const tick = () => new Promise((r) => setTimeout(r, 5));
 const fakeCtx = (/** @type {{ capture?: boolean, lost?: boolean }} */ o = {}) => {

@@ -3,7 +3,7 @@
  * thousands comma, and only between two digits.
  */
 import { describe, it, expect } from 'vitest';
-import { numbers } from '../../src/app/i18n.js';
+import { numbers } from '../../src/app/ui/i18n.js';
 
 describe('numbers in text', () => {
   it('gives Portuguese the decimal comma and the thousands point', () => {

@@ -1,7 +1,7 @@
 import { describe, it, expect } from 'vitest';
-import { readParams, optionsIn } from '../../src/app/params.js';
+import { readParams, optionsIn } from '../../src/app/panel/params.js';
 
-/** @type {import('../../src/app/params.js').Param[]} */
+/** @type {import('../../src/app/panel/params.js').Param[]} */
 const SPECS = [
   {
     key: 'level',

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
-import { axisNumber, legendNumber, legendValues } from '../../src/app/plot.js';
-import { numbers } from '../../src/app/i18n.js';
+import { axisNumber, legendNumber, legendValues } from '../../src/app/measure/plot.js';
+import { numbers } from '../../src/app/ui/i18n.js';
 
 describe('chart legends (app/plot.js)', () => {
   const ctx = (/** @type {'pt'|'en'} */ l) => ({

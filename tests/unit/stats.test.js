@@ -11,7 +11,7 @@ import {
   dearer,
   crossover,
   paretoFront,
-} from '../../src/app/stats.js';
+} from '../../src/app/measure/stats.js';
 
 describe('time statistics a page shows', () => {
   it('quantiles interpolate between order statistics; summaries ignore non-finite samples', () => {

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
-import { encodeView, decodeView, MAX_VIEW_CHARS } from '../../src/app/viewLink.js';
-import { packJson } from '../../src/app/edits.js';
+import { encodeView, decodeView, MAX_VIEW_CHARS } from '../../src/app/host/viewLink.js';
+import { packJson } from '../../src/app/editor/edits.js';
 
 const view = {
   camera: { yaw: 1.25, pitch: -0.3, distance: 6.5 },

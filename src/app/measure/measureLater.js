@@ -1,0 +1,52 @@
+/**
+ * A page's measurement (read-backs: hundreds of them, a second or so) runs after its first frame
+ * is shown, not before it; a capture (a fixed picture the measurement does not change) runs it
+ * only when asked. It does not run on a page that went away or a context that is lost (a page
+ * switch drops the context on purpose), and a failure is said in the status line instead of
+ * escaping as an uncaught error.
+ */
+
+/**
+ * @param {import('../host/page.js').PageContext} ctx
+ * @param {() => unknown} measure  a promise it returns is awaited for its failure
+ * @param {Promise<unknown>} [after]  what the measurement also waits for (a library loading)
+ * @returns {{ started: () => boolean, run: () => Promise<unknown>, schedule: () => void }}
+ *   run: now, as the panel's button does; schedule: from the page's draw, once
+ */
+export function measureLater(ctx, measure, after = Promise.resolve()) {
+  let started = false;
+  const fail = (/** @type {unknown} */ e) => {
+    if (ctx.signal.aborted) return;
+    ctx.status(
+      {
+        pt: `A medição falhou: ${/** @type {Error} */ (e)?.message ?? e}`,
+        en: `The measurement failed: ${/** @type {Error} */ (e)?.message ?? e}`,
+      },
+      'warn',
+    );
+  };
+  const safely = () => {
+    if (ctx.signal.aborted || ctx.scene.lost) return Promise.resolve();
+    try {
+      // An asynchronous measurement (timer queries read later) fails the same way.
+      return Promise.resolve(measure()).catch(fail);
+    } catch (e) {
+      fail(e);
+      return Promise.resolve();
+    }
+  };
+  return {
+    started: () => started,
+    /** Call from the page's draw: schedules the measurement once (not in a capture). */
+    schedule() {
+      if (started || ctx.capture) return;
+      started = true;
+      after.then(() => setTimeout(safely, 0));
+    },
+    /** Now, as the panel's button does; a failure is said in the status line too. */
+    run() {
+      started = true;
+      return safely();
+    },
+  };
+}
