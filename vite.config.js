@@ -4,6 +4,7 @@ import wasm from 'vite-plugin-wasm';
 import { VitePWA } from 'vite-plugin-pwa';
 import { immutableAssets } from './src/tools/immutableAssets.js';
 import { siteVersion } from './src/tools/siteVersion.js';
+import { lectureText } from './src/tools/lectureText.js';
 
 // Two HTML entries: the course index and the page host (page.html?p=<id>).
 export default defineConfig({
@@ -14,6 +15,8 @@ export default defineConfig({
   // target): this plugin lets Vite load it (the bump-mapping page only). `vite preview` caches the
   // hashed files of assets/ for good, as a static host should (src/tools/immutableAssets.js).
   plugins: [
+    // Each page's text, Markdown a language, rendered at build time (src/tools/lectureText.js).
+    lectureText(),
     wasm(),
     immutableAssets(),
     // Offline and installable (src/app/host/offline.js): a service worker that Workbox writes at build

@@ -1,5 +1,6 @@
 import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vitest/config';
+import { lectureText } from './src/tools/lectureText.js';
 
 // Test files run in parallel up to the CPU count; the browser files share one browser (one context
 // each, tests/support/pages.js). Timeouts are sized for a machine whose CPUs are all busy: a
@@ -19,6 +20,8 @@ export default defineConfig({
     maxWorkers: cpus,
     projects: [
       {
+        // Pages import their Markdown text (src/tools/lectureText.js), in Node tests too.
+        plugins: [lectureText()],
         test: {
           name: 'unit',
           include: ['tests/unit/**/*.test.js'],

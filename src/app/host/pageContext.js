@@ -5,6 +5,7 @@
  * description (params.js), their URL messages go to the status line.
  */
 import { t, bindText, onLang } from '../ui/i18n.js';
+import { bindLecture } from '../ui/lecture.js';
 import { readParams, buildPanel } from '../panel/params.js';
 
 /**
@@ -24,6 +25,10 @@ import { readParams, buildPanel } from '../panel/params.js';
  * @property {(ctrl: any, m: Msg) => any} label  bilingual controller or folder name
  * @property {typeof t} t
  * @property {typeof bindText} bindText
+ * @property {(el: HTMLElement, text: import('../ui/lecture.js').LectureText,
+ *   slots?: Record<string, Node>) => HTMLElement} bindLecture
+ *   the page's lecture text (its Markdown, src/pages/<id>/text.<lang>.md) in `el`, in the
+ *   current language, with `slots` put at their placeholders
  * @property {(fn: (lang: 'pt'|'en') => void) => void} onLang  until the page unmounts
  * @property {{ set: (texts: Record<string, string>) => void, openEditor: () => void,
  *   text: (file: string) => string }} edits
@@ -46,7 +51,7 @@ import { readParams, buildPanel } from '../panel/params.js';
  */
 
 /**
- * @param {Omit<PageContext, 'label'|'t'|'bindText'|'onLang'|'declare'> & { camera: boolean }} parts
+ * @param {Omit<PageContext, 'label'|'t'|'bindText'|'bindLecture'|'onLang'|'declare'> & { camera: boolean }} parts
  *   camera: the panel starts with the camera's reset
  * @param {(m: Msg) => void} paramMessage  a URL parameter not used as given
  * @returns {PageContext}
@@ -67,6 +72,7 @@ export function createPageContext(parts, paramMessage) {
     },
     t,
     bindText: (e, m, o) => bindText(e, m, { ...o, signal }),
+    bindLecture: (e, m, slots) => bindLecture(e, m, slots, signal),
     onLang: (fn) => onLang(fn, signal),
     declare(specs, on, into) {
       const read = readParams(specs, params);
