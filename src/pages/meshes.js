@@ -10,6 +10,8 @@ import { ellipsoid } from '../geometry/surfaces.js';
 import { createMeshScene } from '../app/scene/meshScene.js';
 import { createViews } from '../app/scene/viewports.js';
 import { el } from '../app/ui/dom.js';
+// The page's text: Markdown a language, beside this file (meshes/text.pt.md, text.en.md).
+import TEXT from './meshes/text.md';
 
 /** An octahedron as a triangle list (counter-clockwise seen from outside): 8 triangles. */
 function octahedronSoup() {
@@ -66,10 +68,6 @@ export default {
     let bigFlat = flat;
 
     const text = ctx.text;
-    ctx.bindText(el('p', {}, text), {
-      pt: 'Uma lista de triângulos repete cada vértice em todos os triângulos que o usam. Indexando, cada vértice é guardado uma vez (verts) e cada triângulo aponta para os seus três (tInd).',
-      en: 'A triangle list repeats each vertex in every triangle that uses it. Indexed, each vertex is stored once (verts) and each triangle points to its three (tInd).',
-    });
     const tables = el('div', { class: 'listings' }, text);
     const vbox = el('div', {}, tables);
     el('h3', {}, vbox).textContent = `verts[${mesh.positions.length / 3}][3]`;
@@ -102,6 +100,7 @@ export default {
       });
     };
     updateBytes();
+    ctx.bindLecture(text, TEXT, { tables: tables, bytes: bytes });
     // The draw options, made once (drawing allocates nothing).
     const OCTAHEDRON = Object.freeze({ label: 'octahedron' });
     const LARGE_SPHERE = Object.freeze({ label: 'large sphere' });
