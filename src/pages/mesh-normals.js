@@ -16,6 +16,8 @@ import { createMeshScene, NORMAL_COLOURS, lines } from '../app/scene/meshScene.j
 import { createViews } from '../app/scene/viewports.js';
 import { el, tableHead, numberCell } from '../app/ui/dom.js';
 import { modelOptions } from '../app/ui/names.js';
+// The page's text: Markdown a language, beside this file (mesh-normals/text.pt.md, text.en.md).
+import TEXT from './mesh-normals/text.md';
 
 /**
  * A tessellated surface welded into one indexed mesh, with the analytic normal of each vertex.
@@ -199,10 +201,7 @@ export default {
       }
       ctx.invalidate();
     };
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Gouraud propôs a média das normais das faces em volta de cada vértice. A tabela mede, contra a normal analítica, o erro angular de cada média. No cubo, um ângulo de quina abaixo de 90° separa os vértices das arestas vivas.',
-      en: "Gouraud proposed averaging the normals of the faces around each vertex. The table measures each average's angular error against the analytic normal. On the cube, a crease angle below 90° splits the vertices of the sharp edges.",
-    });
+    ctx.bindLecture(ctx.text, TEXT, { errors: table });
     build();
     const views = createViews(ctx, 2, 1, [
       { pt: 'normais das faces', en: 'face normals' },
