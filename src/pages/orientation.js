@@ -14,6 +14,8 @@ import { faceNormalSegments, normalLength } from '../geometry/normalLines.js';
 import { createMeshScene, lines, NORMAL_COLOURS } from '../app/scene/meshScene.js';
 import { el } from '../app/ui/dom.js';
 import { modelOptions } from '../app/ui/names.js';
+// The page's text: Markdown a language, beside this file (orientation/text.pt.md, text.en.md).
+import TEXT from './orientation/text.md';
 
 /** @type {Record<string, () => import('../geometry/parametric.js').ParametricSurface>} */
 const MODELS = {
@@ -150,10 +152,7 @@ export default {
     const repair = () => actions.repair();
     const reScramble = () => actions.scramble();
 
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Regra: você está do lado de fora quando vê os vértices em ordem anti-horária; vizinhos devem concordar (cada aresta interna percorrida em sentidos opostos). Laranja: frente; azul: verso. Em ciano, a normal de cada triângulo, a partir do seu centroide: para fora nos laranja; nos azuis (virados) ela aponta para dentro, escondida numa superfície fechada. Com os cantos na ordem guardada (p0, p1, p2, anti-horária), a normal externa é (p1 − p0) × (p2 − p0). A fórmula do slide, (p2 − p0) × (p1 − p0), dá a mesma normal externa quando p0, p1, p2 são verts[0..2] das tabelas do slide (o triângulo guardado é tInd[0] = 0, 2, 1), e a interna quando são os cantos na ordem guardada.',
-      en: "Rule: you are outside when you see the vertices counter-clockwise; neighbours must agree (each interior edge run in opposite directions). Orange: front; blue: back. In cyan, each triangle's normal, from its centroid: outward on the orange ones; on the blue (flipped) ones it points inward, hidden inside a closed surface. With the corners in stored order (p0, p1, p2, counter-clockwise), the outward normal is (p1 − p0) × (p2 − p0). The slide's formula, (p2 − p0) × (p1 − p0), gives the same outward normal when p0, p1, p2 are verts[0..2] of the slide's tables (the stored triangle is tInd[0] = 0, 2, 1), and the inward one when they are the corners in stored order.",
-    });
+    ctx.bindLecture(ctx.text, TEXT, { report: report, verdict: verdict });
     build();
     if (ctx.params.has('repaired')) actions.repair();
 
