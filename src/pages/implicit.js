@@ -28,6 +28,8 @@ import { createViews } from '../app/scene/viewports.js';
 import { el, tableHead, numberCell } from '../app/ui/dom.js';
 import { numbers } from '../app/ui/i18n.js';
 import { modelOptions } from '../app/ui/names.js';
+// The page's text: Markdown a language, beside this file (implicit/text.pt.md, text.en.md).
+import TEXT from './implicit/text.md';
 
 const AXES = [1.2, 0.8, 0.6];
 const TORUS = [1, 0.4];
@@ -246,10 +248,7 @@ export default {
       }
       ctx.invalidate();
     };
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'A normal de f(x, y, z) = 0 é o gradiente de f (no slide, a esfera: n = ∇f = 2p). Diferenças centrais, (f(p + h eᵢ) − f(p − h eᵢ)) / 2h, sobre coordenadas float32 têm dois erros: o arredondamento de x ± h, cerca de ε|x| |∇f| / h, que cresce quando h diminui, e o viés h² f‴/6, que cresce com h. Numa quádrica (esfera, elipsóide) f‴ = 0: não há viés. No toro (uma raiz quadrada) e na superquádrica (quartas potências) há, e o melhor passo fica perto de ∛ε ≈ 2⁻⁸. A tabela marca em negrito o passo medido melhor.',
-      en: 'The normal of f(x, y, z) = 0 is the gradient of f (on the slide, the sphere: n = ∇f = 2p). Central differences, (f(p + h eᵢ) − f(p − h eᵢ)) / 2h, on float32 coordinates have two errors: the rounding of x ± h, about ε|x| |∇f| / h, which grows as h shrinks, and the bias h² f‴/6, which grows with h. On a quadric (sphere, ellipsoid) f‴ = 0: there is no bias. On the torus (a square root) and the superquadric (fourth powers) there is, and the best step is near ∛ε ≈ 2⁻⁸. The table marks in bold the step measured best.',
-    });
+    ctx.bindLecture(ctx.text, TEXT, { formula: formula, verdict: verdict, errors: table });
     build();
     const views = createViews(ctx, 2, 1, [
       { pt: 'exata (ray marching)', en: 'exact (ray marching)' },
