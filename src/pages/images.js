@@ -20,6 +20,8 @@ import { el, tableHead, numberCell } from '../app/ui/dom.js';
 import { numbers } from '../app/ui/i18n.js';
 import { createShowPass, SHOW } from '../app/scene/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
+// The page's text: Markdown a language, beside this file (images/text.pt.md, text.en.md).
+import TEXT from './images/text.md';
 
 /** The frame's fixed size (the file sizes do not follow the window). */
 const FRAME_WIDTH = 320;
@@ -31,25 +33,6 @@ const CODECS = /** @type {const} */ ([
   { name: 'JPEG', type: 'image/jpeg', lossy: true },
   { name: 'WebP', type: 'image/webp', lossy: true },
 ]);
-
-const TEXT = {
-  pt: `<p>O conteúdo do <i>frame buffer</i> não tem formato: <code>readPixels</code> dá RGBA, um
-  byte por componente, sem compressão. Formatos de imagem (jpeg, gif, png) são do navegador: o
-  WebGL não converte, mas aceita esses formatos como texturas. Aqui um quadro fixo é lido, o
-  navegador o codifica em PNG, JPEG e WebP, e cada arquivo é decodificado de novo numa textura e
-  comparado com os bytes crus. A quarta vista é um arquivo de imagem de <code>public/</code> usado
-  como textura.</p>
-  <p><b>Experimente:</b> baixe a qualidade e veja os blocos do JPEG; ligue “diferença ×8”; salve
-  o quadro da página como PNG (botão no alto).</p>`,
-  en: `<p>The frame buffer's content has no format: <code>readPixels</code> gives RGBA, one byte
-  per component, no compression. Image formats (jpeg, gif, png) are the browser's: WebGL does not
-  convert, but it takes those formats as textures. Here a fixed frame is read back, the browser
-  encodes it as PNG, JPEG and WebP, and each file is decoded again into a texture and compared
-  with the raw bytes. The fourth view is an image file from <code>public/</code> used as a
-  texture.</p>
-  <p><b>Try:</b> lower the quality and see JPEG's blocks; turn on "difference ×8"; save the
-  page's frame as PNG (button at the top).</p>`,
-};
 
 /** @type {import('../app/host/page.js').PageModule} */
 export default {
@@ -79,9 +62,9 @@ export default {
     );
 
     ctx.text.className = 'text';
-    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
     const bytesLine = el('p', { 'data-testid': 'raw-bytes' }, ctx.text);
     const table = el('table', { 'data-testid': 'codecs', class: 'numbers' }, ctx.text);
+    ctx.bindLecture(ctx.text, TEXT, { bytes: bytesLine, codecs: table });
 
     const views = createViews(ctx, 2, 2, [
       { pt: 'bytes crus (readPixels)', en: 'raw bytes (readPixels)' },
