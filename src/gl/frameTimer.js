@@ -10,16 +10,29 @@
  * The first `warmup` rounds are not kept (shader compiles, first uploads). Time statistics, and
  * which clock to believe, are app/stats.js's (believedTimes). The queries do not touch the
  * renderer's bound state.
+ *
+ * The rounds give the event loop back every `slice` ms (a click, a key or the page's own frame
+ * runs meanwhile, so no task of the run is much longer than the slice), and before the next timed
+ * frame the variant's `finish` waits for whatever the GPU was given meanwhile, so that a frame's
+ * time never holds another's work. The run stops, its rounds so far kept and `stopped` set, when
+ * the context is lost (even if it is restored before the run looks again: its objects went with
+ * it) or `stop()` says so (the page went away).
  */
 
 /**
  * @typedef {{ name: string, draw: () => void, finish: () => void }} Variant
  *   draw: one frame; finish: forces it to complete (a read-back of one pixel)
  * @typedef {{ wall: Record<string, number[]>, gpu: Record<string, number[]>|null,
- *   disjoint: number, resolution: number }} Timings
- *   gpu: null without the extension; disjoint: rounds dropped for a disjoint event;
- *   resolution: of performance.now() here, in ms
+ *   disjoint: number, resolution: number, stopped: boolean, yields: number }} Timings
+ *   gpu: null without the extension (or when stopped); disjoint: rounds dropped for a disjoint
+ *   event; resolution: of performance.now() here, in ms; stopped: the run ended early (context
+ *   lost or stop()), the rounds timed so far in wall; yields: how often it gave the loop back
  */
+
+/** How long the rounds run before giving the event loop back (ms): a fraction of a 200 ms task. */
+export const TIMING_SLICE_MS = 50;
+
+const macrotask = () => new Promise((res) => setTimeout(res, 0));
 
 /** The step of performance.now() in this browser (coarse without cross-origin isolation). */
 function clockResolution() {
@@ -35,18 +48,24 @@ function clockResolution() {
   return Number.isFinite(min) ? min : 0.1;
 }
 
-/** @param {WebGL2RenderingContext} gl */
-export function createFrameTimer(gl) {
+/**
+ * @param {WebGL2RenderingContext} gl
+ * @param {{ stop?: () => boolean }} [opts]  stop: every run of this timer ends when it says so (its
+ *   scene was disposed)
+ */
+export function createFrameTimer(gl, { stop: stopAll } = {}) {
   const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2');
   const resolution = clockResolution();
   return {
     /**
      * @param {Variant[]} variants
-     * @param {{ rounds?: number, warmup?: number, poll?: () => Promise<void> }} [opts]
-     *   poll: waits between checks for query results (a macrotask by default)
+     * @param {{ rounds?: number, warmup?: number, poll?: () => Promise<void>, slice?: number,
+     *   stop?: () => boolean }} [opts]
+     *   poll: waits between checks for query results (a macrotask by default); slice: ms of
+     *   rounds between two yields (Infinity: never yield); stop: ends the run when it says so
      * @returns {Promise<Timings>}
      */
-    async time(variants, { rounds = 10, warmup = 1, poll } = {}) {
+    async time(variants, { rounds = 10, warmup = 1, poll, slice = TIMING_SLICE_MS, stop } = {}) {
       /** @type {Record<string, number[]>} */
       const wall = {};
       /** @type {Record<string, (WebGLQuery|null)[]>} */
@@ -58,9 +77,23 @@ export function createFrameTimer(gl) {
       /** Per round: whether a disjoint event was seen by its end. */
       /** @type {boolean[]} */
       const roundDisjoint = [];
+      let dead = false;
+      // Latched: a context lost and restored while the run was away is still another context.
+      const gone = () => (dead ||= gl.isContextLost() || !!stopAll?.() || !!stop?.());
+      let yields = 0;
+      let sliceStart = performance.now();
       if (ext) gl.getParameter(ext.GPU_DISJOINT_EXT); // clears the flag
       for (let r = 0; r < warmup + rounds; r++) {
         for (const v of variants) {
+          if (performance.now() - sliceStart >= slice) {
+            await macrotask();
+            yields++;
+            if (gone()) break;
+            // The page may have drawn meanwhile: that work finishes before the next timed frame.
+            v.finish();
+            sliceStart = performance.now();
+          }
+          if (gone()) break;
           const q = ext && r >= warmup ? gl.createQuery() : null;
           if (q && ext) gl.beginQuery(ext.TIME_ELAPSED_EXT, q);
           const t0 = performance.now();
@@ -73,9 +106,18 @@ export function createFrameTimer(gl) {
             queries[v.name].push(q);
           }
         }
+        if (dead) break;
         if (r >= warmup) roundDisjoint.push(ext ? !!gl.getParameter(ext.GPU_DISJOINT_EXT) : false);
       }
-      if (!ext) return { wall, gpu: null, disjoint: 0, resolution };
+      if (dead) {
+        // Rounds stay paired: a round cut short is dropped from every variant.
+        const n = Math.min(...Object.values(wall).map((w) => w.length));
+        for (const w of Object.values(wall)) w.length = n;
+        if (!gl.isContextLost())
+          for (const q of Object.values(queries).flat()) if (q) gl.deleteQuery(q);
+        return { wall, gpu: null, disjoint: 0, resolution, stopped: true, yields };
+      }
+      if (!ext) return { wall, gpu: null, disjoint: 0, resolution, stopped: false, yields };
       const wait = poll ?? (() => new Promise((res) => setTimeout(res, 0)));
       const all = Object.values(queries).flat();
       for (let k = 0; k < 500; k++) {
@@ -103,7 +145,14 @@ export function createFrameTimer(gl) {
           if (q) gl.deleteQuery(q);
         });
       }
-      return { wall, gpu, disjoint: dropped / variants.length, resolution };
+      return {
+        wall,
+        gpu,
+        disjoint: dropped / variants.length,
+        resolution,
+        stopped: false,
+        yields,
+      };
     },
   };
 }

@@ -21,6 +21,7 @@ import { BACKGROUND } from '../app/scene/scene.js';
 import { lightRig, material } from '../shading/materials.js';
 import { el, tableHead, numberCell } from '../app/ui/dom.js';
 import { measureLater } from '../app/measure/measureLater.js';
+import { TIMING_SLICE_MS } from '../gl/frameTimer.js';
 import { summarize, paretoFront } from '../app/measure/stats.js';
 import { EXTREMES } from './lab-extremes.js';
 import { KNOBS } from './lab-knobs.js';
@@ -322,10 +323,16 @@ export default {
     const gone = () => ctx.signal.aborted || frame.lost;
 
     /**
-     * @param {{ levels?: readonly number[], shadings?: readonly string[], rounds?: number }} [o]
+     * @param {{ levels?: readonly number[], shadings?: readonly string[], rounds?: number,
+     *   slice?: number }} [o]  slice: the timing's yield interval (Infinity: none; the bench's bias)
      * @returns {Promise<Row[]>}
      */
-    async function measureOnce({ levels = LAB_LEVELS, shadings = LAB_SHADINGS, rounds = 5 } = {}) {
+    async function measureOnce({
+      levels = LAB_LEVELS,
+      shadings = LAB_SHADINGS,
+      rounds = 5,
+      slice = TIMING_SLICE_MS,
+    } = {}) {
       const size = Number(params.size);
       const big = size * SS;
       // The reference, supersampled and box-filtered; its coverage from the background test.
@@ -334,10 +341,15 @@ export default {
         segments: REFERENCE_SEGMENTS,
         rings: REFERENCE_SEGMENTS >> 1,
       });
+      // Long read-backs wait for the GPU between tasks, not in one (no task over 200 ms).
+      await yieldToPage();
+      if (gone()) return rows;
       frame.clear(refTarget);
       scene.begin(lights, surface);
       // Exact: no depth-recovered position (the dense shortcut) in the reference.
       scene.draw(refMesh, [0, 0, big, big], 'phong', { ...opts, target: refTarget });
+      await frame.gpuIdle();
+      if (gone()) return rows;
       const hi = new Uint8Array(big * big * 4);
       frame.read(refTarget, [0, 0, big, big], hi);
       frame.dropTarget('lab-reference');
@@ -378,6 +390,8 @@ export default {
             scene.draw(mesh, rect, mode, drawOpts);
           };
           draw();
+          await frame.gpuIdle();
+          if (gone()) return rows;
           frame.read(target, rect, px);
           const e = imageError(px, ref, cover);
           const bytes =
@@ -400,8 +414,9 @@ export default {
             finish: () => frame.read(target, corner, one),
           });
         }
-      const t = await frame.frameTimer().time(variants, { rounds });
-      if (ctx.signal.aborted) return rows;
+      // The timing gives the page back every 50 ms (gl/frameTimer.js), and stops with the page.
+      const t = await frame.frameTimer().time(variants, { rounds, slice, stop: gone });
+      if (t.stopped || gone()) return rows;
       frame.dropTarget('lab');
       out.forEach((r, i) => {
         const s = summarize(t.wall[variants[i].name]);

@@ -6,6 +6,7 @@ import {
   formatCost,
   formatTime,
   timersAgree,
+  timersTrack,
   believedTimes,
   GPU_RESOLUTION,
   dearer,
@@ -87,5 +88,41 @@ describe('time statistics a page shows', () => {
     const off = believedTimes({ wall, gpu: { a: [1, 1, 1], b: [9, 9, 9] }, resolution: 0.1 });
     expect([off.method, off.resolution, off.samples]).toEqual(['read-back', 0.1, wall]);
     expect(believedTimes({ wall, gpu: null, resolution: 0.1 }).method).toBe('read-back');
+  });
+
+  it('does not believe a timer query that reads zero or less than any drawn frame takes', () => {
+    const wall = summarize([2, 2.1, 2.2]);
+    expect(timersAgree(summarize([0, 0, 0]), wall, 0.1)).toBe(false);
+    // llvmpipe's: 2 µs for a frame of 2 ms by the read-back.
+    expect(timersAgree(summarize([0.002, 0.002, 0.003]), wall, 0.1)).toBe(false);
+    expect(timersAgree(summarize([0.05, 0.05, 0.05]), wall, 0.1)).toBe(true);
+    const walls = { a: [2, 2.1, 2.2], b: [4, 4.1, 4.2] };
+    const llvmpipe = believedTimes({
+      wall: walls,
+      gpu: { a: [0.002, 0.002, 0.002], b: [0.002, 0.003, 0.002] },
+      resolution: 0.1,
+    });
+    expect([llvmpipe.method, llvmpipe.useGpu, llvmpipe.samples]).toEqual([
+      'read-back',
+      false,
+      walls,
+    ]);
+  });
+
+  it('does not believe a timer query that misses what the read-back sees between variants', () => {
+    const s = (/** @type {number[]} */ v) => summarize(v);
+    const wall = { a: s([2, 2.1, 2.2]), b: s([6, 6.1, 6.2]) };
+    // 4 ms apart by the read-back, 0.05 ms by the query: it did not time the drawing.
+    expect(timersTrack({ a: s([0.5, 0.5, 0.5]), b: s([0.55, 0.55, 0.55]) }, wall, 0.1)).toBe(false);
+    expect(timersTrack({ a: s([0.5, 0.5, 0.5]), b: s([4, 4, 4]) }, wall, 0.1)).toBe(true);
+    // Within the read-back's noise the query is free to see no difference.
+    const close = { a: s([2, 2.5, 3]), b: s([2.2, 2.7, 3.2]) };
+    expect(timersTrack({ a: s([1, 1, 1]), b: s([1, 1, 1]) }, close, 0.1)).toBe(true);
+    const missed = believedTimes({
+      wall: { a: [2, 2.1, 2.2], b: [6, 6.1, 6.2] },
+      gpu: { a: [0.5, 0.5, 0.5], b: [0.55, 0.55, 0.55] },
+      resolution: 0.1,
+    });
+    expect(missed.method).toBe('read-back');
   });
 });

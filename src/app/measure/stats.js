@@ -73,13 +73,43 @@ export function formatCost(c, digits = 2) {
 }
 
 /**
+ * The least a timed frame (a target cleared, a mesh drawn) can take on any GPU, in ms. A timer
+ * query that reads less did not time the frame: llvmpipe's reads 0.002 ms for frames that take
+ * milliseconds by the read-back (its query ends before its rasterizer threads have drawn).
+ */
+export const GPU_FLOOR_MS = 0.01;
+
+/**
  * Whether two ways of timing the same frames agree: the GPU's own elapsed time (timer query)
  * cannot exceed the wall-clock time of a frame forced to finish (read-back), which adds the CPU's
- * submission and the wait, beyond the two clocks' resolutions.
+ * submission and the wait, beyond the two clocks' resolutions; nor can it be below GPU_FLOOR_MS
+ * (zero, or a query that ended before the drawing did).
  * @param {Summary} gpu @param {Summary} wall @param {number} resolution
  */
 export function timersAgree(gpu, wall, resolution) {
-  return gpu.n > 0 && wall.n > 0 && gpu.median >= 0 && gpu.median <= wall.median + 2 * resolution;
+  return (
+    gpu.n > 0 &&
+    wall.n > 0 &&
+    gpu.median >= GPU_FLOOR_MS &&
+    gpu.median <= wall.median + 2 * resolution
+  );
+}
+
+/**
+ * Whether the timer query follows the wall clock across variants: where the read-back times of the
+ * variants differ well beyond their noise, the GPU's must differ by at least a tenth as much (the
+ * read-back adds about the same to every variant; a query that does not see the difference does
+ * not time the drawing).
+ * @param {Record<string, Summary>} gpu @param {Record<string, Summary>} wall @param {number} resolution
+ */
+export function timersTrack(gpu, wall, resolution) {
+  const keys = Object.keys(wall).filter((k) => wall[k].n > 0 && gpu[k]?.n > 0);
+  if (keys.length < 2) return true;
+  const range = (/** @type {number[]} */ v) => Math.max(...v) - Math.min(...v);
+  const wallRange = range(keys.map((k) => wall[k].median));
+  const noise = Math.max(resolution, ...keys.map((k) => wall[k].iqr));
+  if (!(wallRange > 4 * noise)) return true;
+  return range(keys.map((k) => gpu[k].median)) >= 0.1 * wallRange;
 }
 
 /** The timer query's step as pages show it: nanoseconds, shown to the microsecond. */
@@ -87,8 +117,8 @@ export const GPU_RESOLUTION = 1e-3;
 
 /**
  * The times a page reports from one harness run (gl/frameTimer.js's Timings): the GPU's own
- * where its timer query is consistent with the wall clock for every variant (timersAgree), else
- * the wall clock; with the resolution that goes with them and the clock's name.
+ * where its timer query is consistent with the wall clock for every variant (timersAgree) and
+ * across them (timersTrack), else the wall clock; with the resolution that goes with them and the clock's name.
  * @param {{ wall: Record<string, number[]>, gpu: Record<string, number[]>|null,
  *   resolution: number }} t
  */
@@ -98,7 +128,9 @@ export function believedTimes(t) {
   const wall = each(t.wall);
   const gpu = t.gpu ? each(t.gpu) : null;
   const useGpu =
-    !!gpu && Object.keys(wall).every((k) => timersAgree(gpu[k], wall[k], t.resolution));
+    !!gpu &&
+    Object.keys(wall).every((k) => timersAgree(gpu[k], wall[k], t.resolution)) &&
+    timersTrack(gpu, wall, t.resolution);
   return {
     /** Per variant, per round: what costs are taken from. */
     samples: useGpu && t.gpu ? t.gpu : t.wall,

@@ -67,6 +67,8 @@ export function createScene(gl) {
   let depthProbe = null;
   /** @type {ReturnType<typeof createFrameTimer>|null} */
   let frameTimer = null;
+  /** The scene went (abandoned or disposed): a measurement still running on it stops. */
+  let gone = false;
   /** What the format table found (it does not change within a context). @type {ReturnType<typeof formatSupport>|null} */
   let formats = null;
   /**
@@ -381,8 +383,29 @@ export function createScene(gl) {
      * forced frames always. Its draws go through this scene; its queries bind no state.
      */
     frameTimer() {
-      frameTimer ??= createFrameTimer(gl);
+      frameTimer ??= createFrameTimer(gl, { stop: () => gone });
       return frameTimer;
+    },
+    /**
+     * Resolves when the GPU has done everything given it so far, found by a fence polled between
+     * tasks (as gl/frameWatch.js does): a read-back after it copies instead of waiting, so that a
+     * long frame (a supersampled reference, a first draw with a new program) does not hold the
+     * page. Resolves at once on a lost context, and when the context is lost meanwhile.
+     * @returns {Promise<void>}
+     */
+    gpuIdle() {
+      const sync = gl.isContextLost() ? null : gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+      if (!sync) return Promise.resolve();
+      gl.flush();
+      return new Promise((resolve) => {
+        const poll = () => {
+          if (gl.isContextLost()) return resolve();
+          if (gl.getSyncParameter(sync, gl.SYNC_STATUS) !== gl.SIGNALED) return setTimeout(poll, 4);
+          gl.deleteSync(sync);
+          resolve();
+        };
+        setTimeout(poll, 0);
+      });
     },
     /** What this scene built, for the report. */
     report() {
@@ -411,6 +434,7 @@ export function createScene(gl) {
     },
     /** After a context loss: forget every GPU resource (they went with the context). */
     abandon() {
+      gone = true;
       depthProbe = null;
       formats = null;
       renderer.abandon();
@@ -422,6 +446,7 @@ export function createScene(gl) {
     },
     /** Free every GPU resource of the scene (unmount). */
     dispose() {
+      gone = true;
       depthProbe?.dispose();
       depthProbe = null;
       for (const info of once) gl.deleteProgram(info.program);
