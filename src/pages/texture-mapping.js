@@ -25,6 +25,8 @@ import { el, tableHead, numberCell } from '../app/ui/dom.js';
 import { measureLater } from '../app/measure/measureLater.js';
 import { summarize } from '../app/measure/stats.js';
 import { teapotModelMatrix } from './teapot.js';
+// The page's text: Markdown a language, beside this file (texture-mapping/text.pt.md, text.en.md).
+import TEXT from './texture-mapping/text.md';
 
 /** The filters, in the order the table lists them. */
 const FILTERS = /** @type {const} */ ([
@@ -36,7 +38,7 @@ const FILTERS = /** @type {const} */ ([
   'aniso8',
   'aniso16',
 ]);
-/** The measurement's fixed size and its frames per filter. */
+/** The measurement's fixed size and its frames per filter (the table's heading in the text says it). */
 const MEASURE_SIZE = 256;
 /** Interleaved timing rounds (gl/frameTimer.js): every filter once a round. */
 const TIMED_ROUNDS = 9;
@@ -70,29 +72,6 @@ const FILTER_LABELS = {
   aniso4: { pt: 'anisotrópico 4×', en: 'anisotropic 4×' },
   aniso8: { pt: 'anisotrópico 8×', en: 'anisotropic 8×' },
   aniso16: { pt: 'anisotrópico 16×', en: 'anisotropic 16×' },
-};
-
-const TEXT = {
-  pt: `<p>Três tipos de mapeamento: textura (a cor), ambiente (o reflexo) e rugosidade (a normal).
-  No mapeamento de textura cada vértice leva coordenadas (u, v) e cada fragmento lê a textura
-  nelas: aqui a cor ambiente e difusa do material é multiplicada pelo texel, e o brilho especular
-  fica com a sua cor.</p>
-  <p>À direita, um plano oblíquo: longe, um pixel cobre muitos texels, e o filtro decide o que se
-  vê. “Mais próximo” e bilinear serrilham (moiré); mipmaps (trilinear) borram na direção em que o
-  pixel é estreito; o filtro anisotrópico amostra ao longo do lado comprido. A tabela mede cada um
-  contra uma referência com 16 × 16 amostras por pixel.</p>
-  <p><b>Experimente:</b> ligue a sobreposição dos níveis de mipmap; troque o envoltório para
-  “espelhado” ou “preso à borda”; veja os números da grade uv nos polos e na emenda da esfera.</p>`,
-  en: `<p>Three kinds of mapping: texture (the colour), environment (the reflection) and bump (the
-  normal). In texture mapping each vertex carries coordinates (u, v) and each fragment reads the
-  texture there: here the material's ambient and diffuse colour are multiplied by the texel, and
-  the highlight keeps its own colour.</p>
-  <p>Right: an oblique plane. Far away a pixel covers many texels, and the filter decides what is
-  seen. Nearest and bilinear alias (moiré); mipmaps (trilinear) blur in the direction the pixel
-  is narrow; anisotropic filtering samples along the long side. The table measures each one
-  against a reference with 16 × 16 samples a pixel.</p>
-  <p><b>Try:</b> turn on the mip-level overlay; set the wrapping to mirrored or clamped; read the
-  uv grid's numbers at the sphere's poles and seam.</p>`,
 };
 
 /** @type {import('../app/host/page.js').PageModule} */
@@ -162,13 +141,8 @@ export default {
     );
 
     ctx.text.className = 'text';
-    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
-    const title = el('h3', {}, ctx.text);
-    ctx.bindText(title, {
-      pt: `Filtros no plano oblíquo (${MEASURE_SIZE} × ${MEASURE_SIZE}, repetir), contra 16 × 16 amostras por pixel`,
-      en: `Filters on the oblique plane (${MEASURE_SIZE} × ${MEASURE_SIZE}, repeat), against 16 × 16 samples a pixel`,
-    });
     const table = el('table', { 'data-testid': 'filters', class: 'numbers' }, ctx.text);
+    ctx.bindLecture(ctx.text, TEXT, { filters: table });
 
     const views = createViews(ctx, 2, 1, [
       { pt: 'objeto com textura', en: 'textured object' },
