@@ -22,12 +22,15 @@ import { numbersIn } from '../app/ui/i18n.js';
 import { staleMark } from '../app/panel/staleMark.js';
 import { createBumpSphere, unitSphere } from '../app/scene/bumpSphere.js';
 import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/measure/plot.js';
+// The page's text: Markdown a language, beside this file (orange/text.pt.md, text.en.md).
+import TEXT from './orange/text.md';
 
-/** The baked field's size, and the measurements' fixed image size. */
+/** The baked field's size, and the measurements' fixed image size (the text's heading says it). */
 const FIELD_SIZE = [512, 256];
 const MEASURE_SIZE = 256;
 /** The displacement's tessellations tried (divisions in u; v gets half). */
 const DIVISIONS = [16, 32, 64, 128, 256, 384];
+/** The bump-mapped orange's divisions, which the displaced ones are measured against (the text says 64). */
 const BASE_DIVISIONS = 64;
 /** The measured frames' camera (made once: a timed frame allocates nothing). */
 const WHOLE_EYE = Object.freeze([0, 0.8, 3.2]);
@@ -40,37 +43,6 @@ const STAGES = [
   { way: 'bump', name: { pt: 'textura + rugosidade', en: 'textured + bump' } },
   { way: 'displace', name: { pt: 'deslocada', en: 'displaced' } },
 ];
-
-const TEXT = {
-  pt: `<p>Começamos com uma esfera laranja: simples demais. Trocar a esfera por uma forma mais
-  complexa pede muitos polígonos para as pequenas rugosidades. Em vez disso “colamos” uma imagem
-  da casca (mapeamento de textura), mas a aparência fica lisa demais; a rugosidade (bump mapping)
-  muda a normal localmente, e o deslocamento muda a forma de verdade. As covinhas vêm de um campo
-  3-D com semente fixa: a mesma laranja em qualquer máquina, sem emenda nem polo.</p>
-  <p>Com as 64 divisões do início, o brilho da laranja deslocada mostra riscos em estrela. São
-  deslocamento subamostrado: uma covinha é uma onda de uns 8° sobre a esfera (k = 45), e 64
-  divisões põem um vértice a cada 5,6°, menos de dois por onda, abaixo do que a amostragem pede
-  (Nyquist: um vértice a cada 4° no máximo). Os vértices pegam as alturas e inclinações do campo
-  em pontos longe demais uns dos outros, e os triângulos entre eles interpolam normais que não
-  são de covinha nenhuma: é aliasing, não covinhas. Com 128 divisões (2,8°) os riscos se apagam,
-  com 256 somem; a rugosidade, por fragmento, não os tem.</p>
-  <p>O mapeamento acontece por fragmento, depois do recorte: a tabela conta os fragmentos que
-  leram a textura, contra os vértices e os pixels cobertos, com a laranja inteira e de perto.</p>`,
-  en: `<p>We start with an orange sphere: too simple. Replacing the sphere by a more complex shape
-  needs many polygons for the small dimples. Instead we "paste" an image of the peel (texture
-  mapping), but the look is too smooth; bump mapping changes the normal locally, and displacement
-  really changes the shape. The dimples come from a seeded 3-D field: the same orange on every
-  machine, with no seam or pole.</p>
-  <p>At the 64 divisions it opens on, the displaced orange's highlight shows star-shaped streaks.
-  They are under-sampled displacement: a dimple is a wave about 8° long on the sphere (k = 45),
-  and 64 divisions put a vertex every 5.6°, fewer than two a wave, below what sampling needs
-  (Nyquist: a vertex at least every 4°). The vertices pick up the field's heights and slopes at
-  points too far apart, and the triangles between them interpolate normals that belong to no
-  dimple: aliasing, not dimples. At 128 divisions (2.8°) the streaks fade, at 256 they are gone;
-  bump mapping, per fragment, never has them.</p>
-  <p>Mapping happens per fragment, after clipping: the table counts the fragments that read the
-  texture against the vertices and the covered pixels, with the orange seen whole and up close.</p>`,
-};
 
 /** The clear colour's bytes (the page's background, renderer.js). */
 const BG = BACKGROUND.map((c) => Math.round(c * 255));
@@ -141,28 +113,28 @@ export default {
     );
 
     ctx.text.className = 'text';
-    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
-    const curveTitle = el('h3', {}, ctx.text);
-    ctx.bindText(curveTitle, {
-      pt: `Modelagem geométrica: quantos triângulos o deslocamento precisa (${MEASURE_SIZE} × ${MEASURE_SIZE}, contra a laranja com rugosidade e ${BASE_DIVISIONS} divisões)`,
-      en: `Geometric modelling: how many triangles displacement needs (${MEASURE_SIZE} × ${MEASURE_SIZE}, against the bump-mapped orange at ${BASE_DIVISIONS} divisions)`,
-    });
-    const plotBox = el('div', { class: 'plot', 'data-testid': 'orange-plot' }, ctx.text);
+    const plotBox = el('div', { class: 'plot', 'data-testid': 'orange-plot' });
     describePlot(ctx, plotBox, {
       pt: 'Gráfico: o erro RMS (por dentro) da laranja deslocada e seus ms por quadro contra os triângulos; os números estão na tabela.',
       en: "Chart: the displaced orange's RMS error (inside) and its ms a frame against its triangles; the numbers are in the table.",
     });
-    const curveTable = el('table', { 'data-testid': 'triangles', class: 'numbers' }, ctx.text);
+    // The table with its stale note after it, in one box: the text's language switch moves the box.
+    const curveBox = el('div');
+    const curveTable = el('table', { 'data-testid': 'triangles', class: 'numbers' }, curveBox);
     const stale = staleMark(ctx, curveTable, params, ['amplitude'], (m) =>
       numbersIn({
         pt: `A curva foi medida com altura ${m[0]}; a altura mudou desde então: "medir" mede de novo.`,
         en: `The curve was measured at height ${m[0]}; the height has changed since: "measure" measures again.`,
       }),
     );
-    const verdict = el('p', { 'data-testid': 'verdict' }, ctx.text);
-    const pipelineTitle = el('h3', {}, ctx.text);
-    ctx.bindText(pipelineTitle, { pt: 'Mapeamento no pipeline', en: 'Mapping in the pipeline' });
-    const pipelineTable = el('table', { 'data-testid': 'fragments', class: 'numbers' }, ctx.text);
+    const verdict = el('p', { 'data-testid': 'verdict' });
+    const pipelineTable = el('table', { 'data-testid': 'fragments', class: 'numbers' });
+    ctx.bindLecture(ctx.text, TEXT, {
+      plot: plotBox,
+      triangles: curveBox,
+      verdict: verdict,
+      fragments: pipelineTable,
+    });
 
     const views = createViews(
       ctx,
