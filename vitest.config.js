@@ -30,6 +30,8 @@ export default defineConfig({
         },
       },
       {
+        // The browser tests import some pages' modules too (environment-mapping's CUBE_SIZE).
+        plugins: [lectureText()],
         test: {
           name: 'browser',
           include: ['tests/browser/**/*.test.js', 'tests/screens/**/*.test.js'],

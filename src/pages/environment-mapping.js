@@ -26,6 +26,8 @@ import { el } from '../app/ui/dom.js';
 import { numbers } from '../app/ui/i18n.js';
 import { teapotModelMatrix } from './teapot.js';
 import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/measure/plot.js';
+// The page's text: Markdown a language, beside this file (environment-mapping/text.pt.md, text.en.md).
+import TEXT from './environment-mapping/text.md';
 
 /** The views' field of view across their narrower side (radians), and its half's tangent. */
 const FOV = Math.PI / 4;
@@ -66,41 +68,6 @@ const ORBITERS = [
   [0.2, 0.8, 0.3],
   [0.25, 0.4, 1],
 ];
-
-const TEXT = {
-  pt: `<p>No mapeamento de ambiente a superfície não tem cor própria: cada fragmento reflete o
-  raio de visão, <code>R = reflect(I, N)</code>, e lê um mapa cúbico do ambiente nessa direção.
-  Aqui R é calculado no espaço do mundo; o código do livro o calcula no espaço do olho e usa o
-  resultado como direção do mundo, e o reflexo gira com a câmera (opção “espaço do olho (erro do
-  livro)”). À esquerda por fragmento, à direita com os vetores calculados nos vértices e
-  interpolados: a lição de Gouraud e Phong de novo.</p>
-  <p>Refração: <code>refract(I, N, n1/n2)</code>. Fresnel: quanto se reflete depende do ângulo;
-  Schlick aproxima as equações exatas (gráfico abaixo). De dentro do vidro (uma bolha de ar),
-  além do ângulo crítico não há raio refratado: reflexão interna total.</p>
-  <p>A página abre na esfera com 6 divisões (12 × 6 quadriláteros): à direita o horizonte e as
-  linhas da grade se quebram nas arestas dos triângulos, porque R varia de forma não linear
-  dentro de um triângulo e a interpolação o troca por uma média dos vértices; à esquerda R é
-  calculado em cada fragmento e o reflexo fica liso (só a silhueta mostra os triângulos).</p>
-  <p><b>Experimente:</b> suba as divisões e veja os dois lados se igualarem; troque para o bule
-  (triângulos menores: a diferença quase some); gire a câmera com “espaço do olho”; troque para o
-  ambiente dinâmico e mova as esferas.</p>`,
-  en: `<p>In environment mapping the surface has no colour of its own: each fragment reflects the
-  view ray, <code>R = reflect(I, N)</code>, and reads a cube map of the surroundings in that
-  direction. Here R is computed in world space; the textbook's code computes it in eye space and
-  uses it as a world direction, so the reflection turns with the camera (option "eye space
-  (textbook's mistake)"). Left per fragment, right with the vectors computed at the vertices and
-  interpolated: Gouraud's and Phong's lesson again.</p>
-  <p>Refraction: <code>refract(I, N, n1/n2)</code>. Fresnel: how much is reflected depends on the
-  angle; Schlick approximates the exact equations (plot below). From inside glass (an air
-  bubble), past the critical angle there is no refracted ray: total internal reflection.</p>
-  <p>The page opens on the sphere at 6 divisions (12 × 6 quads): on the right the horizon and the
-  grid lines break at the triangles' edges, because R varies non-linearly inside a triangle and
-  interpolation replaces it by an average of the vertices'; on the left R is computed at every
-  fragment and the reflection stays smooth (only the silhouette shows the triangles).</p>
-  <p><b>Try:</b> raise the divisions and watch the two sides become alike; switch to the teapot
-  (smaller triangles: the difference almost vanishes); orbit the camera with "eye space"; switch
-  to the dynamic environment and move the spheres.</p>`,
-};
 
 /** @type {import('../app/host/page.js').PageModule} */
 export default {
@@ -197,7 +164,6 @@ export default {
     );
 
     ctx.text.className = 'text';
-    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
     const fresnelTitle = el('h3', {}, ctx.text);
     const plotBox = el('div', { class: 'plot', 'data-testid': 'fresnel-plot' }, ctx.text);
     describePlot(ctx, plotBox, {
@@ -206,6 +172,14 @@ export default {
     });
     const worstLine = el('p', { 'data-testid': 'fresnel-worst' }, ctx.text);
     const passesLine = el('p', { 'data-testid': 'passes' }, ctx.text);
+    // The text in a box of its own: a language switch rewrites the box, not what the host puts
+    // under the text (the default's note, the exercise links).
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+      title: fresnelTitle,
+      plot: plotBox,
+      worst: worstLine,
+      passes: passesLine,
+    });
 
     const views = createViews(ctx, 2, 1, [
       { pt: 'por fragmento', en: 'per fragment' },
