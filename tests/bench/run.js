@@ -38,6 +38,10 @@ if (!only || only === 'browser') {
   const { runBrowserBenches } = await import('./browser.js');
   await runBrowserBenches(report);
 }
+if (!only || only === 'speed') {
+  const { runSpeedBench } = await import('./speed.js');
+  await runSpeedBench(report);
+}
 if (!only || only === 'grade') {
   const { runGradeBench } = await import('./grade.js');
   await runGradeBench(report);

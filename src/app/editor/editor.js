@@ -31,7 +31,20 @@ import { encodeShareLink, storeEdit, stripBom, MAX_DECODED_BYTES } from './edits
 import { formatDiagnostic } from '../../gl/preprocess.js';
 import { GL_TYPES } from '../../gl/program.js';
 
-const DEBOUNCE_MS = 300;
+/**
+ * The pause after a keystroke before the edit compiles: twice what the last compile of this
+ * editor took (so that typing on through a costly shader spends at most a third of its time
+ * compiling), within [DEBOUNCE_MIN_MS, DEBOUNCE_MAX_MS]; DEBOUNCE_FIRST_MS before any compile.
+ * A small shader (a few ms to compile) recompiles as soon as the typing pauses; a big one waits.
+ */
+const DEBOUNCE_MIN_MS = 40;
+const DEBOUNCE_MAX_MS = 600;
+const DEBOUNCE_FIRST_MS = 150;
+/** @param {number|null} lastCompileMs */
+export const debounceFor = (lastCompileMs) =>
+  lastCompileMs === null
+    ? DEBOUNCE_FIRST_MS
+    : Math.min(DEBOUNCE_MAX_MS, Math.max(DEBOUNCE_MIN_MS, 2 * lastCompileMs));
 
 /**
  * The editor in the light theme: near-black on white, CodeMirror's default highlighting (its
@@ -214,6 +227,9 @@ export function createEditor({
   let lastResult = null;
   /** Compiles so far (tests wait for the debounce's end with it). */
   let compiles = 0;
+  /** What the last compile took, to the end of its program's link (ms; null: none yet). */
+  /** @type {number|null} */
+  let lastCompileMs = null;
 
   // The page's theme (One Dark, like the site's dark one, or the light one), switched with it.
   const themeSlot = new Compartment();
@@ -230,7 +246,7 @@ export function createEditor({
     EditorView.updateListener.of((u) => {
       if (!u.docChanged) return;
       if (timer) clearTimeout(timer);
-      timer = setTimeout(flush, DEBOUNCE_MS);
+      timer = setTimeout(flush, debounceFor(lastCompileMs));
     }),
   ];
   const stateFor = (/** @type {string} */ f) => {
@@ -275,7 +291,9 @@ export function createEditor({
     timer = null;
     if (!file) return null;
     const text = view.state.doc.toString();
+    const t0 = performance.now();
     const r = applyEdits(gl, { [file]: text });
+    lastCompileMs = performance.now() - t0;
     lastResult = r;
     compiles++;
     if (r.ok) {
@@ -523,6 +541,13 @@ export function createEditor({
     },
     get compiles() {
       return compiles;
+    },
+    /** What the last compile took (ms; null: none yet), and the pause the next edit waits. */
+    get compileMs() {
+      return lastCompileMs;
+    },
+    get debounceMs() {
+      return debounceFor(lastCompileMs);
     },
     get lastResult() {
       return lastResult;
