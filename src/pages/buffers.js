@@ -475,11 +475,26 @@ export default {
     let results = [];
     /** @type {any} */
     let plot = null;
+    /** @type {Promise<void>|null} */
+    let measuring = null;
+    /** A second press while the probe runs waits for that run. */
     function measure() {
-      results = [];
+      measuring ??= measureOnce().finally(() => {
+        measuring = null;
+      });
+      return measuring;
+    }
+    // 48 probes of three read-backs each: the page gets its turn between distances (no task of
+    // the run over 200 ms), and the run stops with the page.
+    const yieldToPage = () => new Promise((resolve) => setTimeout(resolve, 0));
+    async function measureOnce() {
+      /** @type {typeof results} */
+      const out = [];
       const reversed = scene.reversedZ;
       for (const near of PROBE_NEARS) {
         for (const z of PROBE_DISTANCES) {
+          await yieldToPage();
+          if (ctx.signal.aborted || scene.lost) return;
           const measured = PROBE_FORMATS.map((f) => {
             if (f.reversed && !reversed) return null;
             const guess = depthResolution(z, near, PROBE_FAR, f.depth, f.reversed);
@@ -493,9 +508,10 @@ export default {
             });
             return { step: m.step, everywhere: m.delta, bracketed: m.bracketed };
           });
-          results.push({ near, z, formula: depthResolution(z, near, PROBE_FAR, 'd24'), measured });
+          out.push({ near, z, formula: depthResolution(z, near, PROBE_FAR, 'd24'), measured });
         }
       }
+      results = out;
       showResults(reversed);
     }
     const fmt = (/** @type {number} */ v) => v.toExponential(1);
@@ -643,8 +659,8 @@ export default {
         return results;
       },
       /** Run the probe now (the panel's button does the same), and give its results. */
-      measureDepth() {
-        later.run();
+      async measureDepth() {
+        await later.run();
         return results;
       },
       /**
@@ -655,7 +671,7 @@ export default {
        * @returns {Promise<import('./lab-knobs.js').KnobRow[]>}
        */
       async knobRows() {
-        measure();
+        await measure();
         const row = results.find((r) => r.near === KNOB_DEPTH.near && r.z === KNOB_DEPTH.z);
         /** @type {import('./lab-knobs.js').KnobRow[]} */
         const out = [];
