@@ -18,6 +18,8 @@ import { material, lightRig, MATERIAL_LABELS, RIG_LABELS } from '../shading/mate
 import { lightParams, materialParams, clampModel, assignInPlace } from '../app/panel/controls.js';
 import { el } from '../app/ui/dom.js';
 import { bindLightDragging } from '../app/scene/lightDrag.js';
+// The page's text: Markdown a language, beside this file (teapot/text.pt.md, text.en.md).
+import TEXT from './teapot/text.md';
 
 /** The table's units to the scene's. */
 const TEAPOT_SCALE = 0.55;
@@ -187,15 +189,9 @@ export default {
       ...materialParams(params.surface, { closed: true }),
     ]);
 
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Os 32 retalhos bicúbicos de Bézier de Newell, cada um dividido em nível × nível quadriláteros. A normal vem de dP/du × dP/dv; na tampa e no fundo uma aresta do retalho colapsa num ponto e o produto vetorial se anula: usamos a direção limite, sem NaN. O shader é compilado com NUM_LIGHTS igual ao número de luzes ligadas. O texto da aula atenua só a difusa e a especular (como Angel); o OpenGL clássico atenuava também a ambiente de cada luz: “atenuação por distância” oferece as duas, visíveis com uma luz pontual de b ou c diferente de 0 (pasta da luz, atenuação).',
-      en: "Newell's 32 bicubic Bézier patches, each divided into level × level quads. The normal comes from dP/du × dP/dv; at the lid and the bottom a patch edge collapses to a point and the cross product vanishes: the limit direction is used, no NaN. The shader is compiled with NUM_LIGHTS equal to the number of lights on. The lecture's text attenuates only diffuse and specular (as Angel does); classic OpenGL also attenuated each light's ambient term: “distance attenuation” offers both, seen with a point light whose b or c is not 0 (the light's folder, attenuation).",
-    });
-
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: '“Tesselação pela vista” divide cada retalho conforme a sua distância ao olho, para que nenhum triângulo se afaste mais de meio pixel do retalho na tela (limite de Filip, Magedson e Markot pela segunda derivada da rede de controle); uma aresta entre dois retalhos toma o nível maior e é calculada igual dos dois lados, sem fendas. Aproxime e afaste a câmera: a contagem muda. A normal interpolada não entra nesse limite: o brilho pode ainda diferir de uma malha fina. “Pela vista e pelo brilho” soma o nível de que as normais interpoladas precisam para a cor ficar a 1/255 com estas luzes e este material; no ouro, a maioria dos retalhos pediria mais que 64, e a contagem diz quantos (é um limite, não uma medida: nesta vista, no nível 48 quase todos os pixels já ficam a 1/255 da normal exata). “Dos retalhos, em cada fragmento” calcula dP/du × dP/dv no shader de fragmentos, a partir dos pontos de controle (uma textura float de 16 × 32) no (u, v) interpolado: a normal deixa de depender da tesselação, e só o contorno e a posição dependem dela; a malha de meio pixel basta.',
-      en: '“Tessellation by the view” divides each patch by its distance to the eye, so that no triangle strays more than half a pixel from its patch on screen (Filip, Magedson and Markot’s bound from the control net’s second differences); an edge between two patches takes the finer level and is computed alike from both sides, with no cracks. Zoom in and out: the count changes. The interpolated normal is not in that bound: the highlight can still differ from a fine mesh. “By the view and the shading” adds the level the interpolated normals need for the colour to stay within 1/255 under these lights and this material; on gold most patches would need more than 64, and the count says how many (a bound, not a measurement: at this view, at level 48 all but a few pixels are already within 1/255 of the exact normal). “Patch, at each fragment” evaluates dP/du × dP/dv in the fragment shader, from the control points (a 16 × 32 float texture) at the interpolated (u, v): the normal no longer depends on the tessellation, only the outline and the position do, and the half-pixel mesh is enough.',
-    });
+    // The text in a box of its own: a language switch rewrites the box, not what the host puts
+    // under the text (the default's note, the exercise links).
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { triangles: count });
 
     const lights = params.lights;
     const dragging = bindLightDragging(
