@@ -237,15 +237,17 @@ export default {
     const halfOpts = { ...opts, mediump: true };
     const optsOf = (/** @type {string} */ s) => (SHADINGS[s].mediump ? halfOpts : opts);
 
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Cada ajuste custa tempo e erra contra uma referência. Referência: Blinn-Phong por fragmento, highp, numa esfera de 512 divisões (silhueta a menos de 0,02 px da esfera verdadeira), com 4 × 4 amostras por pixel. Erro em níveis de 8 bits: RMSE, máximo, PSNR e fração de pixels acima de 1/255, na imagem toda e no interior (longe do serrilhado da silhueta, que a referência suaviza e nenhum ajuste sem antisserrilhamento alcança). Tempo: quadros intercalados e forçados a terminar, mediana. “Phong fp16” mostra o erro de um shader mediump num celular (fp16 emulado passo a passo); o seu tempo é o custo da emulação aqui, não o de um celular.',
-      en: "Every setting costs time and errs against one reference. Reference: per-fragment highp Blinn-Phong on a 512-segment sphere (silhouette within 0.02 px of the true sphere's), 4 × 4 samples a pixel. Error in 8-bit levels: RMSE, max, PSNR and share of pixels over 1/255, over the whole image and over the interior (away from the silhouette's aliasing, which the reference smooths and no setting without antialiasing reaches). Time: interleaved frames forced to finish, median. “Phong fp16” shows the error of a mediump shader on a phone (fp16 emulated step by step); its time is the emulation's cost here, not a phone's.",
-    });
+    // The plot first, beside the picture in the first screen (at 1280 × 800 under the panel),
+    // its verdict under it; then what is measured, and how.
+    const plotBox = el('div', { class: 'plots lab-plot' }, ctx.text);
     const verdict = el('p', { 'data-testid': 'lab-verdict' }, ctx.text);
-    const plotBox = el('div', { class: 'plots' }, ctx.text);
     describePlot(ctx, plotBox, {
       pt: 'Gráfico: RMSE contra ms por quadro, em escalas log, uma série por tonalização, com a fronteira de Pareto e o padrão do site; os números estão na tabela.',
       en: "Chart: RMSE against ms a frame, on log scales, one series a shading, with the Pareto front and the site's default; the numbers are in the table.",
+    });
+    ctx.bindText(el('p', {}, ctx.text), {
+      pt: 'Cada ajuste custa tempo e erra contra uma referência. Referência: Blinn-Phong por fragmento, highp, numa esfera de 512 divisões (silhueta a menos de 0,02 px da esfera verdadeira), com 4 × 4 amostras por pixel. Erro em níveis de 8 bits: RMSE, máximo, PSNR e fração de pixels acima de 1/255, na imagem toda e no interior (longe do serrilhado da silhueta, que a referência suaviza e nenhum ajuste sem antisserrilhamento alcança). Tempo: quadros intercalados e forçados a terminar, mediana. “Phong fp16” mostra o erro de um shader mediump num celular (fp16 emulado passo a passo); o seu tempo é o custo da emulação aqui, não o de um celular.',
+      en: "Every setting costs time and errs against one reference. Reference: per-fragment highp Blinn-Phong on a 512-segment sphere (silhouette within 0.02 px of the true sphere's), 4 × 4 samples a pixel. Error in 8-bit levels: RMSE, max, PSNR and share of pixels over 1/255, over the whole image and over the interior (away from the silhouette's aliasing, which the reference smooths and no setting without antialiasing reaches). Time: interleaved frames forced to finish, median. “Phong fp16” shows the error of a mediump shader on a phone (fp16 emulated step by step); its time is the emulation's cost here, not a phone's.",
     });
     const table = el('table', { 'data-testid': 'lab-table' }, ctx.text);
     // The extremes suite: each family, what holds there, and the test that holds it.

@@ -136,17 +136,6 @@ export default {
       { pt: 'luz no vertex shader', en: 'light in the vertex shader' },
       { pt: 'o varying em faixas', en: 'the varying in bands' },
     ]);
-    // The views' labels kept inside their views (on a phone a view is ~120 px wide: a label
-    // wraps there instead of running into the next one).
-    const labels = /** @type {HTMLElement[]} */ ([...ctx.stage.querySelectorAll('.vlabel')]);
-    let labelWidth = NaN;
-    const fitLabels = (/** @type {import('../app/scene/viewports.js').Rect[]} */ rects) => {
-      // The view's width in CSS pixels, less the label's offset (4), padding (2 × 6) and a gap.
-      const w = Math.floor((rects[0][2] * ctx.canvas.clientWidth) / ctx.canvas.width) - 20;
-      if (w === labelWidth) return;
-      labelWidth = w;
-      for (const e of labels) e.style.maxWidth = `${Math.max(w, 24)}px`;
-    };
     const attributeProgram = scene.programFiles('process/attribute.vert', 'process/color.frag');
     const lightProgram = scene.programFiles('process/light.vert', 'process/color.frag');
 
@@ -281,7 +270,6 @@ export default {
           scene.draw(item);
         }
         views.place();
-        fitLabels(rects);
       },
     };
   },

@@ -181,8 +181,10 @@ export default {
     });
     const changed = () => ctx.invalidate();
     // The lights and the material, in their own arrays (the rig and material chosen above).
+    // Folded at first, like the material: the rig and the attenuation are chosen above, and the
+    // text comes into the first screen (a click on a light's title opens it).
     const lightUis = params.lights.map((l, i) =>
-      lightParams(l, { pt: `Luz ${i + 1}`, en: `Light ${i + 1}`, closed: i > 0 }),
+      lightParams(l, { pt: `Luz ${i + 1}`, en: `Light ${i + 1}`, closed: true }),
     );
     ctx.declare([
       ...lightUis.flatMap((l) => l.params),

@@ -4,7 +4,7 @@
  * reads the decimal comma.
  */
 import { describe, it, expect } from 'vitest';
-import { openPage, setControl } from '../support/pages.js';
+import { animationFrames, openPage, setControl } from '../support/pages.js';
 
 /** The panel's visible controller labels, and the options of each visible dropdown. */
 async function panel(/** @type {import('puppeteer-core').Page} */ page) {
@@ -69,7 +69,25 @@ describe('declared controls', () => {
       await page.evaluate(() => window.__lab.nextFrame());
       expect(await page.evaluate(() => window.__lab.view.params.shading)).toBe('gouraud');
       // A decimal comma typed in a number box is the decimal separator, not the end of the
-      // number (lil-gui alone read "1,25" as 1).
+      // number (lil-gui alone read "1,25" as 1). The box is the first light's x: its folder,
+      // folded at first, opened by a click on its title.
+      const light = await page.evaluateHandle(
+        () =>
+          /** @type {HTMLElement} */ (
+            [...document.querySelectorAll('.lil-gui > .lil-title')].find(
+              (t) => t.textContent === 'Luz 1',
+            )
+          ),
+      );
+      await /** @type {import('puppeteer-core').ElementHandle<HTMLElement>} */ (light).click();
+      // lil-gui starts its 300 ms opening on the next frame: the box is clicked once it ended.
+      await page.waitForFunction(
+        (t) => !t.parentElement?.classList.contains('lil-closed'),
+        {},
+        light,
+      );
+      await animationFrames(page, 2);
+      await page.waitForFunction(() => !document.querySelector('.lil-gui.lil-transition'));
       const x = await page.evaluateHandle(
         () =>
           [...document.querySelectorAll('.lil-controller.lil-number')]

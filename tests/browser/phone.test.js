@@ -6,7 +6,7 @@
  */
 import { describe, it, expect } from 'vitest';
 import { PNG } from 'pngjs';
-import { openPage, viewLinkOf } from '../support/pages.js';
+import { animationFrames, openPage, viewLinkOf } from '../support/pages.js';
 import { diffImages, withinThresholds } from '../support/images.js';
 
 const SIZES = [
@@ -41,13 +41,41 @@ const LAST_SLIDER_VALUE = () => {
   ];
 };
 
+/**
+ * Open the light's folder (folded at first, issue 35) as a student does: its title scrolled to
+ * and clicked; back when its controls are shown and its opening has ended. Nothing on a page
+ * without one.
+ * @param {import('puppeteer-core').Page} page
+ */
+async function openLightFolder(page) {
+  const found = await page.evaluateHandle(
+    () =>
+      /** @type {HTMLElement} */ (
+        [...document.querySelectorAll('.lil-gui.lil-closed > .lil-title')].find((t) =>
+          /^Light( 1)?$/.test(t.textContent ?? ''),
+        ) ?? null
+      ),
+  );
+  const title = /** @type {import('puppeteer-core').ElementHandle<HTMLElement>} */ (found);
+  if (!(await title.evaluate((t) => !!t))) return;
+  await title.evaluate((t) => t.scrollIntoView({ block: 'nearest' }));
+  await title.click();
+  // lil-gui starts its 300 ms opening on the next frame: wait for the folder to be open, then
+  // for the opening to end.
+  await page.waitForFunction((t) => !t.parentElement?.classList.contains('lil-closed'), {}, title);
+  await animationFrames(page, 2);
+  await page.waitForFunction(() => !document.querySelector('.lil-gui.lil-transition'));
+}
+
 describe('the picture stays in view while a slider moves', () => {
   for (const size of SIZES)
     for (const id of PAGES)
       it(`${id} at ${size.width} × ${size.height}: the panel's last slider`, async () => {
         const { page, errors } = await openPage(`page.html?p=${id}&lang=en&scale=0.25`, size);
         try {
-          // The last slider shown in the panel (folders open by default), the farthest down.
+          // The light's folder opened as a student opens it (folded at first, issue 35); then
+          // the last slider shown in the panel, the farthest down.
+          await openLightFolder(page);
           const slider = await page.evaluateHandle(() => {
             const shown = [...document.querySelectorAll('.lil-controller .lil-slider')].filter(
               (s) => /** @type {HTMLElement} */ (s).offsetParent,
@@ -100,6 +128,7 @@ describe('the picture stays in view while a slider moves', () => {
           expect(changed.ratio, `${name}: ${initial} -> ${value}`).toBeGreaterThan(0.05);
           const fresh = await openPage(await viewLinkOf(page), size);
           try {
+            await openLightFolder(fresh.page);
             expect(await fresh.page.evaluate(LAST_SLIDER_VALUE)).toEqual([name, value]);
             const same = diffImages(after, await onScreen(fresh.page));
             expect(withinThresholds(same), `${name} = ${value}: ${same.diffPixels} px`).toBe(true);

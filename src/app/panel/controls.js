@@ -100,19 +100,21 @@ export function lightParams(light, title) {
 }
 
 /**
- * The sphere pages' panel: one light, the material and the sphere's divisions (the lecture's
- * sphere, shaded by the lecture's own shaders).
+ * The sphere pages' panel: one light, the material (both folded at first) and the sphere's
+ * divisions (the lecture's sphere, shaded by the lecture's own shaders).
  * @param {{ light: import('../../shading/blinnPhong.js').Light,
  *   material: import('../../shading/blinnPhong.js').Material }} params
  * @param {{ segments: number, maxSegments: number }} sphere  the default and the largest
  * @returns {{ params: Param[], sync: () => void }}
  */
 export function sphereLightParams(params, { segments, maxSegments }) {
-  const light = lightParams(params.light, { pt: 'Luz', en: 'Light' });
+  // Folded at first: the light's and the material's generic values would push the page's own
+  // explanation and formula off the first screen (issue 35); a click on the title opens them.
+  const light = lightParams(params.light, { pt: 'Luz', en: 'Light', closed: true });
   return {
     params: [
       ...light.params,
-      ...materialParams(params.material),
+      ...materialParams(params.material, { closed: true }),
       {
         key: 'segments',
         type: 'number',

@@ -4,9 +4,12 @@
  * 0,25 silently got 0. On a Portuguese page a box shows the decimal comma, and a comma the
  * student types (or one already shown, for the arrow keys and the wheel, which read the box too)
  * becomes a point just before lil-gui reads the box: the listeners run first, in the capture
- * phase, on the document. While the box has the focus it shows what lil-gui reads. A touch
- * screen's box is a browser number box (lil-gui's choice), which follows the browser's locale
- * and is left alone.
+ * phase, on the document. While the box has the focus it shows what lil-gui reads. On a touch
+ * screen lil-gui makes a browser number box, which writes the number in the browser's locale
+ * (a phone showed 0.15 on the Portuguese page whose desktop showed 0,15) and would refuse a
+ * comma: it becomes a text box too, in the page's language like the others, with a decimal
+ * keypad (inputmode) where the range has no negative numbers and the full keyboard where it does
+ * (a decimal keypad has no minus sign on some phones).
  */
 import { NumberController } from 'lil-gui';
 import { lang, onLang } from '../ui/i18n.js';
@@ -35,8 +38,17 @@ export function localNumberBoxes(controllers) {
   installed = true;
   const show = NumberController.prototype.updateDisplay;
   NumberController.prototype.updateDisplay = function () {
-    show.call(this);
     const box = this.$input;
+    if (box.type === 'number') {
+      box.type = 'text';
+      box.removeAttribute('step');
+      box.dataset.touch = '';
+    }
+    if (box.dataset.touch !== undefined) {
+      const mode = this._min >= 0 ? 'decimal' : 'text';
+      if (box.inputMode !== mode) box.inputMode = mode;
+    }
+    show.call(this);
     if (lang() === 'pt' && box.type === 'text' && document.activeElement !== box) {
       box.value = box.value.replace('.', ',');
     }

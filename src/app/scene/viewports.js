@@ -64,7 +64,13 @@ export function viewMatrices(u, rect, model, near, far) {
   updateMatrices(u, rect[2] / rect[3], undefined, near, far);
 }
 
+/** A label's offset from its view's corner, and the least gap to the next view (CSS px). */
+const LABEL_INSET = 4;
+
 /**
+ * The views' labels, each at its view's top left and no wider than its view (less the inset on
+ * both sides): a long name wraps inside its view (a phone's view is ~120 px wide) instead of
+ * running into the next view's label or off the canvas.
  * @param {import('../host/page.js').PageContext} ctx
  * @param {import('../ui/i18n.js').Msg[]} names
  */
@@ -72,12 +78,14 @@ function addViewportLabels(ctx, names) {
   const els = names.map((m) => {
     const e = document.createElement('span');
     e.className = 'vlabel';
+    // The width given below holds the padding too.
+    e.style.boxSizing = 'border-box';
     ctx.stage.appendChild(e);
     ctx.bindText(e, m);
     return e;
   });
   // What the labels were last placed for: they move only when the layout changes.
-  const last = new Float64Array(names.length * 3 + 4).fill(NaN);
+  const last = new Float64Array(names.length * 4 + 4).fill(NaN);
   return {
     /** @param {Rect[]} rects */
     place(rects) {
@@ -89,8 +97,13 @@ function addViewportLabels(ctx, names) {
       let same = last[0] === sx && last[1] === h && last[2] === ox && last[3] === oy;
       for (let i = 0; i < els.length && i < rects.length; i++) {
         const r = rects[i];
+        const k = 4 + i * 4;
         same =
-          same && last[4 + i * 3] === r[0] && last[5 + i * 3] === r[1] && last[6 + i * 3] === r[3];
+          same &&
+          last[k] === r[0] &&
+          last[k + 1] === r[1] &&
+          last[k + 2] === r[2] &&
+          last[k + 3] === r[3];
       }
       if (same) return;
       last[0] = sx;
@@ -99,11 +112,14 @@ function addViewportLabels(ctx, names) {
       last[3] = oy;
       for (let i = 0; i < els.length && i < rects.length; i++) {
         const r = rects[i];
-        last[4 + i * 3] = r[0];
-        last[5 + i * 3] = r[1];
-        last[6 + i * 3] = r[3];
-        els[i].style.left = `${ox + r[0] * sx + 4}px`;
-        els[i].style.top = `${oy + (h - r[1] - r[3]) * sx + 4}px`;
+        const k = 4 + i * 4;
+        last[k] = r[0];
+        last[k + 1] = r[1];
+        last[k + 2] = r[2];
+        last[k + 3] = r[3];
+        els[i].style.left = `${ox + r[0] * sx + LABEL_INSET}px`;
+        els[i].style.top = `${oy + (h - r[1] - r[3]) * sx + LABEL_INSET}px`;
+        els[i].style.maxWidth = `${Math.max(24, Math.floor(r[2] * sx) - 2 * LABEL_INSET)}px`;
       }
     },
   };
