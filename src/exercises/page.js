@@ -9,6 +9,7 @@
  */
 import { exerciseOfPage, exercisePageId } from './catalog.js';
 import { createGrader } from './grader.js';
+import { TASKS } from './tasks.js';
 import { makeSubmission, submissionFileName, encodeSubmissionLink } from './submission.js';
 import { el, tableHead, numberCell } from '../app/ui/dom.js';
 import { numbersIn } from '../app/ui/i18n.js';
@@ -87,7 +88,7 @@ export default {
       pt: `Slide “${exercise.slide}”: a página que o ensina`,
       en: `Slide “${exercise.slide}”: the page that teaches it`,
     });
-    ctx.bindText(el('div', { class: 'task' }, text), exercise.task, { html: true });
+    ctx.bindLecture(el('div', { class: 'task' }, text), TASKS[exercise.id]);
     const actions = el('div', { class: 'exercise-actions' }, text);
     const edit = el('button', { type: 'button', 'data-testid': 'open-editor' }, actions);
     ctx.bindText(edit, { pt: 'Editar o shader', en: 'Edit the shader' });

@@ -18,9 +18,13 @@ import { tmpdir } from 'node:os';
 import { readLecture, renderText, lectureText, LANGS } from '../../src/tools/lectureText.js';
 
 const PAGES = join(import.meta.dirname, '../../src/pages');
-const folders = readdirSync(PAGES).filter(
-  (d) => statSync(join(PAGES, d)).isDirectory() && existsSync(join(PAGES, d, 'text.pt.md')),
-);
+const EXERCISES = join(import.meta.dirname, '../../src/exercises/list');
+/** The folders of `root` that hold a text. @param {string} root */
+const textFolders = (root) =>
+  readdirSync(root).filter(
+    (d) => statSync(join(root, d)).isDirectory() && existsSync(join(root, d, 'text.pt.md')),
+  );
+const folders = textFolders(PAGES);
 /** A folder of text files in the temporary directory. @param {Record<string, string>} files */
 const fixture = (files) => {
   const dir = mkdtempSync(join(tmpdir(), 'lecture-'));
@@ -47,6 +51,25 @@ describe("every page's lecture text", () => {
       for (const name of slots)
         expect(code, `${id}.js fills {{${name}}}`).toMatch(new RegExp(`['"]?${name}['"]?\\s*:`));
     });
+});
+
+describe("every exercise's task", () => {
+  it('is Markdown beside the exercise, in both languages, and every exercise has one', async () => {
+    const { exercises } = await import('../../src/exercises/catalog.js');
+    const { TASKS } = await import('../../src/exercises/tasks.js');
+    const ids = exercises.map((/** @type {{ id: string }} */ e) => e.id).sort();
+    expect(textFolders(EXERCISES).sort()).toEqual(ids);
+    expect(Object.keys(TASKS).sort()).toEqual(ids);
+    for (const id of ids) {
+      const { text } = readLecture(join(EXERCISES, id));
+      for (const l of LANGS) {
+        expect(TASKS[id][l], `${id} ${l}`).toBe(text[l]);
+        // The slide's formula, typeset.
+        expect(text[l], `${id} ${l}`).toContain('<math');
+        expect(text[l]).not.toMatch(/\$[^$<]+\$/);
+      }
+    }
+  });
 });
 
 describe('the build of a lecture text', () => {

@@ -72,7 +72,13 @@ export function createPageContext(parts, paramMessage) {
     },
     t,
     bindText: (e, m, o) => bindText(e, m, { ...o, signal }),
-    bindLecture: (e, m, slots) => bindLecture(e, m, slots, signal),
+    bindLecture(e, m, slots) {
+      // A language switch rewrites the element: the text column itself would lose what the host
+      // puts under the page's text (the default's note, the exercise links).
+      if (e === rest.text)
+        throw new Error('bindLecture: give the text a box of its own in ctx.text');
+      return bindLecture(e, m, slots, signal);
+    },
     onLang: (fn) => onLang(fn, signal),
     declare(specs, on, into) {
       const read = readParams(specs, params);

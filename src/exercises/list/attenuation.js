@@ -10,22 +10,6 @@ export default {
   page: 'blinn-phong',
   slide: 'Atenuação por distância',
   title: { pt: 'Atenuação por distância', en: 'Distance attenuation' },
-  task: {
-    pt: `<p>Escreva <code>attenuate(d)</code>, o fator do slide, e aplique-o aos termos difuso e
-especular de uma luz pontual: vezes <code>1/(a + b d + c d²)</code>, <code>d</code> a distância da
-superfície à luz, <code>(a, b, c)</code> no uniform <code>attenuation</code>. O termo ambiente não
-é atenuado (a convenção de Angel, o livro que a aula segue; o OpenGL clássico o atenua também);
-uma luz direcional (<code>w = 0</code>) também não. Onde
-<code>a + b d + c d²</code> ≤ 10<sup>−4</sup> (por exemplo <code>a = b = c = 0</code>), use
-10<sup>−4</sup>: a imagem nunca pode ter infinito nem NaN.</p>`,
-    en: `<p>Write <code>attenuate(d)</code>, the slide's factor, and apply it to a point light's
-diffuse and specular terms: times <code>1/(a + b d + c d²)</code>, <code>d</code> the distance
-from the surface to the light, <code>(a, b, c)</code> in the uniform <code>attenuation</code>.
-The ambient term is not attenuated (Angel's convention, the textbook the lecture follows; classic
-OpenGL attenuates it too); nor is a directional light (<code>w = 0</code>). Where
-<code>a + b d + c d²</code> ≤ 10<sup>−4</sup> (<code>a = b = c = 0</code>, say), use
-10<sup>−4</sup>: the picture must never hold an infinity or a NaN.</p>`,
-  },
   scene: 'sphere',
   segments: 32,
   student: {

@@ -10,24 +10,6 @@ export default {
   page: 'compare',
   slide: 'Gouraud e Phong',
   title: { pt: 'Blinn-Phong por fragmento', en: 'Blinn-Phong per fragment' },
-  task: {
-    pt: `<p>Os shaders começam como os da aula <b>por vértice</b> (Gouraud): o modelo é calculado
-em cada vértice e a cor, interpolada. Mova o modelo para o <b>fragment shader</b> (Phong): o
-vertex shader passa <code>N</code>, <code>L</code>, <code>E</code> como <code>varying</code>, e o
-fragment shader calcula, em cada fragmento,
-<code>I = k<sub>a</sub>I<sub>a</sub> + k<sub>d</sub>I<sub>d</sub> max(0, l·n) + k<sub>s</sub>I<sub>s</sub> max(0, n·h)<sup>β</sup></code>,
-<code>h = (l + e)/|l + e|</code>, com <code>n</code>, <code>l</code>, <code>e</code> unitários
-de novo; como no shader da aula corrigido (e no código do livro de Angel), o termo especular só conta onde <code>l·n &gt; 0</code> (sem brilho
-no lado que a luz não alcança). A esfera é grosseira de propósito: por vértice o brilho se deforma.</p>`,
-    en: `<p>The shaders start as the lecture's <b>per-vertex</b> ones (Gouraud): the model is
-evaluated at each vertex and the colour interpolated. Move the model to the <b>fragment
-shader</b> (Phong): the vertex shader passes <code>N</code>, <code>L</code>, <code>E</code> as
-<code>varying</code>s, and the fragment shader evaluates, at every fragment,
-<code>I = k<sub>a</sub>I<sub>a</sub> + k<sub>d</sub>I<sub>d</sub> max(0, l·n) + k<sub>s</sub>I<sub>s</sub> max(0, n·h)<sup>β</sup></code>,
-<code>h = (l + e)/|l + e|</code>, with <code>n</code>, <code>l</code>, <code>e</code> made unit
-again; as in the lecture's corrected shader (and Angel's textbook code), the specular term counts only where <code>l·n &gt; 0</code> (no
-highlight on the side the light does not reach). The sphere is coarse on purpose: per vertex the highlight distorts.</p>`,
-  },
   scene: 'sphere',
   segments: 10,
   student: {

@@ -13,34 +13,6 @@ export default {
   page: 'bump-mapping',
   slide: 'Mapeamento de rugosidade',
   title: { pt: 'Bump mapping no referencial tangente', en: 'Bump mapping in the tangent frame' },
-  task: {
-    pt: `<p>A esfera é lisa; a altura <code>h = bumpHeight · h̃(u, v)</code> (a textura
-<code>height</code>, canal vermelho) deve incliná-la como no slide: a normal muda, a forma não,
-<code>n' = normalize(n − ∇h)</code>, com ∇h o gradiente na superfície (Blinn 1978), escrito no
-referencial tangente: <code>n' = normalize(n − (h<sub>u</sub>/|P<sub>u</sub>|) t − (h<sub>v</sub>/|P<sub>v</sub>|) b)</code>.
-No fragment shader: (1) <code>t</code> = a tangente <code>T.xyz</code> (ao longo de dP/du)
-ortogonalizada contra <code>n</code> (Gram-Schmidt) e unitária, e <code>b = w · n × t</code>,
-<code>w = T.w</code> a orientação; (2) <code>h<sub>u</sub></code>, <code>h<sub>v</sub></code> por
-diferenças centrais da textura, um texel para cada lado (<code>1/heightSize</code>), divididas
-pelo passo; (3) por unidade de comprimento na esfera unitária:
-<code>|P<sub>u</sub>| = 2π sen θ</code> (<code>θ = π v</code>), <code>|P<sub>v</sub>| = π</code>.
-Nos polos <code>|P<sub>u</sub>|</code> → 0: onde <code>|P<sub>u</sub>|</code> ≤ 10<sup>−4</sup>,
-omita o termo em <code>u</code>; a imagem nunca pode ter infinito nem NaN. Ilumine com
-<code>n'</code> (Lambert + Blinn-Phong, já escrito).</p>`,
-    en: `<p>The sphere is smooth; the height <code>h = bumpHeight · h̃(u, v)</code> (the texture
-<code>height</code>, red channel) must tilt it as the slide says: the normal changes, the shape
-does not, <code>n' = normalize(n − ∇h)</code>, ∇h the surface gradient (Blinn 1978), written in
-the tangent frame: <code>n' = normalize(n − (h<sub>u</sub>/|P<sub>u</sub>|) t − (h<sub>v</sub>/|P<sub>v</sub>|) b)</code>.
-In the fragment shader: (1) <code>t</code> = the tangent <code>T.xyz</code> (along dP/du) made
-orthogonal to <code>n</code> (Gram-Schmidt) and unit, and <code>b = w · n × t</code>,
-<code>w = T.w</code> the handedness; (2) <code>h<sub>u</sub></code>, <code>h<sub>v</sub></code> by
-central differences of the texture, one texel each way (<code>1/heightSize</code>), over the
-step; (3) per unit length on the unit sphere: <code>|P<sub>u</sub>| = 2π sin θ</code>
-(<code>θ = π v</code>), <code>|P<sub>v</sub>| = π</code>. At the poles
-<code>|P<sub>u</sub>|</code> → 0: where <code>|P<sub>u</sub>|</code> ≤ 10<sup>−4</sup>, drop the
-<code>u</code> term; the picture must never hold an infinity or a NaN. Shade with
-<code>n'</code> (Lambert + Blinn-Phong, already written).</p>`,
-  },
   scene: 'sphere',
   segments: 32,
   textures: ['height'],

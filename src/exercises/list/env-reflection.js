@@ -27,28 +27,6 @@ export default {
   page: 'environment-mapping',
   slide: 'Mapeamento de ambiente',
   title: { pt: 'Reflexão de um mapa de ambiente', en: 'Reflecting an environment map' },
-  task: {
-    pt: `<p>A esfera é um espelho: não tem cor própria, e cada fragmento mostra o mapa cúbico
-<code>environment</code> (o céu do site) na direção em que o raio de visão sai refletido.
-Calcule, no fragment shader e no espaço do <b>mundo</b> (o do mapa cúbico),
-<code>v = (c − p)/|c − p|</code> do ponto <code>p</code> (<code>worldPosition</code>) ao olho
-<code>c</code> (<code>cameraPosition</code>), a normal <code>n</code> (<code>worldNormal</code>)
-unitária de novo depois da interpolação, e
-<code>R = reflect(−v, n) = 2 (n·v) n − v</code>; a cor é <code>texture(environment, R)</code>.
-O vertex shader é dado: passa a posição e a normal no mundo. R calculado no espaço do olho e
-usado como direção do mundo (um engano de exemplos de livro-texto, mostrado na página de mapeamento de ambiente) gira com a câmera: as verificações usam várias
-vistas.</p>`,
-    en: `<p>The sphere is a mirror: it has no colour of its own, and each fragment shows the cube
-map <code>environment</code> (the site's sky) in the direction the view ray leaves in when
-reflected. Compute, in the fragment shader and in <b>world</b> space (the cube map's),
-<code>v = (c − p)/|c − p|</code> from the point <code>p</code> (<code>worldPosition</code>) to
-the eye <code>c</code> (<code>cameraPosition</code>), the normal <code>n</code>
-(<code>worldNormal</code>) made unit again after interpolation, and
-<code>R = reflect(−v, n) = 2 (n·v) n − v</code>; the colour is
-<code>texture(environment, R)</code>. The vertex shader is given: it passes the world position
-and normal. R computed in eye space and used as a world direction (a mistake of textbook examples, shown on the environment-mapping page) turns
-with the camera: the checks use several views.</p>`,
-  },
   scene: 'sphere',
   lit: false,
   segments: 32,

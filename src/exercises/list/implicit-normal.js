@@ -12,26 +12,6 @@ export default {
   page: 'implicit',
   slide: 'Superfícies implícitas',
   title: { pt: 'A normal de uma superfície implícita', en: 'The normal of an implicit surface' },
-  task: {
-    pt: `<p>O fragment shader desenha o toro
-<code>f(p) = (q − R)² + z² − r² = 0</code>, <code>q = √(x² + y²)</code>, <code>R = 1</code>,
-<code>r = 0,4</code>, por ray marching: um raio por pixel, até a superfície. Falta a normal.
-Escreva <code>normalAt(p)</code> como o slide diz: a normal de <code>f(x, y, z) = 0</code> é o
-gradiente, <code>n = ∇f / |∇f|</code>,
-<code>∇f = (∂f/∂x, ∂f/∂y, ∂f/∂z)</code>, unitária e em coordenadas do mundo (o
-<code>main</code> a leva ao olho com <code>mat3(viewMatrix)</code> para a iluminação). Cuidado com
-a regra da cadeia: <code>q</code> depende de <code>x</code> e de <code>y</code>. Onde
-<code>∇f = 0</code> não há direção: devolva um vetor unitário qualquer, nunca um NaN.</p>`,
-    en: `<p>The fragment shader draws the torus
-<code>f(p) = (q − R)² + z² − r² = 0</code>, <code>q = √(x² + y²)</code>, <code>R = 1</code>,
-<code>r = 0.4</code>, by ray marching: a ray per pixel, up to the surface. Its normal is missing.
-Write <code>normalAt(p)</code> as the slide says: the normal of <code>f(x, y, z) = 0</code> is
-the gradient, <code>n = ∇f / |∇f|</code>,
-<code>∇f = (∂f/∂x, ∂f/∂y, ∂f/∂z)</code>, unit and in world coordinates (<code>main</code> takes
-it to the eye with <code>mat3(viewMatrix)</code> for the lighting). Mind the chain rule:
-<code>q</code> depends on <code>x</code> and <code>y</code>. Where <code>∇f = 0</code> there is
-no direction: return any unit vector, never a NaN.</p>`,
-  },
   scene: 'quad',
   student: {
     vertex: 'exercises/implicit-normal/quad.vert',

@@ -16,46 +16,6 @@ export default {
   page: 'texture-mapping',
   slide: 'Mapeamento de textura',
   title: { pt: 'Coordenadas de textura e a emenda', en: 'Texture coordinates and the seam' },
-  task: {
-    pt: `<p>Cole a grade uv (<code>map</code>: com mipmaps, filtro trilinear, repetir) na esfera
-calculando <code>(u, v)</code> <b>no fragment shader</b>, a partir da direção unitária
-<code>d</code> da posição em coordenadas do <b>modelo</b> (os polos no eixo z; a matriz do modelo
-põe +z para cima na tela):
-<code>u = ½ + atan(d<sub>y</sub>, d<sub>x</sub>)/(2π)</code>,
-<code>v = ½ + asin(d<sub>z</sub>)/π</code> (<code>v = 0</code> no polo sul, 1 no norte). A cor é
-a da textura, sem iluminação (na grade, o vermelho cresce com <code>u</code> e o verde com
-<code>v</code>, em 8 × 8 quadrados).</p>
-<p>Depois trate a <b>emenda</b>: onde <code>d<sub>x</sub> &lt; 0</code>,
-<code>d<sub>y</sub> = 0</code>, <code>u</code> salta de 1 para 0; as derivadas de tela com que
-<code>texture()</code> escolhe o nível do mipmap saltam também, o nível mais grosso é lido e uma
-linha de cor errada corre pela emenda (a grade muda de cor ali de qualquer jeito, pois o vermelho
-é <code>u</code>: a linha é uma faixa fina a mais). Dê à leitura (<code>textureGrad</code>) as
-derivadas de tela (<code>dFdx</code>, <code>dFdy</code>) de um <code>u</code> contínuo ali: por
-exemplo o truque de Tarini, de <code>u</code> e <code>fract(u + ½) − ½</code> (o mesmo texel, com
-repetição), use as derivadas do de menor <code>fwidth</code>, escolhidas em cada fragmento
-(escolher a coordenada em vez delas falha onde a GPU deriva pixel a pixel: vizinhos escolhem
-diferente). Nos polos <code>atan(0, 0)</code> é indefinido, e <code>asin</code> de um valor
-acima de 1 é NaN: a imagem nunca pode ter NaN.</p>`,
-    en: `<p>Map the uv grid (<code>map</code>: mipmapped, trilinear filtering, repeat wrapping)
-on the sphere computing <code>(u, v)</code> <b>in the fragment shader</b>, from the unit direction
-<code>d</code> of the position in <b>model</b> coordinates (the poles on the z axis; the model
-matrix turns +z up on the screen):
-<code>u = ½ + atan(d<sub>y</sub>, d<sub>x</sub>)/(2π)</code>,
-<code>v = ½ + asin(d<sub>z</sub>)/π</code> (<code>v = 0</code> at the south pole, 1 at the
-north). The colour is the texture's, unlit (in the grid, red grows with <code>u</code> and green
-with <code>v</code>, in 8 × 8 squares).</p>
-<p>Then handle the <b>seam</b>: where <code>d<sub>x</sub> &lt; 0</code>,
-<code>d<sub>y</sub> = 0</code>, <code>u</code> jumps from 1 to 0; the screen-space derivatives
-from which <code>texture()</code> picks the mipmap level jump too, the coarsest level is read and a
-line of wrong colour runs along the seam (the grid changes colour there anyway, red being
-<code>u</code>: the line is an extra thin stripe). Give the lookup (<code>textureGrad</code>) the
-screen derivatives (<code>dFdx</code>, <code>dFdy</code>) of a <code>u</code> that is continuous
-there: Tarini's trick, say: of <code>u</code> and <code>fract(u + ½) − ½</code> (the same texel,
-with repeat wrapping), use the derivatives of the one whose <code>fwidth</code> is smaller, chosen
-at each fragment (choosing the coordinate instead fails where the GPU takes derivatives pixel by
-pixel: neighbours choose differently). At the poles <code>atan(0, 0)</code> is undefined, and
-<code>asin</code> of a value past 1 is NaN: the picture must never hold a NaN.</p>`,
-  },
   scene: 'sphere',
   lit: false,
   segments: 32,

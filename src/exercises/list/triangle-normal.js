@@ -17,41 +17,6 @@ export default {
   page: 'orientation',
   slide: 'Normal de um triângulo',
   title: { pt: 'Normal de um triângulo', en: 'The triangle normal' },
-  task: {
-    pt: `<p>A esfera é desenhada sem índices, e a textura <code>corners</code> guarda os três
-cantos de cada triângulo na ordem da malha (<code>verts</code> + <code>tInd</code>): o texel
-<code>3t + k</code> é o canto <code>k</code> do triângulo <code>t</code>, e um vértice sabe o seu
-triângulo por <code>gl_VertexID / 3</code> (<code>corner(k)</code> já os lê). No vertex shader,
-calcule a normal do triângulo a partir dos cantos guardados <code>c<sub>0</sub>, c<sub>1</sub>, c<sub>2</sub></code>,
-<code>n = (c<sub>1</sub> − c<sub>0</sub>) × (c<sub>2</sub> − c<sub>0</sub>) / |(c<sub>1</sub> − c<sub>0</sub>) × (c<sub>2</sub> − c<sub>0</sub>)|</code>,
-leve-a ao espaço do olho com <code>normalMatrix</code> e passe-a como <code>flat out vec3 N</code>.
-A malha guarda cada triângulo em ordem anti-horária vista de fora, então esse produto aponta para
-fora. (O slide escreve <code>(p<sub>2</sub> − p<sub>0</sub>) × (p<sub>1</sub> − p<sub>0</sub>)</code>
-com os vértices <code>p<sub>i</sub> = verts[i]</code> das suas tabelas, cujo triângulo é guardado
-como <code>tInd = 0, 2, 1</code>: é o mesmo vetor. Aplicado aos cantos na ordem guardada, ele
-aponta para dentro.) Onde o
-comprimento é ≤ 10<sup>−12</sup> (triângulo de área zero, nos polos), use
-<code>N = 0</code>: nunca NaN. No fragment shader, ilumine a face:
-<code>I = k<sub>a</sub>I<sub>a</sub> + k<sub>d</sub>I<sub>d</sub> max(0, l·n)</code>,
-<code>l = L/|L|</code>. A esfera é grosseira de propósito: cada triângulo tem uma só cor (sob uma luz pontual, <code>l</code> ainda varia um pouco na face).</p>`,
-    en: `<p>The sphere is drawn without indices, and the texture <code>corners</code> holds each
-triangle's three corners in the mesh's stored order (<code>verts</code> + <code>tInd</code>):
-texel <code>3t + k</code> is corner <code>k</code> of triangle <code>t</code>, and a vertex knows
-its triangle as <code>gl_VertexID / 3</code> (<code>corner(k)</code> reads them already). In the
-vertex shader, compute the triangle's normal from its stored corners
-<code>c<sub>0</sub>, c<sub>1</sub>, c<sub>2</sub></code>,
-<code>n = (c<sub>1</sub> − c<sub>0</sub>) × (c<sub>2</sub> − c<sub>0</sub>) / |(c<sub>1</sub> − c<sub>0</sub>) × (c<sub>2</sub> − c<sub>0</sub>)|</code>,
-take it to eye coordinates with <code>normalMatrix</code> and pass it as
-<code>flat out vec3 N</code>. The mesh stores each triangle counter-clockwise seen from outside,
-so this product points out. (The slide writes
-<code>(p<sub>2</sub> − p<sub>0</sub>) × (p<sub>1</sub> − p<sub>0</sub>)</code> with the vertices
-<code>p<sub>i</sub> = verts[i]</code> of its tables, whose triangle is stored as
-<code>tInd = 0, 2, 1</code>: it is the same vector. Applied to the corners in stored order, it
-points in.) Where the length is ≤ 10<sup>−12</sup> (a
-zero-area triangle, at the poles), use <code>N = 0</code>: never a NaN. In the fragment shader,
-light the face: <code>I = k<sub>a</sub>I<sub>a</sub> + k<sub>d</sub>I<sub>d</sub> max(0, l·n)</code>,
-<code>l = L/|L|</code>. The sphere is coarse on purpose: each triangle has one colour (under a point light, <code>l</code> still changes a little across a face).</p>`,
-  },
   scene: 'corners',
   segments: 12,
   student: { vertex: `${DIR}/student.vert`, fragment: `${DIR}/student.frag` },
