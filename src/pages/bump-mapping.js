@@ -22,6 +22,8 @@ import { summarize } from '../app/measure/stats.js';
 import { numbers, numbersIn } from '../app/ui/i18n.js';
 import { staleMark } from '../app/panel/staleMark.js';
 import { createBumpSphere, unitSphere } from '../app/scene/bumpSphere.js';
+// The page's text: Markdown a language, beside this file (bump-mapping/text.pt.md, text.en.md).
+import TEXT from './bump-mapping/text.md';
 
 /** The height texture's size (texels over u and v). */
 const HEIGHT_SIZE = [1024, 512];
@@ -42,41 +44,6 @@ const ORIGIN = Object.freeze([0, 0, 0]);
 const UP = Object.freeze([0, 1, 0]);
 /** The normal map's size (baked again when the height changes). */
 const NORMAL_MAP_SIZE = [512, 256];
-
-const TEXT = {
-  pt: `<p>Bump mapping (“rugosidade”) muda a normal, não a forma: a altura <i>h</i> de um campo
-  sobre a superfície inclina a normal, <code>n' = n − ∇h</code> (∇h o gradiente na superfície,
-  Blinn 1978), e a iluminação vê covinhas onde a geometria é lisa. Três maneiras: (1) no referencial
-  tangente de dP/du e dP/dv, com diferenças centrais da textura de alturas; (2) sem tangentes, com
-  as derivadas em tela da posição e da altura (Mikkelsen 2010); (3) um mapa de normais no espaço
-  tangente, lido com as tangentes MikkTSpace da malha (o padrão dos programas de bake); e o
-  deslocamento de verdade, no vertex shader, que muda a silhueta.</p>
-  <p>A tabela: (1) e (3) tomam suas diferenças sobre a superfície, a um texel, e ficam abaixo de
-  um grau. (2) as toma entre pixels vizinhos: de frente para a câmera um pixel cobre um pedaço
-  pequeno de uma covinha e o erro é de poucos graus; perto da silhueta a superfície é vista de
-  lado, um pixel cobre mais dela do que uma covinha, e a diferença de h entre dois pixels já não é
-  a sua inclinação. As dezenas de graus do seu máximo estão lá (a linha abaixo da tabela diz
-  onde): o preço do método por não precisar de tangentes, não um defeito.</p>
-  <p><b>Experimente:</b> aumente a altura e compare as silhuetas; mude o passo das diferenças
-  finitas e veja o erro na tabela; reduza as divisões: o deslocamento precisa de triângulos, o
-  bump não.</p>`,
-  en: `<p>Bump mapping changes the normal, not the shape: the height <i>h</i> of a field over the
-  surface tilts the normal, <code>n' = n − ∇h</code> (∇h the surface gradient, Blinn 1978), and
-  the lighting sees dimples where the geometry is smooth. Three ways: (1) in the tangent frame of
-  dP/du and dP/dv, with central differences of the height texture; (2) with no tangents, from the
-  screen-space derivatives of the position and the height (Mikkelsen 2010); (3) a tangent-space
-  normal map, read with the mesh's MikkTSpace tangents (the standard of baking tools); and real
-  displacement, in the vertex shader, which changes the silhouette.</p>
-  <p>The table: (1) and (3) take their differences on the surface, a texel apart, and stay under
-  a degree. (2) takes them between neighbouring pixels: facing the camera a pixel covers a small
-  piece of a dimple and the error is a few degrees; near the silhouette the surface is seen
-  edge-on, one pixel spans more of it than a dimple, and the difference of h between two pixels
-  is no longer its slope. The tens of degrees of its maximum are there (the line under the table
-  says where): the method's price for needing no tangents, not a bug.</p>
-  <p><b>Try:</b> raise the height and compare the silhouettes; change the finite-difference step
-  and watch the error in the table; lower the divisions: displacement needs triangles, bump
-  mapping does not.</p>`,
-};
 
 const WAY_NAMES = {
   tangent: { pt: '(1) referencial tangente', en: '(1) tangent frame' },
@@ -130,16 +97,24 @@ export default {
     );
 
     ctx.text.className = 'text';
-    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
-    const title = el('h3', {}, ctx.text);
-    const table = el('table', { 'data-testid': 'bump-errors', class: 'numbers' }, ctx.text);
-    const worstLine = el('p', { 'data-testid': 'bump-worst' }, ctx.text);
+    const title = el('h3');
+    // The table with its stale note after it, in one box: the text's language switch moves the box.
+    const tableBox = el('div');
+    const table = el('table', { 'data-testid': 'bump-errors', class: 'numbers' }, tableBox);
+    const worstLine = el('p', { 'data-testid': 'bump-worst' });
     const stale = staleMark(ctx, table, params, ['amplitude', 'fdStep', 'divisions'], (m) =>
       numbersIn({
         pt: `A tabela foi medida com altura ${m[0]}, passo ${m[1]} texel e ${m[2]} divisões; os ajustes mudaram desde então: "medir o erro" mede de novo.`,
         en: `The table was measured at height ${m[0]}, step ${m[1]} texel and ${m[2]} divisions; the settings have changed since: "measure the error" measures again.`,
       }),
     );
+    // The text in a box of its own: a language switch rewrites the box, not what the host puts
+    // under the text (the default's note, the exercise links).
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+      title: title,
+      errors: tableBox,
+      worst: worstLine,
+    });
 
     const views = createViews(ctx, 2, 2, [
       { pt: '(1) referencial tangente', en: '(1) tangent frame' },
