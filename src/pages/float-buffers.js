@@ -24,43 +24,21 @@ import {
 } from '../shading/analyticSphere.js';
 import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/measure/plot.js';
 import { summarize } from '../app/measure/stats.js';
+// The page's text: Markdown a language, beside this file (float-buffers/text.pt.md, text.en.md).
+import TEXT from './float-buffers/text.md';
 
 /** The three colour formats, in the order of the views. */
 const FORMATS = /** @type {const} */ (['rgba8', 'rgba16f', 'rgba32f']);
-/** The banding measurement's size, and the accumulation's (fixed: the numbers do not follow the window). */
+/**
+ * The banding measurement's size, and the accumulation's (fixed: the numbers do not follow the
+ * window; the text's headings name them).
+ */
 const BANDING_SIZE = 128;
 const ACCUMULATION_SIZE = 48;
 /** Where the accumulation curve is read. */
 const CURVE_FRAMES = [1, 2, 4, 8, 16, 32, 64, 128, 256];
 /** The accumulated scene: the same sphere at full brightness (no channel passes 1: max 0.95). */
 const BRIGHT_SPHERE = Object.freeze({ ...DIM_SPHERE, intensity: 0.7 });
-
-const TEXT = {
-  pt: `<p>O OpenGL de mesa tinha outros buffers (auxiliares, de acumulação), hoje obsoletos; as
-  GPUs têm memória de textura e buffers fora da tela, que podem ser <i>float</i>. Em cima, a mesma
-  iluminação suave e escura guardada em RGBA8, RGBA16F e RGBA32F e mostrada amplificada: com 8 bits
-  há só uns 16 níveis nesta faixa e as faixas aparecem; em float, não. Embaixo, o buffer de
-  acumulação refeito com alvos de renderização: a média de N quadros com a amostra deslocada dentro
-  do pixel (antisserrilhado), ampliada para ver os pixels.</p>
-  <p><b>Experimente:</b> suba o ganho; leve N de 1 a 256 e compare as bordas; veja na tabela e no
-  gráfico que o erro de RGBA8 para de cair depois de algumas dezenas de quadros, porque o incremento
-  (amostra − média)/n fica abaixo de meio nível (e pode até voltar a subir: cada arredondamento
-  puxa a média para o lado das amostras recentes). RGBA16F para também, mais tarde: seu degrau perto
-  de 0,5 é 2<sup>−11</sup> ≈ 5·10<sup>−4</sup>, e o modo de arredondar para meio float muda de um
-  renderizador para outro. Só RGBA32F chega à referência em 256 quadros.</p>`,
-  en: `<p>Desktop OpenGL had other buffers (auxiliary, accumulation), now deprecated; GPUs have
-  texture memory and off-screen buffers, which can be floating point. Top: the same smooth, dim
-  lighting stored in RGBA8, RGBA16F and RGBA32F and shown amplified: 8 bits have only about 16
-  levels in this range and the bands show; float does not. Bottom: the accumulation buffer rebuilt
-  with render targets: the mean of N frames with the sample moved inside the pixel
-  (antialiasing), magnified to show the pixels.</p>
-  <p><b>Try:</b> raise the gain; take N from 1 to 256 and compare the edges; see in the table and
-  the plot that the RGBA8 error stops falling after a few dozen frames, because the increment
-  (sample − mean)/n drops under half a level (it may even rise again: each rounding pulls the
-  mean towards the latest samples). RGBA16F stalls too, later: its step near 0.5 is
-  2<sup>−11</sup> ≈ 5·10<sup>−4</sup>, and how a renderer rounds to half floats differs. Only
-  RGBA32F reaches the reference in 256 frames.</p>`,
-};
 
 /** @type {import('../app/host/page.js').PageModule} */
 export default {
@@ -93,30 +71,22 @@ export default {
     );
 
     ctx.text.className = 'text';
-    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
-    const bandingTitle = el('h3', {}, ctx.text);
-    ctx.bindText(bandingTitle, {
-      pt: `Erro contra a referência float64 (${BANDING_SIZE} × ${BANDING_SIZE}, centro do pixel)`,
-      en: `Error against the float64 reference (${BANDING_SIZE} × ${BANDING_SIZE}, pixel centres)`,
-    });
-    const bandingTable = el('table', { 'data-testid': 'banding', class: 'numbers' }, ctx.text);
-    const curveTitle = el('h3', {}, ctx.text);
-    ctx.bindText(curveTitle, {
-      pt: `Acumulação: erro RMS contra a média de 256 amostras em float64 (${ACCUMULATION_SIZE} × ${ACCUMULATION_SIZE})`,
-      en: `Accumulation: RMS error against the 256-sample float64 mean (${ACCUMULATION_SIZE} × ${ACCUMULATION_SIZE})`,
-    });
-    const plotBox = el('div', { class: 'plot', 'data-testid': 'accumulation-plot' }, ctx.text);
+    const bandingTable = el('table', { 'data-testid': 'banding', class: 'numbers' });
+    const plotBox = el('div', { class: 'plot', 'data-testid': 'accumulation-plot' });
     describePlot(ctx, plotBox, {
       pt: 'Gráfico: o erro RMS da média de N quadros contra N, em escalas log, em alvos RGBA8, RGBA16F e RGBA32F; os números estão na tabela.',
       en: 'Chart: the RMS error of the mean of N frames against N, on log scales, in RGBA8, RGBA16F and RGBA32F targets; the numbers are in the table.',
     });
-    const curveTable = el('table', { 'data-testid': 'accumulation', class: 'numbers' }, ctx.text);
-    const formatsTitle = el('h3', {}, ctx.text);
-    ctx.bindText(formatsTitle, {
-      pt: 'Formatos de cor neste navegador (cada um testado)',
-      en: 'Colour formats in this browser (each one tried)',
+    const curveTable = el('table', { 'data-testid': 'accumulation', class: 'numbers' });
+    const formatsTable = el('table', { 'data-testid': 'formats' });
+    // The text in a box of its own: a language switch rewrites the box, not what the host puts
+    // under the text (the default's note, the exercise links).
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+      banding: bandingTable,
+      plot: plotBox,
+      accumulation: curveTable,
+      formats: formatsTable,
     });
-    const formatsTable = el('table', { 'data-testid': 'formats' }, ctx.text);
 
     const views = createViews(ctx, 3, 2, [
       ...FORMATS.map((f) => ({ pt: f.toUpperCase(), en: f.toUpperCase() })),
