@@ -33,8 +33,13 @@ import { el, tableHead, numberCell } from '../app/ui/dom.js';
 import { numbers } from '../app/ui/i18n.js';
 import { createShowPass } from '../app/scene/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
+// The page's text: Markdown a language, beside this file (render-to-texture/text.pt.md, text.en.md).
+import TEXT from './render-to-texture/text.md';
 
-/** The checks' fixed size (the numbers do not follow the window), and the GPGPU grid's. */
+/**
+ * The checks' fixed size (the numbers do not follow the window; the text's heading names it), and
+ * the GPGPU grid's.
+ */
 const CHECK_WIDTH = 96;
 const CHECK_HEIGHT = 72;
 const GPGPU_SIZE = 256;
@@ -63,40 +68,6 @@ const CHART = Object.freeze({
   block: 30,
   small: 100,
 });
-
-const TEXT = {
-  pt: `<p>Com <i>frame buffer objects</i> (FBOs) a cena é desenhada numa textura (cor) com um
-  buffer de profundidade, fora do controle do sistema de janelas, e depois lida: aqui por
-  passadas de tela cheia que a processam (desfoque gaussiano separável, em duas passadas que se
-  alternam entre dois alvos; bordas de Sobel), e como textura de um plano numa segunda cena.
-  Cada filtro é conferido contra uma referência em JS (float64) sobre os pixels lidos de volta.</p>
-  <p>GPGPU: a equação de Blinn-Phong da aula calculada num fragment shader para 65 536 entradas
-  (normais, luzes, brilho de 1 a 1024), num alvo float, lida e comparada com o modelo em JS.</p>
-  <p>A vista GPGPU é um gráfico: cada pixel é a cor RGB de Blinn-Phong (de 0 a 1; acima de 1
-  satura) para uma normal N, com o olho em V = +z. Ela tem 4 × 4 blocos; dentro de cada bloco, na
-  horizontal N·V vai de 1 (de frente) a −1 (de costas), e na vertical o azimute φ de N vai de 0°
-  a 360°. O bloco b (de 0 a 15, da esquerda para a direita, a partir da fileira de baixo) tem a
-  luz no azimute 22,5° · b, a 59° de V, e o brilho β = 2<sup>2b/3</sup>, escrito no seu canto:
-  o realce se estreita de baixo para cima.</p>
-  <p><b>Experimente:</b> troque o filtro e σ; gire o bule e veja a textura do plano seguir;
-  compare RGBA8 e RGBA16F na tabela.</p>`,
-  en: `<p>With frame buffer objects (FBOs) the scene is drawn into a texture (colour) with a depth
-  buffer, outside the window system's control, and then read: here by full-screen passes that
-  process it (a separable Gaussian blur, in two passes that alternate between two targets; Sobel
-  edges), and as the texture of a plane in a second scene. Each filter is checked against a JS
-  reference (float64) on the pixels read back.</p>
-  <p>GPGPU: the lecture's Blinn-Phong equation computed in a fragment shader for 65 536 inputs
-  (normals, lights, shininess from 1 to 1024), into a float target, read back and compared with
-  the JS model.</p>
-  <p>The GPGPU view is a chart: each pixel is the Blinn-Phong RGB colour (0 to 1; over 1 it
-  saturates) for one normal N, with the eye at V = +z. It has 4 × 4 blocks; inside each block,
-  across, N·V goes from 1 (facing) to −1 (facing away), and up, N's azimuth φ goes from 0° to
-  360°. Block b (0 to 15, left to right, from the bottom row) has the light at azimuth
-  22.5° · b, 59° from V, and the shininess β = 2<sup>2b/3</sup>, written in its corner: the
-  highlight narrows from the bottom up.</p>
-  <p><b>Try:</b> change the filter and σ; turn the teapot and watch the plane's texture follow;
-  compare RGBA8 and RGBA16F in the table.</p>`,
-};
 
 /** @typedef {import('../gl/renderer.js').Target} Target */
 
@@ -260,14 +231,14 @@ export default {
     );
 
     ctx.text.className = 'text';
-    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
-    const checkTitle = el('h3', {}, ctx.text);
-    ctx.bindText(checkTitle, {
-      pt: `Conferido contra JS (${CHECK_WIDTH} × ${CHECK_HEIGHT}, σ = 3)`,
-      en: `Checked against JS (${CHECK_WIDTH} × ${CHECK_HEIGHT}, σ = 3)`,
+    const checkTable = el('table', { 'data-testid': 'filter-checks', class: 'numbers' });
+    const gpgpuLine = el('p', { 'data-testid': 'gpgpu' });
+    // The text in a box of its own: a language switch rewrites the box, not what the host puts
+    // under the text (the default's note, the exercise links).
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+      checks: checkTable,
+      gpgpu: gpgpuLine,
     });
-    const checkTable = el('table', { 'data-testid': 'filter-checks', class: 'numbers' }, ctx.text);
-    const gpgpuLine = el('p', { 'data-testid': 'gpgpu' }, ctx.text);
 
     const lit = createLitScene(ctx);
     const lights = lightRig('studio');
