@@ -34,6 +34,19 @@ export const TIMING_SLICE_MS = 50;
 
 const macrotask = () => new Promise((res) => setTimeout(res, 0));
 
+/**
+ * Waits, between tasks, until the GPU has done what it was given (a fence; nothing where there
+ * are none), or the context is lost. @param {WebGL2RenderingContext} gl
+ */
+async function gpuIdle(gl) {
+  const sync = gl.fenceSync ? gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0) : null;
+  if (!sync) return;
+  gl.flush();
+  while (!gl.isContextLost() && gl.getSyncParameter(sync, gl.SYNC_STATUS) !== gl.SIGNALED)
+    await macrotask();
+  if (!gl.isContextLost()) gl.deleteSync(sync);
+}
+
 /** The step of performance.now() in this browser (coarse without cross-origin isolation). */
 function clockResolution() {
   let min = Infinity;
@@ -99,6 +112,13 @@ export function createFrameTimer(gl, { stop: stopAll } = {}) {
           const t0 = performance.now();
           v.draw();
           if (q && ext) gl.endQuery(ext.TIME_ELAPSED_EXT);
+          // An untimed frame (a first draw with a new program: SwiftShader compiles it then, for
+          // hundreds of ms) finishes between tasks, not inside the read-back.
+          if (r < warmup) {
+            await gpuIdle(gl);
+            if (gone()) break;
+            sliceStart = performance.now();
+          }
           v.finish();
           const t = performance.now() - t0;
           if (r >= warmup) {

@@ -484,8 +484,8 @@ export default {
       });
       return measuring;
     }
-    // 48 probes of three read-backs each: the page gets its turn between distances (no task of
-    // the run over 200 ms), and the run stops with the page.
+    // 48 probes of three read-backs each: the page gets its turn between probes (no task of the
+    // run over 200 ms), and the run stops with the page.
     const yieldToPage = () => new Promise((resolve) => setTimeout(resolve, 0));
     async function measureOnce() {
       /** @type {typeof results} */
@@ -493,10 +493,15 @@ export default {
       const reversed = scene.reversedZ;
       for (const near of PROBE_NEARS) {
         for (const z of PROBE_DISTANCES) {
-          await yieldToPage();
-          if (ctx.signal.aborted || scene.lost) return;
-          const measured = PROBE_FORMATS.map((f) => {
-            if (f.reversed && !reversed) return null;
+          /** @type {(typeof results)[number]['measured']} */
+          const measured = [];
+          for (const f of PROBE_FORMATS) {
+            await yieldToPage();
+            if (ctx.signal.aborted || scene.lost) return;
+            if (f.reversed && !reversed) {
+              measured.push(null);
+              continue;
+            }
             const guess = depthResolution(z, near, PROBE_FAR, f.depth, f.reversed);
             const m = scene.measureDepth({
               z,
@@ -506,8 +511,8 @@ export default {
               reversed: f.reversed,
               guess,
             });
-            return { step: m.step, everywhere: m.delta, bracketed: m.bracketed };
-          });
+            measured.push({ step: m.step, everywhere: m.delta, bracketed: m.bracketed });
+          }
           out.push({ near, z, formula: depthResolution(z, near, PROBE_FAR, 'd24'), measured });
         }
       }
