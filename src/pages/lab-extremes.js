@@ -42,7 +42,7 @@ export const EXTREMES = Object.freeze([
       en: 'superquadric exponents 0.01 to 20 (the panel too)',
     },
     holds: {
-      pt: 'normais finitas e unitárias de supertoroides e superelipsoides, também onde cos w = 0 e sin w = 0 exatamente',
+      pt: 'normais finitas e unitárias de supertoróides e superelipsóides, também onde cos w = 0 e sin w = 0 exatamente',
       en: 'finite unit normals of supertoroids and superellipsoids, also where cos w = 0 and sin w = 0 exactly',
     },
     file: 'tests/unit/surfaces.test.js',
@@ -71,7 +71,7 @@ export const EXTREMES = Object.freeze([
   },
   {
     family: {
-      pt: 'triângulos finíssimos numa superfície fechada (o supertoroide)',
+      pt: 'triângulos finíssimos numa superfície fechada (o supertoróide)',
       en: 'sliver triangles on a closed surface (the supertoroid)',
     },
     holds: {
