@@ -76,6 +76,7 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
       phong: summarize(s.phong).median,
       verdict: dearer(s.phong, s.gouraud, resolution),
       method,
+      stopped: t.stopped,
     };
   }
 
@@ -93,7 +94,7 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
     for (const lv of allLevels) {
       const mesh = createTeapot({ level: lv });
       const p = await point(mesh, SWEEP_SIZE, rounds);
-      if (run !== runs || ctx.signal.aborted) return last;
+      if (run !== runs || ctx.signal.aborted || p.stopped) return last;
       method = p.method;
       const triangles = /** @type {Uint32Array} */ (mesh.indices).length / 3;
       byLevel.push({
@@ -110,7 +111,7 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
     const mesh = createTeapot({ level });
     for (const size of sizes) {
       const p = await point(mesh, size, rounds);
-      if (run !== runs || ctx.signal.aborted) return last;
+      if (run !== runs || ctx.signal.aborted || p.stopped) return last;
       bySize.push({
         ...p,
         x: size * size,

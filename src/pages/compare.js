@@ -433,7 +433,7 @@ export default {
           finish,
         },
       ]);
-      if (run !== runs || ctx.signal.aborted) return lab.measurements;
+      if (run !== runs || ctx.signal.aborted || t.stopped) return lab.measurements;
       frame.dropTarget('measure');
       // The GPU's own time is believed only where it is consistent with the wall clock.
       const { wall, gpu, useGpu, samples: primary, resolution, method } = believedTimes(t);
