@@ -226,7 +226,7 @@ describe("a phone's number boxes in the page's language", () => {
 });
 
 describe("the lab's plot", () => {
-  it('comes into the first screen at 1280 × 800, under the panel; the Portuguese text says supertoroide', async () => {
+  it('comes into the first screen at 1280 × 800, under the panel; the Portuguese text says supertoróide, as the slide does', async () => {
     const { page, errors } = await openPage('page.html?p=lab&lang=pt', PROJECTOR);
     try {
       await page.waitForFunction(() => document.querySelector('.side .plots canvas'), {
@@ -244,7 +244,7 @@ describe("the lab's plot", () => {
           plot: r && { top: r.top, bottom: r.bottom },
           screen: innerHeight,
           english: /supertoroid(?!e)/i.test(text),
-          portuguese: /supertoroide/.test(text),
+          portuguese: /supertoróide/.test(text),
         };
       });
       expect(seen.plot, JSON.stringify(seen)).toBeTruthy();
