@@ -11,7 +11,9 @@ import { sphereLightParams } from '../app/panel/controls.js';
 import { createSphereScene } from '../app/scene/sphereScene.js';
 import { el } from '../app/ui/dom.js';
 import { alignLines, splitLines } from '../app/editor/lineDiff.js';
-import { CORRECTIONS } from './lecture-corrections.js';
+// The page's text (what the views show, each slip in the listings and its correction): Markdown a
+// language, beside this file (lecture-shaders/text.pt.md, text.en.md).
+import TEXT from './lecture-shaders/text.md';
 
 /** @param {string} file */
 const source = (file) =>
@@ -133,14 +135,10 @@ export default {
     const light = sphereLightParams(params, { segments: 24, maxSegments: 96 });
     ctx.declare(light.params, { changed }, params);
 
-    // Text column: the corrections, each in one or two sentences.
-    const text = ctx.text;
-    ctx.bindText(el('p', {}, text), {
-      pt: 'Em cima, por vértice; embaixo, por fragmento. À esquerda, o shader impresso com só os erros de compilação consertados; no meio, o corrigido, que ainda se lê como o slide; à direita, os shaders robustos do site (com atenuação e proteções contra NaN). A diferença entre a esquerda e o meio é o efeito dos deslizes que sobram; o meio e a direita coincidem enquanto a atenuação é 1.',
-      en: "Top: per vertex; bottom: per fragment. Left: the printed shader with only its compile errors mended; middle: the correction, which still reads like the slide; right: the site's robust shaders (with attenuation and NaN guards). Left against middle is what the remaining slips do; middle and right agree while the attenuation is 1.",
-    });
-    const ol = el('ol', { class: 'fixes' }, text);
-    for (const c of CORRECTIONS) ctx.bindText(el('li', {}, ol), c, { html: true });
+    // Text column: the corrections, each in one or two sentences, in a box of its own (a
+    // language switch rewrites the box, not what the host puts under the text); the box's class
+    // spaces the list's items (style.css, .fixes li).
+    ctx.bindLecture(el('div', { class: 'fixes' }, ctx.text), TEXT);
 
     // Listings under the figure, full width: each printed listing beside its correction.
     const wide = el(
