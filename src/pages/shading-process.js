@@ -23,43 +23,8 @@ import { createLightTerms, lightProducts } from '../shading/blinnPhong.js';
 import { vertexColors, triangleSpread } from '../shading/vertexColors.js';
 import { el, tableHead } from '../app/ui/dom.js';
 import { mat4, vec4 } from 'gl-matrix';
-
-const TEXT = {
-  pt: `<p>A tonalização por vértice calcula a cor vértice a vértice, de dois modos. <b>À esquerda</b>,
-  a aplicação calcula a cor de cada vértice (em JavaScript, com o mesmo Blinn-Phong do site) e a envia
-  ao vertex shader como <b>atributo</b> (<code>attribute vec4 vColor</code>), que só a repassa.
-  <b>No meio</b>, a aplicação envia os <b>parâmetros da luz</b> como uniformes e o vertex shader calcula
-  a cor. As duas imagens coincidem (um teste confere). Nos dois casos a cor sai do vertex shader num
-  <code>varying</code>, que o rasterizador interpola em cada triângulo; <b>à direita</b>, a mesma cor
-  arredondada em faixas: as bordas das faixas são retas dentro de cada triângulo (a interpolação é
-  linear) e dobram nas arestas. A página abre com uma normal por vértice (<code>n = p</code>, as
-  "diferentes normais para cada vértice" do slide), para que a cor mude dentro de cada triângulo e as
-  faixas mostrem a interpolação; com uma normal por triângulo e a luz e o observador distantes (os
-  padrões) cada triângulo tem uma só cor, e não há faixa dentro dele.</p>
-  <p><b>Vetor normal.</b> Com uma só normal por triângulo, as cores dos três vértices são quase iguais,
-  e idênticas quando nada muda de um canto a outro: o difuso <code>n·l</code> é constante se a luz é
-  distante (direcional, <code>w = 0</code>), e o especular <code>n·h</code> também se, além disso, o
-  observador é distante (o padrão do OpenGL clássico, <code>E = (0, 0, 1)</code>) ou não há especular.
-  A tabela mede a diferença, em níveis de 255, para a luz e o material atuais.</p>`,
-  en: `<p>Per-vertex shading computes the colour vertex by vertex, in two ways. <b>Left</b>: the
-  application computes each vertex's colour (in JavaScript, with the site's own Blinn-Phong) and sends
-  it to the vertex shader as an <b>attribute</b> (<code>attribute vec4 vColor</code>), which only passes
-  it on. <b>Middle</b>: the application sends the <b>light's parameters</b> as uniforms and the vertex
-  shader computes the colour. The two pictures agree (a test checks). Either way the colour leaves the
-  vertex shader in a <code>varying</code>, which the rasteriser interpolates across each triangle;
-  <b>right</b>: the same colour rounded into bands. The bands' edges are straight inside each triangle
-  (the interpolation is linear) and bend at the edges. The page opens with one normal per vertex
-  (<code>n = p</code>, the slide's "different normals for each vertex"), so that the colour changes
-  inside each triangle and the bands show the interpolation; with one normal per triangle and a
-  distant light and viewer (the defaults), each triangle takes one colour, with no band inside
-  it.</p>
-  <p><b>The normal vector.</b> With one normal per triangle, the three corners' colours are almost the
-  same, and identical when nothing changes from corner to corner: the diffuse <code>n·l</code> is
-  constant if the light is distant (directional, <code>w = 0</code>), and the specular
-  <code>n·h</code> too if, besides, the viewer is distant (classic OpenGL's default,
-  <code>E = (0, 0, 1)</code>) or there is no specular term. The table measures the difference, in
-  levels of 255, for the current light and material.</p>`,
-};
+// The page's text: Markdown a language, beside this file (shading-process/text.pt.md, text.en.md).
+import TEXT from './shading-process/text.md';
 
 /** @type {import('../app/host/page.js').PageModule} */
 export default {
@@ -160,13 +125,10 @@ export default {
       label: 'sphere',
     };
 
-    ctx.bindText(el('div', {}, ctx.text), TEXT, { html: true });
-    const caption = el('p', {}, ctx.text);
-    ctx.bindText(caption, {
-      pt: 'Diferença entre as cores dos cantos de um triângulo (normal por triângulo), em níveis: a maior, e a média por triângulo.',
-      en: "Difference between a triangle's corner colours (one normal per triangle), in levels: the largest, and the mean per triangle.",
-    });
-    const table = el('table', { 'data-testid': 'spread' }, ctx.text);
+    const table = el('table', { 'data-testid': 'spread' });
+    // The text in a box of its own: a language switch rewrites the box, not what the host puts
+    // under the text (the default's note, the exercise links).
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { spread: table });
     const terms = createLightTerms();
 
     /** The spread table: every light × viewer combination, with and without specular. */
