@@ -25,6 +25,8 @@ import { staleMark } from '../app/panel/staleMark.js';
 import { numbers, numbersIn } from '../app/ui/i18n.js';
 import { createCrossover } from './compare-crossover.js';
 import { believedTimes, costAbove } from '../app/measure/stats.js';
+// The page's text: Markdown a language, beside this file (compare/text.pt.md, text.en.md).
+import TEXT from './compare/text.md';
 
 const MEASURE_SIZE = 256;
 /**
@@ -296,16 +298,16 @@ export default {
     };
     // The table as wide as the text column (its columns spread, not packed), in a box that would
     // scroll rather than widen the page should its numbers ever be wider than a phone.
-    const tableBox = el('div', {}, ctx.text);
+    const tableBox = el('div');
     tableBox.style.overflowX = 'auto';
     const results = el('table', { 'data-testid': 'measurements', class: 'numbers' }, tableBox);
     results.style.display = 'table';
     results.style.width = '100%';
 
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Com poucos polígonos e curvatura alta, Gouraud interpola cores e perde ou deforma o brilho especular; Phong interpola normais e avalia o modelo em cada fragmento. A plana dá a cada triângulo a sua normal e avalia o modelo nos seus vértices: as cores deles são quase as mesmas (iguais só com observador e luz distantes; aqui, com luzes pontuais, o brilho ainda varia dentro das faces). A quarta vista é |Gouraud − Phong| em níveis de 8 bits (a média quadrática de R, G e B) vezes a escala da diferença: preto onde as duas coincidem, amarelo-claro a partir de 255/escala níveis; a escala está sob a vista. A tabela mede o custo de cada um e o erro contra Phong num bule bem refinado.',
-      en: "With few polygons and high curvature, Gouraud interpolates colours and loses or distorts the highlight; Phong interpolates normals and evaluates the model at every fragment. Flat gives each triangle its own normal and evaluates the model at its vertices: their colours are nearly the same (equal only for a distant viewer and light; here, under point lights, the highlight still varies within a face). The fourth view is |Gouraud − Phong| in 8-bit levels (the root mean square of R, G and B) times the difference scale: black where the two agree, pale yellow from 255/scale levels up; its scale is under the view. The table measures each one's cost and its error against Phong on a finely tessellated teapot.",
-    });
+    // The text in a box of its own: a language switch rewrites the box, not what the host puts
+    // under the text (the default's note, the exercise links). The table (its stale note after
+    // it, in its box) first, as it was.
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { measurements: tableBox });
 
     const build = () => {
       builtLevel = params.level;
