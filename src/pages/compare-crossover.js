@@ -28,15 +28,9 @@ const SWEEP_SIZE = 256;
  */
 export function createCrossover(ctx, { litScene, params, model, currentLevel }) {
   const frame = ctx.scene;
-  const box = el('section', { class: 'crossover', 'data-testid': 'crossover' }, ctx.text);
-  ctx.bindText(el('h3', {}, box), {
-    pt: '“Phong custa mais”: quando',
-    en: '"Phong costs more": when',
-  });
-  ctx.bindText(el('p', {}, box), {
-    pt: 'Gouraud ilumina cada vértice; Phong, cada pixel coberto. A afirmação da aula vale com uma condição: Phong custa mais enquanto os pixels cobertos passam dos vértices iluminados; com mais vértices que pixels, Gouraud custa mais. O botão “medir quando Phong custa mais” mede as duas curvas neste navegador.',
-    en: "Gouraud lights every vertex; Phong, every covered pixel. The lecture's claim holds on a condition: Phong costs more while the covered pixels outnumber the lit vertices; with more vertices than pixels, Gouraud costs more. The button “measure when Phong costs more” measures both curves in this browser.",
-  });
+  // The section's heading and its paragraph are the compare page's text (compare/text.*.md),
+  // which places the section after them ({{crossover}}).
+  const box = el('section', { class: 'crossover', 'data-testid': 'crossover' });
   const verdictText = el('p', { 'data-testid': 'crossover-verdict' }, box);
   const plots = el('div', { class: 'plots' }, box);
   describePlot(ctx, plots, {
@@ -260,6 +254,8 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
   });
 
   return {
+    /** The section: the verdict, the plots and the table (the page places it in its text). */
+    box,
     measure,
     get last() {
       return last;

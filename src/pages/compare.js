@@ -304,11 +304,6 @@ export default {
     results.style.display = 'table';
     results.style.width = '100%';
 
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links). The table (its stale note after
-    // it, in its box) first, as it was.
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { measurements: tableBox });
-
     const build = () => {
       builtLevel = params.level;
       const t = createTeapot({ level: builtLevel });
@@ -529,6 +524,13 @@ export default {
       params,
       model,
       currentLevel: () => params.level,
+    });
+    // The text in a box of its own: a language switch rewrites the box, not what the host puts
+    // under the text (the default's note, the exercise links). The table (its stale note after
+    // it, in its box) first, as it was; the crossover's section last.
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+      measurements: tableBox,
+      crossover: crossing.box,
     });
     const lab = /** @type {any} */ (window).__lab;
 
