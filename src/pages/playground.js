@@ -13,6 +13,8 @@ import { numbers, lang } from '../app/ui/i18n.js';
 import { textureBitmap } from '../app/measure/imageCodec.js';
 import { uvChecker } from '../shading/patterns.js';
 import { LOOP_CAP } from '../gl/loopGuard.js';
+// The page's text: Markdown a language, beside this file (playground/text.pt.md, text.en.md).
+import TEXT from './playground/text.md';
 
 /** The default texture's size (pixels): made by code, see uvChecker. */
 const TEXTURE_SIZE = 256;
@@ -203,7 +205,7 @@ export default {
       );
       canvas.addEventListener('pointerup', () => (mouse.down = false), on);
     }
-    const fpsEl = el('p', { 'data-testid': 'fps' }, ctx.text);
+    const fpsEl = el('p', { 'data-testid': 'fps' });
     let fpsFrames = 0;
     let fpsStart = performance.now();
     /** The paused line shows this time in this language (NaN: something else is shown). */
@@ -272,18 +274,12 @@ export default {
         c.$name.before(transportIcon(c.property));
         c.$name.style.display = 'inline';
       }
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Abra “Editar shaders” e escreva no estilo do The Book of Shaders (u_resolution, u_time, u_mouse) ou do Shadertoy (mainImage, iResolution, iTime, iMouse).',
-      en: 'Open "Edit shaders" and write in The Book of Shaders style (u_resolution, u_time, u_mouse) or Shadertoy style (mainImage, iResolution, iTime, iMouse).',
-    });
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Uma textura: declare uniform sampler2D u_tex0 (The Book of Shaders) ou use iChannel0 (Shadertoy). A padrão é um xadrez sobre um gradiente de uv; “textura: carregar imagem…” usa uma imagem sua.',
-      en: 'One texture: declare uniform sampler2D u_tex0 (The Book of Shaders) or use iChannel0 (Shadertoy). The default is a checkerboard over a uv gradient; “texture: upload image…” uses an image of yours.',
-    });
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: `Todo laço do seu shader para após ${LOOP_CAP} iterações por pixel (somando todos os laços): um laço sem fim não trava a página, e a página avisa quando o limite foi atingido.`,
-      en: `Every loop of your shader stops after ${LOOP_CAP} iterations a pixel (all loops together): an endless loop cannot freeze the page, and the page says when the cap was reached.`,
-    });
+    // The text in a box of its own: a language switch rewrites the box, not what the host puts
+    // under the text (the default's note, the exercise links). The frame rate first, as it was;
+    // the loop cap is the guard's own number.
+    const cap = el('span');
+    cap.textContent = String(LOOP_CAP);
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { fps: fpsEl, cap: cap });
     if (reducedMotion) {
       ctx.bindText(el('p', { 'data-testid': 'reduced-motion' }, ctx.text), {
         pt: 'Parado: o seu sistema pede menos movimento. Aperte “tocar” para animar.',
