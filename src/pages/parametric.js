@@ -18,6 +18,8 @@ import { createMeshScene, NORMAL_COLOURS, lines } from '../app/scene/meshScene.j
 import { el } from '../app/ui/dom.js';
 import { numbers } from '../app/ui/i18n.js';
 import { modelOptions, NAMES } from '../app/ui/names.js';
+// The page's text: Markdown a language, beside this file (parametric/text.pt.md, text.en.md).
+import TEXT from './parametric/text.md';
 
 const DOUBLE = Object.freeze({ doubleSided: true });
 const SINGLE = Object.freeze({});
@@ -122,7 +124,10 @@ export default {
     let shown = null;
     /** @type {import('../gl/buffers.js').Mesh|null} the normals as segments, when shown */
     let normalLines = null;
-    const info = el('p', { 'data-testid': 'info' }, ctx.text);
+    const info = el('p', { 'data-testid': 'info' });
+    // The slide's formulas, then what the chosen surface measured (in a box of its own: a
+    // language switch rewrites the box, not what the host puts under the text).
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { info: info });
     const build = () => {
       const n = Math.round(params.resolution);
       const analytic = params.normals === 'analytic';
