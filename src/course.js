@@ -191,7 +191,7 @@ export const pages = [
   {
     id: 'compare',
     slides: { pt: 'Gouraud e Phong · Comparação', en: 'Gouraud and Phong · Comparison' },
-    title: { pt: 'Flat, Gouraud e Phong lado a lado', en: 'Flat, Gouraud and Phong side by side' },
+    title: { pt: 'Plana, Gouraud e Phong lado a lado', en: 'Flat, Gouraud and Phong side by side' },
     summary: {
       pt: 'Onde Gouraud perde o brilho especular, e quanto Phong custa.',
       en: 'Where Gouraud loses the highlight, and what Phong costs.',

@@ -535,7 +535,7 @@ export default {
     const lab = /** @type {any} */ (window).__lab;
 
     const views = createViews(ctx, 2, 2, [
-      { pt: 'flat (normais das faces)', en: 'flat (face normals)' },
+      { pt: 'plana (normais das faces)', en: 'flat (face normals)' },
       { pt: 'Gouraud (por vértice)', en: 'Gouraud (per vertex)' },
       { pt: 'Phong (por fragmento)', en: 'Phong (per fragment)' },
       { pt: '|Gouraud − Phong|', en: '|Gouraud − Phong|' },
