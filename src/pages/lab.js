@@ -240,6 +240,15 @@ export default {
     // The plot first, beside the picture in the first screen (at 1280 × 800 under the panel),
     // its verdict under it; then what is measured, and how.
     const plotBox = el('div', { class: 'plots lab-plot' }, ctx.text);
+    // While the lab measures, its room says so (style.css shows the attribute in the empty box).
+    ctx.onLang((l) =>
+      plotBox.setAttribute(
+        'data-waiting',
+        l === 'pt'
+          ? 'Medindo cada ajuste contra a referência: o gráfico aparece aqui ao terminar.'
+          : 'Measuring every setting against the reference: the plot appears here when it is done.',
+      ),
+    );
     const verdict = el('p', { 'data-testid': 'lab-verdict' }, ctx.text);
     describePlot(ctx, plotBox, {
       pt: 'Gráfico: RMSE contra ms por quadro, em escalas log, uma série por tonalização, com a fronteira de Pareto e o padrão do site; os números estão na tabela.',

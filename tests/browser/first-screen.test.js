@@ -229,6 +229,14 @@ describe("the lab's plot", () => {
   it('comes into the first screen at 1280 × 800, under the panel; the Portuguese text says supertoróide, as the slide does', async () => {
     const { page, errors } = await openPage('page.html?p=lab&lang=pt', PROJECTOR);
     try {
+      // While it measures, its room says so, in the page's language.
+      const waiting = await page.evaluate(() => {
+        const box = document.querySelector('.lab-plot');
+        return box && !box.querySelector('canvas')
+          ? getComputedStyle(box, '::before').content
+          : 'drawn already';
+      });
+      expect(waiting).toMatch(/Medindo|drawn already/);
       await page.waitForFunction(() => document.querySelector('.side .plots canvas'), {
         timeout: 180_000,
       });
