@@ -398,11 +398,11 @@ export const pages = [
  */
 export const exercisePages = exercises.map((e) => ({
   id: exercisePageId(e.id),
-  slides: { pt: `Exercício-programa I · ${e.slide}`, en: `Programming exercise I · ${e.slide}` },
+  slides: { pt: `Exercício-programa I · ${e.slide}`, en: `Programming exercise I · ${e.slideEn}` },
   title: { pt: `Exercício: ${e.title.pt}`, en: `Exercise: ${e.title.en}` },
   summary: {
     pt: `Pratica o slide “${e.slide}”; verificado aqui mesmo, com verificações ocultas.`,
-    en: `Practises the slide “${e.slide}”; checked right here, with hidden checks.`,
+    en: `Practises the slide “${e.slideEn}”; checked right here, with hidden checks.`,
   },
   load: () => import('./exercises/page.js'),
   captures: [{ name: 'default' }],

@@ -21,7 +21,7 @@
  *   the student's starter ones); says: the sentence the page shows when a text matches it
  * @typedef {{ id: string, vertex?: string, fragment?: string, note: string }} Alternative
  *   a correct solution written differently (tests: it must pass)
- * @typedef {{ id: string, page: string, slide: string, title: Msg,
+ * @typedef {{ id: string, page: string, slide: string, slideEn: string, title: Msg,
  *   scene: 'sphere'|'corners'|'quad', segments?: number, textures?: string[], lit?: boolean,
  *   lesson?: string,
  *   student: Pair, files: string[], solution: Pair, checks: Check[],

@@ -86,7 +86,7 @@ export default {
     const back = el('a', { href: `page.html?p=${encodeURIComponent(exercise.page)}` }, head);
     ctx.bindText(back, {
       pt: `Slide “${exercise.slide}”: a página que o ensina`,
-      en: `Slide “${exercise.slide}”: the page that teaches it`,
+      en: `Slide “${exercise.slideEn}”: the page that teaches it`,
     });
     ctx.bindLecture(el('div', { class: 'task' }, text), TASKS[exercise.id]);
     const actions = el('div', { class: 'exercise-actions' }, text);

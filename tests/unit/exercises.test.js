@@ -271,6 +271,11 @@ describe('the catalog', () => {
         pages.some((p) => p.id === e.page),
         e.id,
       ).toBe(true);
+      // The slide's English name is its page's, at the same place in the page's list.
+      const page = pages.find((p) => p.id === e.page);
+      const at = page?.slides.pt.split(' · ').indexOf(e.slide) ?? -1;
+      expect(at, `${e.id}: ${e.slide} is a slide of ${e.page}`).toBeGreaterThanOrEqual(0);
+      expect(page?.slides.en.split(' · ')[at], e.id).toBe(e.slideEn);
       for (const f of [
         e.student.vertex,
         e.student.fragment,

@@ -9,6 +9,7 @@ export default {
   id: 'attenuation',
   page: 'blinn-phong',
   slide: 'Atenuação por distância',
+  slideEn: 'Distance attenuation',
   title: { pt: 'Atenuação por distância', en: 'Distance attenuation' },
   scene: 'sphere',
   segments: 32,

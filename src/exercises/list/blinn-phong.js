@@ -9,6 +9,7 @@ export default {
   id: 'blinn-phong',
   page: 'compare',
   slide: 'Gouraud e Phong',
+  slideEn: 'Gouraud and Phong',
   title: { pt: 'Blinn-Phong por fragmento', en: 'Blinn-Phong per fragment' },
   scene: 'sphere',
   segments: 10,

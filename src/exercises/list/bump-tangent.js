@@ -12,6 +12,7 @@ export default {
   id: 'bump-tangent',
   page: 'bump-mapping',
   slide: 'Mapeamento de rugosidade',
+  slideEn: 'Bump mapping',
   title: { pt: 'Bump mapping no referencial tangente', en: 'Bump mapping in the tangent frame' },
   scene: 'sphere',
   segments: 32,

@@ -26,6 +26,7 @@ export default {
   id: 'env-reflection',
   page: 'environment-mapping',
   slide: 'Mapeamento de ambiente',
+  slideEn: 'Environment mapping',
   title: { pt: 'Reflexão de um mapa de ambiente', en: 'Reflecting an environment map' },
   scene: 'sphere',
   lit: false,

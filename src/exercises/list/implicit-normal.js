@@ -11,6 +11,7 @@ export default {
   id: 'implicit-normal',
   page: 'implicit',
   slide: 'Superfícies implícitas',
+  slideEn: 'Implicit surfaces',
   title: { pt: 'A normal de uma superfície implícita', en: 'The normal of an implicit surface' },
   scene: 'quad',
   student: {

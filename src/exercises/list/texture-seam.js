@@ -15,6 +15,7 @@ export default {
   id: 'texture-seam',
   page: 'texture-mapping',
   slide: 'Mapeamento de textura',
+  slideEn: 'Texture mapping',
   title: { pt: 'Coordenadas de textura e a emenda', en: 'Texture coordinates and the seam' },
   scene: 'sphere',
   lit: false,

@@ -16,6 +16,7 @@ export default {
   id: 'triangle-normal',
   page: 'orientation',
   slide: 'Normal de um triângulo',
+  slideEn: 'Triangle normal',
   title: { pt: 'Normal de um triângulo', en: 'The triangle normal' },
   scene: 'corners',
   segments: 12,
