@@ -6,6 +6,7 @@
 import { FULL_SCREEN_QUAD } from '../../geometry/quad.js';
 import { FULL_SCREEN } from '../../gl/renderer.js';
 import { GPGPU_TERMS } from '../../shading/gpgpu.js';
+import { createDrawItem } from './drawItem.js';
 
 /**
  * @param {import('./scene.js').Scene} scene @param {number} size  a multiple of 4
@@ -17,15 +18,8 @@ export function createGpgpuPass(scene, size) {
     diffuseProduct: new Float32Array(GPGPU_TERMS.diffuseProduct),
     specularProduct: new Float32Array(GPGPU_TERMS.specularProduct),
   };
-  /** @type {import('./scene.js').Item} */
-  const item = {
-    mesh: FULL_SCREEN_QUAD,
-    program: scene.programFiles('fullscreen3.vert', 'rtt/gpgpu.frag'),
-    uniforms: values,
-    state: FULL_SCREEN,
-    viewport: [0, 0, size, size],
-    label: 'full-screen quad',
-  };
+  const program = scene.programFiles('fullscreen3.vert', 'rtt/gpgpu.frag');
+  const drawer = createDrawItem(scene, 'full-screen quad');
   const out = new Float32Array(size * size * 4);
   /** @type {[number, number, number, number]} */
   const rect = [0, 0, size, size];
@@ -39,9 +33,9 @@ export function createGpgpuPass(scene, size) {
     target,
     /** Evaluate the grid and read it back (the read-back waits for the GPU). */
     run() {
-      item.target = target();
-      scene.draw(item);
-      return scene.read(item.target, rect, out);
+      const t = target();
+      drawer.draw(FULL_SCREEN_QUAD, rect, program, values, FULL_SCREEN, null, t);
+      return scene.read(t, rect, out);
     },
   };
 }

@@ -7,6 +7,7 @@
  */
 import { mat4 } from 'gl-matrix';
 import { viewMatrices } from './viewports.js';
+import { createDrawItem } from './drawItem.js';
 import { createFrameUniforms, updateLight } from '../../shading/frame.js';
 import { createSphere } from '../../geometry/sphere.js';
 import { MAX_LIGHTS, UNLIT } from '../../shading/features.js';
@@ -107,15 +108,7 @@ export function createLitScene(ctx) {
     projectionMatrix: u.projectionMatrix,
     color: new Float32Array(4),
   };
-  /** The one item this helper draws, updated in place per draw. @type {import('./scene.js').Item} */
-  const item = {
-    mesh: marker,
-    features: UNLIT,
-    uniforms: values,
-    state: CULLED,
-    viewport: [0, 0, 1, 1],
-    label: 'mesh',
-  };
+  const drawer = createDrawItem(scene, 'mesh');
   let count = 1;
   /** Whether any enabled point light attenuates (else the shader leaves attenuation out). */
   let attenuated = false;
@@ -168,13 +161,12 @@ export function createLitScene(ctx) {
         return;
       }
       const doubleSided = !!opts.doubleSided;
-      item.mesh = mesh;
       // Per-vertex lighting cannot turn the normal per fragment: double-sided is the cull state
       // alone there.
       const textured = mode === 'phong' && !!opts.map;
       const mediump = mode === 'phong' && !textured && !!opts.mediump;
       const patched = mode === 'phong' && !textured && !mediump && !!opts.patchNormals;
-      item.features = features(
+      const how = features(
         mode,
         count,
         mode === 'phong' && doubleSided,
@@ -182,7 +174,6 @@ export function createLitScene(ctx) {
         mediump,
         patched,
       );
-      item.uniforms = values;
       if (textured) {
         mapTextures.map = /** @type {import('../../gl/renderer.js').TextureLike} */ (opts.map);
         values.mapRepeat[0] = values.mapRepeat[1] = opts.mapRepeat ?? 1;
@@ -191,12 +182,16 @@ export function createLitScene(ctx) {
         patchTextures.patchControl = opts.patchNormals;
         values.patchCount = opts.patchNormals.height;
       }
-      item.textures = textured ? mapTextures : patched ? patchTextures : null;
-      item.state = opts.state ?? (doubleSided ? UNCULLED : CULLED);
-      item.viewport = rect;
-      item.target = opts.target ?? null;
-      item.label = opts.label ?? 'mesh';
-      scene.draw(item);
+      drawer.draw(
+        mesh,
+        rect,
+        how,
+        values,
+        opts.state ?? (doubleSided ? UNCULLED : CULLED),
+        textured ? mapTextures : patched ? patchTextures : null,
+        opts.target ?? null,
+        opts.label ?? 'mesh',
+      );
     },
     /**
      * The mesh with no lighting and no varyings (one flat colour): the floor a shaded frame is
@@ -209,15 +204,16 @@ export function createLitScene(ctx) {
       viewMatrices(u, rect, opts.model, opts.near, opts.far);
       mat4.copy(markerValues.modelViewMatrix, u.modelViewMatrix);
       markerValues.color.set(opts.color ?? UNLIT_COLOR);
-      item.mesh = mesh;
-      item.features = UNLIT;
-      item.uniforms = markerValues;
-      item.textures = null;
-      item.state = opts.state ?? (opts.doubleSided ? UNCULLED : CULLED);
-      item.viewport = rect;
-      item.target = opts.target ?? null;
-      item.label = opts.label ?? 'mesh';
-      scene.draw(item);
+      drawer.draw(
+        mesh,
+        rect,
+        UNLIT,
+        markerValues,
+        opts.state ?? (opts.doubleSided ? UNCULLED : CULLED),
+        null,
+        opts.target ?? null,
+        opts.label ?? 'mesh',
+      );
     },
     /**
      * Small spheres at the enabled point lights, in their diffuse colour.
@@ -225,21 +221,14 @@ export function createLitScene(ctx) {
      * @param {import('./viewports.js').Rect} rect
      */
     drawMarkers(lights, rect) {
-      item.mesh = marker;
-      item.features = UNLIT;
-      item.uniforms = markerValues;
-      item.textures = null;
-      item.viewport = rect;
-      item.state = CULLED; // closed spheres
-      item.target = null;
-      item.label = 'light markers';
       for (let i = 0; i < lights.length; i++) {
         const l = lights[i];
         if (!l.enabled || l.position[3] === 0) continue;
         mat4.fromTranslation(markerModel, /** @type {any} */ (l.position));
         mat4.multiply(markerValues.modelViewMatrix, u.view, markerModel);
         for (let k = 0; k < 3; k++) markerValues.color[k] = Math.min(1, 0.3 + l.diffuse[k]);
-        scene.draw(item);
+        // Closed spheres: culled.
+        drawer.draw(marker, rect, UNLIT, markerValues, CULLED, null, null, 'light markers');
       }
     },
   };

@@ -5,6 +5,7 @@
  * drawn in one flat colour ("unlit"), compiled only when a page draws lines.
  */
 import { viewMatrices } from './viewports.js';
+import { createDrawItem } from './drawItem.js';
 import { UNLIT } from '../../shading/features.js';
 import { DEFAULT_STATE, NO_CULL } from '../../gl/renderer.js';
 import { createFrameUniforms, updateLight, oneLightValues } from '../../shading/frame.js';
@@ -43,14 +44,7 @@ export function createMeshScene(ctx) {
     projectionMatrix: u.projectionMatrix,
     color: new Float32Array(4),
   };
-  /** The one item, updated in place per draw. @type {import('./scene.js').Item} */
-  const item = {
-    mesh: { positions: new Float32Array(0) },
-    features: surface,
-    uniforms: values,
-    state: CULLED,
-    viewport: [0, 0, 1, 1],
-  };
+  const drawer = createDrawItem(scene, 'mesh');
 
   /** @type {import('./viewports.js').Rect} */
   const full = [0, 0, 0, 0];
@@ -93,15 +87,19 @@ export function createMeshScene(ctx) {
      */
     draw(mesh, rect, opts = NO_OPTIONS) {
       viewMatrices(u, rect, opts.model);
-      item.mesh = mesh;
       surface.doubleSided = !!opts.doubleSided;
       surface.twoTone = !!opts.twoTone;
-      item.features = surface;
-      item.uniforms = values;
-      item.state = (opts.cull ?? !(opts.doubleSided || opts.twoTone)) ? CULLED : UNCULLED;
-      item.viewport = rect;
-      item.label = opts.label ?? 'mesh';
-      scene.draw(item);
+      const culled = opts.cull ?? !(opts.doubleSided || opts.twoTone);
+      drawer.draw(
+        mesh,
+        rect,
+        surface,
+        values,
+        culled ? CULLED : UNCULLED,
+        null,
+        null,
+        opts.label ?? 'mesh',
+      );
     },
     /**
      * Segments in one colour, in the same view and model transform as draw(); hidden where the
@@ -117,13 +115,8 @@ export function createMeshScene(ctx) {
       lineValues.color[1] = color[1];
       lineValues.color[2] = color[2];
       lineValues.color[3] = 1;
-      item.mesh = mesh;
-      item.features = UNLIT;
-      item.uniforms = lineValues;
-      item.state = CULLED; // (lines have no facing: culling leaves them alone)
-      item.viewport = rect;
-      item.label = opts.label ?? 'lines';
-      scene.draw(item);
+      // (lines have no facing: culling leaves them alone)
+      drawer.draw(mesh, rect, UNLIT, lineValues, CULLED, null, null, opts.label ?? 'lines');
     },
   };
 }

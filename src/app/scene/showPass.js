@@ -6,6 +6,7 @@
  */
 import { FULL_SCREEN_QUAD } from '../../geometry/quad.js';
 import { FULL_SCREEN } from '../../gl/renderer.js';
+import { createDrawItem } from './drawItem.js';
 
 /** show.frag's modes. */
 export const SHOW = Object.freeze({ COLOR: 0, RAW_DEPTH: 1, LINEAR_DEPTH: 2, DIFFERENCE: 3 });
@@ -23,16 +24,8 @@ export function createShowPass(scene) {
   );
   const one = { image: none };
   const two = { image: none, other: none };
-  /** @type {import('./scene.js').Item} */
-  const item = {
-    mesh: FULL_SCREEN_QUAD,
-    program: scene.programFiles('fullscreen.vert', 'buffers/show.frag'),
-    uniforms: values,
-    state: FULL_SCREEN,
-    textures: one,
-    viewport: [0, 0, 1, 1],
-    label: 'full-screen quad',
-  };
+  const program = scene.programFiles('fullscreen.vert', 'buffers/show.frag');
+  const drawer = createDrawItem(scene, 'full-screen quad');
   return {
     values,
     /**
@@ -47,13 +40,8 @@ export function createShowPass(scene) {
       if (other) {
         two.image = image;
         two.other = other;
-        item.textures = two;
-      } else {
-        one.image = image;
-        item.textures = one;
-      }
-      item.viewport = rect;
-      scene.draw(item);
+      } else one.image = image;
+      drawer.draw(FULL_SCREEN_QUAD, rect, program, values, FULL_SCREEN, other ? two : one);
     },
   };
 }

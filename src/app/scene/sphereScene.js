@@ -19,6 +19,7 @@ import {
 } from '../../shading/frame.js';
 import { clampModel } from '../panel/controls.js';
 import { createViews } from './viewports.js';
+import { createDrawItem } from './drawItem.js';
 
 /**
  * @param {import('../host/page.js').PageContext} ctx
@@ -49,27 +50,16 @@ export function createSphereScene(
   /** @type {import('../../gl/buffers.js').Mesh} */
   let mesh = { positions: new Float32Array(0) };
   let built = -1;
-  /** The one item, updated in place per view. @type {import('./scene.js').Item} */
-  const item = {
-    mesh,
-    program: programs[0],
-    uniforms: values,
-    viewport: [0, 0, 1, 1],
-    label: 'sphere',
-  };
+  const drawer = createDrawItem(scene, 'sphere');
   /** The overlay pass: the unclamped frame, striped where it clips, onto the canvas. */
   /** @type {Record<string, import('../../gl/renderer.js').TextureLike>} */
   const clipTextures = {};
-  /** @type {import('./scene.js').Item} */
-  const clipItem = {
-    mesh: FULL_SCREEN_QUAD,
-    program: undefined,
-    uniforms: {},
-    state: FULL_SCREEN,
-    textures: clipTextures,
-    viewport: [0, 0, 1, 1],
-    label: 'full-screen quad',
-  };
+  const clip = createDrawItem(scene, 'full-screen quad');
+  /** @type {import('../../gl/program.js').ProgramInfo|undefined} */
+  let clipProgram;
+  const clipValues = {};
+  /** @type {import('./viewports.js').Rect} */
+  const whole = [0, 0, 1, 1];
   return {
     draw() {
       if (Math.round(params.segments) !== built) {
@@ -83,7 +73,6 @@ export function createSphereScene(
       ctx.orbit.viewMatrix(u.view);
       updateLight(u, 0, params.light, params.material);
       values.shininess = params.material.shininess;
-      item.mesh = mesh;
       const overlay = clipped();
       /** @type {import('../../gl/renderer.js').Target|null} */
       let target = null;
@@ -91,20 +80,17 @@ export function createSphereScene(
         target = scene.target('unclamped', scene.width, scene.height, { float: true });
         scene.clear(target);
       } else scene.dropTarget('unclamped');
-      item.target = target;
       for (let i = 0; i < rects.length && i < programs.length; i++) {
         const r = rects[i];
         updateMatrices(u, r[2] / r[3]);
-        item.program = programs[i];
-        item.viewport = r;
-        scene.draw(item);
+        drawer.draw(mesh, r, programs[i], values, undefined, null, target);
       }
       if (target) {
-        clipItem.program ??= scene.programFiles('fullscreen.vert', 'clipped.frag');
+        clipProgram ??= scene.programFiles('fullscreen.vert', 'clipped.frag');
         clipTextures.image = target;
-        clipItem.viewport[2] = scene.width;
-        clipItem.viewport[3] = scene.height;
-        scene.draw(clipItem);
+        whole[2] = scene.width;
+        whole[3] = scene.height;
+        clip.draw(FULL_SCREEN_QUAD, whole, clipProgram, clipValues, FULL_SCREEN, clipTextures);
       }
       views.place();
     },
