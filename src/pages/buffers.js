@@ -24,6 +24,8 @@ import { measureLater } from '../app/measure/measureLater.js';
 import { createShowPass, SHOW } from '../app/scene/showPass.js';
 import { teapotModelMatrix } from './teapot.js';
 import { createPreserveDemo } from '../gl/preserveDemo.js';
+// The page's text: Markdown a language, beside this file (buffers/text.pt.md, text.en.md).
+import TEXT from './buffers/text.md';
 import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/measure/plot.js';
 
 /** @typedef {import('../gl/renderer.js').DrawState} DrawState */
@@ -45,49 +47,6 @@ const PROBE_FORMATS = /** @type {const} */ ([
   { depth: 'd32f', reversed: false, label: '32F' },
   { depth: 'd32f', reversed: true, label: '32F reversed' },
 ]);
-
-const TEXT = {
-  pt: `<p>Um buffer é definido pela resolução espacial <i>n</i> × <i>m</i> e pela profundidade
-  <i>k</i> (bits por pixel). O canvas HTML5 tem buffers <i>front</i> e <i>back</i> de cor, um de
-  profundidade e, se pedido, um de estêncil: a tabela abaixo os lê deste navegador.</p>
-  <p>Vistas: a cor de um alvo; a profundidade do mesmo alvo, crua (<i>w</i> =
-  <i>f</i> (1 − <i>n</i>/<i>d</i>) / (<i>f</i> − <i>n</i>) ∈ [0, 1], quase tudo perto de 1: a
-  projeção perspectiva gasta a precisão perto do plano <i>near</i>) ou linearizada de volta à
-  distância <i>d</i> = <i>n f</i> / (<i>f</i> − <i>w</i> (<i>f</i> − <i>n</i>)), preto a
-  distância − 2 e branco a distância + 2; o estêncil como máscara (só dentro do disco) ou contorno;
-  e o que o estêncil guarda (branco: 1).</p>
-  <p>Guardada de 0 a 1, a profundidade crua do bule é um cinza quase branco (opção “crua, de 0 a
-  1”), que um projetor não mostra. Por isso ela abre esticada: os <i>w</i> do bule, do seu
-  vértice mais perto ao mais longe, vão do preto ao cinza claro numa reta em <i>w</i>, e o branco
-  fica para onde nada foi desenhado (a linha abaixo dá os dois valores). O esticamento não desfaz
-  a não linearidade: passos iguais de distância ainda são passos desiguais de cinza, e a frente
-  do bule gasta mais tons que a parte de trás; a vista linearizada os iguala.</p>
-  <p><b>Experimente:</b> leve <i>near</i> a 0,01 com “crua, de 0 a 1” e veja a profundidade ficar
-  branca, e na linha abaixo quanto os <i>w</i> do bule se apertam perto de 1; troque para
-  16 bits com <i>near</i> pequeno e <i>far</i> grande e gire o bule: as faces de trás atravessam as
-  da frente (z-fighting). A tabela mede, lendo pixels de volta, a menor separação δ que o buffer
-  resolve, ao lado da fórmula Δz ≈ z²(f − n)/(f n 2<sup>24</sup>).</p>`,
-  en: `<p>A buffer is defined by its spatial resolution <i>n</i> × <i>m</i> and its depth <i>k</i>
-  (bits per pixel). The HTML5 canvas has front and back colour buffers, a depth buffer and, when
-  asked for, a stencil buffer: the table below reads them from this browser.</p>
-  <p>Views: a target's colour; the same target's depth, raw (<i>w</i> =
-  <i>f</i> (1 − <i>n</i>/<i>d</i>) / (<i>f</i> − <i>n</i>) ∈ [0, 1], almost all of it near 1:
-  the perspective projection spends its precision near the near plane) or linearised back to the
-  distance <i>d</i> = <i>n f</i> / (<i>f</i> − <i>w</i> (<i>f</i> − <i>n</i>)), black at
-  distance − 2 and white at distance + 2; the stencil as a mask (only inside the disc) or an
-  outline; and what the stencil holds (white: 1).</p>
-  <p>Stored from 0 to 1, the teapot's raw depth is an almost white grey (option "raw, 0 to 1"),
-  which a projector does not show. So it opens stretched: the teapot's <i>w</i>, from its
-  nearest vertex to its farthest, go from black to light grey on a straight line in <i>w</i>,
-  and white is left for where nothing was drawn (the line below gives the two values).
-  Stretching does not undo the nonlinearity: equal steps in distance are still unequal steps of
-  grey, and the front of the teapot takes more tones than its back; the linearised view evens
-  them out.</p>
-  <p><b>Try:</b> take near to 0.01 with "raw, 0 to 1" and watch the depth turn white, and in the
-  line below how close to 1 the teapot's <i>w</i> crowd; switch to 16 bits with a small near and
-  a large far and turn the teapot: back faces show through front ones (z-fighting). The table measures, by reading pixels back, the smallest separation δ the buffer
-  resolves, beside the formula Δz ≈ z²(f − n)/(f n 2<sup>24</sup>).</p>`,
-};
 
 /**
  * The window depth w ∈ [0, 1] that a perspective projection with planes `near` and `far` stores
@@ -187,14 +146,10 @@ export default {
     );
 
     ctx.text.className = 'text';
-    const intro = el('div', {}, ctx.text);
-    ctx.bindText(intro, TEXT, { html: true });
-    const depthShown = el('p', { 'data-testid': 'depth-shown' }, ctx.text);
-    const factsTable = el('table', { 'data-testid': 'canvas-buffers' }, ctx.text);
-    const frontBack = el('h3', {}, ctx.text);
-    ctx.bindText(frontBack, { pt: 'Buffers front e back', en: 'Front and back buffers' });
-    const swatch = el('div', { class: 'swatches' }, ctx.text);
-    const preserveLine = el('p', { 'data-testid': 'preserve' }, ctx.text);
+    const depthShown = el('p', { 'data-testid': 'depth-shown' });
+    const factsTable = el('table', { 'data-testid': 'canvas-buffers' });
+    const swatch = el('div', { class: 'swatches' });
+    const preserveLine = el('p', { 'data-testid': 'preserve' });
     const preserveDemo = createPreserveDemo(swatch);
     ctx.signal.addEventListener('abort', () => preserveDemo.dispose());
     /** @type {import('../gl/preserveDemo.js').PreserveResult|null} */
@@ -223,23 +178,24 @@ export default {
       }
     }
     const preserveDone = runPreserve(params.preserve);
-    const probeTitle = el('h3', {}, ctx.text);
-    ctx.bindText(probeTitle, {
-      pt: 'Precisão da profundidade, medida (far = 100)',
-      en: 'Depth precision, measured (far = 100)',
-    });
-    const plotBox = el('div', { class: 'plot', 'data-testid': 'depth-plot' }, ctx.text);
+    const plotBox = el('div', { class: 'plot', 'data-testid': 'depth-plot' });
     describePlot(ctx, plotBox, {
       pt: 'Gráfico: o passo do buffer de profundidade (a menor separação que ele distingue) contra z, em escalas log: a fórmula de 24 bits e cada formato medido; os números estão na tabela.',
       en: "Chart: the depth buffer's step (the smallest separation it tells apart) against z, on log scales: the 24-bit formula and each format measured; the numbers are in the table.",
     });
-    const probeCaption = el('p', {}, ctx.text);
-    ctx.bindText(probeCaption, {
-      pt: 'Cada célula medida: o degrau do buffer, estimado como o dobro do δ que metade dos alinhamentos resolve, e entre parênteses o δ que resolve em todos os pixels (o pior alinhamento, com o arredondamento da aritmética float32 dos vértices somado ao do buffer). Em unidades do olho, como z. Nenhuma sonda desenhada com vértices float32 desce abaixo do espaçamento dos números float32 em z (2,4e-7 em z = 2): onde a fórmula é tão pequena (near 1, z 2) a sonda mede as posições, não o buffer, e o Z invertido ali é tão fino quanto as posições permitem.',
-      en: "Each measured cell: the buffer's step, estimated as twice the δ that half the alignments resolve, and in brackets the δ that resolves at every pixel (the worst alignment, with the rounding of the vertices' float32 arithmetic on top of the buffer's). In eye units, as z. No probe drawn with float32 vertices can go below the spacing of float32 numbers at z (2.4e-7 at z = 2): where the formula is that small (near 1, z 2) the probe measures the positions, not the buffer, and reversed Z there is as fine as the positions allow.",
+    const probeTable = el('table', { 'data-testid': 'depth-probe', class: 'numbers' });
+    const probeNote = el('p', {});
+    // The text in a box of its own (a language switch rewrites the box, not what the host puts
+    // under the text), the page's tables, plot and measured lines at their places in it.
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+      shown: depthShown,
+      facts: factsTable,
+      swatches: swatch,
+      preserve: preserveLine,
+      plot: plotBox,
+      probe: probeTable,
+      note: probeNote,
     });
-    const probeTable = el('table', { 'data-testid': 'depth-probe', class: 'numbers' }, ctx.text);
-    const probeNote = el('p', {}, ctx.text);
 
     const lit = createLitScene(ctx);
     const lights = lightRig('studio');
