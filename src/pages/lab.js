@@ -27,6 +27,8 @@ import { EXTREMES } from './lab-extremes.js';
 import { KNOBS } from './lab-knobs.js';
 import { loadUPlot, themedAxes, legendValues, describePlot } from '../app/measure/plot.js';
 import { WITHIN_SHARE, DEFAULT_CLAIMS, defaultNote } from '../app/measure/defaults.js';
+// The page's text: Markdown a language, beside this file (lab/text.pt.md, text.en.md).
+import TEXT from './lab/text.md';
 
 const LAB_LEVELS = Object.freeze([4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128]);
 /**
@@ -239,7 +241,7 @@ export default {
 
     // The plot first, beside the picture in the first screen (at 1280 × 800 under the panel),
     // its verdict under it; then what is measured, and how.
-    const plotBox = el('div', { class: 'plots lab-plot' }, ctx.text);
+    const plotBox = el('div', { class: 'plots lab-plot' });
     // While the lab measures, its room says so (style.css shows the attribute in the empty box).
     ctx.onLang((l) =>
       plotBox.setAttribute(
@@ -249,22 +251,14 @@ export default {
           : 'Measuring every setting against the reference: the plot appears here when it is done.',
       ),
     );
-    const verdict = el('p', { 'data-testid': 'lab-verdict' }, ctx.text);
+    const verdict = el('p', { 'data-testid': 'lab-verdict' });
     describePlot(ctx, plotBox, {
       pt: 'Gráfico: RMSE contra ms por quadro, em escalas log, uma série por tonalização, com a fronteira de Pareto e o padrão do site; os números estão na tabela.',
       en: "Chart: RMSE against ms a frame, on log scales, one series a shading, with the Pareto front and the site's default; the numbers are in the table.",
     });
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Cada ajuste custa tempo e erra contra uma referência. Referência: Blinn-Phong por fragmento, highp, numa esfera de 512 divisões (silhueta a menos de 0,02 px da esfera verdadeira), com 4 × 4 amostras por pixel. Erro em níveis de 8 bits: RMSE, máximo, PSNR e fração de pixels acima de 1/255, na imagem toda e no interior (longe do serrilhado da silhueta, que a referência suaviza e nenhum ajuste sem antisserrilhamento alcança). Tempo: quadros intercalados e forçados a terminar, mediana. “Phong fp16” mostra o erro de um shader mediump num celular (fp16 emulado passo a passo); o seu tempo é o custo da emulação aqui, não o de um celular.',
-      en: "Every setting costs time and errs against one reference. Reference: per-fragment highp Blinn-Phong on a 512-segment sphere (silhouette within 0.02 px of the true sphere's), 4 × 4 samples a pixel. Error in 8-bit levels: RMSE, max, PSNR and share of pixels over 1/255, over the whole image and over the interior (away from the silhouette's aliasing, which the reference smooths and no setting without antialiasing reaches). Time: interleaved frames forced to finish, median. “Phong fp16” shows the error of a mediump shader on a phone (fp16 emulated step by step); its time is the emulation's cost here, not a phone's.",
-    });
-    const table = el('table', { 'data-testid': 'lab-table' }, ctx.text);
+    const table = el('table', { 'data-testid': 'lab-table' });
     // The extremes suite: each family, what holds there, and the test that holds it.
-    ctx.bindText(el('h3', {}, ctx.text), {
-      pt: 'Extremos: o que é testado, e onde',
-      en: 'Extremes: what is tested, and where',
-    });
-    const extremes = el('table', { 'data-testid': 'lab-extremes' }, ctx.text);
+    const extremes = el('table', { 'data-testid': 'lab-extremes' });
     tableHead(ctx, extremes, [
       { pt: 'família', en: 'family' },
       { pt: 'o que vale', en: 'what holds' },
@@ -278,16 +272,8 @@ export default {
       code.textContent = `${x.file}: “${x.test}”`;
     }
     // The knobs measured on the scenes that teach them (one hook each, collected by npm run lab).
-    ctx.bindText(el('h3', {}, ctx.text), {
-      pt: 'Os outros botões, cada um na sua cena',
-      en: 'The other knobs, each on its own scene',
-    });
-    ctx.bindText(el('p', {}, ctx.text), {
-      pt: 'Cada um é medido pela página que o ensina (tempo de quadro, mediana e IQR, e bytes na GPU, contra o erro), e o comando npm run lab junta todos num só JSON e CSV.',
-      en: 'Each one is measured by the page that teaches it (frame time, median and IQR, and GPU bytes, against the error), and the command npm run lab gathers them all into one JSON and CSV.',
-    });
     // A list, not a table: four columns of sentences do not fit a phone.
-    const knobs = el('ul', { 'data-testid': 'lab-knobs', class: 'knobs' }, ctx.text);
+    const knobs = el('ul', { 'data-testid': 'lab-knobs', class: 'knobs' });
     for (const k of KNOBS) {
       const li = el('li', { 'data-knob': k.id }, knobs);
       ctx.bindText(el('b', {}, li), k.knob);
@@ -300,11 +286,7 @@ export default {
       li.append('.');
     }
     // Every page's default against the same rule, measured by tests/browser/defaults.test.js.
-    ctx.bindText(el('h3', {}, ctx.text), {
-      pt: 'O padrão de cada página',
-      en: "Each page's default",
-    });
-    const defaults = el('table', { 'data-testid': 'lab-defaults' }, ctx.text);
+    const defaults = el('table', { 'data-testid': 'lab-defaults' });
     tableHead(ctx, defaults, [
       { pt: 'página', en: 'page' },
       { pt: 'o padrão', en: 'the default' },
@@ -314,6 +296,16 @@ export default {
       el('td', {}, tr).textContent = c.page;
       ctx.bindText(el('td', {}, tr), defaultNote(c));
     }
+    // The text in a box of its own (a language switch rewrites the box, not what the host puts
+    // under the text), the plot first, the tables and lists at their places in it.
+    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+      plot: plotBox,
+      verdict: verdict,
+      table: table,
+      extremes: extremes,
+      knobs: knobs,
+      defaults: defaults,
+    });
     /** @type {Row[]} */
     let rows = [];
     /** @type {any} */
