@@ -75,8 +75,8 @@ export const DEFAULT_CLAIMS = Object.freeze([
     finest: 64,
     overAtDefault: 0.1,
     why: {
-      pt: 'no nível 10 os retalhos de Bézier ainda se veem e a página abre rápido; mais de 10 % do interior fica a mais de 1/255 do nível 64',
-      en: 'at level 10 the Bézier patches still show and the page opens fast; over 10 % of the interior is more than 1/255 off level 64',
+      pt: 'no nível 10 a página abre rápido, e o erro da malha grossa é medido: mais de 10 % do interior fica a mais de 1/255 do nível 64',
+      en: 'at level 10 the page opens fast, and the coarse mesh’s error is measured: over 10 % of the interior is more than 1/255 off level 64',
     },
   },
   {
@@ -130,7 +130,7 @@ export function defaultNote(c) {
   const name = { pt: `${c.label.pt} ${c.value}`, en: `${c.label.en} ${c.value}` };
   if (c.within === c.value) {
     return {
-      pt: `Padrão (${name.pt}): o ajuste mais barato a 1/255 da referência (${c.finest}) nesta vista, no interior; ${stepBelow(c.value)} já passa disso.`,
+      pt: `Padrão (${name.pt}): o ajuste mais barato que fica a até 1/255 da referência (${c.finest}) nesta vista, no interior; ${stepBelow(c.value)} já passa disso.`,
       en: `Default (${name.en}): the cheapest setting within 1/255 of the reference (${c.finest}) at this view, in the interior; ${stepBelow(c.value)} is already past it.`,
     };
   }
@@ -143,7 +143,7 @@ export function defaultNote(c) {
             en: ` Up to ${stepBelow(c.finest)}, none is within 1/255 of the reference (${c.finest}).`,
           }
         : {
-            pt: ` O mais barato a 1/255 da referência (${c.finest}) é ${c.within}.`,
+            pt: ` O mais barato que fica a até 1/255 da referência (${c.finest}) é ${c.within}.`,
             en: ` The cheapest within 1/255 of the reference (${c.finest}) is ${c.within}.`,
           };
   return {
