@@ -46,7 +46,10 @@ export function renderText(source, file) {
     delimiters: 'dollars',
     render: (content, displayMode) => {
       try {
-        return temml.renderToString(content, { displayMode, throwOnError: true });
+        const math = temml.renderToString(content, { displayMode, throwOnError: true });
+        // A displayed formula in a box that scrolls when it is wider than the column (a phone):
+        // MathML's own box does not, and would widen the page.
+        return displayMode ? `<div class="math-block">${math}</div>` : math;
       } catch (e) {
         throw new Error(
           `${shown(file)}: the formula $${content}$ does not typeset: ${/** @type {Error} */ (e).message}`,

@@ -79,4 +79,32 @@ describe('the lecture text', () => {
         await page.close();
       }
     });
+
+  it('on a phone a displayed formula scrolls inside its box: the page never scrolls sideways', async () => {
+    for (const id of [
+      'blinn-phong',
+      'exercise-blinn-phong',
+      'exercise-texture-seam',
+      'parametric',
+    ]) {
+      const { page, errors } = await openPage(`page.html?p=${id}&lang=en`, {
+        width: 390,
+        height: 844,
+      });
+      try {
+        // With the editor open too (the column under the code, the picture sticky above).
+        await page.click('[data-testid=edit]');
+        await page.waitForSelector('[data-testid=editor] .cm-content');
+        const seen = await page.evaluate(() => ({
+          blocks: document.querySelectorAll('.text .math-block').length,
+          width: document.documentElement.scrollWidth,
+        }));
+        expect(seen.blocks, id).toBeGreaterThan(0);
+        expect(seen.width, id).toBe(390);
+        expect(errors).toEqual([]);
+      } finally {
+        await page.close();
+      }
+    }
+  });
 });
