@@ -293,7 +293,7 @@ export default {
     ]);
     for (const c of DEFAULT_CLAIMS) {
       const tr = el('tr', { 'data-page': c.page }, defaults);
-      el('td', {}, tr).textContent = c.page;
+      ctx.bindText(el('td', {}, tr), ctx.titleOf(c.page) ?? { pt: c.page, en: c.page });
       ctx.bindText(el('td', {}, tr), defaultNote(c));
     }
     // The text in a box of its own (a language switch rewrites the box, not what the host puts

@@ -13,7 +13,10 @@ export default {
   page: 'bump-mapping',
   slide: 'Mapeamento de rugosidade',
   slideEn: 'Bump mapping',
-  title: { pt: 'Bump mapping no referencial tangente', en: 'Bump mapping in the tangent frame' },
+  title: {
+    pt: 'Rugosidade (bump mapping) no referencial tangente',
+    en: 'Bump mapping in the tangent frame',
+  },
   scene: 'sphere',
   segments: 32,
   textures: ['height'],
