@@ -88,7 +88,7 @@ export default {
       pt: `Slide “${exercise.slide}”: a página que o ensina`,
       en: `Slide “${exercise.slideEn}”: the page that teaches it`,
     });
-    ctx.bindLecture(el('div', { class: 'task' }, text), TASKS[exercise.id]);
+    ctx.bindLecture(text, TASKS[exercise.id]).classList.add('task');
     const actions = el('div', { class: 'exercise-actions' }, text);
     const edit = el('button', { type: 'button', 'data-testid': 'open-editor' }, actions);
     ctx.bindText(edit, { pt: 'Editar o shader', en: 'Edit the shader' });

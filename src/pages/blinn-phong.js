@@ -6,7 +6,6 @@
 import { LECTURE, STUDIO, copyPreset } from '../shading/presets.js';
 import { sphereLightParams, assignInPlace } from '../app/panel/controls.js';
 import { createSphereScene } from '../app/scene/sphereScene.js';
-import { el } from '../app/ui/dom.js';
 // The page's text: Markdown a language, beside this file (blinn-phong/text.pt.md, text.en.md).
 import TEXT from './blinn-phong/text.md';
 
@@ -67,9 +66,7 @@ export default {
 
     const text = ctx.text;
     text.className = 'text';
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, text), TEXT);
+    ctx.bindLecture(text, TEXT);
     const scene = createSphereScene(
       ctx,
       params,

@@ -185,9 +185,7 @@ export default {
     });
     const probeTable = el('table', { 'data-testid': 'depth-probe', class: 'numbers' });
     const probeNote = el('p', {});
-    // The text in a box of its own (a language switch rewrites the box, not what the host puts
-    // under the text), the page's tables, plot and measured lines at their places in it.
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+    ctx.bindLecture(ctx.text, TEXT, {
       shown: depthShown,
       facts: factsTable,
       swatches: swatch,

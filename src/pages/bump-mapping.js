@@ -108,9 +108,7 @@ export default {
         en: `The table was measured at height ${m[0]}, step ${m[1]} texel and ${m[2]} divisions; the settings have changed since: "measure the error" measures again.`,
       }),
     );
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+    ctx.bindLecture(ctx.text, TEXT, {
       title: title,
       errors: tableBox,
       worst: worstLine,

@@ -525,10 +525,7 @@ export default {
       model,
       currentLevel: () => params.level,
     });
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links). The table (its stale note after
-    // it, in its box) first, as it was; the crossover's section last.
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+    ctx.bindLecture(ctx.text, TEXT, {
       measurements: tableBox,
       crossover: crossing.box,
     });

@@ -172,9 +172,7 @@ export default {
     });
     const worstLine = el('p', { 'data-testid': 'fresnel-worst' }, ctx.text);
     const passesLine = el('p', { 'data-testid': 'passes' }, ctx.text);
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+    ctx.bindLecture(ctx.text, TEXT, {
       title: fresnelTitle,
       plot: plotBox,
       worst: worstLine,

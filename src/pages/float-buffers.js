@@ -79,9 +79,7 @@ export default {
     });
     const curveTable = el('table', { 'data-testid': 'accumulation', class: 'numbers' });
     const formatsTable = el('table', { 'data-testid': 'formats' });
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+    ctx.bindLecture(ctx.text, TEXT, {
       banding: bandingTable,
       plot: plotBox,
       accumulation: curveTable,

@@ -64,9 +64,7 @@ export default {
     ctx.text.className = 'text';
     const bytesLine = el('p', { 'data-testid': 'raw-bytes' }, ctx.text);
     const table = el('table', { 'data-testid': 'codecs', class: 'numbers' }, ctx.text);
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { bytes: bytesLine, codecs: table });
+    ctx.bindLecture(ctx.text, TEXT, { bytes: bytesLine, codecs: table });
 
     const views = createViews(ctx, 2, 2, [
       { pt: 'bytes crus (readPixels)', en: 'raw bytes (readPixels)' },

@@ -248,9 +248,7 @@ export default {
       }
       ctx.invalidate();
     };
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+    ctx.bindLecture(ctx.text, TEXT, {
       formula: formula,
       verdict: verdict,
       errors: table,

@@ -296,9 +296,7 @@ export default {
       ctx.bindText(el('td', {}, tr), ctx.titleOf(c.page) ?? { pt: c.page, en: c.page });
       ctx.bindText(el('td', {}, tr), defaultNote(c));
     }
-    // The text in a box of its own (a language switch rewrites the box, not what the host puts
-    // under the text), the plot first, the tables and lists at their places in it.
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+    ctx.bindLecture(ctx.text, TEXT, {
       plot: plotBox,
       verdict: verdict,
       table: table,

@@ -135,10 +135,9 @@ export default {
     const light = sphereLightParams(params, { segments: 24, maxSegments: 96 });
     ctx.declare(light.params, { changed }, params);
 
-    // Text column: the corrections, each in one or two sentences, in a box of its own (a
-    // language switch rewrites the box, not what the host puts under the text); the box's class
-    // spaces the list's items (style.css, .fixes li).
-    ctx.bindLecture(el('div', { class: 'fixes' }, ctx.text), TEXT);
+    // Text column: the corrections, each in one or two sentences; the box's class spaces the
+    // list's items (style.css, .fixes li).
+    ctx.bindLecture(ctx.text, TEXT).classList.add('fixes');
 
     // Listings under the figure, full width: each printed listing beside its correction.
     const wide = el(

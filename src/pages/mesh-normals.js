@@ -201,9 +201,7 @@ export default {
       }
       ctx.invalidate();
     };
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { errors: table });
+    ctx.bindLecture(ctx.text, TEXT, { errors: table });
     build();
     const views = createViews(ctx, 2, 1, [
       { pt: 'normais das faces', en: 'face normals' },

@@ -100,9 +100,7 @@ export default {
       });
     };
     updateBytes();
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, text), TEXT, { tables: tables, bytes: bytes });
+    ctx.bindLecture(text, TEXT, { tables: tables, bytes: bytes });
     // The draw options, made once (drawing allocates nothing).
     const OCTAHEDRON = Object.freeze({ label: 'octahedron' });
     const LARGE_SPHERE = Object.freeze({ label: 'large sphere' });

@@ -129,9 +129,7 @@ export default {
     );
     const verdict = el('p', { 'data-testid': 'verdict' });
     const pipelineTable = el('table', { 'data-testid': 'fragments', class: 'numbers' });
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+    ctx.bindLecture(ctx.text, TEXT, {
       plot: plotBox,
       triangles: curveBox,
       verdict: verdict,

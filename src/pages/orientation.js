@@ -152,9 +152,7 @@ export default {
     const repair = () => actions.repair();
     const reScramble = () => actions.scramble();
 
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { report: report, verdict: verdict });
+    ctx.bindLecture(ctx.text, TEXT, { report: report, verdict: verdict });
     build();
     if (ctx.params.has('repaired')) actions.repair();
 

@@ -125,9 +125,8 @@ export default {
     /** @type {import('../gl/buffers.js').Mesh|null} the normals as segments, when shown */
     let normalLines = null;
     const info = el('p', { 'data-testid': 'info' });
-    // The slide's formulas, then what the chosen surface measured (in a box of its own: a
-    // language switch rewrites the box, not what the host puts under the text).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { info: info });
+    // The slide's formulas, then what the chosen surface measured.
+    ctx.bindLecture(ctx.text, TEXT, { info: info });
     const build = () => {
       const n = Math.round(params.resolution);
       const analytic = params.normals === 'analytic';

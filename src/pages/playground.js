@@ -274,12 +274,10 @@ export default {
         c.$name.before(transportIcon(c.property));
         c.$name.style.display = 'inline';
       }
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links). The frame rate first, as it was;
-    // the loop cap is the guard's own number.
+    // The frame rate first, as it was; the loop cap is the guard's own number.
     const cap = el('span');
     cap.textContent = String(LOOP_CAP);
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { fps: fpsEl, cap: cap });
+    ctx.bindLecture(ctx.text, TEXT, { fps: fpsEl, cap: cap });
     if (reducedMotion) {
       ctx.bindText(el('p', { 'data-testid': 'reduced-motion' }, ctx.text), {
         pt: 'Parado: o seu sistema pede menos movimento. Aperte “tocar” para animar.',

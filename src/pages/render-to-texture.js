@@ -233,9 +233,7 @@ export default {
     ctx.text.className = 'text';
     const checkTable = el('table', { 'data-testid': 'filter-checks', class: 'numbers' });
     const gpgpuLine = el('p', { 'data-testid': 'gpgpu' });
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, {
+    ctx.bindLecture(ctx.text, TEXT, {
       checks: checkTable,
       gpgpu: gpgpuLine,
     });

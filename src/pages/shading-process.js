@@ -126,9 +126,7 @@ export default {
     };
 
     const table = el('table', { 'data-testid': 'spread' });
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { spread: table });
+    ctx.bindLecture(ctx.text, TEXT, { spread: table });
     const terms = createLightTerms();
 
     /** The spread table: every light × viewer combination, with and without specular. */

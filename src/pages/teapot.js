@@ -191,9 +191,7 @@ export default {
       ...materialParams(params.surface, { closed: true }),
     ]);
 
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { triangles: count });
+    ctx.bindLecture(ctx.text, TEXT, { triangles: count });
 
     const lights = params.lights;
     const dragging = bindLightDragging(

@@ -142,9 +142,7 @@ export default {
 
     ctx.text.className = 'text';
     const table = el('table', { 'data-testid': 'filters', class: 'numbers' }, ctx.text);
-    // The text in a box of its own: a language switch rewrites the box, not what the host puts
-    // under the text (the default's note, the exercise links).
-    ctx.bindLecture(el('div', {}, ctx.text), TEXT, { filters: table });
+    ctx.bindLecture(ctx.text, TEXT, { filters: table });
 
     const views = createViews(ctx, 2, 1, [
       { pt: 'objeto com textura', en: 'textured object' },

@@ -25,10 +25,10 @@ import { readParams, buildPanel } from '../panel/params.js';
  * @property {(ctrl: any, m: Msg) => any} label  bilingual controller or folder name
  * @property {typeof t} t
  * @property {typeof bindText} bindText
- * @property {(el: HTMLElement, text: import('../ui/lecture.js').LectureText,
+ * @property {(parent: HTMLElement, text: import('../ui/lecture.js').LectureText,
  *   slots?: Record<string, Node>) => HTMLElement} bindLecture
- *   the page's lecture text (its Markdown, src/pages/<id>/text.<lang>.md) in `el`, in the
- *   current language, with `slots` put at their placeholders
+ *   the page's lecture text (its Markdown, src/pages/<id>/text.<lang>.md) in a box of its own
+ *   appended to `parent` (returned), in the current language, with `slots` at their placeholders
  * @property {(fn: (lang: 'pt'|'en') => void) => void} onLang  until the page unmounts
  * @property {{ set: (texts: Record<string, string>) => void, openEditor: () => void,
  *   text: (file: string) => string }} edits
@@ -72,13 +72,7 @@ export function createPageContext(parts, paramMessage) {
     },
     t,
     bindText: (e, m, o) => bindText(e, m, { ...o, signal }),
-    bindLecture(e, m, slots) {
-      // A language switch rewrites the element: the text column itself would lose what the host
-      // puts under the page's text (the default's note, the exercise links).
-      if (e === rest.text)
-        throw new Error('bindLecture: give the text a box of its own in ctx.text');
-      return bindLecture(e, m, slots, signal);
-    },
+    bindLecture: (e, m, slots) => bindLecture(e, m, slots, signal),
     onLang: (fn) => onLang(fn, signal),
     declare(specs, on, into) {
       const read = readParams(specs, params);

@@ -12,19 +12,24 @@ import './lecture.css';
 /** @typedef {{ pt: string, en: string, slots?: readonly string[] }} LectureText */
 
 /**
- * @param {HTMLElement} el  the element the text goes in
+ * The text goes in a box of its own appended to `parent`: a language switch rewrites the box, never
+ * what else is in `parent` (the page host puts the default's note and the exercise links under a
+ * page's text after it mounts).
+ * @param {HTMLElement} parent
  * @param {LectureText} text
  * @param {Record<string, Node>} [slots]
  * @param {AbortSignal} [signal]
+ * @returns {HTMLElement} the box
  */
-export function bindLecture(el, text, slots = {}, signal) {
+export function bindLecture(parent, text, slots = {}, signal) {
+  const box = parent.appendChild(document.createElement('div'));
   const names = new Set(text.slots ?? []);
   for (const name of Object.keys(slots))
     if (!names.has(name))
       console.error(`lecture text: no placeholder {{${name}}} for the page's ${name}`);
   onLang((l) => {
-    el.innerHTML = text[l];
-    for (const ph of el.querySelectorAll('[data-slot]')) {
+    box.innerHTML = text[l];
+    for (const ph of box.querySelectorAll('[data-slot]')) {
       const name = /** @type {HTMLElement} */ (ph).dataset.slot ?? '';
       const node = slots[name];
       if (node) ph.replaceWith(node);
@@ -34,5 +39,5 @@ export function bindLecture(el, text, slots = {}, signal) {
       }
     }
   }, signal);
-  return el;
+  return box;
 }
