@@ -32,4 +32,25 @@ for (const name of Object.keys(RENDERERS)) {
     line += `; ${captures.length} screenshots, ${wall.toFixed(2)} s a capture (wall), ${each.toFixed(2)} s each (median)`;
   }
   console.log(line);
+  // The failures by name, with the first lines of their messages: CI keeps only the tail of its
+  // output, and this is the part of it that says what to mend.
+  for (const f of r.testResults) {
+    for (const a of f.assertionResults ?? []) {
+      if (a.status !== 'failed') continue;
+      const where = f.name.replace(/^.*?(tests\/)/, '$1');
+      console.log(`  FAILED ${where} > ${a.fullName ?? a.title}`);
+      for (const m of a.failureMessages ?? []) {
+        const lines = String(m)
+          .split('\n')
+          .filter((l) => l.trim() && !/^\s*at .*node_modules/.test(l))
+          .slice(0, 6);
+        for (const l of lines) console.log(`    ${l.slice(0, 300)}`);
+      }
+    }
+    if (f.status === 'failed' && !(f.assertionResults ?? []).some((a) => a.status === 'failed')) {
+      console.log(
+        `  FAILED ${f.name.replace(/^.*?(tests\/)/, '$1')}: ${String(f.message).slice(0, 300)}`,
+      );
+    }
+  }
 }
