@@ -324,8 +324,8 @@ export function createRenderer(gl) {
       viewport(rect[0], rect[1], rect[2], rect[3]);
       applyState(state);
       useProgram(info.program);
+      let unit = 0;
       if (textures) {
-        let unit = 0;
         for (const name in textures) {
           const sampler = info.uniforms.get(name);
           if (!sampler) continue; // the compiler removed it: nothing to bind
@@ -333,6 +333,19 @@ export function createRenderer(gl) {
           sampler.driven = true;
           sampler.set(unit);
           unit++;
+        }
+      }
+      // A unit this draw does not bind may still hold the target it draws into (a ping-pong's
+      // step after the other way round, an item with no textures after one that read this
+      // target): WebGL refuses that feedback loop whenever a sampler of the program sits on that
+      // unit, and skips the draw (INVALID_OPERATION). Such a unit is emptied.
+      if (target) {
+        const own = target.texture;
+        const depth = target.depthView?.texture ?? null;
+        for (let u = unit; u < MAX_UNITS; u++) {
+          const held = rec.units[u];
+          if (held !== null && held !== UNSET && (held === own || held === depth))
+            bindTexture(u, null);
         }
       }
       setUniforms(info, uniforms);

@@ -2,7 +2,8 @@
  * The renderer's record (gl/renderer.js) stays true: a student's uniform value written outside
  * the renderer leaves the bound program as the record says, so each view is drawn by its own
  * program whatever the order of the draws; and an item's features are found by value, so a record
- * changed in place after its first draw draws its new variant (app/scene.js, featureCode).
+ * changed in place after its first draw draws its new variant (app/scene.js, featureCode); a
+ * texture unit left holding the target a draw writes is emptied (no feedback loop).
  * Probe page: tests/probe/record.js.
  */
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
@@ -49,5 +50,11 @@ describe("the renderer's record", () => {
     );
     expect(offAgain.pixel).toEqual(off.pixel);
     expect(offAgain.programs).toEqual(off.programs);
+  });
+
+  it('a unit still holding the target drawn into is emptied: the draw happens (no feedback loop)', async () => {
+    const r = await page.evaluate(() => window.runFeedback());
+    expect(r.error, 'GL error (INVALID_OPERATION: the feedback loop)').toBe(0);
+    expect(r.pixel, 'the draw into the target was skipped').toEqual([255, 255, 255, 255]);
   });
 });

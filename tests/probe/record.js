@@ -7,7 +7,8 @@ import { mat3, mat4 } from 'gl-matrix';
 import { createContext } from '/src/gl/context.js';
 import { createScene } from '/src/app/scene/scene.js';
 import { liveHandles, setUserUniform } from '/src/app/scene/programs.js';
-import { NO_CULL } from '/src/gl/renderer.js';
+import { NO_CULL, FULL_SCREEN } from '/src/gl/renderer.js';
+import { FULL_SCREEN_QUAD } from '/src/geometry/quad.js';
 
 const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('c'));
 const gl = createContext(canvas, { preserveDrawingBuffer: true });
@@ -127,3 +128,49 @@ window.runMutatedFeatures = () => {
   return { frames, error };
 };
 window.probeReady = true;
+
+/**
+ * A ping-pong's step run again: draw into A, then into B reading A (A is left on unit 0), then
+ * into A again with no texture given. The program's sampler sits on unit 0, which still holds
+ * A: WebGL refuses the feedback loop and skips the draw unless the renderer empties the unit.
+ * Returns A's centre pixel after A was cleared red and drawn white, and GL's error.
+ */
+window.runFeedback = () => {
+  const scene = createScene(gl);
+  const a = scene.target('feedback a', 16, 16, { depth: 'none' });
+  const b = scene.target('feedback b', 16, 16, { depth: 'none' });
+  const values = {
+    resolution: new Float32Array([16, 16]),
+    jitter: new Float32Array([0.5, 0.5]),
+    radius: 0.9,
+    lightDirection: new Float32Array([0, 0, 1]),
+    color: new Float32Array([1, 1, 1]),
+    terms: new Float32Array([1, 0, 0, 1]),
+    shininess: 1,
+    count: 0,
+  };
+  const item = {
+    mesh: FULL_SCREEN_QUAD,
+    program: scene.programFiles('fullscreen3.vert', 'float/sphere.frag'),
+    uniforms: values,
+    state: FULL_SCREEN,
+    /** @type {Record<string, any>|null} */ textures: null,
+    viewport: /** @type {[number, number, number, number]} */ ([0, 0, 16, 16]),
+    /** @type {any} */ target: a,
+  };
+  scene.draw(item);
+  item.target = b;
+  item.textures = { previous: a };
+  values.count = 2;
+  scene.draw(item);
+  scene.clear(a, [1, 0, 0, 1]);
+  item.target = a;
+  item.textures = null;
+  values.count = 0;
+  scene.draw(item);
+  const px = new Uint8Array(4);
+  scene.read(a, [8, 8, 1, 1], px);
+  const error = gl.getError();
+  scene.dispose();
+  return { pixel: Array.from(px), error };
+};

@@ -20,6 +20,7 @@ declare global {
     runGpgpu: any;
     runUserUniform: any;
     runMutatedFeatures: any;
+    runFeedback: any;
     gpgpuReady: boolean;
   }
 }
