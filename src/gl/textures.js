@@ -51,6 +51,14 @@ function finish(/** @type {WebGL2RenderingContext} */ gl) {
  */
 
 /**
+ * The context's largest anisotropy, asked once: `getParameter` waits for the GPU to finish what it
+ * was given (a round trip to Chromium's GPU process), so asking at every change of sampling held
+ * the page for as long as the frame before it took (178 ms on texture-mapping's measurement).
+ * @type {WeakMap<WebGL2RenderingContext, number>}
+ */
+const maxAnisotropy = new WeakMap();
+
+/**
  * How a texture is sampled (slide "Mapeamento de textura"): its filter and wrapping. Throws when
  * an anisotropic filter is asked for and the extension is missing (the caller says so).
  * @param {WebGL2RenderingContext} gl
@@ -76,7 +84,11 @@ export function setSampling(gl, tex, { filter, wrap }) {
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, w);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, w);
   if (ext) {
-    const max = gl.getParameter(ext.MAX_TEXTURE_MAX_ANISOTROPY_EXT);
+    let max = maxAnisotropy.get(gl);
+    if (max === undefined) {
+      max = /** @type {number} */ (gl.getParameter(ext.MAX_TEXTURE_MAX_ANISOTROPY_EXT));
+      maxAnisotropy.set(gl, max);
+    }
     gl.texParameterf(gl.TEXTURE_2D, ext.TEXTURE_MAX_ANISOTROPY_EXT, Math.min(aniso, max));
   }
   gl.bindTexture(gl.TEXTURE_2D, null);

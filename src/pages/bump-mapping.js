@@ -136,6 +136,9 @@ export default {
     function build() {
       const n = params.divisions;
       mesh = unitSphere(n);
+      buildMikk();
+    }
+    function buildMikk() {
       mikkMesh = generate ? mikkTangents(/** @type {any} */ (mesh), generate) : null;
       ctx.invalidate();
     }
@@ -160,9 +163,12 @@ export default {
       bakedFor = a;
     }
     const mikkLoaded = import('mikktspace')
-      .then((m) => {
+      .then(async (m) => {
         generate = m.generateTangents;
-        if (!ctx.signal.aborted) build();
+        // The tangents (~100 ms of WebAssembly) in a task of their own, not the one that
+        // instantiated the module: the sphere is the one already built.
+        await new Promise((resolve) => setTimeout(resolve, 0));
+        if (!ctx.signal.aborted) buildMikk();
       })
       .catch((e) =>
         ctx.status(
@@ -261,9 +267,13 @@ export default {
      * Each way's angular error against the analytic perturbed normal at each finite-difference
      * step (texels), read back from a float target: RMS and maximum away from the poles, the
      * polar caps apart. A fixed camera that sees the north pole: it does not follow the orbit.
-     * @param {readonly number[]} steps @param {readonly string[]} ways @returns {WayError[]}
+     * Each picture is read once the GPU has drawn it (scene.gpuIdle), a task apart from the
+     * next: the page answers meanwhile, and its own frames may draw in between (so each render
+     * sets the camera, the target and the values it needs). Resolves with [] when the page went.
+     * @param {readonly number[]} steps @param {readonly string[]} ways
+     * @returns {Promise<WayError[]>}
      */
-    function angularErrors(steps, ways) {
+    async function angularErrors(steps, ways) {
       const t = scene.target('normals', MEASURE_SIZE, MEASURE_SIZE, { color: 'rgba32f' });
       const rect = /** @type {[number, number, number, number]} */ ([
         0,
@@ -271,28 +281,38 @@ export default {
         MEASURE_SIZE,
         MEASURE_SIZE,
       ]);
+      const gone = () => ctx.signal.aborted || scene.lost;
       mat4.lookAt(view, MEASURE_EYE, ORIGIN, UP);
       setCamera(1);
       const cosView = facingOf();
-      values.amplitude = params.amplitude;
-      item.target = t;
-      item.viewport = rect;
-      normalMapFor(params.amplitude);
-      const render = (/** @type {string} */ way) => {
+      const render = async (/** @type {string} */ way, /** @type {number} */ step) => {
+        mat4.lookAt(view, MEASURE_EYE, ORIGIN, UP);
+        setCamera(1);
+        values.amplitude = params.amplitude;
+        values.fdStep = step;
+        normalMapFor(params.amplitude);
+        item.target = t;
+        item.viewport = rect;
         scene.clear(t, [0, 0, 0, 0]);
         item.features = features(way, true);
         prepare(way);
         scene.draw(item);
-        return scene.read(t, rect, new Float32Array(MEASURE_SIZE * MEASURE_SIZE * 4));
+        item.target = null;
+        values.fdStep = params.fdStep;
+        await scene.gpuIdle();
+        return gone()
+          ? null
+          : scene.read(t, rect, new Float32Array(MEASURE_SIZE * MEASURE_SIZE * 4));
       };
-      const ref = render('reference');
+      const ref = await render('reference', params.fdStep);
+      if (!ref) return [];
       /** @type {WayError[]} */
       const out = [];
       for (const step of steps) {
-        values.fdStep = step;
         for (const way of ways) {
           if (way === 'normalmap' && !mikkMesh) continue;
-          const got = render(way);
+          const got = await render(way, step);
+          if (!got) return [];
           let sum = 0;
           let n = 0;
           let max = 0;
@@ -334,13 +354,13 @@ export default {
           });
         }
       }
-      values.fdStep = params.fdStep;
       scene.dropTarget('normals');
-      item.target = null;
       return out;
     }
-    function measure() {
-      results = angularErrors([params.fdStep], ['tangent', 'screen', 'normalmap']);
+    async function measure() {
+      const measured = await angularErrors([params.fdStep], ['tangent', 'screen', 'normalmap']);
+      if (!measured.length) return;
+      results = measured;
       showTable();
       stale.measured();
       ctx.invalidate();
@@ -355,8 +375,8 @@ export default {
     async function knobRows() {
       // Way (2) takes its differences from the screen's pixels, not the step: measured once.
       const errors = [
-        ...angularErrors(KNOB_STEPS, ['tangent']),
-        ...angularErrors([params.fdStep], ['screen']),
+        ...(await angularErrors(KNOB_STEPS, ['tangent'])),
+        ...(await angularErrors([params.fdStep], ['screen'])),
       ];
       const t = scene.target('bump time', MEASURE_SIZE, MEASURE_SIZE);
       /** @type {[number, number, number, number]} */
@@ -449,8 +469,8 @@ export default {
         return results;
       },
       /** Measure now (the panel's button does the same). */
-      measureErrors() {
-        later.run();
+      async measureErrors() {
+        await later.run();
         return results;
       },
       knobRows,

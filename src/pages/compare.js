@@ -376,21 +376,26 @@ export default {
       const rect = /** @type {import('../app/scene/viewports.js').Rect} */ ([0, 0, size, size]);
       const one = new Uint8Array(4);
       const onePixel = /** @type {import('../app/scene/viewports.js').Rect} */ ([0, 0, 1, 1]);
-      const read = (/** @type {View} */ mode, /** @type {any} */ m) => {
+      // Each picture is read once the GPU has drawn it (frame.gpuIdle), a task apart from the
+      // next: the page answers meanwhile (no task of 200 ms after its first frame).
+      const gone = () => run !== runs || ctx.signal.aborted || frame.lost;
+      const read = async (/** @type {View} */ mode, /** @type {any} */ m) => {
         frame.clear(target);
         scene.begin(params.lights, params.surface);
         drawView(mode, rect, m, mode === 'phong', target);
+        await frame.gpuIdle();
         const px = new Uint8Array(size * size * 4);
-        frame.read(target, rect, px);
+        if (!gone()) frame.read(target, rect, px);
         return px;
       };
       const floorOptions = { model, doubleSided: false, target, label: 'teapot' };
       const modes = /** @type {const} */ (['flat', 'gouraud', 'phong']);
       /** @type {Record<string, { mean: number, max: number }>} */
       const errors = {};
-      const ref = read('phong', { smooth: createTeapot({ level: 32 }), flat: null });
+      const ref = await read('phong', { smooth: createTeapot({ level: 32 }), flat: null });
       for (const mode of modes) {
-        const px = read(mode, meshes);
+        const px = await read(mode, meshes);
+        if (gone()) return lab.measurements;
         let sum = 0;
         let max = 0;
         let n = 0;

@@ -109,10 +109,17 @@ export default {
       shininess: DIM_SPHERE.shininess,
       count: 0,
     };
+    // What `previous` samples when there is no previous frame: a texture of its own, never a
+    // target. Leaving the unit as the last draw left it could leave there the very target drawn
+    // into (the ping-pong's first step, run again), a feedback loop that WebGL refuses: the draw
+    // is skipped with INVALID_OPERATION and the target keeps an older mean (found when the curve
+    // was measured in runs of its own: RGBA32F's mean of 256 was 1e-4 off the reference).
+    const noPrevious = scene.texture(
+      { width: 1, height: 1, data: new Uint8Array(4) },
+      'no previous',
+    );
     const previous = {
-      previous: /** @type {import('../gl/renderer.js').TextureLike} */ (
-        /** @type {unknown} */ ({ texture: null })
-      ),
+      previous: /** @type {import('../gl/renderer.js').TextureLike} */ (noPrevious),
     };
     /** @type {import('../app/scene/scene.js').Item} */
     const sphereItem = {
@@ -171,8 +178,8 @@ export default {
       sphereValues.resolution[0] = t.width;
       sphereValues.resolution[1] = t.height;
       sphereValues.count = count;
-      sphereItem.textures = from ? previous : null;
-      if (from) previous.previous = from;
+      sphereItem.textures = previous;
+      previous.previous = from ?? noPrevious;
       sphereItem.target = t;
       sphereItem.viewport[2] = t.width;
       sphereItem.viewport[3] = t.height;
@@ -184,10 +191,11 @@ export default {
      * (ping-pong: each step reads the other). `onStep(k, target)` after step k.
      * @param {typeof FORMATS[number]} color @param {number} n
      * @param {(k: number, t: import('../gl/renderer.js').Target) => void} [onStep]
+     * @param {{ meanA: string, meanB: string }} [names]  the two targets (the measurement's own)
      */
-    function accumulate(color, n, onStep) {
-      const a = target(perFormat[color].meanA, ACCUMULATION_SIZE, ACCUMULATION_SIZE, color);
-      const b = target(perFormat[color].meanB, ACCUMULATION_SIZE, ACCUMULATION_SIZE, color);
+    function accumulate(color, n, onStep, names = perFormat[color]) {
+      const a = target(names.meanA, ACCUMULATION_SIZE, ACCUMULATION_SIZE, color);
+      const b = target(names.meanB, ACCUMULATION_SIZE, ACCUMULATION_SIZE, color);
       if (!a || !b) return null;
       sphereValues.terms[3] = BRIGHT_SPHERE.intensity;
       let from = b;
@@ -196,7 +204,8 @@ export default {
         const j = jitter(k - 1);
         sphereValues.jitter[0] = j[0];
         sphereValues.jitter[1] = j[1];
-        drawSphere(to, k, k > 1 ? from : null);
+        // The first step is the sample alone (a mean of one: no previous frame read).
+        drawSphere(to, k > 1 ? k : 0, k > 1 ? from : null);
         onStep?.(k, to);
         const written = to;
         to = from;
@@ -215,30 +224,74 @@ export default {
     let plot = null;
     ctx.signal.addEventListener('abort', () => plot?.destroy());
 
+    /** @type {Promise<void>|null} */
+    let measuring = null;
+    /** A second call while a measurement runs waits for that one (they share the targets). */
     function measure() {
+      measuring ??= measureSteps().finally(() => {
+        measuring = null;
+        measuredOnce();
+      });
+      return measuring;
+    }
+    /** The first measurement's end (it starts after the first frame; tests wait for it). */
+    /** @type {() => void} */
+    let measuredOnce = () => {};
+    const firstMeasured = new Promise((/** @type {(v?: void) => void} */ res) => {
+      measuredOnce = res;
+    });
+    /** The curve's own ping-pong targets (the views' running means are the page's). */
+    const curveNames = Object.fromEntries(
+      FORMATS.map((f) => [f, { meanA: `${f} curve a`, meanB: `${f} curve b` }]),
+    );
+    /**
+     * Each picture is read once the GPU has drawn it (scene.gpuIdle), a task apart from the
+     * next: the page answers meanwhile (no task of 200 ms after its first frame). The curve's
+     * mean of N is accumulated anew for each N it reads (the same draws as one run of 256, in
+     * targets of its own, so the page's frames may draw meanwhile).
+     */
+    async function measureSteps() {
+      const gone = () => ctx.signal.aborted || scene.lost;
       const reference = renderSphere(DIM_SPHERE, BANDING_SIZE, BANDING_SIZE, 1);
-      banding = [];
+      /** @type {typeof banding} */
+      const measuredBanding = [];
       for (const f of FORMATS) {
         const t = target(`${f} measured`, BANDING_SIZE, BANDING_SIZE, f);
         if (!t) continue;
         scene.clear(t);
         drawSphere(t, 0, null);
-        banding.push({ format: f.toUpperCase(), ...imageError(scene.readUnit(t), reference) });
+        await scene.gpuIdle();
+        if (gone()) return;
+        measuredBanding.push({
+          format: f.toUpperCase(),
+          ...imageError(scene.readUnit(t), reference),
+        });
         scene.dropTarget(`${f} measured`);
       }
+      await scene.gpuIdle();
+      if (gone()) return;
       const mean = renderSphere(BRIGHT_SPHERE, ACCUMULATION_SIZE, ACCUMULATION_SIZE, JITTERS);
-      curve = FORMATS.map((f) => {
+      /** @type {typeof curve} */
+      const measuredCurve = [];
+      for (const f of FORMATS) {
         /** @type {(number|null)[]} */
         const errors = CURVE_FRAMES.map(() => null);
-        accumulate(f, JITTERS, (k, t) => {
-          const i = CURVE_FRAMES.indexOf(k);
-          if (i >= 0) errors[i] = imageError(scene.readUnit(t), mean).rmse;
-        });
-        return { format: f.toUpperCase(), errors };
-      });
-      accumulated = -1; // the targets now hold the curve's last frames
+        for (let i = 0; i < CURVE_FRAMES.length; i++) {
+          const t = accumulate(f, CURVE_FRAMES[i], undefined, curveNames[f]);
+          if (!t) break;
+          await scene.gpuIdle();
+          if (gone()) return;
+          errors[i] = imageError(scene.readUnit(t), mean).rmse;
+        }
+        scene.dropTarget(curveNames[f].meanA);
+        scene.dropTarget(curveNames[f].meanB);
+        measuredCurve.push({ format: f.toUpperCase(), errors });
+      }
+      banding = measuredBanding;
+      curve = measuredCurve;
       showTables();
     }
+    showFormats();
 
     const e = (/** @type {number|null} */ v) => (v === null ? '—' : v.toExponential(1));
     function showTables() {
@@ -262,6 +315,10 @@ export default {
         el('td', {}, tr).textContent = String(n);
         for (const c of curve) numberCell(ctx, tr, e(c.errors[i]));
       });
+      drawPlot();
+    }
+    /** What this context renders to, filters and blends: known at once, shown at once. */
+    function showFormats() {
       tableHead(ctx, formatsTable, [
         { pt: 'formato', en: 'format' },
         { pt: 'renderiza', en: 'renders' },
@@ -281,7 +338,6 @@ export default {
         ];
         for (const v of cells) el('td', {}, tr).textContent = v;
       }
-      drawPlot();
     }
     function drawPlot() {
       loadUPlot(ctx).then((UPlot) => {
@@ -337,7 +393,7 @@ export default {
        * @returns {Promise<import('./lab-knobs.js').KnobRow[]>}
        */
       async knobRows() {
-        measure();
+        await measure();
         const bpp = { rgba8: 4, rgba16f: 8, rgba32f: 16 };
         const kept = FORMATS.filter((f) => banding.some((b) => b.format === f.toUpperCase()));
         const one8 = new Uint8Array(4);
@@ -386,10 +442,17 @@ export default {
           };
         });
       },
+      /** Resolves when the measurement running (or the last) is done (tests wait for it). */
+      get measuring() {
+        return measuring ?? firstMeasured;
+      },
       draw() {
+        // After the first frame is shown, in a capture too (its tables are part of the page).
         if (!measured) {
           measured = true;
-          measure();
+          setTimeout(() => {
+            if (!ctx.signal.aborted && !scene.lost) measure();
+          }, 0);
         }
         const rects = views.layout();
         scene.clear();

@@ -236,20 +236,27 @@ export default {
         item.mesh = m;
         scene.draw(item);
       };
-      const image = () => {
+      // Each picture is read once the GPU has drawn it (scene.gpuIdle), and each tessellation is
+      // made and compared in a task of its own: the page answers meanwhile (no task of 200 ms).
+      const gone = () => ctx.signal.aborted || scene.lost;
+      const image = async () => {
+        await scene.gpuIdle();
         const px = new Uint8Array(MEASURE_SIZE * MEASURE_SIZE * 4);
-        scene.read(t, rect, px);
+        if (!gone()) scene.read(t, rect, px);
         return px;
       };
       render('bump', sphereOf(BASE_DIVISIONS));
-      const ref = image();
+      const ref = await image();
       const one = new Uint8Array(4);
       /** @type {[number, number, number, number]} */
       const pixel = [0, 0, 1, 1];
-      const measured = DIVISIONS.map((n) => {
+      /** @type {{ divisions: number, triangles: number, rms: number, over: number, ms: number, mesh: import('../gl/buffers.js').Mesh }[]} */
+      const measured = [];
+      for (const n of DIVISIONS) {
+        if (gone()) return { curve, pipeline };
         const m = sphereOf(n);
         render('displace', m);
-        const got = image();
+        const got = await image();
         // Inside the silhouette only (3 pixels in from both images' edges): displacement moves
         // the silhouette, which bump mapping cannot, so the outline is left out of the
         // comparison of the shading (the page's text says so).
@@ -267,7 +274,7 @@ export default {
           );
           if (d > 1) over++;
         }
-        return {
+        measured.push({
           divisions: n,
           triangles: /** @type {Uint32Array} */ (m.indices).length / 3,
           // byteError averages over every pixel; the masked-out ones add 0: rescaled to the inside.
@@ -275,8 +282,8 @@ export default {
           over: over / Math.max(1, count),
           ms: NaN,
           mesh: m,
-        };
-      });
+        });
+      }
       // Fragments that ran: 1 each, added into a float target (no depth test: every fragment).
       const counter = scene.target('fragment count', MEASURE_SIZE, MEASURE_SIZE, {
         color: 'rgba32f',
@@ -297,6 +304,8 @@ export default {
         item.target = counter;
         item.state = { depth: false, blend: 'add' };
         scene.draw(item);
+        await scene.gpuIdle();
+        if (gone()) return { curve, pipeline };
         scene.read(counter, rect, px);
         let fragments = 0;
         let covered = 0;

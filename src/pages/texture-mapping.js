@@ -298,9 +298,14 @@ export default {
         scene.draw(item);
       };
       // The reference: level 0, bilinear, 16 × 16 samples over each pixel's footprint.
+      // Each picture is read once the GPU has drawn it (scene.gpuIdle), and each filter's error
+      // is a task of its own: the page answers a click meanwhile (no task of 200 ms).
+      const gone = () => ctx.signal.aborted || scene.lost;
       sample('trilinear', 'repeat');
       item.program = planeProgram({ REFERENCE: true });
       draw();
+      await scene.gpuIdle();
+      if (gone()) return results;
       const ref = new Uint8Array(MEASURE_SIZE * MEASURE_SIZE * 4);
       scene.read(t, rect, ref);
       item.program = planeProgram({});
@@ -319,6 +324,8 @@ export default {
         if (f.startsWith('aniso') && Number(f.slice(5)) > maxAniso) continue;
         if (!sample(f, 'repeat')) continue;
         draw();
+        await scene.gpuIdle();
+        if (gone()) return results;
         const got = new Uint8Array(MEASURE_SIZE * MEASURE_SIZE * 4);
         scene.read(t, rect, got);
         const e = byteError(ref, got);
@@ -342,7 +349,7 @@ export default {
         })),
         { rounds: TIMED_ROUNDS },
       );
-      if (ctx.signal.aborted || scene.lost) return results;
+      if (gone()) return results;
       scene.dropTarget('filter measure');
       results = errors.map((e) => {
         const s = summarize(timed.wall[e.filter]);

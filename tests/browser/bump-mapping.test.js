@@ -44,7 +44,7 @@ describe.concurrent('bump mapping', () => {
       await page.evaluate(() => window.__lab.update((p) => (p.fdStep = 8)));
       expect(await note()).toMatch(/measured at height 0\.02, step 1 texel and 128 divisions/);
       expect(await page.$eval('[data-testid=bump-errors]', (e) => e.className)).toMatch(/stale/);
-      const coarse = await page.evaluate(() => window.__lab.view.measureErrors()[0]);
+      const coarse = await page.evaluate(async () => (await window.__lab.view.measureErrors())[0]);
       expect(coarse.rms).toBeGreaterThan(tangent.rms * 2);
       expect(await note()).toBeNull();
       expect(errors).toEqual([]);
@@ -86,7 +86,7 @@ describe.concurrent('bump mapping', () => {
         }, a);
         expect(bad, `height ${a}`).toBe(0);
       }
-      const flat = await page.evaluate(() => window.__lab.view.measureErrors()[0]);
+      const flat = await page.evaluate(async () => (await window.__lab.view.measureErrors())[0]);
       expect(flat.rms).toBeLessThan(0.1); // no height: the interpolated normal is the sphere's
       expect(errors).toEqual([]);
     } finally {

@@ -5,14 +5,18 @@
  * log prints it).
  */
 import { describe, it, expect } from 'vitest';
-import { openPage } from '../support/pages.js';
+import { openPage, setControl, animationFrames, viewLinkOf } from '../support/pages.js';
+import { captureCanvas, diffImages } from '../support/images.js';
 import { selectedRenderer } from '../support/chromium.js';
 
 describe.concurrent('float buffers', () => {
   it('banding: RGBA8 within half a level, RGBA16F and RGBA32F far finer; accumulation converges in RGBA32F and stalls in RGBA8', async () => {
     const { page, errors } = await openPage('page.html?p=float-buffers&capture&scale=0.25');
     try {
-      const m = await page.evaluate(() => window.__lab.view.measurements);
+      const m = await page.evaluate(async () => {
+        await (window.__lab.view.measuring ?? null);
+        return window.__lab.view.measurements;
+      });
       const [b8, b16, b32] = m.banding;
       // Half a level, plus what float32 arithmetic adds before the rounding.
       expect(b8.max).toBeLessThanOrEqual(0.5 / 255 + 2e-5);
@@ -70,6 +74,33 @@ describe.concurrent('float buffers', () => {
       await page.close();
     }
   });
+
+  it('N changed on the panel draws the mean a fresh page at that N draws (the first step is no feedback loop)', async () => {
+    // The views' mean of 256 ends with one of its two targets on the texture unit; a new N's
+    // first step draws into that target. With the unit left as it was, WebGL skips the draw
+    // (a feedback loop) and the view shows an older mean.
+    const a = await openPage('page.html?p=float-buffers&capture&scale=0.25&lang=en');
+    try {
+      for (const n of [5, 8]) {
+        await setControl(a.page, 'accumulated frames N', n);
+        await animationFrames(a.page, 3);
+      }
+      expect(await a.page.evaluate(() => window.__lab.view.params.frames)).toBe(8);
+      const changed = await captureCanvas(a.page);
+      const link = await viewLinkOf(a.page);
+      const b = await openPage(`${link.slice(link.indexOf('page.html'))}`);
+      try {
+        expect(await b.page.evaluate(() => window.__lab.view.params.frames)).toBe(8);
+        expect(diffImages(changed, await captureCanvas(b.page)).diffPixels).toBe(0);
+        expect(b.errors).toEqual([]);
+      } finally {
+        await b.page.close();
+      }
+      expect(a.errors).toEqual([]);
+    } finally {
+      await a.page.close();
+    }
+  });
 });
 
 describe('float buffers without the float extensions', () => {
@@ -85,7 +116,10 @@ describe('float buffers without the float extensions', () => {
       },
     });
     try {
-      const m = await page.evaluate(() => window.__lab.view.measurements);
+      const m = await page.evaluate(async () => {
+        await (window.__lab.view.measuring ?? null);
+        return window.__lab.view.measurements;
+      });
       expect(m.formats.map((/** @type {any} */ r) => r.renderable)).toEqual([true, false, false]);
       expect(m.banding.map((/** @type {any} */ b) => b.format)).toEqual(['RGBA8']);
       expect(m.banding[0].max).toBeLessThanOrEqual(0.5 / 255 + 2e-5);

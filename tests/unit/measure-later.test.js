@@ -17,7 +17,7 @@ const fakeCtx = (/** @type {{ capture?: boolean, lost?: boolean }} */ o = {}) =>
     ctx: /** @type {any} */ ({
       capture: !!o.capture,
       signal: controller.signal,
-      scene: { lost: !!o.lost },
+      scene: { lost: !!o.lost, gpuIdle: () => Promise.resolve() },
       status: (/** @type {any} */ m) => messages.push(m),
     }),
   };
@@ -42,7 +42,7 @@ describe('measureLater', () => {
     a.schedule();
     await tick();
     expect(runs).toBe(0);
-    a.run();
+    await a.run(); // once the GPU has drawn what it was given (here at once)
     expect(runs).toBe(1);
     const gone = fakeCtx();
     measureLater(gone.ctx, () => runs++).schedule();

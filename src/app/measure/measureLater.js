@@ -25,14 +25,20 @@ export function measureLater(ctx, measure, after = Promise.resolve()) {
       'warn',
     );
   };
-  const safely = () => {
-    if (ctx.signal.aborted || ctx.scene.lost) return Promise.resolve();
+  const gone = () => ctx.signal.aborted || ctx.scene.lost;
+  const safely = async () => {
+    if (gone()) return;
+    // It starts once the GPU has drawn what it was given (the page's first frames): its first
+    // call that waits on the GPU (a target's status, a read-back) then holds the page for its
+    // own work only, not for a frame drawn before it.
+    await ctx.scene.gpuIdle();
+    if (gone()) return;
     try {
       // An asynchronous measurement (timer queries read later) fails the same way.
-      return Promise.resolve(measure()).catch(fail);
+      return await Promise.resolve(measure()).catch(fail);
     } catch (e) {
       fail(e);
-      return Promise.resolve();
+      return undefined;
     }
   };
   return {
