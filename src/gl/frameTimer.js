@@ -32,6 +32,13 @@
 /** How long the rounds run before giving the event loop back (ms): a fraction of a 200 ms task. */
 export const TIMING_SLICE_MS = 50;
 
+/**
+ * Untimed frames after each yield, before the next timed one: a software renderer's worker
+ * threads sleep while the page has its turn, and the first frame after wakes them (see
+ * docs/benchmarks.md for the bias measured with and without).
+ */
+export const REWARM_FRAMES = 1;
+
 const macrotask = () => new Promise((res) => setTimeout(res, 0));
 
 /**
@@ -73,12 +80,16 @@ export function createFrameTimer(gl, { stop: stopAll } = {}) {
     /**
      * @param {Variant[]} variants
      * @param {{ rounds?: number, warmup?: number, poll?: () => Promise<void>, slice?: number,
-     *   stop?: () => boolean }} [opts]
+     *   rewarm?: number, stop?: () => boolean }} [opts]
      *   poll: waits between checks for query results (a macrotask by default); slice: ms of
-     *   rounds between two yields (Infinity: never yield); stop: ends the run when it says so
+     *   rounds between two yields (Infinity: never yield); rewarm: untimed frames of the next
+     *   variant after each yield (REWARM_FRAMES); stop: ends the run when it says so
      * @returns {Promise<Timings>}
      */
-    async time(variants, { rounds = 10, warmup = 1, poll, slice = TIMING_SLICE_MS, stop } = {}) {
+    async time(
+      variants,
+      { rounds = 10, warmup = 1, poll, slice = TIMING_SLICE_MS, rewarm = REWARM_FRAMES, stop } = {},
+    ) {
       /** @type {Record<string, number[]>} */
       const wall = {};
       /** @type {Record<string, (WebGLQuery|null)[]>} */
@@ -104,6 +115,11 @@ export function createFrameTimer(gl, { stop: stopAll } = {}) {
             if (gone()) break;
             // The page may have drawn meanwhile: that work finishes before the next timed frame.
             v.finish();
+            // The renderer's threads slept through the gap: a frame untimed wakes them.
+            for (let w = 0; w < rewarm && !gone(); w++) {
+              v.draw();
+              v.finish();
+            }
             sliceStart = performance.now();
           }
           if (gone()) break;

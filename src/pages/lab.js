@@ -21,7 +21,7 @@ import { BACKGROUND } from '../app/scene/scene.js';
 import { lightRig, material } from '../shading/materials.js';
 import { el, tableHead, numberCell } from '../app/ui/dom.js';
 import { measureLater } from '../app/measure/measureLater.js';
-import { TIMING_SLICE_MS } from '../gl/frameTimer.js';
+import { TIMING_SLICE_MS, REWARM_FRAMES } from '../gl/frameTimer.js';
 import { summarize, paretoFront } from '../app/measure/stats.js';
 import { EXTREMES } from './lab-extremes.js';
 import { KNOBS } from './lab-knobs.js';
@@ -325,7 +325,8 @@ export default {
 
     /**
      * @param {{ levels?: readonly number[], shadings?: readonly string[], rounds?: number,
-     *   slice?: number }} [o]  slice: the timing's yield interval (Infinity: none; the bench's bias)
+     *   slice?: number, rewarm?: number }} [o]  slice: the timing's yield interval (Infinity:
+     *   none; the bench's bias); rewarm: untimed frames after each yield (gl/frameTimer.js)
      * @returns {Promise<Row[]>}
      */
     async function measureOnce({
@@ -333,6 +334,7 @@ export default {
       shadings = LAB_SHADINGS,
       rounds = 5,
       slice = TIMING_SLICE_MS,
+      rewarm = REWARM_FRAMES,
     } = {}) {
       const size = Number(params.size);
       const big = size * SS;
@@ -416,7 +418,7 @@ export default {
           });
         }
       // The timing gives the page back every 50 ms (gl/frameTimer.js), and stops with the page.
-      const t = await frame.frameTimer().time(variants, { rounds, slice, stop: gone });
+      const t = await frame.frameTimer().time(variants, { rounds, slice, rewarm, stop: gone });
       if (t.stopped || gone()) return rows;
       frame.dropTarget('lab');
       out.forEach((r, i) => {

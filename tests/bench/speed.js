@@ -78,7 +78,14 @@ export async function runSpeedBench(report) {
     await page.setViewport({ width: 1280, height: 800, deviceScaleFactor: 1 });
     await page.evaluateOnNewDocument(instrument);
     await page.goto(new URL(`page.html?${query}`, site.url).href);
-    await page.waitForFunction('window.__speed.first !== null', { timeout: 120_000 });
+    try {
+      await page.waitForFunction('window.__speed.first !== null', { timeout: 120_000 });
+    } catch (e) {
+      const status = await page.evaluate(() => document.querySelector('.status')?.textContent);
+      throw new Error(`page.html?${query}: no first frame in 120 s (status: ${status})`, {
+        cause: e,
+      });
+    }
     return page;
   };
   try {
@@ -205,51 +212,58 @@ export async function runSpeedBench(report) {
     if (!only || only.includes('lab')) {
       const page = await open('p=lab&capture&lang=en');
       await page.waitForFunction('window.__lab.ready', { timeout: 120_000 });
-      /** @type {Record<string, { yielding: number[][], not: number[][] }>} */
+      const MODES = /** @type {const} */ (['yielding', 'rewarmed', 'not']);
+      /** @type {Record<string, Record<(typeof MODES)[number], number[]>>} */
       const runs = {};
-      const wall = { yielding: /** @type {number[]} */ ([]), not: /** @type {number[]} */ ([]) };
+      /** @type {Record<(typeof MODES)[number], number[]>} */
+      const wall = { yielding: [], rewarmed: [], not: [] };
       for (let k = 0; k < 4; k++)
-        for (const mode of /** @type {const} */ (['yielding', 'not'])) {
+        for (const mode of MODES) {
           const t0 = performance.now();
           const rows = await page.evaluate(
-            (slice) =>
+            (slice, rewarm) =>
               /** @type {any} */ (window).__lab.view.measure({
                 rounds: 5,
                 slice: slice ?? Infinity,
+                rewarm,
               }),
-            mode === 'yielding' ? 50 : null,
+            mode === 'not' ? null : 50,
+            mode === 'rewarmed' ? 1 : 0,
           );
           wall[mode].push(performance.now() - t0);
           for (const r of rows) {
-            const e = (runs[`${r.shading} ${r.level}`] ??= { yielding: [], not: [] });
+            const e = (runs[`${r.shading} ${r.level}`] ??= { yielding: [], rewarmed: [], not: [] });
             e[mode].push(r.ms);
           }
         }
       await page.close();
-      // Per variant: the median of its run medians each way; their ratio, over the variants.
-      const ratios = Object.values(runs).map(
-        (r) => summarize(r.yielding.flat()).median / summarize(r.not.flat()).median,
-      );
-      const iqrs = (/** @type {'yielding'|'not'} */ m) =>
+      // Per variant: the median of its runs each way; their ratio to not yielding, over variants.
+      const ratioOf = (/** @type {'yielding'|'rewarmed'} */ m) =>
+        summarize(Object.values(runs).map((r) => summarize(r[m]).median / summarize(r.not).median));
+      const iqrs = (/** @type {(typeof MODES)[number]} */ m) =>
         summarize(
           Object.values(runs).map((r) => {
-            const s = summarize(r[m].flat());
+            const s = summarize(r[m]);
             return s.iqr / s.median;
           }),
         ).median;
-      const ratio = summarize(ratios);
+      const plain = ratioOf('yielding');
+      const rewarmed = ratioOf('rewarmed');
+      const q = (/** @type {ReturnType<typeof summarize>} */ r) =>
+        `${r.median.toFixed(3)} (q1–q3 ${r.q1.toFixed(3)}–${r.q3.toFixed(3)})`;
+      const secs = (/** @type {number[]} */ v) => v.map((x) => (x / 1000).toFixed(1)).join(', ');
       report(
         `The lab's timing yielding every 50 ms against not yielding, on ${renderer}`,
         {
-          variants: ratios.length,
-          'frame time, yielding / not (median over variants)': ratio.median.toFixed(3),
-          'the ratio over variants, q1–q3': `${ratio.q1.toFixed(3)}–${ratio.q3.toFixed(3)}`,
-          "a variant's spread between runs, IQR / median, yielding": iqrs('yielding').toFixed(3),
-          "a variant's spread between runs, IQR / median, not": iqrs('not').toFixed(3),
-          'whole measurement, yielding, s': wall.yielding
-            .map((x) => (x / 1000).toFixed(1))
-            .join(', '),
-          'whole measurement, not, s': wall.not.map((x) => (x / 1000).toFixed(1)).join(', '),
+          variants: Object.keys(runs).length,
+          'frame time, yielding / not (median over variants)': q(plain),
+          'frame time, yielding with 1 untimed frame after each yield / not': q(rewarmed),
+          "a variant's spread between runs, IQR / median: yielding, rewarmed, not": MODES.map((m) =>
+            iqrs(m).toFixed(3),
+          ).join(', '),
+          'whole measurement, yielding, s': secs(wall.yielding),
+          'whole measurement, rewarmed, s': secs(wall.rewarmed),
+          'whole measurement, not, s': secs(wall.not),
         },
         [],
       );

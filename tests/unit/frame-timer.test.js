@@ -37,6 +37,29 @@ describe('frame timer', () => {
       if (log[i] === 'page' && log[i + 1]?.startsWith('draw')) throw new Error(log.join(', '));
   });
 
+  it('after each turn of the page, an untimed frame of the variant before its timed one', async () => {
+    const { log, variants } = logged();
+    const t = await createFrameTimer(fakeGl()).time(variants, {
+      rounds: 2,
+      warmup: 0,
+      slice: 0,
+      rewarm: 1,
+    });
+    expect(t.yields).toBe(4);
+    expect(t.wall.a).toHaveLength(2);
+    // Each frame: the page's work finished, one untimed frame, then the timed one.
+    expect(log.slice(0, 5)).toEqual(['finish a', 'draw a', 'finish a', 'draw a', 'finish a']);
+    expect(log.filter((e) => e.startsWith('draw'))).toHaveLength(8);
+    const none = logged();
+    await createFrameTimer(fakeGl()).time(none.variants, {
+      rounds: 2,
+      warmup: 0,
+      slice: 0,
+      rewarm: 0,
+    });
+    expect(none.log.filter((e) => e.startsWith('draw'))).toHaveLength(4);
+  });
+
   it('runs without a break when the slice is never reached', async () => {
     const { log, variants } = logged();
     setTimeout(() => log.push('page'), 0);
@@ -60,6 +83,7 @@ describe('frame timer', () => {
       rounds: 10,
       warmup: 0,
       slice: 0,
+      rewarm: 0,
       stop: () => draws >= 7,
     });
     expect(t.stopped).toBe(true);
@@ -74,13 +98,13 @@ describe('frame timer', () => {
     const { variants } = logged();
     variants[0].draw = () => void (sceneGone = true);
     const timer = createFrameTimer(fakeGl(), { stop: () => sceneGone });
-    expect((await timer.time(variants, { rounds: 5, slice: 0 })).stopped).toBe(true);
+    expect((await timer.time(variants, { rounds: 5, slice: 0, rewarm: 0 })).stopped).toBe(true);
 
     let checks = 0;
     // Lost once, for one look, then restored: a run that saw it lost does not go on.
     const gl = fakeGl(() => ++checks === 4);
     const after = logged();
-    const t = await createFrameTimer(gl).time(after.variants, { rounds: 5, slice: 0 });
+    const t = await createFrameTimer(gl).time(after.variants, { rounds: 5, slice: 0, rewarm: 0 });
     expect(t.stopped).toBe(true);
     expect(after.log.filter((e) => e.startsWith('draw'))).toEqual(['draw a']);
   });
