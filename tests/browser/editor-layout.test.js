@@ -10,6 +10,7 @@ import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { openPage } from '../support/pages.js';
 import { captureCanvas } from '../support/images.js';
+import { seriousViolations } from '../support/axe.js';
 
 /** Is the element's box inside the viewport? @param {import('puppeteer-core').Page} page */
 const inView = (page, /** @type {string} */ selector) =>
@@ -74,6 +75,31 @@ describe('the editor beside the canvas', () => {
       expect(await inView(page, 'canvas')).toBe(true);
       expect(await inView(page, '.cm-cursor')).toBe(true);
       expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBe(390);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('open, it passes axe in both languages and both themes: named file list and code, readable colours', async () => {
+    const { page, errors } = await openPage('page.html?p=blinn-phong&lang=en', {
+      width: 1280,
+      height: 800,
+    });
+    try {
+      await page.click('[data-testid=edit]');
+      await page.waitForSelector('[data-testid=editor] .cm-content');
+      expect(['en dark', ...(await seriousViolations(page))]).toEqual(['en dark']);
+      await page.click('[data-testid=lang]');
+      await page.waitForFunction(() => document.documentElement.lang === 'pt-BR');
+      expect(
+        await page.$eval('.cm-content', (e) => e.getAttribute('aria-label')),
+        'the code is named in the page language',
+      ).toBe('Código do shader');
+      expect(['pt dark', ...(await seriousViolations(page))]).toEqual(['pt dark']);
+      await page.emulateMediaFeatures([{ name: 'prefers-color-scheme', value: 'light' }]);
+      await page.waitForFunction(() => document.documentElement.dataset.theme === 'light');
+      expect(['pt light', ...(await seriousViolations(page))]).toEqual(['pt light']);
       expect(errors).toEqual([]);
     } finally {
       await page.close();

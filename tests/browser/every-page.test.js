@@ -8,44 +8,12 @@
  * - "link to this view" gives a link that decodes, and the link opens the page without a message;
  * - Tab alone reaches every control, and each shows a visible focus (support/keyboard.js).
  */
-import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import { describe, it, expect } from 'vitest';
 import { openPage, viewLinkOf } from '../support/pages.js';
 import { tabWalk } from '../support/keyboard.js';
+import { seriousViolations } from '../support/axe.js';
 import { readyPages } from '../../src/course.js';
 import { decodeView } from '../../src/app/host/viewLink.js';
-
-const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
-
-/**
- * Run axe on the page as it is; the serious and critical violations, one line each.
- * @param {import('puppeteer-core').Page} page
- * @param {string[]} [rules]  only these axe rules (default: every WCAG 2 A/AA rule)
- */
-async function seriousViolations(page, rules) {
-  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(AXE);
-  /** @type {{ id: string, impact: string, help: string, nodes: { target: string[] }[] }[]} */
-  const violations = await page.evaluate(async (only) => {
-    const r = await /** @type {any} */ (window).axe.run(document, {
-      runOnly: only
-        ? { type: 'rule', values: only }
-        : { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'] },
-    });
-    return r.violations.map((/** @type {any} */ v) => ({
-      id: v.id,
-      impact: v.impact,
-      help: v.help,
-      nodes: v.nodes.map((/** @type {any} */ n) => ({ target: n.target })),
-    }));
-  }, rules);
-  return violations
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map(
-      (v) =>
-        `${v.impact} ${v.id}: ${v.help} (${v.nodes.map((n) => n.target.join(' ')).join(', ')})`,
-    );
-}
 
 /**
  * Text in Portuguese that writes a decimal with a point: "0.5", "2.25" (a point followed by

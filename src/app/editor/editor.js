@@ -8,10 +8,10 @@
  * itself.
  */
 import { EditorView, basicSetup } from 'codemirror';
-import { Compartment, EditorState } from '@codemirror/state';
-import { StreamLanguage } from '@codemirror/language';
+import { Compartment, EditorState, Prec } from '@codemirror/state';
+import { HighlightStyle, StreamLanguage, syntaxHighlighting } from '@codemirror/language';
 import { completeAnyWord, completionStatus } from '@codemirror/autocomplete';
-import { oneDark } from '@codemirror/theme-one-dark';
+import { oneDarkHighlightStyle, oneDarkTheme } from '@codemirror/theme-one-dark';
 import { onTheme, theme } from '../ui/theme.js';
 import { glslEs } from './glsl.js';
 import { setDiagnostics, lintGutter } from '@codemirror/lint';
@@ -67,8 +67,31 @@ const lightEditor = EditorView.theme(
   },
   { dark: false },
 );
+/**
+ * One Dark with its two colours under 4.5:1 on its background made lighter (axe's contrast
+ * check with the editor open): the grey of comments and line numbers (#7d8799, 4.0:1) and the
+ * coral of names (#e06c75, 4.4:1); the same hues.
+ */
+const BRIGHTER = /** @type {Record<string, string>} */ ({
+  '#7d8799': '#9ba3b1',
+  '#e06c75': '#ec8a91',
+});
+const darkEditor = [
+  oneDarkTheme,
+  // Above One Dark's own rule for the gutters (the same selector: the order decides).
+  Prec.highest(EditorView.theme({ '.cm-gutters': { color: BRIGHTER['#7d8799'] } }, { dark: true })),
+  syntaxHighlighting(
+    HighlightStyle.define(
+      oneDarkHighlightStyle.specs.map((spec) =>
+        typeof spec.color === 'string' && BRIGHTER[spec.color]
+          ? { ...spec, color: BRIGHTER[spec.color] }
+          : spec,
+      ),
+    ),
+  ),
+];
 /** The editor's theme for the page's: the site's dark (One Dark), or the light one. */
-const editorTheme = () => (theme() === 'light' ? lightEditor : oneDark);
+const editorTheme = () => (theme() === 'light' ? lightEditor : darkEditor);
 
 const TYPE_NAMES = Object.fromEntries(
   Object.entries(GL_TYPES).map(([k, v]) => [v, k.toLowerCase()]),
@@ -169,6 +192,9 @@ export function createEditor({
   });
   const bar = el('div', { class: 'editor-bar' }, root);
   const select = /** @type {HTMLSelectElement} */ (el('select', { 'data-testid': 'file' }, bar));
+  whenLang(() =>
+    select.setAttribute('aria-label', t({ pt: 'Arquivo do shader', en: 'Shader file' })),
+  );
   const buttons = {
     reset: el('button', { type: 'button', 'data-testid': 'reset' }, bar),
     download: el('button', { type: 'button' }, bar),
@@ -241,6 +267,12 @@ export function createEditor({
     // The student's own names (uniforms, varyings, functions) next to the built-in ones.
     EditorState.languageData.of(() => [{ autocomplete: completeAnyWord }]),
     lintGutter(),
+    // A name for screen readers, in the page's language, and a tabindex that says what the
+    // contenteditable already is (focusable: axe's check of the scroller around it reads it).
+    EditorView.contentAttributes.of(() => ({
+      'aria-label': t({ pt: 'Código do shader', en: 'Shader code' }),
+      tabindex: '0',
+    })),
     // Pasted or dropped text loses a leading byte-order mark (a file saved on Windows).
     EditorView.clipboardInputFilter.of(stripBom),
     EditorView.updateListener.of((u) => {
@@ -256,6 +288,10 @@ export function createEditor({
     return s;
   };
   const view = new EditorView({ parent: host, state: EditorState.create({ doc: '' }) });
+  // The code's name follows a language switch (the attributes are read at each update).
+  onLang(() => {
+    if (file) view.dispatch({});
+  }, life.signal);
   onTheme(() => {
     const effects = themeSlot.reconfigure(editorTheme());
     // Files opened later start in it; those opened already take it (the one shown, in the view).
