@@ -251,6 +251,12 @@ describe.concurrent('environment mapping', () => {
           vs.map((v) => v.textContent),
         );
       expect(await values()).toEqual(['', '', '', '']);
+      // ... and no colon after a name then (uPlot's "name:" read as a value missing).
+      const colons = () =>
+        page.$$eval('[data-testid=fresnel-plot] .u-legend .u-series th', (ths) =>
+          ths.map((th) => getComputedStyle(th, '::after').content),
+        );
+      expect(await colons()).toEqual(Array(4).fill('none'));
       const over = await page.$('[data-testid=fresnel-plot] .u-over');
       await over?.scrollIntoView();
       const box = await over?.boundingBox();
@@ -260,6 +266,7 @@ describe.concurrent('environment mapping', () => {
         expect.stringMatching(/^\d+$/),
         ...Array(3).fill(expect.stringMatching(/^0\.\d+$/)),
       ]);
+      expect(await colons()).toEqual(Array(4).fill('":"'));
       await page.mouse.move(0, 0);
       // Its axes are readable: drawn light (app/plot.js themedAxes; uPlot draws them in black by
       // default), on what is really behind the chart, the page's dark background (a light box
