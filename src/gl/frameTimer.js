@@ -33,11 +33,13 @@
 export const TIMING_SLICE_MS = 50;
 
 /**
- * Untimed frames after each yield, before the next timed one: a software renderer's worker
- * threads sleep while the page has its turn, and the first frame after wakes them (see
- * docs/benchmarks.md for the bias measured with and without).
+ * Untimed frames after each yield, before the next timed one (a software renderer's worker
+ * threads may sleep while the page has its turn). None by default: measured, yielding moves the
+ * times by less than their spread with or without one (docs/benchmarks.md), and where a frame
+ * is longer than the slice (orange's finest tessellations) every frame yields, so one untimed
+ * frame each doubled the measurement's time.
  */
-export const REWARM_FRAMES = 1;
+export const REWARM_FRAMES = 0;
 
 const macrotask = () => new Promise((res) => setTimeout(res, 0));
 

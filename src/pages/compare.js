@@ -366,7 +366,21 @@ export default {
      * rounds of every view and the unlit floor, each forced to finish, timer queries where the
      * browser has them), then the table. Resolves with what it shows.
      */
-    async function measure() {
+    /** @type {Promise<typeof lab.measurements>|null} */
+    let latest = null;
+    /**
+     * A new run supersedes one in progress (the view changed); whoever asked for the older one
+     * gets the newest's result, not the older's early return (a test's call and the page's own
+     * deferred one may cross).
+     */
+    function measure() {
+      const p = measureRun();
+      latest = p;
+      /** @param {Promise<typeof lab.measurements>} q @returns {Promise<typeof lab.measurements>} */
+      const follow = (q) => q.then((r) => (latest && latest !== q ? follow(latest) : r));
+      return follow(p);
+    }
+    async function measureRun() {
       if (!meshes) build();
       const run = ++runs;
       const at = stale.snapshot();

@@ -34,6 +34,8 @@ const FORMATS = /** @type {const} */ (['rgba8', 'rgba16f', 'rgba32f']);
  * window; the text's headings name them).
  */
 const BANDING_SIZE = 128;
+/** The canvas's clear colour here: the spheres' own black. */
+const LETTERBOX = Object.freeze([0, 0, 0, 1]);
 const ACCUMULATION_SIZE = 48;
 /** Where the accumulation curve is read. */
 const CURVE_FRAMES = [1, 2, 4, 8, 16, 32, 64, 128, 256];
@@ -381,6 +383,9 @@ export default {
     let measured = false;
     return {
       params,
+      // A capture is taken once the tables are there (its page is the measured one, and the
+      // scene checks of a capture see no measurement's draws between two frames).
+      settled: ctx.capture ? firstMeasured : undefined,
       /** The last measurements (tests read them). */
       get measurements() {
         return { banding, curve, formats: scene.formatSupport() };
@@ -455,7 +460,9 @@ export default {
           }, 0);
         }
         const rects = views.layout();
-        scene.clear();
+        // Black, as the pictures' own background: the magnified squares' letterbox does not show
+        // as strips of another colour beside them.
+        scene.clear(null, LETTERBOX);
         for (let i = 0; i < 3; i++) {
           const r = rects[i];
           const t = target(perFormat[FORMATS[i]].view, r[2], r[3], FORMATS[i]);

@@ -395,6 +395,9 @@ export default {
         for (const v of [r.fragments, r.covered, r.vertices])
           numberCell(ctx, tr, v.toLocaleString('en-US'));
       }
+      const compactNumber = new Intl.NumberFormat(ctx.t({ pt: 'pt-BR', en: 'en-US' }), {
+        notation: 'compact',
+      });
       loadUPlot(ctx).then((UPlot) => {
         if (!UPlot) return;
         plot?.destroy();
@@ -404,8 +407,14 @@ export default {
             height: 240,
             scales: { x: { time: false, distr: 3 }, err: { auto: true }, ms: { auto: true } },
             axes: themedAxes(ctx, [
-              { label: 'triangles' },
-              { scale: 'err', label: 'RMS (levels)' },
+              {
+                label: ctx.t({ pt: 'triângulos', en: 'triangles' }),
+                // Compact ("100 mil", "1 mi"; "100K", "1M"): written in full, the ticks of a
+                // log axis up to millions ran together on a phone ("100.0001.000.000").
+                values: (/** @type {unknown} */ _u, /** @type {(number|null)[]} */ ticks) =>
+                  ticks.map((v) => (v === null ? '' : compactNumber.format(v))),
+              },
+              { scale: 'err', label: ctx.t({ pt: 'RMS (níveis)', en: 'RMS (levels)' }) },
               { scale: 'ms', side: 1, label: 'ms', grid: { show: false } },
             ]),
             series: legendValues(ctx, [

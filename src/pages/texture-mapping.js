@@ -298,8 +298,9 @@ export default {
         scene.draw(item);
       };
       // The reference: level 0, bilinear, 16 × 16 samples over each pixel's footprint.
-      // Each picture is read once the GPU has drawn it (scene.gpuIdle), and each filter's error
-      // is a task of its own: the page answers a click meanwhile (no task of 200 ms).
+      // The reference (256 samples a pixel: the long frame) is read once the GPU has drawn it
+      // (scene.gpuIdle), and each filter's error is a task of its own: the page answers a click
+      // meanwhile (no task of 200 ms).
       const gone = () => ctx.signal.aborted || scene.lost;
       sample('trilinear', 'repeat');
       item.program = planeProgram({ REFERENCE: true });
@@ -323,9 +324,12 @@ export default {
       for (const f of FILTERS) {
         if (f.startsWith('aniso') && Number(f.slice(5)) > maxAniso) continue;
         if (!sample(f, 'repeat')) continue;
-        draw();
-        await scene.gpuIdle();
+        // A filter's frame is small (one plane, 256 × 256): read at once, after the page's turn
+        // (a fence's answer can take longer than the frame).
+        await new Promise((resolve) => setTimeout(resolve, 0));
         if (gone()) return results;
+        sample(f, 'repeat');
+        draw();
         const got = new Uint8Array(MEASURE_SIZE * MEASURE_SIZE * 4);
         scene.read(t, rect, got);
         const e = byteError(ref, got);

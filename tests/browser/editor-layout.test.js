@@ -89,6 +89,11 @@ describe('the editor beside the canvas', () => {
     try {
       await page.click('[data-testid=edit]');
       await page.waitForSelector('[data-testid=editor] .cm-content');
+      // With a compile's messages shown (a list inside the live region).
+      await page.click('.cm-content .cm-line');
+      await page.keyboard.press('End');
+      await page.keyboard.type(' ');
+      await page.waitForSelector('[data-testid=messages] li[data-testid=compile-state]');
       expect(['en dark', ...(await seriousViolations(page))]).toEqual(['en dark']);
       await page.click('[data-testid=lang]');
       await page.waitForFunction(() => document.documentElement.lang === 'pt-BR');

@@ -221,10 +221,12 @@ export function createEditor({
   const body = el('div', { class: 'editor-body' }, root);
   const host = el('div', { class: 'code' }, body);
   const side = el('div', { class: 'pipeline', 'data-testid': 'pipeline' }, body);
+  // The compile's messages, read out as they change: the live region is a box around the list
+  // (a list given role=status is no longer a list, and its items then belong to none).
   const messages = el(
     'ul',
-    { class: 'messages', 'data-testid': 'messages', role: 'status', 'aria-live': 'polite' },
-    root,
+    { class: 'messages', 'data-testid': 'messages' },
+    el('div', { role: 'status', 'aria-live': 'polite' }, root),
   );
   // What the frame watch and the loop probe say (page.js), kept above the compile messages.
   const notice = el('p', { class: 'notice', 'data-testid': 'gpu-notice', role: 'status' }, root);
