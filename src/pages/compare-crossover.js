@@ -32,6 +32,11 @@ export function createCrossover(ctx, { litScene, params, model, currentLevel }) 
   // which places the section after them ({{crossover}}).
   const box = el('section', { class: 'crossover', 'data-testid': 'crossover' });
   const verdictText = el('p', { 'data-testid': 'crossover-verdict' }, box);
+  // Until the sweep runs, the section says how to run it (it was a blank gap under its heading).
+  ctx.bindText(verdictText, {
+    pt: 'Ainda não medido: o botão “medir quando Phong custa mais”, no painel, desenha aqui as duas curvas (alguns segundos).',
+    en: 'Not measured yet: the button “measure when Phong costs more”, in the panel, draws the two curves here (a few seconds).',
+  });
   const plots = el('div', { class: 'plots' }, box);
   describePlot(ctx, plots, {
     pt: 'Gráficos: ms por quadro de Gouraud e de Phong, contra os triângulos e contra os pixels, em escalas log; os números estão na tabela.',

@@ -11,6 +11,10 @@ describe('the compare page measures when Phong costs more', () => {
   it('sweeps triangles and pixels, states the crossover its data gives, marks the current view', async () => {
     const { page, errors } = await openPage('page.html?p=compare&capture&level=3&lang=en');
     try {
+      // Before the sweep, the section says how to run it.
+      expect(await page.$eval('[data-testid=crossover-verdict]', (e) => e.textContent)).toMatch(
+        /^Not measured yet: the button “measure when Phong costs more”/,
+      );
       const out = await page.evaluate(() =>
         window.__lab.view.crossover.measure({ rounds: 3, levels: [1, 8, 64], sizes: [64, 512] }),
       );

@@ -257,6 +257,13 @@ describe.concurrent('environment mapping', () => {
           ths.map((th) => getComputedStyle(th, '::after').content),
         );
       expect(await colons()).toEqual(Array(4).fill('none'));
+      // The x variable's entry (no swatch) only with its value.
+      const xShown = () =>
+        page.$eval(
+          '[data-testid=fresnel-plot] .u-legend .u-series:first-child',
+          (e) => getComputedStyle(e).display !== 'none',
+        );
+      expect(await xShown()).toBe(false);
       const over = await page.$('[data-testid=fresnel-plot] .u-over');
       await over?.scrollIntoView();
       const box = await over?.boundingBox();
@@ -267,6 +274,7 @@ describe.concurrent('environment mapping', () => {
         ...Array(3).fill(expect.stringMatching(/^0\.\d+$/)),
       ]);
       expect(await colons()).toEqual(Array(4).fill('":"'));
+      expect(await xShown()).toBe(true);
       await page.mouse.move(0, 0);
       // Its axes are readable: drawn light (app/plot.js themedAxes; uPlot draws them in black by
       // default), on what is really behind the chart, the page's dark background (a light box
