@@ -22,6 +22,7 @@ import { checker, uvGridNumbers, noiseTexture, orangePeel } from '../shading/pat
 import { byteError } from '../shading/imageFilters.js';
 import { textureBitmap } from '../app/measure/imageCodec.js';
 import { el, tableHead, numberCell } from '../app/ui/dom.js';
+import { numbers } from '../app/ui/i18n.js';
 import { measureLater } from '../app/measure/measureLater.js';
 import { summarize } from '../app/measure/stats.js';
 import { teapotModelMatrix } from './teapot.js';
@@ -274,6 +275,8 @@ export default {
     let results = [];
     /** @type {Promise<typeof results>|null} */
     let running = null;
+    /** performance.now()'s step in the last measurement (ms). */
+    let clockStep = 0.1;
     /** A second press while a measurement runs waits for that one (they share the target). */
     function measure() {
       running ??= measureOnce().finally(() => {
@@ -355,6 +358,7 @@ export default {
       );
       if (gone()) return results;
       scene.dropTarget('filter measure');
+      clockStep = Number(timed.resolution.toPrecision(1));
       results = errors.map((e) => {
         const s = summarize(timed.wall[e.filter]);
         return { ...e, ms: s.median, iqr: s.iqr };
@@ -368,7 +372,13 @@ export default {
         { pt: 'filtro', en: 'filter' },
         { pt: 'PSNR', en: 'PSNR' },
         { pt: 'SSIM', en: 'SSIM' },
-        { pt: 'ms por quadro (mediana ± ½ IQR)', en: 'ms a frame (median ± ½ IQR)' },
+        // The clock's step beside the times: a browser without cross-origin isolation gives
+        // performance.now() in steps of 0.1 ms, so times come in those steps and a spread
+        // under one step reads ± 0.00 (helper-22 took them for made up).
+        {
+          pt: numbers(`ms por quadro (mediana ± ½ IQR; relógio em passos de ${clockStep} ms)`).pt,
+          en: `ms a frame (median ± ½ IQR; clock in steps of ${clockStep} ms)`,
+        },
       ]);
       for (const r of results) {
         const tr = el('tr', {}, table);
