@@ -21,15 +21,23 @@ const inView = (page, /** @type {string} */ selector) =>
     );
   });
 
+/** Blinn-Phong at 1280 × 800 in English, its editor open. */
+async function openEditorWide() {
+  const opened = await openPage('page.html?p=blinn-phong&lang=en', { width: 1280, height: 800 });
+  try {
+    await opened.page.click('[data-testid=edit]');
+    await opened.page.waitForSelector('[data-testid=editor] .cm-content');
+  } catch (e) {
+    await opened.page.close();
+    throw e;
+  }
+  return opened;
+}
+
 describe('the editor beside the canvas', () => {
   it('at 1280 x 800 code and canvas are side by side, both in view with the cursor, the split moves', async () => {
-    const { page, errors } = await openPage('page.html?p=blinn-phong&lang=en', {
-      width: 1280,
-      height: 800,
-    });
+    const { page, errors } = await openEditorWide();
     try {
-      await page.click('[data-testid=edit]');
-      await page.waitForSelector('[data-testid=editor] .cm-content');
       await page.click('.cm-content');
       await page.waitForSelector('.cm-editor.cm-focused');
       await page.keyboard.type('// mine');
@@ -82,13 +90,8 @@ describe('the editor beside the canvas', () => {
   });
 
   it('open, it passes axe in both languages and both themes: named file list and code, readable colours', async () => {
-    const { page, errors } = await openPage('page.html?p=blinn-phong&lang=en', {
-      width: 1280,
-      height: 800,
-    });
+    const { page, errors } = await openEditorWide();
     try {
-      await page.click('[data-testid=edit]');
-      await page.waitForSelector('[data-testid=editor] .cm-content');
       // With a compile's messages shown (a list inside the live region).
       await page.click('.cm-content .cm-line');
       await page.keyboard.press('End');
