@@ -603,7 +603,7 @@ export default {
       ctx.bindText(depthShown, numbersIn(line));
     }
 
-    const later = measureLater(ctx, measure);
+    const later = measureLater(ctx, measure, undefined, [probeTable]);
     ctx.signal.addEventListener('abort', () => plot?.destroy());
 
     return {

@@ -460,7 +460,7 @@ export default {
       });
     }
 
-    const later = measureLater(ctx, measure, mikkLoaded);
+    const later = measureLater(ctx, measure, mikkLoaded, [table]);
     return {
       params,
       settled: mikkLoaded,

@@ -537,7 +537,7 @@ export default {
       ctx.invalidate();
       return out;
     }
-    const later = measureLater(ctx, measure);
+    const later = measureLater(ctx, measure, undefined, [results]);
     const crossing = createCrossover(ctx, {
       litScene: scene,
       params,

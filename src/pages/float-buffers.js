@@ -12,6 +12,7 @@
 import { FULL_SCREEN_QUAD } from '../geometry/quad.js';
 import { FULL_SCREEN } from '../gl/renderer.js';
 import { createViews, fitRect } from '../app/scene/viewports.js';
+import { sayMeasuring } from '../app/measure/measureLater.js';
 import { el, tableHead, numberCell } from '../app/ui/dom.js';
 import { createShowPass, SHOW } from '../app/scene/showPass.js';
 import {
@@ -230,7 +231,10 @@ export default {
     let measuring = null;
     /** A second call while a measurement runs waits for that one (they share the targets). */
     function measure() {
-      measuring ??= measureSteps().finally(() => {
+      if (measuring) return measuring;
+      const done = sayMeasuring(ctx, [bandingTable, curveTable]);
+      measuring = measureSteps().finally(() => {
+        done();
         measuring = null;
         measuredOnce();
       });

@@ -443,7 +443,7 @@ export default {
       });
     }
 
-    const later = measureLater(ctx, measure);
+    const later = measureLater(ctx, measure, undefined, [curveTable, pipelineTable]);
     return {
       params,
       /** The last measurements (tests read them). */

@@ -395,7 +395,7 @@ export default {
       }
     }
 
-    const later = measureLater(ctx, measure);
+    const later = measureLater(ctx, measure, undefined, [table]);
     // What a frame hands on, made once and updated in place (drawing allocates nothing).
     /** @type {import('../app/scene/litScene.js').DrawOptions} */
     const objectOptions = {

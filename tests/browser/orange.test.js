@@ -8,6 +8,37 @@ import { describe, it, expect } from 'vitest';
 import { openPage } from '../support/pages.js';
 
 describe.concurrent('orange', () => {
+  it('while it measures its tables say so, in the page language; the words go when the numbers come', async () => {
+    const { page, errors } = await openPage('page.html?p=orange&lang=pt&scale=0.25');
+    try {
+      const box = '[data-testid=triangles]';
+      await page.waitForFunction(
+        (b) => document.querySelector(b)?.hasAttribute('data-waiting'),
+        {
+          polling: 'raf',
+          timeout: 60_000,
+        },
+        box,
+      );
+      expect(
+        await page.$eval(box, (e) => getComputedStyle(e, '::before').content),
+        'shown in the empty table',
+      ).toMatch(/^"Medindo…/);
+      await page.waitForFunction(
+        (b) => !document.querySelector(b)?.hasAttribute('data-waiting'),
+        {
+          timeout: 60_000,
+        },
+        box,
+      );
+      expect(await page.$$eval(`${box} td`, (tds) => tds.length)).toBeGreaterThan(4);
+      expect(await page.$eval(box, (e) => getComputedStyle(e, '::before').content)).toBe('none');
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
   it('displacement converges with triangles; one texture lookup per covered pixel', async () => {
     const { page, errors } = await openPage('page.html?p=orange&capture&scale=0.25');
     try {
