@@ -113,6 +113,10 @@ describe('the picture stays in view while a slider moves', () => {
           );
           await page.mouse.up();
           await page.waitForFunction((n) => window.__lab.frames > n, {}, frames);
+          // A frame drawn after the last value came: the frames counted above may all be of
+          // the drag's earlier values (a loaded machine: CI saw 'sphere divisions = 78: 50988
+          // px' against a fresh page at 78).
+          await page.evaluate(() => window.__lab.nextFrame());
           const [, value] = await page.evaluate(LAST_SLIDER_VALUE);
           const after = await onScreen(page);
           expect(during.canvasHeight).toBeGreaterThan(100);
