@@ -112,17 +112,10 @@ export default {
       shininess: DIM_SPHERE.shininess,
       count: 0,
     };
-    // What `previous` samples when there is no previous frame: a texture of its own, never a
-    // target. Leaving the unit as the last draw left it could leave there the very target drawn
-    // into (the ping-pong's first step, run again), a feedback loop that WebGL refuses: the draw
-    // is skipped with INVALID_OPERATION and the target keeps an older mean (found when the curve
-    // was measured in runs of its own: RGBA32F's mean of 256 was 1e-4 off the reference).
-    const noPrevious = scene.texture(
-      { width: 1, height: 1, data: new Uint8Array(4) },
-      'no previous',
-    );
     const previous = {
-      previous: /** @type {import('../gl/renderer.js').TextureLike} */ (noPrevious),
+      previous: /** @type {import('../gl/renderer.js').TextureLike} */ (
+        /** @type {unknown} */ ({ texture: null })
+      ),
     };
     /** @type {import('../app/scene/scene.js').Item} */
     const sphereItem = {
@@ -181,8 +174,10 @@ export default {
       sphereValues.resolution[0] = t.width;
       sphereValues.resolution[1] = t.height;
       sphereValues.count = count;
-      sphereItem.textures = previous;
-      previous.previous = from ?? noPrevious;
+      // No previous frame: no texture given (a unit still holding the target drawn into is
+      // the renderer's to empty: gl/renderer.js, a feedback loop WebGL would refuse).
+      sphereItem.textures = from ? previous : null;
+      if (from) previous.previous = from;
       sphereItem.target = t;
       sphereItem.viewport[2] = t.width;
       sphereItem.viewport[3] = t.height;
