@@ -35,9 +35,9 @@ for (const name of Object.keys(RENDERERS)) {
   // The failures by name, with the first lines of their messages: CI keeps only the tail of its
   // output, and this is the part of it that says what to mend.
   for (const f of r.testResults) {
+    const where = f.name.replace(/^.*?(tests\/)/, '$1');
     for (const a of f.assertionResults ?? []) {
       if (a.status !== 'failed') continue;
-      const where = f.name.replace(/^.*?(tests\/)/, '$1');
       console.log(`  FAILED ${where} > ${a.fullName ?? a.title}`);
       for (const m of a.failureMessages ?? []) {
         const lines = String(m)
@@ -48,9 +48,7 @@ for (const name of Object.keys(RENDERERS)) {
       }
     }
     if (f.status === 'failed' && !(f.assertionResults ?? []).some((a) => a.status === 'failed')) {
-      console.log(
-        `  FAILED ${f.name.replace(/^.*?(tests\/)/, '$1')}: ${String(f.message).slice(0, 300)}`,
-      );
+      console.log(`  FAILED ${where}: ${String(f.message).slice(0, 300)}`);
     }
   }
 }
